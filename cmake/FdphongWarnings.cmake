@@ -1,0 +1,6 @@
+# fdphong_warnings(target): the warning set every fdphong target compiles with.
+function(fdphong_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  endif()
+endfunction()

@@ -1,0 +1,58 @@
+// fdphong/io.hpp: scenes from files and builtin generators, target fdphong::io (no GL).
+//
+// Every loader validates what it reads: a malformed, truncated or wrongly typed file, an index
+// out of range, NaN or Inf data or a missing buffer is an Error naming the file and the problem.
+#pragma once
+
+#include <fdphong/image.hpp>
+#include <fdphong/math.hpp>
+#include <fdphong/mesh.hpp>
+#include <fdphong/renderer.hpp>
+#include <fdphong/result.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fdphong::io {
+
+struct SceneObject {
+  std::string name;
+  MeshData mesh;                 ///< always has normals (computed, angle-weighted, when the file has none)
+  Material material;             ///< baseColourTexture is 0 here; see textureIndex
+  Mat4 transform;                ///< object -> world (node hierarchy flattened)
+  int textureIndex = -1;         ///< index into Scene::textures, -1 for none
+};
+
+struct Scene {
+  std::vector<SceneObject> objects;
+  std::vector<Image> textures;
+  std::vector<std::string> warnings;   ///< things skipped (points, lines, unsupported optional data)
+  Vec3 boundsMin{0, 0, 0};             ///< world-space bounds of every object
+  Vec3 boundsMax{0, 0, 0};
+
+  std::size_t triangleCount() const;
+  /// Recomputes boundsMin/boundsMax from the objects' transformed positions.
+  void computeBounds();
+};
+
+/// "builtin:NAME", a .gltf/.glb file or an .obj file.
+Result<Scene> loadScene(const std::string& source);
+Result<Scene> loadGltf(const std::string& path);
+Result<Scene> loadObj(const std::string& path);
+/// Builtin scenes: see builtinSceneNames().
+Result<Scene> builtinScene(const std::string& name);
+std::vector<std::string> builtinSceneNames();
+/// The scene fdphong-render and the viewer show when none is given.
+std::string defaultSceneName();
+
+/// Angle-weighted vertex normals from the triangles (Thuermer & Wuethrich); zero-area triangles
+/// contribute nothing and a vertex with no usable triangle gets (0, 0, 1).
+void computeNormals(MeshData& mesh);
+
+// Generators (object space, unit size), used by the builtin scenes and the tests.
+MeshData makeUvSphere(int segments, int rings, float radius = 1.0f);
+MeshData makeIcosphere(int subdivisions, float radius = 1.0f);
+MeshData makeTorus(int majorSegments, int minorSegments, float majorRadius = 1.0f, float minorRadius = 0.35f);
+MeshData makePlane(int cells, float size = 2.0f);
+
+}  // namespace fdphong::io

@@ -1,0 +1,71 @@
+// fdphong/mesh.hpp: triangle meshes in CPU arrays (MeshData) and on the GPU (Mesh).
+#pragma once
+
+#include <fdphong/context.hpp>
+#include <fdphong/image.hpp>
+#include <fdphong/math.hpp>
+#include <fdphong/result.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace fdphong {
+
+/// An indexed triangle list. `normals` and `texCoords` are either empty or one per position.
+struct MeshData {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> texCoords;
+  std::vector<std::uint32_t> indices;  ///< three per triangle
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  /// Checks sizes, index range and finiteness; the error names the first problem found.
+  Status validate() const;
+};
+
+/// Attribute locations the shaders read (used for fdphong's own meshes and expected in a host VAO).
+struct AttributeLocations {
+  std::uint32_t position = 0;   ///< vec3
+  std::uint32_t normal = 1;     ///< vec3
+  std::uint32_t texCoord = 2;   ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
+};
+
+/// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.
+class Mesh {
+ public:
+  /// Uploads `data` (validated first). Missing normals are an error (the loaders compute them).
+  static Result<Mesh> create(const Context& context, const MeshData& data, AttributeLocations locations = {});
+
+  Mesh(Mesh&&) noexcept;
+  Mesh& operator=(Mesh&&) noexcept;
+  ~Mesh();
+
+  std::uint32_t vertexArray() const;   ///< GL name of the VAO
+  std::uint32_t indexCount() const;
+  std::uint32_t triangleCount() const { return indexCount() / 3; }
+
+  struct Impl;
+
+ private:
+  explicit Mesh(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A 2D RGBA8 texture with mipmaps (for the base colour).
+class Texture {
+ public:
+  static Result<Texture> create(const Context& context, const Image& image);
+  Texture(Texture&&) noexcept;
+  Texture& operator=(Texture&&) noexcept;
+  ~Texture();
+  std::uint32_t id() const;
+
+  struct Impl;
+
+ private:
+  explicit Texture(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fdphong

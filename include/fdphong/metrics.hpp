@@ -1,0 +1,44 @@
+// fdphong/metrics.hpp: image error metrics, target fdphong::image (no GL).
+//
+// Coverage convention: fdphong renders clear the background to alpha 0 and every shaded fragment
+// writes alpha 1, so "covered" means alpha > 0. Whole-image PSNR is dominated by background; all
+// error metrics here are over the pixels the reference covers.
+#pragma once
+
+#include <fdphong/image.hpp>
+
+#include <cstdint>
+
+namespace fdphong {
+
+struct ImageComparison {
+  double psnr = 0;          ///< dB over covered RGB channels; 999 when identical (JSON has no infinity)
+  double rmse = 0;          ///< in 0..255 units, over covered RGB channels
+  int maxError = 0;         ///< largest per-channel absolute difference over covered pixels, 0..255
+  long pixelsOver2 = 0;     ///< covered pixels whose largest channel difference exceeds 2
+  long pixelsOver8 = 0;     ///< covered pixels whose largest channel difference exceeds 8
+  long coveredPixels = 0;   ///< pixels covered in the reference
+  long crackPixels = 0;     ///< see crackPixels()
+};
+
+/// Compares `test` against `reference` (same size required; returns psnr 0 and maxError 255 if not).
+ImageComparison compareImages(const Image& reference, const Image& test);
+
+/// Pixels that are background in `test` while the reference's coverage, eroded by one pixel
+/// (8-neighbourhood), is covered there: holes between patches, not silhouette differences.
+long crackPixels(const Image& reference, const Image& test);
+
+/// Largest per-channel (RGBA) absolute difference over all pixels.
+int maxChannelDifference(const Image& a, const Image& b);
+
+/// Pixels whose largest RGBA channel difference exceeds `tolerance`.
+long pixelsOverTolerance(const Image& a, const Image& b, int tolerance);
+
+/// A visual diff: |a - b| per channel scaled by `gain`, alpha 255.
+Image differenceImage(const Image& a, const Image& b, int gain = 8);
+
+/// Pixels of exactly this RGB colour with non-zero alpha (e.g. the marker colour a test shader
+/// writes for a NaN or Inf value).
+long countColour(const Image& image, std::uint8_t r, std::uint8_t g, std::uint8_t b);
+
+}  // namespace fdphong

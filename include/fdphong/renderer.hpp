@@ -1,0 +1,164 @@
+// fdphong/renderer.hpp: the three shading modes and the paper's subdivision, drawn into whatever
+// framebuffer the host has bound.
+//
+// GL state contract: draw() restores every piece of GL state it changes: program, VAO, array,
+// element-array, uniform and atomic-counter buffer bindings (indexed ones included),
+// GL_PATCH_VERTICES, polygon mode, depth test/func/mask, cull face enable, blend enable, active
+// texture unit and the 2D texture bound on the unit fdphong uses. It never touches the
+// framebuffer binding, viewport or clear state.
+//
+// Uniform block: every program declares `FdphongFrame` (std140, layout in shaders/README.md),
+// bound at Config::uniformBinding. fdphong fills its own buffer there during draw().
+#pragma once
+
+#include <fdphong/context.hpp>
+#include <fdphong/math.hpp>
+#include <fdphong/mesh.hpp>
+#include <fdphong/result.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdphong {
+
+enum class ShadingMode {
+  Phong,        ///< lighting at every pixel: the reference
+  Gouraud,      ///< lighting at every vertex of the base mesh
+  Subdivision,  ///< the paper: forward-difference subdivision, lighting at every generated vertex
+};
+
+/// Which generated pattern the subdivision uses (docs/paper-mapping.md compares them).
+enum class TessellationPattern {
+  Native,   ///< GL's triangle domain: concentric rings, per-edge levels possible
+  Lattice,  ///< quad domain folded onto the triangle: the paper's L*L lattice, one level for all edges
+};
+
+enum class ReflectionModel { Phong, BlinnPhong };
+
+enum class LightType { Directional, Point, Spot };
+
+/// A light in world space (transformed to eye space with the camera's view at draw time).
+struct Light {
+  LightType type = LightType::Point;
+  Vec3 position{0, 0, 10};       ///< point and spot
+  Vec3 direction{0, 0, -1};      ///< directional and spot: the way the light travels
+  Vec3 colour{1, 1, 1};
+  float intensity = 1.0f;
+  float constantAttenuation = 1.0f;   ///< point and spot: 1 / (c + l d + q d^2)
+  float linearAttenuation = 0.0f;
+  float quadraticAttenuation = 0.0f;
+  float spotInnerDegrees = 20.0f;     ///< full intensity inside this half-angle
+  float spotOuterDegrees = 30.0f;     ///< nothing outside this half-angle
+};
+
+constexpr int kMaxLights = 16;
+
+struct Material {
+  Vec3 ambient{0.05f, 0.05f, 0.05f};  ///< already multiplied by the scene's ambient light
+  Vec3 diffuse{0.6f, 0.6f, 0.6f};
+  Vec3 specular{0.8f, 0.8f, 0.8f};
+  float shininess = 64.0f;            ///< 1 .. 1024
+  bool twoSided = false;              ///< no back-face culling; back faces lit with the flipped normal
+  std::uint32_t baseColourTexture = 0;  ///< GL texture name (host-owned or fdphong::Texture::id()), 0 = none
+};
+
+struct Camera {
+  Mat4 view;         ///< world -> eye
+  Mat4 projection;   ///< eye -> clip
+  int viewportWidth = 1;   ///< pixels, for screen-space levels and tests
+  int viewportHeight = 1;
+};
+
+struct Config {
+  ShadingMode mode = ShadingMode::Subdivision;
+  ReflectionModel reflection = ReflectionModel::Phong;
+  bool srgbOutput = false;   ///< false: linear RGB written as is; true: sRGB-encoded in the shader
+
+  // Subdivision: the paper's schemes, each a switch so it can be measured alone.
+  int level = 4;                            ///< uniform level, 1 .. GL_MAX_TESS_GEN_LEVEL
+  TessellationPattern pattern = TessellationPattern::Native;
+  bool dualSpace = true;       ///< §III.A: project corners once; off: project every generated vertex
+  bool recovery = true;        ///< §II: shared edges from their endpoints, bit-identical; off: naive
+  bool conventional = false;   ///< in-GPU baseline: barycentric object space, full transforms per
+                               ///< vertex, no forward differences and no filtering
+  // Triangle filtering (§III.B), per patch in the control stage.
+  bool cullBackFaces = true;   ///< pre-culling (ignored for two-sided materials)
+  bool clip = true;            ///< pre-clipping: drop patches outside one clip plane
+
+  // Draw path.
+  int batchTriangleBudget = 0;   ///< generated triangles per draw call; 0 = chosen from the renderer
+  bool collectStats = true;      ///< pipeline-statistics queries and per-patch counters
+
+  AttributeLocations locations;
+  std::uint32_t uniformBinding = 0;      ///< uniform buffer binding point of FdphongFrame
+  std::uint32_t atomicCounterBinding = 0;  ///< atomic counter buffer binding of the patch counters
+  std::uint32_t textureUnit = 0;         ///< unit of the base-colour texture
+
+  // Shaders: a directory searched before the embedded copies (hot reload); empty = embedded only.
+  std::string shaderDirectory;
+  /// Extra #defines for every program (tests: "FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE").
+  std::vector<std::string> extraDefines;
+
+  /// Checks ranges; the error names the field, its value and the allowed range.
+  Status validate(const ContextInfo& info) const;
+};
+
+/// What the last draw() did.
+struct Stats {
+  std::uint64_t patches = 0;                 ///< triangles submitted
+  std::uint64_t patchesCulledBackFace = 0;
+  std::uint64_t patchesCulledFrustum = 0;
+  std::uint64_t patchesWhole = 0;            ///< left at level 1 (H-test or adaptive level 1)
+  std::uint64_t patchesSubdivided = 0;
+  std::uint64_t primitivesGenerated = 0;     ///< GL_PRIMITIVES_GENERATED
+  std::uint64_t evaluationInvocations = 0;   ///< GL_TESS_EVALUATION_SHADER_INVOCATIONS (0 without the query)
+  std::uint64_t drawCalls = 0;               ///< after batching
+  bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
+  bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query
+  double gpuMilliseconds = -1;               ///< GL_TIME_ELAPSED; -1 when not measured
+};
+
+class Renderer {
+ public:
+  /// Creates a renderer; programs are compiled on first use of each configuration (or now for
+  /// the given config, so compile errors surface here).
+  static Result<Renderer> create(const Context& context, const Config& config = {});
+
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  /// Validates and applies a new configuration; compiles what it needs.
+  Status setConfig(const Config& config);
+  const Config& config() const;
+
+  /// Up to kMaxLights lights; more is an error.
+  Status setLights(const std::vector<Light>& lights);
+  /// Shininess must be in 1..1024 and colours finite.
+  Status setMaterial(const Material& material);
+  void setCamera(const Camera& camera);
+
+  /// Draws an fdphong Mesh with the given model matrix.
+  Status draw(const Mesh& mesh, const Mat4& model = Mat4::identity());
+  /// Draws a host-owned VAO: `indexCount` indices of GL_UNSIGNED_INT (indexType 4), GL_UNSIGNED_SHORT
+  /// (2) or GL_UNSIGNED_BYTE (1) from its element buffer, as a triangle list, attributes at
+  /// Config::locations. `indexCount` must be a multiple of 3.
+  Status drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize = 4,
+                         const Mat4& model = Mat4::identity());
+
+  /// Counters of the last draw (complete after it; reading them waits for the GPU).
+  const Stats& stats() const;
+
+  struct Impl;
+
+ private:
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv"
+const char* patternName(TessellationPattern p);  ///< "native", "lattice"
+
+}  // namespace fdphong

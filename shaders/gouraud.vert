@@ -1,0 +1,19 @@
+// Gouraud mode: the lighting function at each vertex of the base mesh.
+#include "include/lighting.glsl"
+
+in vec3 fdphongPosition;
+in vec3 fdphongNormal;
+in vec2 fdphongTexCoord;
+
+out vec3 vDiffuse;
+out vec3 vSpecular;
+out vec2 vTexCoord;
+
+void main() {
+  vec3 p = (fdphongModelView * vec4(fdphongPosition, 1.0)).xyz;
+  FdphongLit lit = fdphongLight(p, mat3(fdphongNormalMatrix) * fdphongNormal);
+  vDiffuse = lit.diffuse;
+  vSpecular = lit.specular;
+  vTexCoord = fdphongTexCoord;
+  gl_Position = fdphongModelViewProjection * vec4(fdphongPosition, 1.0);
+}

@@ -1,0 +1,39 @@
+// The per-draw uniform block every fdphong stage sees. std140; the C++ mirror is
+// src/shading/frame_block.hpp and the byte layout is documented in shaders/README.md.
+// Bound at the binding point Config::uniformBinding (default 0).
+
+#ifndef FDPHONG_MAX_LIGHTS
+#define FDPHONG_MAX_LIGHTS 16
+#endif
+
+#define FDPHONG_LIGHT_DIRECTIONAL 0
+#define FDPHONG_LIGHT_POINT 1
+#define FDPHONG_LIGHT_SPOT 2
+
+// flags (fdphongCounts.z)
+#define FDPHONG_FLAG_SRGB 1
+#define FDPHONG_FLAG_TWO_SIDED 2
+#define FDPHONG_FLAG_TEXTURE 4
+#define FDPHONG_FLAG_BLINN 8
+
+struct FdphongLight {
+  vec4 position;     // eye space; w = type (0 directional, 1 point, 2 spot)
+  vec4 direction;    // eye space, unit, the way the light points (directional, spot); w = cos outer cone
+  vec4 colour;       // rgb = colour * intensity; w = cos inner cone
+  vec4 attenuation;  // x constant, y linear, z quadratic (point, spot)
+};
+
+layout(std140) uniform FdphongFrame {
+  mat4 fdphongModelView;
+  mat4 fdphongProjection;
+  mat4 fdphongModelViewProjection;
+  mat4 fdphongNormalMatrix;      // inverse transpose of the model-view's upper 3x3, in a mat4
+  vec4 fdphongViewport;          // x, y, width, height in pixels
+  vec4 fdphongAmbient;           // material ambient * scene ambient, rgb
+  vec4 fdphongDiffuse;           // material diffuse, rgb
+  vec4 fdphongSpecular;          // rgb = material specular, a = shininess (1..1024)
+  ivec4 fdphongCounts;           // x = lights, y = uniform level, z = flags, w = max level
+  vec4 fdphongTessParams;        // x = pixels per generated edge, y = error target (1/255 units),
+                                 // z = H-test threshold, w = unused
+  FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
+};

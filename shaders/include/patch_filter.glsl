@@ -1,0 +1,75 @@
+// Triangle filtering (paper Sec. III.B), decided once per patch in the control stage:
+//   pre-culling  a back-facing patch is dropped whole (outer levels 0): one test, not one per
+//                generated triangle;
+//   pre-clipping a patch entirely outside one clip plane is dropped; every other patch's generated
+//                triangles need no test from fdphong;
+//   H-test / levels: see fdphongEdgeLevel (levels.glsl).
+#include "frame.glsl"
+#include "levels.glsl"
+
+#define FDPHONG_PATCH_CULLED_BACK 0
+#define FDPHONG_PATCH_CULLED_FRUSTUM 1
+#define FDPHONG_PATCH_WHOLE 2
+#define FDPHONG_PATCH_SUBDIVIDED 3
+
+struct FdphongPatchDecision {
+  vec3 outer;   // per-edge levels: edge 1-2, edge 2-0, edge 0-1 (gl_TessLevelOuter[0..2])
+  float inner;
+  int kind;     // FDPHONG_PATCH_*
+};
+
+#ifdef FDPHONG_STATS
+layout(binding = 0, offset = 0) uniform atomic_uint fdphongStatCulledBack;
+layout(binding = 0, offset = 4) uniform atomic_uint fdphongStatCulledFrustum;
+layout(binding = 0, offset = 8) uniform atomic_uint fdphongStatWhole;
+layout(binding = 0, offset = 12) uniform atomic_uint fdphongStatSubdivided;
+#endif
+
+// Orientation from clip-space x, y, w (2D homogeneous coordinates, Olano & Greer): the
+// determinant is positive exactly when the triangle faces the eye (counter-clockwise front faces),
+// whatever the signs of w, so a patch behind the eye or across the near plane is judged exactly.
+bool fdphongBackFacing(vec4 a, vec4 b, vec4 c) {
+  float det = dot(a.xyw, cross(b.xyw, c.xyw));
+  return det <= 0.0;
+}
+
+// True when all three corners lie outside one clip plane (conservative: never drops a patch
+// that has a visible part).
+bool fdphongOutsideFrustum(vec4 a, vec4 b, vec4 c) {
+  return (a.x > a.w && b.x > b.w && c.x > c.w) || (a.x < -a.w && b.x < -b.w && c.x < -c.w) ||
+         (a.y > a.w && b.y > b.w && c.y > c.w) || (a.y < -a.w && b.y < -b.w && c.y < -c.w) ||
+         (a.z > a.w && b.z > b.w && c.z > c.w) || (a.z < -a.w && b.z < -b.w && c.z < -c.w);
+}
+
+FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, vec4 c0, vec4 c1,
+                                   vec4 c2) {
+  FdphongPatchDecision d;
+  d.kind = FDPHONG_PATCH_SUBDIVIDED;
+#ifdef FDPHONG_CULL
+  if (fdphongBackFacing(c0, c1, c2)) d.kind = FDPHONG_PATCH_CULLED_BACK;
+#endif
+#ifdef FDPHONG_CLIP
+  if (d.kind == FDPHONG_PATCH_SUBDIVIDED && fdphongOutsideFrustum(c0, c1, c2)) d.kind = FDPHONG_PATCH_CULLED_FRUSTUM;
+#endif
+  if (d.kind != FDPHONG_PATCH_SUBDIVIDED) {
+    d.outer = vec3(0.0);
+    d.inner = 0.0;
+  } else {
+    // Each edge's level is a function of that edge's two endpoints only, symmetric in them, so
+    // both patches sharing an edge agree and no T-junction appears.
+    d.outer = vec3(fdphongEdgeLevel(p1, p2, n1, n2, c1, c2), fdphongEdgeLevel(p2, p0, n2, n0, c2, c0),
+                   fdphongEdgeLevel(p0, p1, n0, n1, c0, c1));
+#ifdef FDPHONG_HTEST
+    if (!fdphongHTest(p0, p1, p2, n0, n1, n2)) d.outer = vec3(1.0);
+#endif
+    d.inner = fdphongInnerLevel(d.outer);
+    if (d.outer == vec3(1.0) && d.inner <= 1.0) d.kind = FDPHONG_PATCH_WHOLE;
+  }
+#ifdef FDPHONG_STATS
+  if (d.kind == FDPHONG_PATCH_CULLED_BACK) atomicCounterIncrement(fdphongStatCulledBack);
+  else if (d.kind == FDPHONG_PATCH_CULLED_FRUSTUM) atomicCounterIncrement(fdphongStatCulledFrustum);
+  else if (d.kind == FDPHONG_PATCH_WHOLE) atomicCounterIncrement(fdphongStatWhole);
+  else atomicCounterIncrement(fdphongStatSubdivided);
+#endif
+  return d;
+}

@@ -1,0 +1,49 @@
+# fdphong::fdphong: the core library (GL plumbing, the three modes, embedded shaders).
+
+# Shader files, listed (no GLOB): embedded into the library at build time.
+set(FDPHONG_SHADER_FILES
+  include/frame.glsl
+  include/lighting.glsl
+  include/output.glsl
+  include/forward_difference.glsl
+  include/patch_filter.glsl
+  include/levels.glsl
+  phong.vert
+  phong.frag
+  gouraud.vert
+  colour.frag
+  subdivision.vert
+  subdivision.tesc
+  subdivision.tese)
+set(FDPHONG_SHADER_FILES ${FDPHONG_SHADER_FILES} PARENT_SCOPE)
+set(_shader_paths "")
+foreach(f IN LISTS FDPHONG_SHADER_FILES)
+  list(APPEND _shader_paths ${PROJECT_SOURCE_DIR}/shaders/${f})
+endforeach()
+set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(OUTPUT ${_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/shaders
+          "-DFILES=${FDPHONG_SHADER_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${_shader_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders/ into fdphong"
+  VERBATIM)
+
+add_library(fdphong
+  math.cpp
+  gl/functions.cpp
+  gl/context.cpp
+  gl/program.cpp
+  gl/state_guard.cpp
+  gl/offscreen.cpp
+  shading/mesh.cpp
+  shading/renderer.cpp
+  ${_embedded})
+add_library(fdphong::fdphong ALIAS fdphong)
+set_target_properties(fdphong PROPERTIES EXPORT_NAME fdphong)
+target_include_directories(fdphong
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdphong PUBLIC fdphong_image)
+fdphong_warnings(fdphong)
+install(TARGETS fdphong EXPORT fdphongTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

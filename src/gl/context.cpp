@@ -1,0 +1,111 @@
+#include "gl/context_impl.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace fdphong {
+namespace {
+
+std::string glString(const gl::Functions& gl, GLenum name) {
+  const GLubyte* s = gl.GetString(name);
+  return s ? reinterpret_cast<const char*>(s) : std::string();
+}
+
+bool hasExtension(const gl::Functions& gl, const char* name) {
+  GLint count = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const GLubyte* e = gl.GetStringi(GL_EXTENSIONS, GLuint(i));
+    if (e && std::strcmp(reinterpret_cast<const char*>(e), name) == 0) return true;
+  }
+  return false;
+}
+
+void APIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei length, const GLchar* message,
+                             const void* user) {
+  auto* impl = const_cast<Context::Impl*>(static_cast<const Context::Impl*>(user));
+  if (type == GL_DEBUG_TYPE_ERROR) ++impl->debugErrors;
+  LogLevel level = type == GL_DEBUG_TYPE_ERROR ? LogLevel::Error
+                   : severity == GL_DEBUG_SEVERITY_NOTIFICATION ? LogLevel::Debug
+                                                                 : LogLevel::Warning;
+  std::string text = "GL debug: ";
+  text.append(message, length < 0 ? std::strlen(message) : std::size_t(length));
+  impl->log(level, text);
+}
+
+}  // namespace
+
+Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Context::Context(Context&&) noexcept = default;
+Context& Context::operator=(Context&&) noexcept = default;
+Context::~Context() {
+  if (impl_ && impl_->options.debugOutput && impl_->gl.DebugMessageCallback)
+    impl_->gl.DebugMessageCallback(nullptr, nullptr);
+}
+
+Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOptions options) {
+  auto impl = std::make_unique<Impl>();
+  impl->options = std::move(options);
+  gl::Functions& gl = impl->gl;
+  // GetString alone first, so a too-old context is reported by its version, not by missing names.
+  gl.GetString = getProcAddress ? reinterpret_cast<PFNGLGETSTRINGPROC>(getProcAddress("glGetString")) : nullptr;
+  if (!gl.GetString) return Error{"no current GL context (glGetString could not be loaded)"};
+  ContextInfo& info = impl->info;
+  info.renderer = glString(gl, GL_RENDERER);
+  info.vendor = glString(gl, GL_VENDOR);
+  info.version = glString(gl, GL_VERSION);
+  if (info.version.empty()) return Error{"no current GL context (GL_VERSION is empty)"};
+  // "4.5 (Core Profile) Mesa 22.3.6", "OpenGL ES 3.2 Mesa ...": take the first two numbers.
+  const char* v = info.version.c_str();
+  bool es = info.version.rfind("OpenGL ES", 0) == 0;
+  while (*v && (*v < '0' || *v > '9')) ++v;
+  if (std::sscanf(v, "%d.%d", &info.majorVersion, &info.minorVersion) != 2)
+    return Error{"cannot parse GL_VERSION \"" + info.version + "\""};
+  const std::string who = "renderer \"" + info.renderer + "\", GL_VERSION \"" + info.version + "\"";
+  if (es || info.majorVersion < 4)
+    return Error{"fdphong needs desktop OpenGL 4.0 or later with tessellation shaders; this context is " + who};
+
+  if (Status loaded = gl::loadFunctions(gl, getProcAddress); !loaded)
+    return Error{loaded.error() + " (" + who + ")"};
+  while (gl.GetError() != GL_NO_ERROR) {
+  }
+
+  gl.GetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessGenLevel);
+  gl.GetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
+  if (gl.GetError() != GL_NO_ERROR || info.maxTessGenLevel < 1 || info.maxPatchVertices < 3)
+    return Error{"tessellation shaders are not available (GL_MAX_TESS_GEN_LEVEL unreadable) on " + who};
+  int version = info.majorVersion * 10 + info.minorVersion;
+  info.pipelineStatistics = version >= 46 || hasExtension(gl, "GL_ARB_pipeline_statistics_query");
+  info.timerQuery = true;  // core since 3.3
+  info.atomicCounters = version >= 42 || hasExtension(gl, "GL_ARB_shader_atomic_counters");
+  info.debugOutput = (version >= 43 || hasExtension(gl, "GL_KHR_debug")) && gl.DebugMessageCallback;
+  info.softwareRenderer = info.renderer.find("llvmpipe") != std::string::npos ||
+                          info.renderer.find("softpipe") != std::string::npos;
+
+  if (impl->options.debugOutput && info.debugOutput) {
+    gl.Enable(GL_DEBUG_OUTPUT);
+    gl.Enable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    gl.DebugMessageCallback(debugCallback, impl.get());
+  }
+  return Context(std::move(impl));
+}
+
+const ContextInfo& Context::info() const { return impl_->info; }
+void Context::log(LogLevel level, std::string_view message) const { impl_->log(level, message); }
+int Context::debugErrorCount() const { return impl_->debugErrors; }
+
+std::string Context::drainErrors() const { return impl_->drainErrors(); }
+
+std::string Context::Impl::drainErrors() const {
+  std::string errors;
+  for (int i = 0; i < 32; ++i) {
+    GLenum e = gl.GetError();
+    if (e == GL_NO_ERROR) break;
+    if (!errors.empty()) errors += ", ";
+    errors += gl::errorName(e);
+  }
+  return errors;
+}
+
+}  // namespace fdphong

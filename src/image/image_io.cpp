@@ -1,0 +1,54 @@
+// PNG I/O through Debian's stb (stb_image, stb_image_write). The implementations are compiled
+// here, once, and stay private to fdphong::image.
+#include <fdphong/image_io.hpp>
+
+#include <cstring>
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#endif
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb_image.h>
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace fdphong {
+
+Result<Image> readPng(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!data) {
+    const char* why = stbi_failure_reason();
+    return Error{path + ": cannot read image: " + (why ? why : "unknown error")};
+  }
+  Image image(w, h);
+  std::memcpy(image.pixels.data(), data, image.pixels.size());
+  stbi_image_free(data);
+  return image;
+}
+
+Status writePng(const std::string& path, const Image& image, bool keepAlpha) {
+  if (image.empty() || image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
+    return Error{path + ": cannot write an empty or malformed image"};
+  const Image* source = &image;
+  Image opaque;
+  if (!keepAlpha) {
+    opaque = image;
+    for (std::size_t i = 3; i < opaque.pixels.size(); i += 4) opaque.pixels[i] = 255;
+    source = &opaque;
+  }
+  if (!stbi_write_png(path.c_str(), source->width, source->height, 4, source->pixels.data(), source->width * 4))
+    return Error{path + ": cannot write PNG (directory missing or not writable?)"};
+  return Status::success();
+}
+
+}  // namespace fdphong

@@ -1,0 +1,110 @@
+#include <fdphong/metrics.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace fdphong {
+namespace {
+
+bool sameSize(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height && !a.empty() &&
+         a.pixels.size() == b.pixels.size();
+}
+
+bool covered(const Image& image, int x, int y) { return image.at(x, y)[3] != 0; }
+
+int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) {
+  int d = 0;
+  for (int c = 0; c < channels; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+  return d;
+}
+
+}  // namespace
+
+ImageComparison compareImages(const Image& reference, const Image& test) {
+  ImageComparison result;
+  if (!sameSize(reference, test)) {
+    result.maxError = 255;
+    return result;
+  }
+  double sumSquared = 0;
+  for (int y = 0; y < reference.height; ++y) {
+    for (int x = 0; x < reference.width; ++x) {
+      if (!covered(reference, x, y)) continue;
+      const std::uint8_t* r = reference.at(x, y);
+      const std::uint8_t* t = test.at(x, y);
+      ++result.coveredPixels;
+      int worst = 0;
+      for (int c = 0; c < 3; ++c) {
+        int d = std::abs(int(r[c]) - int(t[c]));
+        sumSquared += double(d) * double(d);
+        worst = std::max(worst, d);
+      }
+      result.maxError = std::max(result.maxError, worst);
+      if (worst > 2) ++result.pixelsOver2;
+      if (worst > 8) ++result.pixelsOver8;
+    }
+  }
+  if (result.coveredPixels > 0) {
+    double mse = sumSquared / (3.0 * double(result.coveredPixels));
+    result.rmse = std::sqrt(mse);
+    result.psnr = mse == 0 ? 999.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+  } else {
+    result.psnr = 999.0;
+  }
+  result.crackPixels = crackPixels(reference, test);
+  return result;
+}
+
+long crackPixels(const Image& reference, const Image& test) {
+  if (!sameSize(reference, test)) return 0;
+  long cracks = 0;
+  for (int y = 1; y + 1 < reference.height; ++y) {
+    for (int x = 1; x + 1 < reference.width; ++x) {
+      if (covered(test, x, y)) continue;
+      bool interior = true;
+      for (int dy = -1; dy <= 1 && interior; ++dy)
+        for (int dx = -1; dx <= 1 && interior; ++dx) interior = covered(reference, x + dx, y + dy);
+      if (interior) ++cracks;
+    }
+  }
+  return cracks;
+}
+
+int maxChannelDifference(const Image& a, const Image& b) {
+  if (!sameSize(a, b)) return 255;
+  int worst = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+  return worst;
+}
+
+long pixelsOverTolerance(const Image& a, const Image& b, int tolerance) {
+  if (!sameSize(a, b)) return long(std::max(a.width * a.height, b.width * b.height));
+  long count = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+    if (pixelDifference(&a.pixels[i], &b.pixels[i], 4) > tolerance) ++count;
+  return count;
+}
+
+Image differenceImage(const Image& a, const Image& b, int gain) {
+  if (!sameSize(a, b)) return Image();
+  Image diff(a.width, a.height);
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+    for (int c = 0; c < 3; ++c)
+      diff.pixels[i + c] = std::uint8_t(std::min(255, gain * std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c]))));
+    diff.pixels[i + 3] = 255;
+  }
+  return diff;
+}
+
+long countColour(const Image& image, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  long count = 0;
+  for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+    if (image.pixels[i] == r && image.pixels[i + 1] == g && image.pixels[i + 2] == b && image.pixels[i + 3] != 0)
+      ++count;
+  return count;
+}
+
+}  // namespace fdphong

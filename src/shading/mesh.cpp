@@ -1,0 +1,130 @@
+#include <fdphong/mesh.hpp>
+
+#include "gl/context_impl.hpp"
+#include "gl/handle.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace fdphong {
+
+Status MeshData::validate() const {
+  if (positions.empty()) return Error{"mesh has no positions"};
+  if (indices.empty()) return Error{"mesh has no indices"};
+  if (indices.size() % 3 != 0)
+    return Error{"mesh index count " + std::to_string(indices.size()) + " is not a multiple of 3 (triangles only)"};
+  if (!normals.empty() && normals.size() != positions.size())
+    return Error{"mesh has " + std::to_string(normals.size()) + " normals for " + std::to_string(positions.size()) + " positions"};
+  if (!texCoords.empty() && texCoords.size() != positions.size())
+    return Error{"mesh has " + std::to_string(texCoords.size()) + " texture coordinates for " +
+                 std::to_string(positions.size()) + " positions"};
+  for (std::size_t i = 0; i < indices.size(); ++i)
+    if (indices[i] >= positions.size())
+      return Error{"mesh index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", out of range (" +
+                   std::to_string(positions.size()) + " vertices)"};
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return Error{"mesh position " + std::to_string(i) + " is not finite (NaN or Inf)"};
+  }
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const Vec3& n = normals[i];
+    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z))
+      return Error{"mesh normal " + std::to_string(i) + " is not finite (NaN or Inf)"};
+  }
+  for (std::size_t i = 0; i < texCoords.size(); ++i)
+    if (!std::isfinite(texCoords[i].x) || !std::isfinite(texCoords[i].y))
+      return Error{"mesh texture coordinate " + std::to_string(i) + " is not finite (NaN or Inf)"};
+  return Status::success();
+}
+
+struct Mesh::Impl {
+  gl::VertexArray vao;
+  gl::Buffer vertices;
+  gl::Buffer elements;
+  std::uint32_t indexCount = 0;
+};
+
+Mesh::Mesh(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Mesh::Mesh(Mesh&&) noexcept = default;
+Mesh& Mesh::operator=(Mesh&&) noexcept = default;
+Mesh::~Mesh() = default;
+std::uint32_t Mesh::vertexArray() const { return impl_->vao.id(); }
+std::uint32_t Mesh::indexCount() const { return impl_->indexCount; }
+
+Result<Mesh> Mesh::create(const Context& context, const MeshData& data, AttributeLocations locations) {
+  if (Status valid = data.validate(); !valid) return Error{valid.error()};
+  if (data.normals.empty()) return Error{"mesh has no normals (fdphong::io computes them when a file lacks them)"};
+  const gl::Functions& gl = context.impl().gl;
+  auto impl = std::make_unique<Impl>();
+  impl->indexCount = std::uint32_t(data.indices.size());
+  // Interleaved: position, normal, texcoord (8 floats).
+  std::vector<float> interleaved;
+  interleaved.reserve(data.positions.size() * 8);
+  for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    const Vec3& p = data.positions[i];
+    const Vec3& n = data.normals[i];
+    Vec2 t = data.texCoords.empty() ? Vec2{} : data.texCoords[i];
+    interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
+  }
+  GLint previousVao = 0, previousArray = 0;
+  gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &previousVao);
+  gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &previousArray);
+  impl->vao = gl::VertexArray::create(gl);
+  impl->vertices = gl::Buffer::create(gl);
+  impl->elements = gl::Buffer::create(gl);
+  gl.BindVertexArray(impl->vao.id());
+  gl.BindBuffer(GL_ARRAY_BUFFER, impl->vertices.id());
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->elements.id());
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+                GL_STATIC_DRAW);
+  const GLsizei stride = 8 * sizeof(float);
+  gl.EnableVertexAttribArray(locations.position);
+  gl.VertexAttribPointer(locations.position, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  gl.EnableVertexAttribArray(locations.normal);
+  gl.VertexAttribPointer(locations.normal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+  gl.EnableVertexAttribArray(locations.texCoord);
+  gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  gl.BindVertexArray(GLuint(previousVao));
+  gl.BindBuffer(GL_ARRAY_BUFFER, GLuint(previousArray));
+  if (std::string errors = context.drainErrors(); !errors.empty()) return Error{"mesh upload failed: " + errors};
+  return Mesh(std::move(impl));
+}
+
+struct Texture::Impl {
+  gl::Texture texture;
+};
+
+Texture::Texture(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Texture::Texture(Texture&&) noexcept = default;
+Texture& Texture::operator=(Texture&&) noexcept = default;
+Texture::~Texture() = default;
+std::uint32_t Texture::id() const { return impl_->texture.id(); }
+
+Result<Texture> Texture::create(const Context& context, const Image& image) {
+  if (image.empty() || image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
+    return Error{"texture image is empty or malformed"};
+  const gl::Functions& gl = context.impl().gl;
+  auto impl = std::make_unique<Impl>();
+  impl->texture = gl::Texture::create(gl);
+  GLint previous = 0, alignment = 4;
+  gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  gl.GetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  gl.BindTexture(GL_TEXTURE_2D, impl->texture.id());
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // Image rows run top to bottom; glTF/OBJ texture coordinates have v = 0 at the top of the
+  // image, so uploading rows in order makes (u, v) sample the right texel without a flip.
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  gl.GenerateMipmap(GL_TEXTURE_2D);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  gl.BindTexture(GL_TEXTURE_2D, GLuint(previous));
+  if (std::string errors = context.drainErrors(); !errors.empty()) return Error{"texture upload failed: " + errors};
+  return Texture(std::move(impl));
+}
+
+}  // namespace fdphong

@@ -1,0 +1,375 @@
+// The draw path of every mode: program selection, the per-draw uniform block, batching of patch
+// draws, statistics. Shaders live in shaders/; this file decides which variant runs and feeds it.
+#include <fdphong/renderer.hpp>
+
+#include "gl/context_impl.hpp"
+#include "gl/handle.hpp"
+#include "gl/program.hpp"
+#include "gl/state_guard.hpp"
+#include "shading/frame_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace fdphong {
+
+const char* modeName(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::Phong: return "phong";
+    case ShadingMode::Gouraud: return "gouraud";
+    case ShadingMode::Subdivision: return "subdiv";
+  }
+  return "unknown";
+}
+
+const char* patternName(TessellationPattern p) { return p == TessellationPattern::Native ? "native" : "lattice"; }
+
+Status Config::validate(const ContextInfo& info) const {
+  int maxLevel = info.maxTessGenLevel > 0 ? info.maxTessGenLevel : 64;
+  if (level < 1 || level > maxLevel)
+    return Error{"level " + std::to_string(level) + " is out of range (1.." + std::to_string(maxLevel) + ")"};
+  if (batchTriangleBudget < 0)
+    return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
+  if (uniformBinding > 1000) return Error{"uniform binding " + std::to_string(uniformBinding) + " is implausible"};
+  return Status::success();
+}
+
+struct Renderer::Impl {
+  const Context::Impl* context = nullptr;
+  Config config;
+  gl::ShaderSources sources;
+  std::vector<Light> lights;
+  Material material;
+  Camera camera;
+  Stats stats;
+  std::map<std::string, gl::Program> programs;
+  gl::Buffer frameBuffer;
+  gl::Buffer counterBuffer;
+  gl::Query primitivesQuery, invocationsQuery, timeQuery;
+  double lastTrianglesPerPatch = 0;  // measured, for batching adaptive levels
+
+  const gl::Functions& gl() const { return context->gl; }
+
+  bool statsCounters() const {
+    return config.collectStats && context->info.atomicCounters && config.mode == ShadingMode::Subdivision &&
+           !config.conventional;
+  }
+
+  gl::ProgramDescription describe() const {
+    gl::ProgramDescription d;
+    d.attributeLocations = {{"fdphongPosition", config.locations.position},
+                            {"fdphongNormal", config.locations.normal},
+                            {"fdphongTexCoord", config.locations.texCoord}};
+    d.defines = config.extraDefines;
+    switch (config.mode) {
+      case ShadingMode::Phong:
+        d.name = "phong";
+        d.stages = {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+        break;
+      case ShadingMode::Gouraud:
+        d.name = "gouraud";
+        d.stages = {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
+        break;
+      case ShadingMode::Subdivision: {
+        d.stages = {{GL_VERTEX_SHADER, "subdivision.vert"},
+                    {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
+                    {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
+                    {GL_FRAGMENT_SHADER, "colour.frag"}};
+        if (config.conventional) {
+          d.name = "subdivision (conventional)";
+          d.defines.push_back("FDPHONG_CONVENTIONAL");
+          break;
+        }
+        d.name = std::string("subdivision (") + patternName(config.pattern) + (config.recovery ? ", recovery" : "") +
+                 (config.dualSpace ? ", dual space" : "") + ")";
+        if (config.pattern == TessellationPattern::Lattice) d.defines.push_back("FDPHONG_PATTERN_LATTICE");
+        if (config.recovery) d.defines.push_back("FDPHONG_RECOVERY");
+        if (config.dualSpace) d.defines.push_back("FDPHONG_DUAL_SPACE");
+        if (config.cullBackFaces && !material.twoSided) d.defines.push_back("FDPHONG_CULL");
+        if (config.clip) d.defines.push_back("FDPHONG_CLIP");
+        if (statsCounters()) {
+          d.defines.push_back("FDPHONG_STATS");
+          d.glslVersion = 420;
+          if (context->info.majorVersion * 10 + context->info.minorVersion < 42)
+            d.extensions.push_back("GL_ARB_shader_atomic_counters");
+        }
+        break;
+      }
+    }
+    return d;
+  }
+
+  static std::string keyOf(const gl::ProgramDescription& d) {
+    std::string key = d.name + "|" + std::to_string(d.glslVersion);
+    for (auto& s : d.defines) key += "|" + s;
+    return key;
+  }
+
+  Result<GLuint> program() {
+    gl::ProgramDescription d = describe();
+    std::string key = keyOf(d);
+    auto found = programs.find(key);
+    if (found != programs.end()) return found->second.id();
+    Result<gl::Program> built = gl::buildProgram(*context, sources, d);
+    if (!built) {
+      context->log(LogLevel::Error, built.error());
+      return Error{built.error()};
+    }
+    const gl::Functions& g = gl();
+    GLuint id = built->id();
+    GLuint block = g.GetUniformBlockIndex(id, "FdphongFrame");
+    if (block != GL_INVALID_INDEX) g.UniformBlockBinding(id, block, config.uniformBinding);
+    GLint previous = 0;
+    g.GetIntegerv(GL_CURRENT_PROGRAM, &previous);
+    g.UseProgram(id);
+    GLint sampler = g.GetUniformLocation(id, "fdphongBaseColour");
+    if (sampler >= 0) g.Uniform1i(sampler, GLint(config.textureUnit));
+    g.UseProgram(GLuint(previous));
+    programs.emplace(key, std::move(built).value());
+    return id;
+  }
+
+  void fillFrame(shading::FrameBlock& f, const Mat4& model) const {
+    std::memset(&f, 0, sizeof f);
+    Mat4 modelView = camera.view * model;
+    Mat4 mvp = camera.projection * modelView;
+    Mat4 normal = transpose(inverse(modelView));
+    for (int c = 0; c < 4; ++c) normal(3, c) = normal(c, 3) = 0;
+    normal(3, 3) = 1;
+    std::memcpy(f.modelView, modelView.m, sizeof f.modelView);
+    std::memcpy(f.projection, camera.projection.m, sizeof f.projection);
+    std::memcpy(f.modelViewProjection, mvp.m, sizeof f.modelViewProjection);
+    std::memcpy(f.normalMatrix, normal.m, sizeof f.normalMatrix);
+    f.viewport[2] = float(camera.viewportWidth);
+    f.viewport[3] = float(camera.viewportHeight);
+    auto put3 = [](float* out, Vec3 v, float w) { out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = w; };
+    put3(f.ambient, material.ambient, 1);
+    put3(f.diffuse, material.diffuse, 1);
+    put3(f.specular, material.specular, material.shininess);
+    std::int32_t flags = 0;
+    if (config.srgbOutput) flags |= shading::kFlagSrgb;
+    if (material.twoSided) flags |= shading::kFlagTwoSided;
+    if (material.baseColourTexture) flags |= shading::kFlagTexture;
+    if (config.reflection == ReflectionModel::BlinnPhong) flags |= shading::kFlagBlinn;
+    f.counts[0] = std::int32_t(lights.size());
+    f.counts[1] = config.level;
+    f.counts[2] = flags;
+    f.counts[3] = context->info.maxTessGenLevel;
+    const float degrees = 3.14159265358979f / 180.0f;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const Light& l = lights[i];
+      shading::FrameLight& out = f.lights[i];
+      Vec4 p = camera.view * Vec4{l.position.x, l.position.y, l.position.z, 1};
+      Vec4 d = camera.view * Vec4{l.direction.x, l.direction.y, l.direction.z, 0};
+      Vec3 dir = normalize(Vec3{d.x, d.y, d.z});
+      float type = l.type == LightType::Directional ? 0.f : l.type == LightType::Point ? 1.f : 2.f;
+      put3(out.position, Vec3{p.x, p.y, p.z}, type);
+      put3(out.direction, dir, std::cos(l.spotOuterDegrees * degrees));
+      put3(out.colour, l.colour * l.intensity, std::cos(l.spotInnerDegrees * degrees));
+      put3(out.attenuation, Vec3{l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation}, 0);
+    }
+  }
+
+  std::uint32_t patchesPerBatch() const {
+    int budget = config.batchTriangleBudget;
+    if (budget == 0) budget = context->info.softwareRenderer ? 32768 : 0;
+    if (budget == 0) return 0;  // no batching
+    double level = config.level;
+    double perPatch = config.pattern == TessellationPattern::Lattice ? 2 * level * level : 1.5 * level * level;
+    if (lastTrianglesPerPatch > 0) perPatch = std::max(lastTrianglesPerPatch, 1.0);  // measured last draw
+    return std::uint32_t(std::max(1.0, double(budget) / std::max(perPatch, 1.0)));
+  }
+
+  Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model);
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+Result<Renderer> Renderer::create(const Context& context, const Config& config) {
+  if (Status valid = config.validate(context.info()); !valid) return Error{valid.error()};
+  auto impl = std::make_unique<Impl>();
+  impl->context = &context.impl();
+  impl->config = config;
+  impl->sources = gl::ShaderSources(config.shaderDirectory);
+  const gl::Functions& gl = context.impl().gl;
+  impl->frameBuffer = gl::Buffer::create(gl);
+  impl->counterBuffer = gl::Buffer::create(gl);
+  impl->primitivesQuery = gl::Query::create(gl);
+  impl->invocationsQuery = gl::Query::create(gl);
+  impl->timeQuery = gl::Query::create(gl);
+  Result<GLuint> program = impl->program();
+  if (!program) return Error{program.error()};
+  return Renderer(std::move(impl));
+}
+
+Status Renderer::setConfig(const Config& config) {
+  if (Status valid = config.validate(impl_->context->info); !valid) return valid;
+  bool newSources = config.shaderDirectory != impl_->config.shaderDirectory;
+  impl_->config = config;
+  if (newSources) {
+    impl_->sources = gl::ShaderSources(config.shaderDirectory);
+    impl_->programs.clear();
+  }
+  impl_->lastTrianglesPerPatch = 0;
+  Result<GLuint> program = impl_->program();
+  if (!program) return Error{program.error()};
+  return Status::success();
+}
+
+const Config& Renderer::config() const { return impl_->config; }
+const Stats& Renderer::stats() const { return impl_->stats; }
+
+Status Renderer::setLights(const std::vector<Light>& lights) {
+  if (lights.size() > std::size_t(kMaxLights))
+    return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) + " are supported"};
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    float values[] = {l.position.x, l.position.y, l.position.z, l.direction.x, l.direction.y, l.direction.z,
+                      l.colour.x, l.colour.y, l.colour.z, l.intensity, l.constantAttenuation,
+                      l.linearAttenuation, l.quadraticAttenuation, l.spotInnerDegrees, l.spotOuterDegrees};
+    for (float v : values)
+      if (!std::isfinite(v)) return Error{"light " + std::to_string(i) + " has a non-finite value"};
+    if (l.type != LightType::Point && length(l.direction) == 0)
+      return Error{"light " + std::to_string(i) + " has a zero direction"};
+  }
+  impl_->lights = lights;
+  return Status::success();
+}
+
+Status Renderer::setMaterial(const Material& material) {
+  if (!(material.shininess >= 1.0f && material.shininess <= 1024.0f))
+    return Error{"shininess " + std::to_string(material.shininess) + " is out of range (1..1024)"};
+  float values[] = {material.ambient.x, material.ambient.y, material.ambient.z, material.diffuse.x,
+                    material.diffuse.y, material.diffuse.z, material.specular.x, material.specular.y,
+                    material.specular.z};
+  for (float v : values)
+    if (!std::isfinite(v)) return Error{"material colour is not finite"};
+  impl_->material = material;
+  return Status::success();
+}
+
+void Renderer::setCamera(const Camera& camera) { impl_->camera = camera; }
+
+Status Renderer::draw(const Mesh& mesh, const Mat4& model) {
+  return impl_->drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model);
+}
+
+Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize, const Mat4& model) {
+  if (indexCount % 3 != 0)
+    return Error{"index count " + std::to_string(indexCount) + " is not a multiple of 3: fdphong draws triangle lists only"};
+  if (indexSize != 1 && indexSize != 2 && indexSize != 4)
+    return Error{"index size " + std::to_string(indexSize) + " is not 1, 2 or 4 bytes"};
+  if (vertexArray == 0) return Error{"vertex array 0 is not a VAO (core profile needs one)"};
+  return impl_->drawIndexed(vertexArray, indexCount, indexSize, model);
+}
+
+Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model) {
+  const gl::Functions& g = gl();
+  stats = Stats{};
+  if (indexCount == 0) return Status::success();
+  Result<GLuint> prog = program();
+  if (!prog) return Error{prog.error()};
+
+  gl::StateGuard guard(g, config.uniformBinding, config.atomicCounterBinding, config.textureUnit);
+  while (g.GetError() != GL_NO_ERROR) {
+  }
+
+  shading::FrameBlock frame;
+  fillFrame(frame, model);
+  g.BindBuffer(GL_UNIFORM_BUFFER, frameBuffer.id());
+  g.BufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STREAM_DRAW);
+  g.BindBufferBase(GL_UNIFORM_BUFFER, config.uniformBinding, frameBuffer.id());
+
+  bool counters = statsCounters();
+  if (counters) {
+    const GLuint zero[4] = {0, 0, 0, 0};
+    g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, counterBuffer.id());
+    g.BufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof zero, zero, GL_STREAM_READ);
+    g.BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, config.atomicCounterBinding, counterBuffer.id());
+  }
+
+  g.UseProgram(*prog);
+  g.BindVertexArray(vao);
+  g.Enable(GL_DEPTH_TEST);
+  g.DepthFunc(GL_LESS);
+  g.DepthMask(GL_TRUE);
+  g.Disable(GL_BLEND);
+  g.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  // Phong, Gouraud and the conventional TES cull in the rasteriser, per triangle; the paper's
+  // subdivision culls once per patch in the control stage, so the rasteriser test is off there.
+  bool rasterCull = config.cullBackFaces && !material.twoSided &&
+                    (config.mode != ShadingMode::Subdivision || config.conventional);
+  rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
+  if (material.baseColourTexture) {
+    g.ActiveTexture(GL_TEXTURE0 + config.textureUnit);
+    g.BindTexture(GL_TEXTURE_2D, material.baseColourTexture);
+  }
+
+  bool queries = config.collectStats;
+  bool invocations = queries && context->info.pipelineStatistics && config.mode == ShadingMode::Subdivision;
+  if (queries) {
+    g.BeginQuery(GL_PRIMITIVES_GENERATED, primitivesQuery.id());
+    g.BeginQuery(GL_TIME_ELAPSED, timeQuery.id());
+  }
+  if (invocations) g.BeginQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB, invocationsQuery.id());
+
+  GLenum type = indexSize == 4 ? GL_UNSIGNED_INT : indexSize == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
+  stats.patches = indexCount / 3;
+  if (config.mode != ShadingMode::Subdivision) {
+    g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), type, nullptr);
+    stats.drawCalls = 1;
+  } else {
+    g.PatchParameteri(GL_PATCH_VERTICES, 3);
+    std::uint32_t perBatch = patchesPerBatch();
+    std::uint32_t patches = indexCount / 3;
+    if (perBatch == 0) perBatch = patches;
+    for (std::uint32_t first = 0; first < patches; first += perBatch) {
+      std::uint32_t n = std::min(perBatch, patches - first);
+      g.DrawElements(GL_PATCHES, GLsizei(n * 3), type,
+                     reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * std::uintptr_t(indexSize)));
+      ++stats.drawCalls;
+    }
+  }
+
+  if (invocations) g.EndQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
+  if (queries) {
+    g.EndQuery(GL_TIME_ELAPSED);
+    g.EndQuery(GL_PRIMITIVES_GENERATED);
+    GLuint64 value = 0;
+    g.GetQueryObjectui64v(primitivesQuery.id(), GL_QUERY_RESULT, &value);
+    stats.primitivesGenerated = value;
+    g.GetQueryObjectui64v(timeQuery.id(), GL_QUERY_RESULT, &value);
+    stats.gpuMilliseconds = double(value) * 1e-6;
+  }
+  if (invocations) {
+    GLuint64 value = 0;
+    g.GetQueryObjectui64v(invocationsQuery.id(), GL_QUERY_RESULT, &value);
+    stats.evaluationInvocations = value;
+    stats.invocationsMeasured = true;
+  }
+  if (counters) {
+    GLuint values[4] = {};
+    if (g.MemoryBarrier) g.MemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
+    g.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof values, values);
+    stats.patchesCulledBackFace = values[0];
+    stats.patchesCulledFrustum = values[1];
+    stats.patchesWhole = values[2];
+    stats.patchesSubdivided = values[3];
+    stats.patchCountsMeasured = true;
+  } else if (config.mode == ShadingMode::Subdivision) {
+    stats.patchesSubdivided = stats.patches;  // no per-patch filtering in this variant
+    stats.patchCountsMeasured = config.conventional;
+  }
+  if (queries && stats.patches > 0 && config.mode == ShadingMode::Subdivision)
+    lastTrianglesPerPatch = double(stats.primitivesGenerated) / double(stats.patches);
+  if (std::string errors = context->drainErrors(); !errors.empty())
+    return Error{std::string("draw (") + modeName(config.mode) + ") raised " + errors};
+  return Status::success();
+}
+
+}  // namespace fdphong
