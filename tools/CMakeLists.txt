@@ -1,1 +1,6 @@
-# tools
+# Command-line tools. Each lives in its own folder.
+foreach(tool render bench ref assetgen)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()

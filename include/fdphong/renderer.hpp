@@ -151,6 +151,19 @@ class Renderer {
   /// Counters of the last draw (complete after it; reading them waits for the GPU).
   const Stats& stats() const;
 
+  /// One generated vertex as the evaluation stage emitted it (transform feedback).
+  struct CapturedVertex {
+    Vec4 clip;       ///< gl_Position
+    Vec3 eye;        ///< eye-space position the vertex was lit at
+    Vec3 diffuse;    ///< lit colour, before the base-colour texture (linear)
+    Vec3 specular;
+  };
+  /// Subdivision mode only: runs the current configuration with rasterisation discarded and
+  /// returns every generated triangle's vertices (three per triangle, in emission order). For
+  /// verification (tests, fdphong-ref); it costs a query round trip and a readback. Like draw(), it
+  /// needs a complete draw framebuffer bound (of any size), though nothing is drawn into it.
+  Result<std::vector<CapturedVertex>> capture(const Mesh& mesh, const Mat4& model = Mat4::identity());
+
   struct Impl;
 
  private:

@@ -36,6 +36,28 @@ Result<Image> readPng(const std::string& path) {
   return image;
 }
 
+Result<Image> decodeImage(const unsigned char* bytes, std::size_t size, const std::string& name) {
+  if (!bytes || size == 0) return Error{name + ": cannot decode image: no data"};
+  if (size > std::size_t(0x7fffffff)) return Error{name + ": cannot decode image: more than 2 GiB of data"};
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels)) {
+    const char* why = stbi_failure_reason();
+    return Error{name + ": cannot decode image: " + (why ? why : "unknown format")};
+  }
+  if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
+    return Error{name + ": cannot decode image: size " + std::to_string(w) + "x" + std::to_string(h) +
+                 " is outside 1..16384"};
+  unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
+  if (!data) {
+    const char* why = stbi_failure_reason();
+    return Error{name + ": cannot decode image: " + (why ? why : "unknown error")};
+  }
+  Image image(w, h);
+  std::memcpy(image.pixels.data(), data, image.pixels.size());
+  stbi_image_free(data);
+  return image;
+}
+
 Status writePng(const std::string& path, const Image& image, bool keepAlpha) {
   if (image.empty() || image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
     return Error{path + ": cannot write an empty or malformed image"};

@@ -57,6 +57,8 @@ struct Renderer::Impl {
            !config.conventional;
   }
 
+  bool capturing = false;  // building/using the transform-feedback variant
+
   gl::ProgramDescription describe() const {
     gl::ProgramDescription d;
     d.attributeLocations = {{"fdphongPosition", config.locations.position},
@@ -77,6 +79,10 @@ struct Renderer::Impl {
                     {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
                     {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
                     {GL_FRAGMENT_SHADER, "colour.frag"}};
+        if (capturing) {
+          d.defines.push_back("FDPHONG_CAPTURE");
+          d.feedbackVaryings = {"fdCaptureClip", "fdCaptureEye", "vDiffuse", "vSpecular"};
+        }
         if (config.conventional) {
           d.name = "subdivision (conventional)";
           d.defines.push_back("FDPHONG_CONVENTIONAL");
@@ -102,7 +108,7 @@ struct Renderer::Impl {
   }
 
   static std::string keyOf(const gl::ProgramDescription& d) {
-    std::string key = d.name + "|" + std::to_string(d.glslVersion);
+    std::string key = d.name + "|" + std::to_string(d.glslVersion) + (d.feedbackVaryings.empty() ? "" : "|capture");
     for (auto& s : d.defines) key += "|" + s;
     return key;
   }
@@ -183,6 +189,7 @@ struct Renderer::Impl {
   }
 
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model);
+  gl::Buffer captureBuffer;
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -320,6 +327,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
 
   GLenum type = indexSize == 4 ? GL_UNSIGNED_INT : indexSize == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
   stats.patches = indexCount / 3;
+  if (capturing) g.BeginTransformFeedback(GL_TRIANGLES);
   if (config.mode != ShadingMode::Subdivision) {
     g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), type, nullptr);
     stats.drawCalls = 1;
@@ -336,6 +344,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
     }
   }
 
+  if (capturing) g.EndTransformFeedback();
   if (invocations) g.EndQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
   if (queries) {
     g.EndQuery(GL_TIME_ELAPSED);
@@ -370,6 +379,52 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   if (std::string errors = context->drainErrors(); !errors.empty())
     return Error{std::string("draw (") + modeName(config.mode) + ") raised " + errors};
   return Status::success();
+}
+
+Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh, const Mat4& model) {
+  Impl& impl = *impl_;
+  if (impl.config.mode != ShadingMode::Subdivision) return Error{"capture() needs the subdivision mode"};
+  const gl::Functions& g = impl.gl();
+  GLint previousFeedback = 0;
+  g.GetIntegeri_v(GL_TRANSFORM_FEEDBACK_BUFFER_BINDING, 0, &previousFeedback);
+  GLboolean discard = g.IsEnabled(GL_RASTERIZER_DISCARD);
+  g.Enable(GL_RASTERIZER_DISCARD);
+  struct Restore {
+    const gl::Functions& g;
+    GLint feedback;
+    GLboolean discard;
+    Impl& impl;
+    ~Restore() {
+      g.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLuint(feedback));
+      discard ? g.Enable(GL_RASTERIZER_DISCARD) : g.Disable(GL_RASTERIZER_DISCARD);
+      impl.capturing = false;
+    }
+  } restore{g, previousFeedback, discard, impl};
+
+  // Pass 1 counts the triangles (so the buffer is sized exactly), pass 2 captures them.
+  bool collect = impl.config.collectStats;
+  impl.config.collectStats = true;
+  Status counted = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model);
+  impl.config.collectStats = collect;
+  if (!counted) return Error{counted.error()};
+  std::uint64_t triangles = impl.stats.primitivesGenerated;
+  std::vector<CapturedVertex> out(std::size_t(triangles) * 3);
+  if (triangles == 0) return out;
+  static_assert(sizeof(CapturedVertex) == 13 * sizeof(float), "captured vertex layout: vec4 + 3 x vec3");
+  if (!impl.captureBuffer) impl.captureBuffer = gl::Buffer::create(g);
+  g.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, impl.captureBuffer.id());
+  g.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(out.size() * sizeof(CapturedVertex)), nullptr, GL_STREAM_READ);
+  g.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, impl.captureBuffer.id());
+  impl.capturing = true;
+  // drawIndexed binds the capture variant and brackets its draws with Begin/EndTransformFeedback.
+  Status drawn = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model);
+  if (!drawn) return Error{drawn.error()};
+  if (impl.stats.primitivesGenerated != triangles)
+    return Error{"capture: the two passes generated different triangle counts"};
+  g.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, impl.captureBuffer.id());
+  g.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(out.size() * sizeof(CapturedVertex)), out.data());
+  if (std::string errors = impl.context->drainErrors(); !errors.empty()) return Error{"capture raised " + errors};
+  return out;
 }
 
 }  // namespace fdphong

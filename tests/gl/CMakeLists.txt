@@ -1,0 +1,2 @@
+fdphong_add_gl_test(fdphong_gl_tessellation_counts SOURCES tessellation_counts_test.cpp)
+fdphong_add_gl_test(fdphong_gl_shading SOURCES shading_test.cpp LABELS golden)

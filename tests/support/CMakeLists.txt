@@ -1,0 +1,25 @@
+add_library(fdphong_test_support STATIC gl_fixture.cpp golden.cpp)
+target_include_directories(fdphong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdphong_test_support PUBLIC fdphong fdphong_headless fdphong_io fdphong_image GTest::gtest)
+target_compile_definitions(fdphong_test_support PUBLIC FDPHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fdphong_warnings(fdphong_test_support)
+
+# fdphong_add_gl_test(NAME SOURCES... [LABELS ...]): one binary, registered once per headless
+# backend as <name>.egl and <name>.osmesa, labelled gl + the backend + LABELS.
+function(fdphong_add_gl_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fdphong_test_support)
+  # GL tests may reach into the library's private headers (src/) to test internals.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  fdphong_warnings(${name})
+  set(backends egl)
+  if(FDPHONG_WITH_OSMESA)
+    list(APPEND backends osmesa)
+  endif()
+  foreach(backend IN LISTS backends)
+    add_test(NAME ${name}.${backend} COMMAND ${name} --backend=${backend})
+    set_tests_properties(${name}.${backend} PROPERTIES LABELS "gl;${backend};${ARG_LABELS}"
+      ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/${name}.${backend}")
+  endforeach()
+endfunction()
