@@ -1,0 +1,249 @@
+// The embedding contract: fdphong restores every piece of GL state it changes, reports broken
+// shaders by file and line, and refuses what it cannot draw with a clear error.
+#include "gl_fixture.hpp"
+
+#include "gl/context_impl.hpp"
+#include "gl/program.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+namespace fdphong::testing {
+namespace {
+
+const gl::Functions& G() { return context().impl().gl; }
+
+struct Sentinels {
+  GLuint program = 0, vao = 0, array = 0, uniform = 0, uniformIndexed = 0, atomic = 0, texture = 0;
+};
+
+struct Snapshot {
+  GLint program, vao, array, uniform, uniformIndexed, uniformStart, uniformSize, atomic, atomicIndexed, patch,
+      polygon[2], depthFunc, active, texture, feedback;
+  GLboolean depthMask, depthTest, cull, blend, discard;
+  bool operator==(const Snapshot& o) const {
+    return program == o.program && vao == o.vao && array == o.array && uniform == o.uniform &&
+           uniformIndexed == o.uniformIndexed && uniformStart == o.uniformStart && uniformSize == o.uniformSize &&
+           atomic == o.atomic && atomicIndexed == o.atomicIndexed && patch == o.patch && polygon[0] == o.polygon[0] &&
+           depthFunc == o.depthFunc && active == o.active && texture == o.texture && feedback == o.feedback &&
+           depthMask == o.depthMask && depthTest == o.depthTest && cull == o.cull && blend == o.blend &&
+           discard == o.discard;
+  }
+};
+
+Snapshot snapshot() {
+  const gl::Functions& g = G();
+  Snapshot s{};
+  g.GetIntegerv(GL_CURRENT_PROGRAM, &s.program);
+  g.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
+  g.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.array);
+  g.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &s.uniform);
+  g.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &s.uniformIndexed);
+  g.GetIntegeri_v(GL_UNIFORM_BUFFER_START, 0, &s.uniformStart);
+  g.GetIntegeri_v(GL_UNIFORM_BUFFER_SIZE, 0, &s.uniformSize);
+  g.GetIntegerv(GL_ATOMIC_COUNTER_BUFFER_BINDING, &s.atomic);
+  g.GetIntegeri_v(GL_ATOMIC_COUNTER_BUFFER_BINDING, 0, &s.atomicIndexed);
+  g.GetIntegerv(GL_PATCH_VERTICES, &s.patch);
+  g.GetIntegerv(GL_POLYGON_MODE, s.polygon);
+  g.GetIntegerv(GL_DEPTH_FUNC, &s.depthFunc);
+  g.GetIntegerv(GL_ACTIVE_TEXTURE, &s.active);
+  g.ActiveTexture(GL_TEXTURE0);
+  g.GetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
+  g.ActiveTexture(GLenum(s.active));
+  g.GetIntegerv(GL_TRANSFORM_FEEDBACK_BUFFER_BINDING, &s.feedback);
+  g.GetBooleanv(GL_DEPTH_WRITEMASK, &s.depthMask);
+  s.depthTest = g.IsEnabled(GL_DEPTH_TEST);
+  s.cull = g.IsEnabled(GL_CULL_FACE);
+  s.blend = g.IsEnabled(GL_BLEND);
+  s.discard = g.IsEnabled(GL_RASTERIZER_DISCARD);
+  return s;
+}
+
+TEST(Embedding, EveryModeRestoresTheHostsState) {
+  const gl::Functions& g = G();
+  auto scene = io::builtinScene("sphere");
+  ASSERT_TRUE(scene);
+  auto mesh = Mesh::create(context(), scene->objects[0].mesh);
+  ASSERT_TRUE(mesh) << mesh.error();
+  auto target = OffscreenTarget::create(context(), 64, 64);
+  ASSERT_TRUE(target);
+  auto texture = Texture::create(context(), Image(4, 4));
+  ASSERT_TRUE(texture);
+
+  // Sentinels: objects of the host's own, bound where fdphong will want to bind its own.
+  gl::ShaderSources sources;
+  sources.addFile("host.vert", "in vec3 p; void main() { gl_Position = vec4(p, 1.0); }\n");
+  sources.addFile("host.frag", "out vec4 c; void main() { c = vec4(1.0); }\n");
+  gl::ProgramDescription hostProgram;
+  hostProgram.name = "host";
+  hostProgram.stages = {{GL_VERTEX_SHADER, "host.vert"}, {GL_FRAGMENT_SHADER, "host.frag"}};
+  auto program = gl::buildProgram(context().impl(), sources, hostProgram);
+  ASSERT_TRUE(program) << program.error();
+  gl::VertexArray vao = gl::VertexArray::create(g);
+  gl::Buffer array = gl::Buffer::create(g), uniform = gl::Buffer::create(g), atomic = gl::Buffer::create(g);
+  gl::Texture hostTexture = gl::Texture::create(g);
+  target->bind();
+  g.UseProgram(program->id());
+  g.BindVertexArray(vao.id());
+  g.BindBuffer(GL_ARRAY_BUFFER, array.id());
+  g.BindBuffer(GL_UNIFORM_BUFFER, uniform.id());
+  g.BufferData(GL_UNIFORM_BUFFER, 4096, nullptr, GL_STATIC_DRAW);
+  g.BindBufferRange(GL_UNIFORM_BUFFER, 0, uniform.id(), 256, 1024);
+  g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, atomic.id());
+  g.BufferData(GL_ATOMIC_COUNTER_BUFFER, 64, nullptr, GL_STATIC_DRAW);
+  g.BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, atomic.id());
+  g.PatchParameteri(GL_PATCH_VERTICES, 4);
+  g.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  g.DepthFunc(GL_GREATER);
+  g.DepthMask(GL_FALSE);
+  g.Disable(GL_DEPTH_TEST);
+  g.Enable(GL_CULL_FACE);
+  g.Enable(GL_BLEND);
+  g.ActiveTexture(GL_TEXTURE0);
+  g.BindTexture(GL_TEXTURE_2D, hostTexture.id());
+  g.ActiveTexture(GL_TEXTURE3);
+  ASSERT_EQ(context().drainErrors(), "");
+  const Snapshot before = snapshot();
+
+  Material material = scene->objects[0].material;
+  material.baseColourTexture = texture->id();
+  for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision}) {
+    for (bool conventional : {false, true}) {
+      if (m != ShadingMode::Subdivision && conventional) continue;
+      Config c;
+      c.mode = m;
+      c.conventional = conventional;
+      auto r = Renderer::create(context(), c);
+      ASSERT_TRUE(r) << r.error();
+      r->setCamera(orbitCamera(0, 0, 3, 64, 64));
+      ASSERT_TRUE(r->setLights(testLights(3)));
+      ASSERT_TRUE(r->setMaterial(material));
+      ASSERT_TRUE(r->draw(*mesh)) << modeName(m);
+      EXPECT_TRUE(snapshot() == before) << "state changed by " << modeName(m) << (conventional ? " (conventional)" : "");
+      if (m == ShadingMode::Subdivision) {
+        auto captured = r->capture(*mesh);
+        ASSERT_TRUE(captured) << captured.error();
+        EXPECT_TRUE(snapshot() == before) << "state changed by capture()";
+      }
+      // A host VAO with 16-bit indices through drawVertexArray.
+      ASSERT_TRUE(r->drawVertexArray(mesh->vertexArray(), 0, 2));
+      EXPECT_TRUE(snapshot() == before);
+    }
+  }
+  EXPECT_EQ(context().drainErrors(), "");
+  EXPECT_EQ(context().debugErrorCount(), 0);
+  g.UseProgram(0);
+  g.BindVertexArray(0);
+  g.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  g.DepthFunc(GL_LESS);
+  g.DepthMask(GL_TRUE);
+  g.Disable(GL_CULL_FACE);
+  g.Disable(GL_BLEND);
+  g.ActiveTexture(GL_TEXTURE0);
+}
+
+std::string writeShaderDir(const std::string& name, const std::string& file, const std::string& text) {
+  std::string dir = outputDirectory() + "/" + name;
+  std::filesystem::create_directories(dir + "/include");
+  std::ofstream(dir + "/" + file) << text;
+  return dir;
+}
+
+TEST(Embedding, BrokenShaderReportsFileAndLine) {
+  std::string dir = writeShaderDir("broken-stage", "phong.frag",
+                                   "#include \"include/lighting.glsl\"\n"
+                                   "#include \"include/output.glsl\"\n"
+                                   "out vec4 fdphongColour;\n"
+                                   "void main() {\n"
+                                   "  fdphongColour = undeclaredThing;\n"
+                                   "}\n");
+  Config c;
+  c.mode = ShadingMode::Phong;
+  c.shaderDirectory = dir;
+  auto r = Renderer::create(context(), c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("shaders/phong.frag:5"), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("undeclaredThing"), std::string::npos) << "the driver's log is kept: " << r.error();
+}
+
+TEST(Embedding, BrokenIncludeReportsTheIncludedFile) {
+  std::string dir = writeShaderDir("broken-include", "include/output.glsl",
+                                   "// line 1\n"
+                                   "vec4 fdphongCombine(vec3 d, vec3 s, vec2 uv) {\n"
+                                   "  return vec4(d + s, 1.0) +;\n"
+                                   "}\n");
+  Config c;
+  c.mode = ShadingMode::Gouraud;
+  c.shaderDirectory = dir;
+  auto r = Renderer::create(context(), c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("shaders/include/output.glsl:3"), std::string::npos) << r.error();
+}
+
+TEST(Embedding, MissingIncludeIsNamed) {
+  std::string dir = writeShaderDir("missing-include", "phong.vert", "#include \"include/nope.glsl\"\nvoid main() {}\n");
+  Config c;
+  c.mode = ShadingMode::Phong;
+  c.shaderDirectory = dir;
+  auto r = Renderer::create(context(), c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("shaders/include/nope.glsl: no such shader file"), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("included from shaders/phong.vert:1"), std::string::npos) << r.error();
+}
+
+TEST(Embedding, BadInputIsRefusedWithAClearError) {
+  Config c;
+  for (int level : {0, 65, -3, 1000}) {
+    c.level = level;
+    auto r = Renderer::create(context(), c);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().find("level " + std::to_string(level) + " is out of range (1..64)"), std::string::npos)
+        << r.error();
+  }
+  c.level = 4;
+  auto r = Renderer::create(context(), c);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->drawVertexArray(1, 7));  // not a multiple of 3: triangles only
+  EXPECT_FALSE(r->setLights(std::vector<Light>(17)));
+  Material m;
+  m.shininess = 0.5f;
+  EXPECT_FALSE(r->setMaterial(m));
+  m.shininess = 2000;
+  EXPECT_FALSE(r->setMaterial(m));
+  MeshData bad;
+  bad.positions = {{0, 0, 0}, {1, 0, 0}, {0, std::nanf(""), 0}};
+  bad.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  bad.indices = {0, 1, 2};
+  auto mesh = Mesh::create(context(), bad);
+  ASSERT_FALSE(mesh);
+  EXPECT_NE(mesh.error().find("position 2 is not finite"), std::string::npos) << mesh.error();
+  bad.positions[2] = {0, 1, 0};
+  bad.indices = {0, 1, 3};
+  mesh = Mesh::create(context(), bad);
+  ASSERT_FALSE(mesh);
+  EXPECT_NE(mesh.error().find("out of range"), std::string::npos) << mesh.error();
+}
+
+TEST(Embedding, TooOldContextIsNamed) {
+  // A fake loader whose GL_VERSION is 3.3: Context::create must refuse, naming renderer and version.
+  static auto fakeGetString = [](GLenum name) -> const GLubyte* {
+    static const char* version = "3.3 (Core Profile) Fake";
+    static const char* renderer = "fake renderer";
+    return reinterpret_cast<const GLubyte*>(name == GL_VERSION ? version : renderer);
+  };
+  static PFNGLGETSTRINGPROC getString = [](GLenum name) { return fakeGetString(name); };
+  auto old = Context::create([](const char* fn) -> ProcAddress {
+    return std::string(fn) == "glGetString" ? reinterpret_cast<ProcAddress>(getString) : nullptr;
+  });
+  ASSERT_FALSE(old);
+  EXPECT_NE(old.error().find("OpenGL 4.0"), std::string::npos) << old.error();
+  EXPECT_NE(old.error().find("fake renderer"), std::string::npos) << old.error();
+  EXPECT_NE(old.error().find("3.3 (Core Profile) Fake"), std::string::npos) << old.error();
+  auto none = Context::create([](const char*) -> ProcAddress { return nullptr; });
+  ASSERT_FALSE(none);
+}
+
+}  // namespace
+}  // namespace fdphong::testing
+
+int main(int argc, char** argv) { return fdphong::testing::runGlTests(argc, argv); }

@@ -1,0 +1,122 @@
+// No-context tests of the core: shader assembly and log mapping, metrics, math.
+#include "gl/program.hpp"
+
+#include <fdphong/math.hpp>
+#include <fdphong/metrics.hpp>
+
+#include <gtest/gtest.h>
+
+namespace fdphong {
+namespace {
+
+gl::ProgramDescription one(const std::string& path) {
+  gl::ProgramDescription d;
+  d.name = "test";
+  d.stages = {{GL_FRAGMENT_SHADER, path}};
+  d.defines = {"FDPHONG_X 3"};
+  return d;
+}
+
+TEST(ShaderAssembly, VersionDefinesAndLineDirectives) {
+  gl::ShaderSources s;
+  s.addFile("a.frag", "// a\n#include \"inc/b.glsl\"\nvoid main() {}\n");
+  s.addFile("inc/b.glsl", "float b() { return 1.0; }\n#include \"c.glsl\"\n");
+  s.addFile("inc/c.glsl", "#include \"../inc/b.glsl\"\nfloat c() { return 2.0; }\n");
+  auto d = one("a.frag");
+  auto out = gl::assembleStage(s, d, d.stages[0]);
+  ASSERT_TRUE(out) << out.error();
+  EXPECT_EQ(out->text.rfind("#version 400 core\n#define FDPHONG_X 3\n#line 1 0\n", 0), 0u) << out->text;
+  ASSERT_EQ(out->files.size(), 3u);
+  EXPECT_EQ(out->files[1], "inc/b.glsl");
+  EXPECT_EQ(out->files[2], "inc/c.glsl");
+  // b is included once although c includes it again; after each include the parent's line resumes.
+  EXPECT_NE(out->text.find("#line 3 0\nvoid main"), std::string::npos) << out->text;
+  EXPECT_EQ(out->text.find("float b()"), out->text.rfind("float b()"));
+}
+
+TEST(ShaderAssembly, RefusesVersionLinesAndCycles) {
+  gl::ShaderSources s;
+  s.addFile("v.frag", "#version 330\nvoid main() {}\n");
+  auto d = one("v.frag");
+  auto out = gl::assembleStage(s, d, d.stages[0]);
+  ASSERT_FALSE(out);
+  EXPECT_NE(out.error().find("shaders/v.frag:1"), std::string::npos) << out.error();
+  s.addFile("bad.frag", "#include nothing\n");
+  d = one("bad.frag");
+  out = gl::assembleStage(s, d, d.stages[0]);
+  ASSERT_FALSE(out);
+  EXPECT_NE(out.error().find("malformed #include"), std::string::npos);
+}
+
+TEST(ShaderAssembly, EmbeddedShadersAreAllThere) {
+  gl::ShaderSources s;
+  for (const char* f : {"phong.vert", "phong.frag", "gouraud.vert", "colour.frag", "subdivision.vert",
+                        "subdivision.tesc", "subdivision.tese", "include/lighting.glsl", "include/frame.glsl"})
+    EXPECT_TRUE(s.read(f)) << f;
+  EXPECT_FALSE(s.read("nope.glsl"));
+}
+
+TEST(ShaderLog, MesaAndNvidiaFormatsMapToFiles) {
+  std::vector<std::string> files = {"phong.frag", "include/lighting.glsl"};
+  EXPECT_EQ(gl::mapLog("0:12(5): error: `x' undeclared", files), "shaders/phong.frag:12:5: error: `x' undeclared");
+  EXPECT_EQ(gl::mapLog("1:3(1): warning: w\n0:7(2): error: e", files),
+            "shaders/include/lighting.glsl:3:1: warning: w\nshaders/phong.frag:7:2: error: e");
+  EXPECT_EQ(gl::mapLog("1(40) : error C1008: undefined", files), "shaders/include/lighting.glsl:40 : error C1008: undefined");
+  EXPECT_EQ(gl::mapLog("ERROR: 0:9: 'x' : undeclared", files), "ERROR: shaders/phong.frag:9: 'x' : undeclared");
+  EXPECT_EQ(gl::mapLog("7:1(1): error: unknown source", files), "7:1(1): error: unknown source");
+}
+
+Image solid(int w, int h, std::uint8_t v, std::uint8_t a = 255) {
+  Image i(w, h);
+  for (std::size_t k = 0; k < i.pixels.size(); k += 4) i.pixels[k] = i.pixels[k + 1] = i.pixels[k + 2] = v, i.pixels[k + 3] = a;
+  return i;
+}
+
+TEST(Metrics, IdenticalImagesGive999) {
+  Image a = solid(8, 8, 100);
+  ImageComparison c = compareImages(a, a);
+  EXPECT_EQ(c.psnr, 999.0);
+  EXPECT_EQ(c.rmse, 0.0);
+  EXPECT_EQ(c.coveredPixels, 64);
+}
+
+TEST(Metrics, PsnrRmseAndCountsOverCoveredPixelsOnly) {
+  Image ref = solid(10, 10, 100);
+  for (int x = 0; x < 10; ++x) ref.at(x, 0)[3] = 0;  // first row is background
+  Image test = ref;
+  test.at(5, 5)[0] = 110;  // one channel off by 10
+  test.at(6, 6)[1] = 103;  // one off by 3
+  test.at(3, 0)[0] = 0;    // background: ignored
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.coveredPixels, 90);
+  EXPECT_EQ(c.maxError, 10);
+  EXPECT_EQ(c.pixelsOver2, 2);
+  EXPECT_EQ(c.pixelsOver8, 1);
+  double mse = (100.0 + 9.0) / (3 * 90);
+  EXPECT_NEAR(c.rmse, std::sqrt(mse), 1e-12);
+  EXPECT_NEAR(c.psnr, 10 * std::log10(255.0 * 255.0 / mse), 1e-9);
+}
+
+TEST(Metrics, CracksAreHolesNotSilhouettes) {
+  Image ref = solid(12, 12, 200);
+  for (int y = 0; y < 12; ++y) ref.at(0, y)[3] = 0;
+  Image test = ref;
+  test.at(1, 5)[3] = 0;  // next to the reference's own border: silhouette, not a crack
+  test.at(6, 6)[3] = 0;  // interior hole: a crack
+  test.at(7, 6)[3] = 0;
+  EXPECT_EQ(crackPixels(ref, test), 2);
+}
+
+TEST(Math, InverseAndProjection) {
+  Mat4 m = translation({1, 2, 3}) * scaling({2, 4, 8});
+  Mat4 i = inverse(m) * m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(i(r, c), r == c ? 1.0f : 0.0f, 1e-6f);
+  Mat4 p = perspective(1.0f, 1.0f, 1.0f, 10.0f);
+  Vec4 nearPoint = p * Vec4{0, 0, -1, 1}, farPoint = p * Vec4{0, 0, -10, 1};
+  EXPECT_NEAR(nearPoint.z / nearPoint.w, -1.0f, 1e-6f);
+  EXPECT_NEAR(farPoint.z / farPoint.w, 1.0f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace fdphong

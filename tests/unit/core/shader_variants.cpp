@@ -1,0 +1,92 @@
+// Writes every shader variant fdphong can assemble (stage files with #version, defines and
+// expanded #includes) into a directory, so glslangValidator can check each stage offline, with no
+// GL context. Usage: fdphong_shader_variants OUTDIR
+#include "gl/program.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace fdphong;
+
+namespace {
+
+const char* extension(GLenum stage) {
+  switch (stage) {
+    case GL_VERTEX_SHADER: return "vert";
+    case GL_TESS_CONTROL_SHADER: return "tesc";
+    case GL_TESS_EVALUATION_SHADER: return "tese";
+    default: return "frag";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUTDIR\n", argv[0]);
+    return 2;
+  }
+  std::filesystem::create_directories(argv[1]);
+  gl::ShaderSources sources;
+  struct Variant {
+    std::string name;
+    std::vector<gl::StageSource> stages;
+    std::vector<std::string> defines;
+    int version;
+  };
+  const std::vector<gl::StageSource> subdivision = {{GL_VERTEX_SHADER, "subdivision.vert"},
+                                                    {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
+                                                    {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
+                                                    {GL_FRAGMENT_SHADER, "colour.frag"}};
+  std::vector<Variant> variants = {
+      {"phong", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {}, 400},
+      {"gouraud", {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}}, {}, 400},
+      {"phong-marked", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {"FDPHONG_MARK_NONFINITE"}, 400},
+      {"conventional", subdivision, {"FDPHONG_CONVENTIONAL"}, 400},
+      {"conventional-capture", subdivision, {"FDPHONG_CONVENTIONAL", "FDPHONG_CAPTURE"}, 400},
+  };
+  // Every combination of the subdivision switches.
+  for (int bits = 0; bits < 64; ++bits) {
+    std::vector<std::string> d;
+    std::string name = "subdivision";
+    auto flag = [&](int bit, const char* define, const char* tag) {
+      if (bits & (1 << bit)) {
+        d.push_back(define);
+        name += std::string("-") + tag;
+      }
+    };
+    flag(0, "FDPHONG_PATTERN_LATTICE", "lattice");
+    flag(1, "FDPHONG_RECOVERY", "recovery");
+    flag(2, "FDPHONG_DUAL_SPACE", "dual");
+    flag(3, "FDPHONG_CULL", "cull");
+    flag(4, "FDPHONG_CLIP", "clip");
+    flag(5, "FDPHONG_STATS", "stats");
+    variants.push_back({name, subdivision, d, (bits & 32) ? 420 : 400});
+  }
+  variants.push_back({"subdivision-test-build", subdivision,
+                      {"FDPHONG_RECOVERY", "FDPHONG_DUAL_SPACE", "FDPHONG_CULL", "FDPHONG_CLIP", "FDPHONG_CAPTURE",
+                       "FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"},
+                      400});
+  int files = 0;
+  for (const Variant& v : variants) {
+    gl::ProgramDescription description;
+    description.name = v.name;
+    description.stages = v.stages;
+    description.defines = v.defines;
+    description.glslVersion = v.version;
+    for (const gl::StageSource& stage : v.stages) {
+      auto assembled = gl::assembleStage(sources, description, stage);
+      if (!assembled) {
+        std::fprintf(stderr, "%s: %s\n", v.name.c_str(), assembled.error().c_str());
+        return 1;
+      }
+      std::ofstream(std::string(argv[1]) + "/" + v.name + "." + extension(stage.stage)) << assembled->text;
+      ++files;
+    }
+  }
+  std::printf("%d stage files of %zu variants written to %s\n", files, variants.size(), argv[1]);
+  return 0;
+}
