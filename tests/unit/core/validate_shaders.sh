@@ -9,7 +9,7 @@ rm -rf "$out"
 failed=0 count=0
 for f in "$out"/*; do
   count=$((count + 1))
-  if ! log=$(glslangValidator --client opengl100 "$f" 2>&1) && ! log=$(glslangValidator "$f" 2>&1); then
+  if ! log=$(glslangValidator "$f" 2>&1); then
     echo "FAILED: $f"; echo "$log"; failed=$((failed + 1))
   fi
 done
