@@ -10,6 +10,7 @@
 #include <fdphong/renderer.hpp>
 #include <fdphong/result.hpp>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ struct Scene {
 Result<Scene> loadScene(const std::string& source);
 Result<Scene> loadGltf(const std::string& path);
 Result<Scene> loadObj(const std::string& path);
+/// glTF (JSON or GLB, told apart by the "glTF" magic) from memory, e.g. for fuzzers. External
+/// files (buffers or images by URI) are refused; `name` stands for the file in error texts.
+Result<Scene> loadGltfFromMemory(const void* bytes, std::size_t size, const std::string& name);
+/// OBJ text from memory. `mtlText`, when not empty, is the material library every `mtllib`
+/// line refers to; otherwise `mtllib` lines give a warning. `name` stands for the file in errors.
+Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::string& name,
+                                const std::string& mtlText = {});
 /// Builtin scenes: see builtinSceneNames().
 Result<Scene> builtinScene(const std::string& name);
 std::vector<std::string> builtinSceneNames();

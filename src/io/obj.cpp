@@ -1,5 +1,367 @@
+// Wavefront OBJ (+ MTL) through tinyobjloader. tinyobjloader tokenises; fdphong checks every
+// index, value and face itself, triangulates polygons (ear clipping) and builds one SceneObject
+// per (shape, material) pair (docs/loaders.md).
+#include <fdphong/image_io.hpp>
 #include <fdphong/io.hpp>
+
+#include "load_util.hpp"
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#endif
+#include <tiny_obj_loader.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
 namespace fdphong::io {
-// Placeholder until the tinyobjloader loader lands; refuses clearly instead of pretending.
-Result<Scene> loadObj(const std::string& path) { return Error{path + ": OBJ loading is not built yet"}; }
+namespace {
+
+constexpr std::uint64_t kMaxObjBytes = std::uint64_t(1) << 30;
+constexpr std::uint64_t kMaxMtlBytes = std::uint64_t(64) << 20;
+constexpr std::size_t kMaxEarClipVertices = 64;   // larger polygons are fanned
+
+// Material libraries: only regular files next to the OBJ (or the text given for memory loads);
+// never a device or FIFO that could hang the load.
+class MtlReader : public tinyobj::MaterialReader {
+ public:
+  MtlReader(std::string baseDir, bool fromMemory, std::string text)
+      : baseDir_(std::move(baseDir)), fromMemory_(fromMemory), text_(std::move(text)) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* matMap, std::string* warn, std::string* err) override {
+    std::string content;
+    if (fromMemory_) {
+      if (text_.empty()) {
+        missing.push_back("material library " + name + " is not available when loading from memory");
+        return false;
+      }
+      content = text_;
+    } else {
+      std::filesystem::path p(name);
+      if (p.is_relative()) p = std::filesystem::path(baseDir_) / p;
+      std::vector<unsigned char> bytes;
+      std::string why;
+      if (!detail::readWholeFile(p.string(), bytes, kMaxMtlBytes, why)) {
+        missing.push_back("material library " + name + " not loaded (" + why + "); default material used");
+        return false;
+      }
+      content.assign(bytes.begin(), bytes.end());
+    }
+    std::istringstream in(content);
+    tinyobj::LoadMtl(matMap, materials, &in, warn, err);
+    return true;
+  }
+
+  std::vector<std::string> missing;
+
+ private:
+  std::string baseDir_;
+  bool fromMemory_;
+  std::string text_;
+};
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) {
+      while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+      if (!line.empty()) out.push_back(line);
+    }
+  return out;
+}
+
+float clampf(float v, float lo, float hi) {
+  if (!std::isfinite(v)) return lo;
+  return std::min(hi, std::max(lo, v));
+}
+
+Vec3 colour(const float* c) { return {clampf(c[0], 0, 1), clampf(c[1], 0, 1), clampf(c[2], 0, 1)}; }
+
+// The documented MTL -> Phong mapping (docs/loaders.md, "Materials").
+Material phongFromMtl(const tinyobj::material_t& m) {
+  Material out;
+  out.diffuse = colour(m.diffuse);
+  out.specular = colour(m.specular);
+  Vec3 ka = colour(m.ambient);
+  out.ambient = (ka.x + ka.y + ka.z) > 0 ? ka * 0.1f : out.diffuse * 0.05f;
+  out.shininess = clampf(m.shininess, 1.0f, 1024.0f);
+  return out;
+}
+
+// Twice the signed area of polygon a, b, c projected on the plane with normal axis `drop`.
+float area2(Vec3 a, Vec3 b, Vec3 c, int drop) {
+  auto u = [&](Vec3 v) { return drop == 0 ? v.y : v.x; };
+  auto w = [&](Vec3 v) { return drop == 2 ? v.y : v.z; };
+  return (u(b) - u(a)) * (w(c) - w(a)) - (u(c) - u(a)) * (w(b) - w(a));
+}
+
+// Triangulates one polygon (corner indices into `pos`) by ear clipping in its dominant plane;
+// falls back to a fan when the polygon is too large, degenerate or self-intersecting.
+void triangulate(const std::vector<Vec3>& pos, const std::vector<std::uint32_t>& poly, std::vector<std::uint32_t>& out) {
+  const std::size_t n = poly.size();
+  if (n < 3) return;
+  if (n == 3) {
+    out.insert(out.end(), {poly[0], poly[1], poly[2]});
+    return;
+  }
+  auto fan = [&] {
+    for (std::size_t i = 1; i + 1 < n; ++i) out.insert(out.end(), {poly[0], poly[i], poly[i + 1]});
+  };
+  if (n > kMaxEarClipVertices) return fan();
+  // Newell normal: robust plane of a possibly non-planar polygon.
+  Vec3 normal{0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 a = pos[poly[i]], b = pos[poly[(i + 1) % n]];
+    normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  float ax = std::fabs(normal.x), ay = std::fabs(normal.y), az = std::fabs(normal.z);
+  if (!(ax + ay + az > 0) || !std::isfinite(ax + ay + az)) return fan();
+  int drop = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  float sign = (drop == 0 ? normal.x : drop == 1 ? -normal.y : normal.z) > 0 ? 1.0f : -1.0f;
+  std::vector<std::uint32_t> ring(poly);
+  std::vector<std::uint32_t> tris;
+  std::size_t guard = 0;
+  while (ring.size() > 3 && guard++ < n * n) {
+    const std::size_t m = ring.size();
+    bool clipped = false;
+    for (std::size_t i = 0; i < m && !clipped; ++i) {
+      std::uint32_t ia = ring[(i + m - 1) % m], ib = ring[i], ic = ring[(i + 1) % m];
+      Vec3 a = pos[ia], b = pos[ib], c = pos[ic];
+      if (area2(a, b, c, drop) * sign <= 0) continue;  // reflex or degenerate corner
+      bool inside = false;
+      for (std::size_t j = 0; j < m && !inside; ++j) {
+        std::uint32_t ip = ring[j];
+        if (ip == ia || ip == ib || ip == ic) continue;
+        Vec3 p = pos[ip];
+        inside = area2(a, b, p, drop) * sign >= 0 && area2(b, c, p, drop) * sign >= 0 && area2(c, a, p, drop) * sign >= 0;
+      }
+      if (inside) continue;
+      tris.insert(tris.end(), {ia, ib, ic});
+      ring.erase(ring.begin() + std::ptrdiff_t(i));
+      clipped = true;
+    }
+    if (!clipped) return fan();
+  }
+  if (ring.size() != 3) return fan();
+  tris.insert(tris.end(), {ring[0], ring[1], ring[2]});
+  out.insert(out.end(), tris.begin(), tris.end());
+}
+
+struct ObjectBuilder {
+  MeshData mesh;
+  bool allNormals = true;
+  bool anyTexCoords = false;
+  std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
+};
+
+Result<Scene> loadText(const std::string& text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
+  auto fail = [&](const std::string& why) { return Error{file + ": " + why}; };
+  if (text.empty()) return fail("the file is empty");
+  if (text.find('\0') != std::string::npos) return fail("contains NUL bytes; not an OBJ text file");
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  std::istringstream in(text);
+  bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false);
+  if (!ok) {
+    auto lines = splitLines(err);
+    return fail(lines.empty() ? "tinyobjloader could not parse the file" : lines.front());
+  }
+  Scene scene;
+  std::set<std::string> seen;
+  auto warnOnce = [&](const std::string& w) {
+    if (seen.insert(w).second && scene.warnings.size() < 100) scene.warnings.push_back(w);
+  };
+  for (auto& m : mtl.missing) warnOnce(m);
+  for (auto& l : splitLines(warn))
+    if (l.find("not found in a path") == std::string::npos) warnOnce(l);  // MtlReader said it better
+
+  // Vertex data, validated once.
+  if (attrib.vertices.size() % 3 != 0 || attrib.normals.size() % 3 != 0 || attrib.texcoords.size() % 2 != 0)
+    return fail("vertex arrays have an odd length");
+  const std::size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3, nt = attrib.texcoords.size() / 2;
+  for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
+    if (!std::isfinite(attrib.vertices[i])) return fail("vertex " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)");
+  for (std::size_t i = 0; i < attrib.normals.size(); ++i)
+    if (!std::isfinite(attrib.normals[i])) return fail("normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)");
+  for (std::size_t i = 0; i < attrib.texcoords.size(); ++i)
+    if (!std::isfinite(attrib.texcoords[i]))
+      return fail("texture coordinate " + std::to_string(i / 2 + 1) + " is not finite (NaN or Inf)");
+
+  // Textures from map_Kd, loaded once per material.
+  std::vector<int> materialTexture(materials.size(), -2);
+  auto textureFor = [&](int materialId) -> int {
+    if (materialId < 0 || std::size_t(materialId) >= materials.size()) return -1;
+    int& slot = materialTexture[std::size_t(materialId)];
+    if (slot != -2) return slot;
+    slot = -1;
+    const std::string& tex = materials[std::size_t(materialId)].diffuse_texname;
+    if (tex.empty()) return slot;
+    if (baseDir.empty()) {  // loading from memory: no files are read
+      warnOnce("texture " + tex + " is not available when loading from memory; ignored");
+      return slot;
+    }
+    std::filesystem::path p(tex);
+    if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    std::vector<unsigned char> bytes;
+    std::string why;
+    if (!detail::readWholeFile(p.string(), bytes, kMaxMtlBytes, why)) {
+      warnOnce("texture " + tex + " not loaded (" + why + "); ignored");
+      return slot;
+    }
+    auto image = decodeImage(bytes.data(), bytes.size(), p.string());
+    if (!image) {
+      warnOnce(image.error() + "; texture ignored");
+      return slot;
+    }
+    scene.textures.push_back(std::move(image.value()));
+    slot = int(scene.textures.size() - 1);
+    return slot;
+  };
+
+  std::vector<Vec3> positions(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+    positions[i] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
+
+  std::size_t lineShapes = 0, pointShapes = 0;
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const auto& shape = shapes[s];
+    if (!shape.lines.indices.empty()) ++lineShapes;
+    if (!shape.points.indices.empty()) ++pointShapes;
+    const auto& m = shape.mesh;
+    std::size_t total = 0;
+    for (unsigned char k : m.num_face_vertices) total += k;
+    if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size())
+      return fail("shape " + shape.name + ": a face has more than 255 vertices");
+    std::map<int, ObjectBuilder> byMaterial;
+    std::size_t corner = 0;
+    std::vector<std::uint32_t> poly;
+    for (std::size_t f = 0; f < m.num_face_vertices.size(); ++f) {
+      const std::size_t k = m.num_face_vertices[f];
+      int materialId = m.material_ids[f];
+      if (materialId < -1 || materialId >= int(materials.size())) materialId = -1;
+      ObjectBuilder& b = byMaterial[materialId];
+      poly.clear();
+      for (std::size_t c = 0; c < k; ++c, ++corner) {
+        const tinyobj::index_t& ix = m.indices[corner];
+        if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= nv)
+          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses vertex " +
+                      std::to_string(ix.vertex_index + 1) + ", out of range (the file has " + std::to_string(nv) + ")");
+        if (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= nn)
+          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses normal " +
+                      std::to_string(ix.normal_index + 1) + ", out of range (the file has " + std::to_string(nn) + ")");
+        if (ix.texcoord_index >= 0 && std::size_t(ix.texcoord_index) >= nt)
+          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses texture coordinate " +
+                      std::to_string(ix.texcoord_index + 1) + ", out of range (the file has " + std::to_string(nt) + ")");
+        if (ix.normal_index < -1 || ix.texcoord_index < -1)
+          return fail("face " + std::to_string(f + 1) + " has an invalid relative index");
+        std::uint64_t key = (std::uint64_t(std::uint32_t(ix.vertex_index)) << 40) ^
+                            (std::uint64_t(std::uint32_t(ix.texcoord_index + 1)) << 20) ^
+                            std::uint64_t(std::uint32_t(ix.normal_index + 1));
+        // The packing is exact below 2^20 normals/texcoords and 2^24 vertices; beyond that a
+        // full comparison would be needed, so fall back to never merging.
+        bool exact = ix.texcoord_index + 1 < (1 << 20) && ix.normal_index + 1 < (1 << 20) && ix.vertex_index < (1 << 24);
+        auto it = exact ? b.remap.find(key) : b.remap.end();
+        std::uint32_t vi;
+        if (it != b.remap.end()) {
+          vi = it->second;
+        } else {
+          vi = std::uint32_t(b.mesh.positions.size());
+          b.mesh.positions.push_back(positions[std::size_t(ix.vertex_index)]);
+          if (ix.normal_index >= 0) {
+            std::size_t n = std::size_t(ix.normal_index);
+            b.mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
+          } else {
+            b.mesh.normals.push_back({0, 0, 0});
+            b.allNormals = false;
+          }
+          if (ix.texcoord_index >= 0) {
+            std::size_t t = std::size_t(ix.texcoord_index);
+            // OBJ puts v = 0 at the bottom of the image; fdphong (like glTF) at the top row.
+            b.mesh.texCoords.push_back({attrib.texcoords[2 * t], 1.0f - attrib.texcoords[2 * t + 1]});
+            b.anyTexCoords = true;
+          } else {
+            b.mesh.texCoords.push_back({0, 0});
+          }
+          if (exact) b.remap.emplace(key, vi);
+        }
+        poly.push_back(vi);
+      }
+      if (k < 3) {
+        warnOnce("faces with fewer than 3 vertices are skipped");
+        continue;
+      }
+      triangulate(b.mesh.positions, poly, b.mesh.indices);
+    }
+    for (auto& [materialId, b] : byMaterial) {
+      if (b.mesh.indices.empty()) continue;
+      if (!b.anyTexCoords) b.mesh.texCoords.clear();
+      std::string fixed = detail::finishNormals(b.mesh, b.allNormals);
+      if (!fixed.empty()) warnOnce("shape '" + shape.name + "': " + fixed);
+      Status valid = b.mesh.validate();
+      if (!valid) return fail(valid.error());
+      SceneObject obj;
+      obj.name = shape.name.empty() ? "shape " + std::to_string(s) : shape.name;
+      if (materialId >= 0) {
+        obj.material = phongFromMtl(materials[std::size_t(materialId)]);
+        obj.name += " (" + materials[std::size_t(materialId)].name + ")";
+        if (!b.mesh.texCoords.empty()) obj.textureIndex = textureFor(materialId);
+      }
+      obj.mesh = std::move(b.mesh);
+      scene.objects.push_back(std::move(obj));
+    }
+  }
+  if (lineShapes) warnOnce("lines are skipped (fdphong draws triangles)");
+  if (pointShapes) warnOnce("points are skipped (fdphong draws triangles)");
+  if (scene.objects.empty()) return fail("contains no faces to show");
+  scene.computeBounds();
+  return scene;
+}
+
+}  // namespace
+
+Result<Scene> loadObj(const std::string& path) {
+  try {
+    std::vector<unsigned char> bytes;
+    std::string why;
+    if (!detail::readWholeFile(path, bytes, kMaxObjBytes, why)) return Error{why};
+    std::string base = std::filesystem::path(path).parent_path().string();
+    MtlReader mtl(base.empty() ? "." : base, false, {});
+    return loadText(std::string(bytes.begin(), bytes.end()), path, mtl, base.empty() ? "." : base);
+  } catch (const std::bad_alloc&) {
+    return Error{path + ": out of memory while loading"};
+  } catch (const std::exception& e) {
+    return Error{path + ": " + e.what()};
+  }
+}
+
+Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::string& name, const std::string& mtlText) {
+  try {
+    if (!bytes && size) return Error{name + ": no data"};
+    MtlReader mtl({}, true, mtlText);
+    std::string text(static_cast<const char*>(bytes), size);
+    return loadText(text, name, mtl, {});
+  } catch (const std::bad_alloc&) {
+    return Error{name + ": out of memory while loading"};
+  } catch (const std::exception& e) {
+    return Error{name + ": " + e.what()};
+  }
+}
+
 }  // namespace fdphong::io

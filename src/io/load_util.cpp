@@ -1,0 +1,105 @@
+#include "load_util.hpp"
+
+#include <fdphong/io.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace fdphong::io::detail {
+
+bool readWholeFile(const std::string& path, std::vector<unsigned char>& out, std::uint64_t maxBytes, std::string& why) {
+  std::error_code ec;
+  auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    why = path + ": file not found";
+    return false;
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    why = path + ": not a regular file";
+    return false;
+  }
+  std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    why = path + ": cannot read the file size (" + ec.message() + ")";
+    return false;
+  }
+  if (size > maxBytes) {
+    why = path + ": the file is larger than " + std::to_string(maxBytes >> 20) + " MiB";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = path + ": cannot open the file for reading";
+    return false;
+  }
+  out.resize(std::size_t(size));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size))) {
+    why = path + ": reading the file failed";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& idx, Topology topology, std::string& warning) {
+  std::vector<std::uint32_t> out;
+  warning.clear();
+  if (topology == Topology::List) {
+    std::size_t whole = idx.size() / 3 * 3;
+    out.assign(idx.begin(), idx.begin() + std::ptrdiff_t(whole));
+    if (whole != idx.size())
+      warning = std::to_string(idx.size()) + " indices is not a multiple of 3; the last incomplete triangle is dropped";
+    return out;
+  }
+  if (idx.size() < 3) return out;
+  out.reserve((idx.size() - 2) * 3);
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
+    std::uint32_t a, b, c;
+    if (topology == Topology::Strip) {
+      // glTF / GL order: odd triangles swap their last two vertices to keep the winding.
+      a = idx[i];
+      b = idx[i + 1 + (i % 2)];
+      c = idx[i + 2 - (i % 2)];
+    } else {
+      a = idx[0];
+      b = idx[i + 1];
+      c = idx[i + 2];
+    }
+    if (a == b || b == c || a == c) {
+      ++dropped;
+      continue;
+    }
+    out.insert(out.end(), {a, b, c});
+  }
+  (void)dropped;  // strip restarts are normal, not worth a warning
+  return out;
+}
+
+std::string finishNormals(MeshData& mesh, bool hadNormals) {
+  if (!hadNormals || mesh.normals.size() != mesh.positions.size()) {
+    computeNormals(mesh);
+    return {};
+  }
+  std::size_t replaced = 0;
+  MeshData computed;
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+    Vec3& n = mesh.normals[i];
+    float l = length(n);
+    if (l > 1e-20f && std::isfinite(l)) {
+      n = n * (1.0f / l);
+      continue;
+    }
+    if (computed.normals.empty()) {
+      computed.positions = mesh.positions;
+      computed.indices = mesh.indices;
+      computeNormals(computed);
+    }
+    n = computed.normals[i];
+    ++replaced;
+  }
+  if (replaced == 0) return {};
+  return std::to_string(replaced) + " zero-length normals replaced by computed ones";
+}
+
+}  // namespace fdphong::io::detail
