@@ -67,6 +67,8 @@ class Context {
   std::string drainErrors() const;
   /// Number of KHR_debug messages of type error seen since creation (0 when debug output is off).
   int debugErrorCount() const;
+  /// glFinish(): blocks until the GL has completed every command (for wall-clock timing).
+  void finish() const;
 
   struct Impl;
   Impl& impl() const { return *impl_; }

@@ -94,6 +94,7 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
 const ContextInfo& Context::info() const { return impl_->info; }
 void Context::log(LogLevel level, std::string_view message) const { impl_->log(level, message); }
 int Context::debugErrorCount() const { return impl_->debugErrors; }
+void Context::finish() const { impl_->gl.Finish(); }
 
 std::string Context::drainErrors() const { return impl_->drainErrors(); }
 

@@ -157,7 +157,7 @@ Result<Scene> builtinScene(const std::string& name) {
   if (name == "spheres") {
     // Several objects with sharp highlights on coarse meshes: Gouraud visibly fails here.
     Scene s;
-    s.objects.push_back(object("floor", makePlane(4, 6.0f), {0.45f, 0.45f, 0.5f}, 200, translation({0, -1.0f, 0})));
+    s.objects.push_back(object("floor", makePlane(4, 5.0f), {0.3f, 0.3f, 0.34f}, 200, translation({0, -1.0f, 0})));
     s.objects.push_back(object("red sphere", makeUvSphere(12, 6), {0.75f, 0.15f, 0.1f}, 256, translation({-1.4f, 0, 0})));
     s.objects.push_back(object("blue icosphere", makeIcosphere(1), {0.15f, 0.35f, 0.8f}, 128, translation({1.4f, 0, 0})));
     s.objects.push_back(object("gold torus", makeTorus(16, 8), {0.8f, 0.6f, 0.15f}, 96,

@@ -1,0 +1,4 @@
+add_library(fdphong_toolkit STATIC scene_view.cpp)
+target_include_directories(fdphong_toolkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdphong_toolkit PUBLIC fdphong fdphong_io fdphong_image)
+fdphong_warnings(fdphong_toolkit)

@@ -1,0 +1,6 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_executable(fdphong-render main.cpp)
+target_link_libraries(fdphong-render PRIVATE fdphong_toolkit fdphong_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
+fdphong_warnings(fdphong-render)
+install(TARGETS fdphong-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
