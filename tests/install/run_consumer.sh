@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs fdphong from BUILD into a scratch prefix, extracts the CMake and C++ blocks of
+# docs/embedding.md into an outside project, builds it against the installed package with
+# find_package(fdphong CONFIG) and runs it. Usage: run_consumer.sh SOURCE BUILD SCRATCH
+set -euo pipefail
+source=$1 build=$2 scratch=$3
+rm -rf "$scratch" && mkdir -p "$scratch/app"
+cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+python3 - "$source/docs/embedding.md" "$scratch/app" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+cmake = re.findall(r"```cmake\n(.*?)```", text, re.S)
+cpp = re.findall(r"```cpp\n(.*?)```", text, re.S)
+assert len(cmake) == 1 and len(cpp) == 1, "docs/embedding.md must hold exactly one cmake and one cpp block"
+lines = cpp[0].count("\n")
+assert lines < 60, f"the embedding example has {lines} lines; the docs promise under 60"
+open(sys.argv[2] + "/CMakeLists.txt", "w").write(cmake[0])
+open(sys.argv[2] + "/host.cpp", "w").write(cpp[0])
+print(f"example: {lines} lines of C++")
+PY
+cmake -S "$scratch/app" -B "$scratch/app/build" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake --build "$scratch/app/build" >/dev/null
+"$scratch/app/build/host"
