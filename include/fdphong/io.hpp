@@ -57,6 +57,21 @@ std::string defaultSceneName();
 /// contribute nothing and a vertex with no usable triangle gets (0, 0, 1).
 void computeNormals(MeshData& mesh);
 
+// Writers (used by fdphong-assetgen and the tests): one mesh, one material.
+struct GltfWriteOptions {
+  bool binary = false;                 ///< true: GLB; false: .gltf JSON with the buffer as a data URI
+  std::string name = "mesh";
+  Vec3 baseColour{0.8f, 0.8f, 0.8f};
+  float metallic = 0.0f;
+  float roughness = 0.5f;
+};
+/// glTF 2.0 bytes for `mesh` (positions, normals and texture coordinates when present, u32 indices).
+std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptions& options = {});
+/// OBJ text for `mesh`; with a non-empty `mtlFile` it says `mtllib mtlFile` and `usemtl materialName`.
+std::string encodeObj(const MeshData& mesh, const std::string& mtlFile = {}, const std::string& materialName = "material");
+/// MTL text with one material (Ka, Kd, Ks, Ns).
+std::string encodeMtl(const std::string& materialName, const Material& material);
+
 // Generators (object space, unit size), used by the builtin scenes and the tests.
 MeshData makeUvSphere(int segments, int rings, float radius = 1.0f);
 MeshData makeIcosphere(int subdivisions, float radius = 1.0f);

@@ -19,7 +19,8 @@ add_library(fdphong_io
   obj.cpp
   tinygltf_impl.cpp
   tinyobj_impl.cpp
-  load_util.cpp)
+  load_util.cpp
+  write.cpp)
 add_library(fdphong::io ALIAS fdphong_io)
 set_target_properties(fdphong_io PROPERTIES EXPORT_NAME io OUTPUT_NAME fdphong-io)
 target_include_directories(fdphong_io PUBLIC

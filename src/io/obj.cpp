@@ -211,7 +211,8 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
     int& slot = materialTexture[std::size_t(materialId)];
     if (slot != -2) return slot;
     slot = -1;
-    const std::string& tex = materials[std::size_t(materialId)].diffuse_texname;
+    std::string tex = materials[std::size_t(materialId)].diffuse_texname;
+    std::replace(tex.begin(), tex.end(), '\\', '/');  // files written on Windows say .\\tex.jpg
     if (tex.empty()) return slot;
     if (baseDir.empty()) {  // loading from memory: no files are read
       warnOnce("texture " + tex + " is not available when loading from memory; ignored");

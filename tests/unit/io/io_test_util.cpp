@@ -1,0 +1,84 @@
+#include "io_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace iotest {
+
+std::string assimpModel(const std::string& relative) {
+  std::string path = std::string(FDPHONG_ASSIMP_MODELS) + "/" + relative;
+  if (!std::filesystem::exists(path))
+    ADD_FAILURE() << "missing test model " << path
+                  << ": install Debian's assimp-testmodels package (apt-get install assimp-testmodels)";
+  return path;
+}
+
+std::string tempPath(const std::string& name) {
+  std::filesystem::create_directories(FDPHONG_IO_TEST_TMP);
+  return std::string(FDPHONG_IO_TEST_TMP) + "/" + name;
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+void writeFile(const std::string& path, const std::vector<unsigned char>& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+static fdphong::MeshData box(bool withNormals, bool withTexCoords) {
+  // A cube from 24 vertices (flat normals) made from six planes of the generator.
+  fdphong::MeshData m;
+  const fdphong::Vec3 n[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int f = 0; f < 6; ++f) {
+    fdphong::Vec3 a = n[f];
+    fdphong::Vec3 u = std::abs(a.x) > 0 ? fdphong::Vec3{0, 1, 0} : fdphong::Vec3{1, 0, 0};
+    fdphong::Vec3 v = fdphong::cross(a, u);
+    auto base = std::uint32_t(m.positions.size());
+    for (int k = 0; k < 4; ++k) {
+      float su = (k == 1 || k == 2) ? 1.f : -1.f, sv = k >= 2 ? 1.f : -1.f;
+      m.positions.push_back(a + u * su + v * sv);
+      if (withNormals) m.normals.push_back(a);
+      if (withTexCoords) m.texCoords.push_back({su * 0.5f + 0.5f, sv * 0.5f + 0.5f});
+    }
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  }
+  return m;
+}
+
+nlohmann::json boxJson(bool withNormals, bool withTexCoords) {
+  auto bytes = fdphong::io::encodeGltf(box(withNormals, withTexCoords));
+  return nlohmann::json::parse(bytes.begin(), bytes.end());
+}
+
+std::vector<unsigned char> boxBuffer(bool withNormals, bool withTexCoords) {
+  fdphong::io::GltfWriteOptions o;
+  o.binary = true;
+  auto glb = fdphong::io::encodeGltf(box(withNormals, withTexCoords), o);
+  std::uint32_t jsonLength = std::uint32_t(glb[12]) | std::uint32_t(glb[13]) << 8 | std::uint32_t(glb[14]) << 16 |
+                             std::uint32_t(glb[15]) << 24;
+  return std::vector<unsigned char>(glb.begin() + 20 + jsonLength + 8, glb.end());
+}
+
+std::string base64(const std::vector<unsigned char>& data) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < data.size(); i += 3) {
+    std::uint32_t v = std::uint32_t(data[i]) << 16;
+    if (i + 1 < data.size()) v |= std::uint32_t(data[i + 1]) << 8;
+    if (i + 2 < data.size()) v |= data[i + 2];
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += i + 1 < data.size() ? t[(v >> 6) & 63] : '=';
+    out += i + 2 < data.size() ? t[v & 63] : '=';
+  }
+  return out;
+}
+
+bool mentions(const std::string& message, const std::string& text) { return message.find(text) != std::string::npos; }
+
+}  // namespace iotest

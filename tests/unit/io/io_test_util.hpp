@@ -1,0 +1,26 @@
+#pragma once
+
+#include <fdphong/io.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace iotest {
+
+/// Path of a model from Debian's assimp-testmodels; the test FAILS (not skips) when it is missing.
+std::string assimpModel(const std::string& relative);
+/// A fresh path under the test's temporary folder.
+std::string tempPath(const std::string& name);
+void writeFile(const std::string& path, const std::string& text);
+void writeFile(const std::string& path, const std::vector<unsigned char>& bytes);
+/// A small valid .gltf (JSON, embedded buffer) for a mesh, parsed so a test can break it.
+nlohmann::json boxJson(bool withNormals = true, bool withTexCoords = true);
+/// The box's binary buffer (positions, [normals], [texcoords], u32 indices), as encodeGltf lays it out.
+std::vector<unsigned char> boxBuffer(bool withNormals = true, bool withTexCoords = true);
+std::string base64(const std::vector<unsigned char>& data);
+/// Checks that `message` names `file` and contains `problem`; returns a gtest-friendly text.
+bool mentions(const std::string& message, const std::string& text);
+
+}  // namespace iotest

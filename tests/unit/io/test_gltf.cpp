@@ -1,0 +1,226 @@
+// glTF loading: real models from assimp-testmodels and files the test generates.
+#include "io_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace fdphong;
+using namespace fdphong::io;
+using iotest::mentions;
+
+namespace {
+
+void expectUsable(const Scene& scene) {
+  ASSERT_FALSE(scene.objects.empty());
+  for (auto& o : scene.objects) {
+    EXPECT_TRUE(o.mesh.validate().ok()) << o.name << ": " << o.mesh.validate().error();
+    ASSERT_EQ(o.mesh.normals.size(), o.mesh.positions.size()) << o.name;
+    for (auto& n : o.mesh.normals) {
+      ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) << o.name;
+      ASSERT_NEAR(length(n), 1.0f, 1e-3f) << o.name;
+    }
+    EXPECT_GT(o.mesh.triangleCount(), 0u);
+    EXPECT_GE(o.material.shininess, 1.0f);
+    EXPECT_LE(o.material.shininess, 1024.0f);
+    if (o.textureIndex >= 0) {
+      ASSERT_LT(std::size_t(o.textureIndex), scene.textures.size());
+      EXPECT_FALSE(o.mesh.texCoords.empty());
+    }
+  }
+  for (auto& t : scene.textures) EXPECT_EQ(t.pixels.size(), std::size_t(t.width) * std::size_t(t.height) * 4);
+}
+
+Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
+  std::string path = iotest::tempPath(name);
+  iotest::writeFile(path, doc.dump());
+  return loadGltf(path);
+}
+
+// Replaces the box's index accessor data with `indices` of the given component type.
+nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int componentType, int mode = 4) {
+  auto doc = iotest::boxJson(true, false);
+  std::vector<unsigned char> bytes;
+  for (auto i : indices) {
+    int size = componentType == 5121 ? 1 : componentType == 5123 ? 2 : 4;
+    for (int b = 0; b < size; ++b) bytes.push_back(std::uint8_t(i >> (8 * b)));
+  }
+  doc["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + iotest::base64(bytes)}});
+  doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", bytes.size()}});
+  int view = int(doc["bufferViews"].size()) - 1;
+  doc["accessors"].push_back({{"bufferView", view}, {"componentType", componentType}, {"count", indices.size()}, {"type", "SCALAR"}});
+  doc["meshes"][0]["primitives"][0]["indices"] = int(doc["accessors"].size()) - 1;
+  doc["meshes"][0]["primitives"][0]["mode"] = mode;
+  return doc;
+}
+
+}  // namespace
+
+TEST(Gltf, TwoCylinderEngineGlb) {
+  auto scene = loadGltf(iotest::assimpModel("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  EXPECT_GT(scene->objects.size(), 10u);   // many nodes and meshes, flattened
+  EXPECT_GT(scene->triangleCount(), 10000u);
+  // The node hierarchy moves objects: not every transform is the identity.
+  bool moved = false;
+  for (auto& o : scene->objects)
+    for (int i = 0; i < 16; ++i) moved |= o.transform.m[i] != Mat4::identity().m[i];
+  EXPECT_TRUE(moved);
+  EXPECT_LT(scene->boundsMin.x, scene->boundsMax.x);
+}
+
+class BoxTextured : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BoxTextured, LoadsWithTexture) {
+  auto scene = loadGltf(iotest::assimpModel(GetParam()));
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  ASSERT_EQ(scene->objects.size(), 1u);
+  EXPECT_EQ(scene->triangleCount(), 12u);
+  ASSERT_EQ(scene->textures.size(), 1u);
+  EXPECT_EQ(scene->objects[0].textureIndex, 0);
+  EXPECT_EQ(scene->objects[0].mesh.texCoords.size(), scene->objects[0].mesh.positions.size());
+  EXPECT_EQ(scene->textures[0].width, 211);  // CesiumLogoFlat.png
+  EXPECT_EQ(scene->textures[0].height, 211);
+  EXPECT_NEAR(scene->boundsMax.x - scene->boundsMin.x, 1.0f, 1e-4f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, BoxTextured,
+                         ::testing::Values("glTF2/BoxTextured-glTF/BoxTextured.gltf",
+                                           "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+                                           "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"));
+
+TEST(Gltf, ExternalBufferAndMemoryLoadRefusesIt) {
+  std::string path = iotest::assimpModel("glTF2/BoxTextured-glTF/BoxTextured.gltf");
+  std::vector<unsigned char> bytes;
+  {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    ASSERT_NE(f, nullptr);
+    int c;
+    while ((c = std::fgetc(f)) != EOF) bytes.push_back(std::uint8_t(c));
+    std::fclose(f);
+  }
+  auto scene = loadGltfFromMemory(bytes.data(), bytes.size(), "memory.gltf");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "memory.gltf: ")) << scene.error();
+  EXPECT_TRUE(mentions(scene.error(), "BoxTextured0.bin")) << scene.error();
+}
+
+TEST(Gltf, GeneratedJsonAndGlbRoundTrip) {
+  MeshData sphere = makeUvSphere(16, 8);
+  for (bool binary : {false, true}) {
+    GltfWriteOptions o;
+    o.binary = binary;
+    o.metallic = 1.0f;
+    o.roughness = 0.0f;
+    o.baseColour = {1.0f, 0.5f, 0.25f};
+    auto bytes = encodeGltf(sphere, o);
+    auto scene = loadGltfFromMemory(bytes.data(), bytes.size(), binary ? "sphere.glb" : "sphere.gltf");
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    expectUsable(*scene);
+    ASSERT_EQ(scene->objects.size(), 1u);
+    EXPECT_EQ(scene->objects[0].mesh.indices, sphere.indices);
+    // Documented mapping: metal -> no diffuse, specular = base colour, mirror-smooth -> 1024.
+    const Material& m = scene->objects[0].material;
+    EXPECT_FLOAT_EQ(m.diffuse.x, 0.0f);
+    EXPECT_FLOAT_EQ(m.specular.x, 1.0f);
+    EXPECT_FLOAT_EQ(m.specular.y, 0.5f);
+    EXPECT_FLOAT_EQ(m.shininess, 1024.0f);
+  }
+}
+
+TEST(Gltf, MaterialMappingDielectric) {
+  auto doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
+  doc["materials"][0]["doubleSided"] = true;
+  auto scene = loadJson(doc, "dielectric.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  const Material& m = scene->objects[0].material;
+  EXPECT_FLOAT_EQ(m.diffuse.x, 0.5f);
+  EXPECT_NEAR(m.specular.x, 0.04f + 0.46f * 0.5f, 1e-6f);
+  EXPECT_NEAR(m.shininess, 2.0f / (0.25f * 0.25f) - 2.0f, 1e-3f);  // roughness 0.5 -> alpha 0.25 -> 30
+  EXPECT_TRUE(m.twoSided);
+}
+
+TEST(Gltf, AllIndexComponentTypes) {
+  std::vector<std::uint32_t> idx;
+  for (std::uint32_t f = 0; f < 6; ++f) idx.insert(idx.end(), {4 * f, 4 * f + 1, 4 * f + 2, 4 * f, 4 * f + 2, 4 * f + 3});
+  for (int type : {5121, 5123, 5125}) {
+    auto scene = loadJson(withIndices(idx, type), "indices" + std::to_string(type) + ".gltf");
+    ASSERT_TRUE(scene.ok()) << type << ": " << scene.error();
+    EXPECT_EQ(scene->objects[0].mesh.indices, idx) << type;
+  }
+}
+
+TEST(Gltf, StripsAndFansBecomeLists) {
+  auto strip = loadJson(withIndices({0, 1, 3, 2}, 5123, 5), "strip.gltf");
+  ASSERT_TRUE(strip.ok()) << strip.error();
+  EXPECT_EQ(strip->objects[0].mesh.indices, (std::vector<std::uint32_t>{0, 1, 3, 1, 2, 3}));
+  auto fan = loadJson(withIndices({0, 1, 2, 3}, 5123, 6), "fan.gltf");
+  ASSERT_TRUE(fan.ok()) << fan.error();
+  EXPECT_EQ(fan->objects[0].mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+}
+
+TEST(Gltf, PointsAndLinesSkippedWithWarning) {
+  auto doc = iotest::boxJson();
+  auto prim = doc["meshes"][0]["primitives"][0];
+  prim["mode"] = 1;
+  doc["meshes"][0]["primitives"].push_back(prim);
+  prim["mode"] = 0;
+  doc["meshes"][0]["primitives"].push_back(prim);
+  auto scene = loadJson(doc, "lines.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_EQ(scene->objects.size(), 1u);
+  std::string all;
+  for (auto& w : scene->warnings) all += w + "\n";
+  EXPECT_TRUE(mentions(all, "lines are skipped")) << all;
+  EXPECT_TRUE(mentions(all, "points are skipped")) << all;
+}
+
+TEST(Gltf, MissingNormalsComputedAngleWeighted) {
+  auto scene = loadJson(iotest::boxJson(false, false), "nonormals.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  // Flat faces of 4 separate vertices each: the computed normal is the face normal.
+  const auto& m = scene->objects[0].mesh;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    Vec3 n = m.normals[i], p = m.positions[i];
+    float dominant = std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});
+    EXPECT_NEAR(dominant, 1.0f, 1e-5f);
+    EXPECT_GT(dot(n, p), 0.0f);  // outward
+  }
+}
+
+TEST(Gltf, NodeHierarchyIsFlattened) {
+  auto doc = iotest::boxJson();
+  doc["nodes"] = {{{"children", {1}}, {"translation", {10, 0, 0}}},
+                  {{"mesh", 0}, {"scale", {2, 2, 2}}, {"rotation", {0, 0, 0.7071068, 0.7071068}}}};
+  doc["meshes"][0]["primitives"].push_back(doc["meshes"][0]["primitives"][0]);  // two primitives
+  auto scene = loadJson(doc, "hierarchy.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  ASSERT_EQ(scene->objects.size(), 2u);
+  const Mat4& t = scene->objects[0].transform;
+  Vec4 x = t * Vec4{1, 0, 0, 1};  // rotated 90 degrees about z, scaled 2, moved by 10
+  EXPECT_NEAR(x.x, 10.0f, 1e-4f);
+  EXPECT_NEAR(x.y, 2.0f, 1e-4f);
+  EXPECT_NEAR(scene->boundsMin.x, 8.0f, 1e-4f);
+  EXPECT_NEAR(scene->boundsMax.x, 12.0f, 1e-4f);
+}
+
+TEST(Gltf, ZeroNormalsAndDegenerateTrianglesGiveNoNaN) {
+  auto doc = iotest::boxJson(true, false);
+  std::vector<float> data = {0, 0, 0, 1, 0, 0, 2, 0, 0,  0, 0, 0, 1, 0, 0, 0, 1, 0,   // positions (degenerate + ok)
+                             0, 0, 0, 0, 0, 0, 0, 0, 0,  0, 0, 0, 0, 0, 1, 0, 0, 0};  // normals, mostly zero
+  std::vector<unsigned char> bytes(data.size() * 4);
+  std::memcpy(bytes.data(), data.data(), bytes.size());
+  doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + iotest::base64(bytes)}}};
+  doc["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 72}}, {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 72}}};
+  doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
+                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}}};
+  doc["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 4}};
+  auto scene = loadJson(doc, "degenerate.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+}

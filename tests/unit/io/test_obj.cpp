@@ -1,0 +1,171 @@
+// OBJ loading: assimp-testmodels' OBJ files, the project's assets and generated good and bad text.
+#include "io_test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fdphong;
+using namespace fdphong::io;
+using iotest::mentions;
+
+namespace {
+
+void expectUsable(const Scene& scene) {
+  ASSERT_FALSE(scene.objects.empty());
+  for (auto& o : scene.objects) {
+    EXPECT_TRUE(o.mesh.validate().ok()) << o.name << ": " << o.mesh.validate().error();
+    ASSERT_EQ(o.mesh.normals.size(), o.mesh.positions.size());
+    for (auto& n : o.mesh.normals) ASSERT_NEAR(length(n), 1.0f, 1e-3f) << o.name;
+  }
+}
+
+Result<Scene> fromText(const std::string& text, const std::string& name, const std::string& mtl = {}) {
+  return loadObjFromMemory(text.data(), text.size(), name, mtl);
+}
+
+std::string allWarnings(const Scene& s) {
+  std::string all;
+  for (auto& w : s.warnings) all += w + "\n";
+  return all;
+}
+
+}  // namespace
+
+TEST(Obj, Spider) {
+  auto scene = loadObj(iotest::assimpModel("OBJ/spider.obj"));
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  EXPECT_GT(scene->objects.size(), 3u);
+  EXPECT_GT(scene->triangleCount(), 1000u);
+  bool textured = false;
+  for (auto& o : scene->objects) textured |= o.textureIndex >= 0;
+  EXPECT_TRUE(textured);  // spider.mtl's map_Kd JPEGs
+}
+
+TEST(Obj, BoxQuadsTriangulated) {
+  auto scene = loadObj(iotest::assimpModel("OBJ/box.obj"));
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  EXPECT_EQ(scene->triangleCount(), 12u);  // six quads
+}
+
+TEST(Obj, ConcavePolygonEarClipped) {
+  // An L-shaped hexagon: a fan from vertex 0 would cover the notch; ear clipping does not.
+  auto scene = fromText("v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", "l.obj");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+  const auto& m = scene->objects[0].mesh;
+  ASSERT_EQ(m.triangleCount(), 4u);
+  float area = 0;
+  for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+    Vec3 c = cross(m.positions[m.indices[i + 1]] - m.positions[m.indices[i]], m.positions[m.indices[i + 2]] - m.positions[m.indices[i]]);
+    EXPECT_GT(c.z, 0.0f);  // every triangle keeps the polygon's winding
+    area += c.z * 0.5f;
+  }
+  EXPECT_NEAR(area, 3.0f, 1e-5f);
+}
+
+TEST(Obj, WithAndWithoutNormalsAndTexCoords) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n";
+  auto plain = fromText(v + "f 1 2 3 4\n", "plain.obj");
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  expectUsable(*plain);
+  EXPECT_TRUE(plain->objects[0].mesh.texCoords.empty());
+  EXPECT_NEAR(plain->objects[0].mesh.normals[0].z, 1.0f, 1e-6f);  // computed
+  auto uv = fromText(v + "f 1/1 2/2 3/3 4/4\n", "uv.obj");
+  ASSERT_TRUE(uv.ok()) << uv.error();
+  ASSERT_EQ(uv->objects[0].mesh.texCoords.size(), 4u);
+  EXPECT_FLOAT_EQ(uv->objects[0].mesh.texCoords[0].y, 1.0f);  // OBJ v=0 (bottom) -> fdphong top-row convention
+  auto both = fromText(v + "f 1/1/1 2/2/1 3/3/1 4/4/1\n", "both.obj");
+  ASSERT_TRUE(both.ok()) << both.error();
+  expectUsable(*both);
+  auto n = fromText(v + "f 1//1 2//1 3//1\n", "n.obj");
+  ASSERT_TRUE(n.ok()) << n.error();
+  EXPECT_EQ(n->objects[0].mesh.triangleCount(), 1u);
+}
+
+TEST(Obj, MtlColoursAndShininess) {
+  std::string mtl = "newmtl red\nKa 0 0 0\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 200\nnewmtl blue\nKd 0 0 1\nNs 5000\n";
+  auto scene = fromText("mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\n", "mtl.obj", mtl);
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  ASSERT_EQ(scene->objects.size(), 2u);  // one object per material
+  const Material* red = nullptr;
+  const Material* blue = nullptr;
+  for (auto& o : scene->objects) (mentions(o.name, "red") ? red : blue) = &o.material;
+  ASSERT_TRUE(red && blue);
+  EXPECT_FLOAT_EQ(red->diffuse.x, 0.8f);
+  EXPECT_FLOAT_EQ(red->specular.y, 0.5f);
+  EXPECT_FLOAT_EQ(red->shininess, 200.0f);
+  EXPECT_FLOAT_EQ(blue->shininess, 1024.0f);  // clamped
+}
+
+TEST(Obj, MissingMtlIsAWarning) {
+  std::string path = iotest::tempPath("nomtl.obj");
+  iotest::writeFile(path, std::string("mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl gone\nf 1 2 3\n"));
+  auto scene = loadObj(path);
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_TRUE(mentions(allWarnings(*scene), "missing.mtl")) << allWarnings(*scene);
+}
+
+TEST(Obj, LinesAndPointsWarned) {
+  auto scene = fromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\np 3\nf 1 2 3\n", "lp.obj");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_TRUE(mentions(allWarnings(*scene), "lines are skipped")) << allWarnings(*scene);
+}
+
+TEST(Obj, DegenerateTrianglesGiveNoNaN) {
+  auto scene = fromText("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 0 0\nvn 0 0 0\nf 1//1 2//1 3//1\nf 1 4 2\n", "degenerate.obj");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  expectUsable(*scene);
+}
+
+TEST(ObjBad, OutOfRangeIndex) {
+  auto scene = fromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "range.obj: ")) << scene.error();
+  EXPECT_TRUE(mentions(scene.error(), "out of range")) << scene.error();
+  scene = fromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n", "nrange.obj");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "nrange.obj: face 1")) << scene.error();
+}
+
+TEST(ObjBad, NaNCoordinates) {
+  auto scene = fromText("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
+  if (!scene.ok()) {
+    EXPECT_TRUE(mentions(scene.error(), "nan.obj: vertex 2 is not finite")) << scene.error();
+  } else {
+    // tinyobjloader may parse "nan" as 0; then the mesh must still be finite.
+    expectUsable(*scene);
+  }
+  scene = fromText("v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", "inf.obj");
+  if (!scene.ok()) { EXPECT_TRUE(mentions(scene.error(), "inf.obj: ")) << scene.error(); }
+  else { expectUsable(*scene); }
+}
+
+TEST(ObjBad, EmptyBinaryAndMissing) {
+  auto scene = fromText("", "empty.obj");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "empty.obj: the file is empty")) << scene.error();
+  std::string binary("v 0 0 0\0\x01\x02", 10);
+  scene = fromText(binary, "binary.obj");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "binary.obj: ")) << scene.error();
+  scene = fromText("v 0 0 0\nv 1 0 0\n", "nofaces.obj");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "nofaces.obj: contains no faces")) << scene.error();
+  auto missing = loadObj(iotest::tempPath("nope.obj"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_TRUE(mentions(missing.error(), "nope.obj: file not found")) << missing.error();
+}
+
+TEST(ObjBad, AssimpOddFilesDoNotCrash) {
+  for (const char* f : {"OBJ/box_UTF16BE.obj", "OBJ/box_longline.obj", "OBJ/concave_polygon.obj", "OBJ/point_cloud.obj",
+                        "OBJ/testline.obj", "OBJ/testpoints.obj", "OBJ/number_formats.obj", "OBJ/empty_mat.obj",
+                        "OBJ/box_without_lineending.obj", "OBJ/regr01.obj"}) {
+    std::string path = iotest::assimpModel(f);
+    auto scene = loadObj(path);
+    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error(); }
+    else { expectUsable(*scene); }
+  }
+}
