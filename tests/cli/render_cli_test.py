@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""fdphong-render as a user scripts it: flags, exit codes, the --stats JSON keys, bad input.
+Usage: render_cli_test.py PATH/TO/fdphong-render BACKEND OUTDIR"""
+import json, os, subprocess, sys
+
+render, backend, out = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(out, exist_ok=True)
+failures = []
+checks = 0
+
+def run(*args):
+    p = subprocess.run([render, "--backend", backend, "--size", "96x72", "--frames", "1", *args],
+                       capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+def check(condition, what):
+    global checks
+    checks += 1
+    if not condition:
+        failures.append(what)
+        print("FAILED:", what)
+
+def stats(name, *args):
+    path = os.path.join(out, name + ".json")
+    png = os.path.join(out, name + ".png")
+    rc, o, e = run("--stats", path, "--out", png, *args)
+    check(rc == 0, f"{name}: exit {rc}: {e}")
+    check(os.path.getsize(png) > 0 if os.path.exists(png) else False, f"{name}: no PNG written")
+    return json.load(open(path)) if rc == 0 else {}
+
+required = ["renderer", "backend", "mode", "level", "width", "height", "patches", "patches_culled",
+            "patches_whole", "patches_subdivided", "primitives_generated", "frame_ms"]
+compared = ["psnr", "rmse", "max_error", "pixels_over_2", "pixels_over_8", "covered_pixels", "crack_pixels"]
+
+# Every mode, with the reference comparison.
+phong = stats("phong", "--mode", "phong", "--compare-to", "phong")
+check(all(k in phong for k in required + compared), "phong: missing keys " + str([k for k in required + compared if k not in phong]))
+check(phong.get("psnr") == 999, "identical images give psnr 999, got %s" % phong.get("psnr"))
+check(phong.get("backend") == backend, "backend recorded")
+check(phong.get("width") == 96 and phong.get("height") == 72, "--size applied")
+gouraud = stats("gouraud", "--mode", "gouraud", "--compare-to", "phong")
+sub = stats("subdiv8", "--mode", "subdiv", "--level", "8", "--compare-to", "phong")
+check(sub.get("level") == 8 and sub.get("mode") == "subdiv", "level and mode recorded")
+check(sub.get("psnr", 0) > gouraud.get("psnr", 999), "subdivision at level 8 beats Gouraud on the default scene")
+check(sub.get("crack_pixels", 1) == 0, "no cracks at level 8")
+check(sub.get("patches_culled", 0) > 0, "back faces culled by default")
+check(sub.get("patches") == sub.get("patches_culled", 0) + sub.get("patches_whole", 0) + sub.get("patches_subdivided", 0),
+      "patch kinds add up")
+nocull = stats("nocull", "--mode", "subdiv", "--level", "2", "--no-cull")
+check(nocull.get("patches_culled_backface", 1) == 0 and nocull.get("cull") is False, "--no-cull")
+lattice = stats("lattice", "--mode", "subdiv", "--level", "3", "--pattern", "lattice")
+check(lattice.get("pattern") == "lattice", "--pattern lattice recorded")
+conventional = stats("conventional", "--mode", "subdiv", "--level", "3", "--conventional", "--compare-to", "phong")
+check(conventional.get("conventional") is True and conventional.get("psnr", 0) > 30, "--conventional renders")
+norec = stats("norecovery", "--mode", "subdiv", "--level", "5", "--no-recovery")
+check(norec.get("recovery") is False, "--no-recovery recorded")
+for name, args in [("lights", ["--lights", "7"]), ("shininess", ["--shininess", "512"]),
+                   ("background", ["--background", "1,0,0"]), ("camera", ["--camera", "90,10,6"]),
+                   ("builtin", ["builtin:torus"]), ("nodual", ["--no-dual-space"]), ("noclip", ["--no-clip"]),
+                   ("blinn", ["--blinn", "--srgb"]), ("budget", ["--batch-budget", "64", "--level", "6"])]:
+    s = stats(name, *args)
+    check(bool(s), f"{name} renders")
+check(stats("lights0", "--lights", "7").get("lights") == 7, "--lights recorded")
+# The same command gives the same image (deterministic lights, camera, material).
+a, b = os.path.join(out, "det-a.png"), os.path.join(out, "det-b.png")
+run("--out", a); run("--out", b)
+check(open(a, "rb").read() == open(b, "rb").read(), "same command, same image")
+
+# Usage errors: exit 2 with a message; never clamped silently.
+for bad in (["--level", "0"], ["--level", "65"], ["--level", "-3"], ["--level", "1000"], ["--mode", "flat"],
+            ["--size", "0x10"], ["--size", "big"], ["--pattern", "hex"], ["--lights", "17"], ["--shininess", "0"],
+            ["--camera", "1,2"], ["--background", "red"], ["--compare-to", "gouraud"], ["--backend", "vulkan"],
+            ["--no-such-flag"], ["--adaptive"], ["--no-htest"]):
+    rc, o, e = run(*bad)
+    check(rc == 2, f"{bad}: expected usage error 2, got {rc}")
+    check(len(e.strip()) > 0, f"{bad}: a message on stderr")
+rc, o, e = run("--level", "65")
+check("65" in e and "1..64" in e, "level message names the value and range: " + e.strip())
+# Input errors: exit 1 naming the file.
+missing = os.path.join(out, "no-such-model.gltf")
+rc, o, e = run(missing)
+check(rc == 1 and "no-such-model.gltf" in e, f"missing model: exit {rc}, {e.strip()}")
+rc, o, e = run("builtin:nothing")
+check(rc == 1 and "builtin:nothing" in e, f"unknown builtin: exit {rc}, {e.strip()}")
+rc, o, e = run("model.xyz")
+check(rc == 1 and "model.xyz" in e, f"unknown format: exit {rc}")
+rc, o, e = subprocess.run([render, "--help"], capture_output=True, text=True).returncode, None, None
+check(rc == 0, "--help exits 0")
+
+print(f"{checks - len(failures)} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
