@@ -88,6 +88,7 @@ struct Config {
   bool clip = true;            ///< pre-clipping: drop patches outside one clip plane
 
   // Draw path.
+  bool wireframe = false;        ///< draw the generated triangles as lines (polygon mode restored after)
   int batchTriangleBudget = 0;   ///< generated triangles per draw call; 0 = chosen from the renderer
   bool collectStats = true;      ///< pipeline-statistics queries and per-patch counters
 
@@ -133,6 +134,10 @@ class Renderer {
   /// Validates and applies a new configuration; compiles what it needs.
   Status setConfig(const Config& config);
   const Config& config() const;
+  /// Drops every compiled program and rebuilds the current one from the sources (with
+  /// Config::shaderDirectory set, edits on disk take effect: hot reload). On error the old
+  /// programs are gone and draw() reports the error until a reload succeeds.
+  Status reloadShaders();
 
   /// Up to kMaxLights lights; more is an error.
   Status setLights(const std::vector<Light>& lights);

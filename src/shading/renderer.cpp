@@ -229,6 +229,13 @@ Status Renderer::setConfig(const Config& config) {
 }
 
 const Config& Renderer::config() const { return impl_->config; }
+
+Status Renderer::reloadShaders() {
+  impl_->programs.clear();
+  Result<GLuint> program = impl_->program();
+  if (!program) return Error{program.error()};
+  return Status::success();
+}
 const Stats& Renderer::stats() const { return impl_->stats; }
 
 Status Renderer::setLights(const std::vector<Light>& lights) {
@@ -306,7 +313,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   g.DepthFunc(GL_LESS);
   g.DepthMask(GL_TRUE);
   g.Disable(GL_BLEND);
-  g.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  g.PolygonMode(GL_FRONT_AND_BACK, config.wireframe ? GL_LINE : GL_FILL);
   // Phong, Gouraud and the conventional TES cull in the rasteriser, per triangle; the paper's
   // subdivision culls once per patch in the control stage, so the rasteriser test is off there.
   bool rasterCull = config.cullBackFaces && !material.twoSided &&
