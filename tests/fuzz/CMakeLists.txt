@@ -1,0 +1,23 @@
+# libFuzzer targets for the loaders. Built only with -DFDPHONG_BUILD_FUZZERS=ON and clang; the
+# whole build should then use -fsanitize=fuzzer-no-link plus ASan/UBSan (scripts/fuzz does that).
+if(NOT FDPHONG_BUILD_FUZZERS)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "FDPHONG_BUILD_FUZZERS needs clang (libFuzzer); fuzzers not built. Use scripts/fuzz.")
+  return()
+endif()
+if(NOT TARGET fdphong_io)
+  return()
+endif()
+foreach(name gltf glb obj)
+  add_executable(fdphong-fuzz-${name} fuzz_${name}.cpp)
+  target_link_libraries(fdphong-fuzz-${name} PRIVATE fdphong::io)
+  target_compile_options(fdphong-fuzz-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fdphong-fuzz-${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  fdphong_warnings(fdphong-fuzz-${name})
+endforeach()
+# Regression: every seed runs once through its fuzzer (no mutation), as a ctest with label fuzz.
+add_test(NAME io.fuzz.gltf.seeds COMMAND fdphong-fuzz-gltf -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
+add_test(NAME io.fuzz.obj.seeds COMMAND fdphong-fuzz-obj -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/obj)
+set_tests_properties(io.fuzz.gltf.seeds io.fuzz.obj.seeds PROPERTIES LABELS fuzz)
