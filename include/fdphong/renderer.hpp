@@ -86,6 +86,13 @@ struct Config {
   // Triangle filtering (§III.B), per patch in the control stage.
   bool cullBackFaces = true;   ///< pre-culling (ignored for two-sided materials)
   bool clip = true;            ///< pre-clipping: drop patches outside one clip plane
+  bool hTest = true;           ///< H-test: a patch no light can give a specular term above
+                               ///< hTestThreshold is drawn whole (level 1, plain Gouraud)
+  float hTestThreshold = 1.0f / 255.0f;  ///< specular term (0..1) below which a highlight is invisible
+  bool adaptive = false;       ///< per-edge levels from screen size and specular need, not `level`
+  float errorTarget = 2.0f;    ///< adaptive: tolerated colour error, in 1/255 units
+  float pixelsPerEdge = 6.0f;  ///< adaptive: a generated edge need not be shorter than this (pixels)
+  int maxLevel = 64;           ///< adaptive: cap on any edge's level (also capped by GL_MAX_TESS_GEN_LEVEL)
 
   // Draw path.
   bool wireframe = false;        ///< draw the generated triangles as lines (polygon mode restored after)

@@ -1,9 +1,225 @@
-// Tessellation levels. Uniform mode: every edge gets the configured level. Adaptive mode and the
-// H-test arrive with the filtering work (FDPHONG_ADAPTIVE, FDPHONG_HTEST).
+// Per-edge tessellation levels and the H-test, for the control stage (paper Sec. III.B).
+//
+// Watertightness rule: every decision that touches an edge is a function of that edge's two
+// endpoints only, and symmetric in them: the endpoints are first put in the canonical order of
+// recovery (fdphongBefore on clip position), so both patches sharing the edge run the very same
+// arithmetic on the very same values and agree bit for bit, FMA contraction or not.
+//
+// H-test (after Harrison, Mitchell & Watt): a conservative bound on the specular term anywhere on
+// an edge or triangle. Normals interpolated over it lie in a cone around their normalised sum; so
+// do the directions to a point light and to the eye (the eye is the origin in eye space).
+// Reflecting L about N moves R by twice the angle N moves and by as much as L moves, so
+//     angle(R, V) >= angle(R0, V0) - 2 rN - rL - rV,
+// with R0, V0 from the cone axes: cos of that angle, to the power of the shininess, times the
+// light's largest specular colour and attenuation, bounds the term. No point whose specular term
+// exceeds the threshold is missed (tests/gl/filter_test.cpp checks this against dense sampling).
 #include "frame.glsl"
+#include "forward_difference.glsl"
 
-float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
-  return float(fdphongCounts.y);
+#define FDPHONG_CONE_SLACK 2e-3  // radians added to every cone: covers acos/normalise rounding
+#ifndef FDPHONG_SPECULAR_CALIBRATION
+#define FDPHONG_SPECULAR_CALIBRATION 0.25
+#endif
+
+struct FdphongCone {
+  vec3 axis;
+  float radius;  // radians; >= 1.5 means "no useful bound"
+};
+
+FdphongCone fdphongCone2(vec3 a, vec3 b) {
+  FdphongCone c;
+  float la = length(a), lb = length(b);
+  if (!(la > 0.0) || !(lb > 0.0)) { c.axis = vec3(0.0, 0.0, 1.0); c.radius = 4.0; return c; }
+  a /= la; b /= lb;
+  vec3 s = a + b;
+  float ls = length(s);
+  if (!(ls > 1e-6)) { c.axis = a; c.radius = 4.0; return c; }
+  c.axis = s / ls;
+  c.radius = max(acos(clamp(dot(c.axis, a), -1.0, 1.0)), acos(clamp(dot(c.axis, b), -1.0, 1.0))) + FDPHONG_CONE_SLACK;
+  return c;
 }
 
-float fdphongInnerLevel(vec3 outer) { return max(outer.x, max(outer.y, outer.z)); }
+FdphongCone fdphongCone3(vec3 a, vec3 b, vec3 d) {
+  FdphongCone c;
+  float la = length(a), lb = length(b), ld = length(d);
+  if (!(la > 0.0) || !(lb > 0.0) || !(ld > 0.0)) { c.axis = vec3(0.0, 0.0, 1.0); c.radius = 4.0; return c; }
+  a /= la; b /= lb; d /= ld;
+  vec3 s = a + b + d;
+  float ls = length(s);
+  if (!(ls > 1e-6)) { c.axis = a; c.radius = 4.0; return c; }
+  c.axis = s / ls;
+  c.radius = max(max(acos(clamp(dot(c.axis, a), -1.0, 1.0)), acos(clamp(dot(c.axis, b), -1.0, 1.0))),
+                 acos(clamp(dot(c.axis, d), -1.0, 1.0))) + FDPHONG_CONE_SLACK;
+  return c;
+}
+
+// Upper bound of light i's attenuation and cone factor over points within `radius` of `centre`.
+float fdphongFactorBound(int i, vec3 centre, float radius) {
+  FdphongLight light = fdphongLights[i];
+  if (int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL) return 1.0;
+  float d = max(length(light.position.xyz - centre) - radius, 0.0);
+  float k = light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z);
+  return k > 0.0 ? 1.0 / k : 1e30;
+}
+
+// The bound on light i's specular term (0..) and the angular variation of R against V over the
+// set of points with normal cone `n`, light-direction cone `l`, view cone `v`.
+struct FdphongSpecularBound {
+  float peak;       // >= the specular term anywhere (specular colour x light colour x factor x cos^s)
+  float variation;  // radians: 2 rN + rL + rV, how far the reflected direction swings
+};
+
+FdphongSpecularBound fdphongBoundSpecular(int i, FdphongCone n, FdphongCone l, FdphongCone v, float factor) {
+  FdphongSpecularBound b;
+  b.variation = 2.0 * n.radius + l.radius + v.radius;
+  float strength = max(max(fdphongLights[i].colour.r * fdphongSpecular.r, fdphongLights[i].colour.g * fdphongSpecular.g),
+                       fdphongLights[i].colour.b * fdphongSpecular.b) * factor;
+  float cosine = 1.0;
+  if (n.radius < 1.5 && l.radius < 1.5 && v.radius < 1.5) {
+    float angle;
+    if ((fdphongCounts.z & FDPHONG_FLAG_BLINN) != 0) {
+      // N.H: H is the bisector of L and V, which moves by no more than rL + rV while L and V stay
+      // within 120 degrees of each other.
+      vec3 h = l.axis + v.axis;
+      float between = acos(clamp(dot(l.axis, v.axis), -1.0, 1.0)) + l.radius + v.radius;
+      angle = (between < 2.09 && length(h) > 1e-6)
+                  ? acos(clamp(dot(n.axis, normalize(h)), -1.0, 1.0)) - n.radius - l.radius - v.radius
+                  : 0.0;
+    } else {
+      vec3 r = reflect(-l.axis, n.axis);
+      angle = acos(clamp(dot(r, v.axis), -1.0, 1.0)) - b.variation;
+    }
+    cosine = angle <= 0.0 ? 1.0 : angle >= 1.5707963 ? 0.0 : cos(angle);
+  }
+  b.peak = strength * pow(cosine, fdphongSpecular.a);
+  return b;
+}
+
+// Light directions (towards the light) at points a and b; directional lights give one direction.
+vec3 fdphongToLight(int i, vec3 p) {
+  FdphongLight light = fdphongLights[i];
+  return int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - p;
+}
+
+// Diffuse need: Gouraud interpolation of N.L (curvature at most 1 in the angle) over the swing
+// rN + rL errs by (h^2 / 8) x diffuse x light colour.
+float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) {
+  float strength = max(max(fdphongLights[i].colour.r * fdphongDiffuse.r, fdphongLights[i].colour.g * fdphongDiffuse.g),
+                       fdphongLights[i].colour.b * fdphongDiffuse.b) * min(factor, 1e6);
+  float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
+  // cone radii are half-spreads: the angle itself swings over twice their sum
+  return 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
+}
+
+float fdphongSegments(FdphongSpecularBound s) {
+  // Gouraud interpolation of cos^s over steps of h radians errs by about h^2 / 8 * s * peak
+  // (the curvature of cos^s is at most s): n steps over the variation keep it under the target.
+  float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
+  // swing = 2 x half-spreads. The bound is for the worst point of the edge, at the peak of the
+  // highlight; a highlight covers few pixels, so the RMS error over covered pixels (what the
+  // error target means) is far lower: FDPHONG_SPECULAR_CALIBRATION, measured on the builtin scenes
+  // (docs/paper-mapping.md), scales the bound to it.
+  return FDPHONG_SPECULAR_CALIBRATION * 2.0 * s.variation * sqrt(fdphongSpecular.a * s.peak / (8.0 * errorTarget));
+}
+
+// Screen-space cap: the edge's bounding sphere (centre = midpoint, diameter = length) projected,
+// divided by the target pixels per generated edge (OpenSubdiv's rule).
+float fdphongScreenSegments(vec3 pa, vec3 pb) {
+  vec3 centre = 0.5 * (pa + pb);
+  float diameter = length(pa - pb);
+  float depth = -centre.z;
+  if (depth <= diameter) return 1e30;  // at or around the eye: no cap
+  float pixels = diameter * fdphongProjection[1][1] * 0.5 * fdphongViewport.w / depth;
+  return pixels / max(fdphongTessParams.x, 0.5);
+}
+
+// Whether any point of the edge pa-pb (eye space) can show a specular term above the threshold.
+bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
+  FdphongCone n = fdphongCone2(na, nb);
+  FdphongCone v = fdphongCone2(-pa, -pb);
+  vec3 centre = 0.5 * (pa + pb);
+  float radius = 0.5 * length(pa - pb);
+  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  for (int i = 0; i < count; ++i) {
+    FdphongCone l = fdphongCone2(fdphongToLight(i, pa), fdphongToLight(i, pb));
+    if (fdphongBoundSpecular(i, n, l, v, fdphongFactorBound(i, centre, radius)).peak >= fdphongTessParams.z) return true;
+  }
+  return false;
+}
+
+float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
+  if (fdphongBefore(cb, ca)) {  // canonical order: both patches compute from the same first endpoint
+    vec3 t = pa; pa = pb; pb = t;
+    t = na; na = nb; nb = t;
+  }
+#ifdef FDPHONG_ADAPTIVE
+  float maxLevel = float(fdphongCounts.w);
+  FdphongCone n = fdphongCone2(na, nb);
+  FdphongCone v = fdphongCone2(-pa, -pb);
+  vec3 centre = 0.5 * (pa + pb);
+  float radius = 0.5 * length(pa - pb);
+  float need = 1.0;
+  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  for (int i = 0; i < count; ++i) {
+    FdphongCone l = fdphongCone2(fdphongToLight(i, pa), fdphongToLight(i, pb));
+    float factor = fdphongFactorBound(i, centre, radius);
+    need = max(need, fdphongDiffuseSegments(i, n, l, factor));
+    FdphongSpecularBound s = fdphongBoundSpecular(i, n, l, v, factor);
+#ifdef FDPHONG_HTEST
+    if (s.peak < fdphongTessParams.z) continue;  // no highlight on this edge: no specular need
+#endif
+    need = max(need, fdphongSegments(s));
+  }
+  need = min(need, max(fdphongScreenSegments(pa, pb), 1.0));
+  return clamp(ceil(need), 1.0, maxLevel);
+#else
+#ifdef FDPHONG_HTEST
+  if (!fdphongEdgeHTest(pa, pb, na, nb)) return 1.0;
+#endif
+  return float(fdphongCounts.y);  // uniform level
+#endif
+}
+
+#ifdef FDPHONG_ADAPTIVE
+// Adaptive inner level: the triangle's own need (its interior may swing further than any edge).
+float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+  FdphongCone n = fdphongCone3(n0, n1, n2);
+  FdphongCone v = fdphongCone3(-p0, -p1, -p2);
+  vec3 centre = (p0 + p1 + p2) / 3.0;
+  float radius = max(max(length(p0 - centre), length(p1 - centre)), length(p2 - centre));
+  float need = 1.0;
+  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  for (int i = 0; i < count; ++i) {
+    FdphongCone l = fdphongCone3(fdphongToLight(i, p0), fdphongToLight(i, p1), fdphongToLight(i, p2));
+    float factor = fdphongFactorBound(i, centre, radius);
+    need = max(need, fdphongDiffuseSegments(i, n, l, factor));
+    FdphongSpecularBound s = fdphongBoundSpecular(i, n, l, v, factor);
+#ifdef FDPHONG_HTEST
+    if (s.peak < fdphongTessParams.z) continue;
+#endif
+    need = max(need, fdphongSegments(s));
+  }
+  float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
+  return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
+}
+#endif
+
+// The triangle's own H-test (its interior may hold a highlight that no edge touches).
+bool fdphongHTest(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+  FdphongCone n = fdphongCone3(n0, n1, n2);
+  FdphongCone v = fdphongCone3(-p0, -p1, -p2);
+  vec3 centre = (p0 + p1 + p2) / 3.0;
+  float radius = max(max(length(p0 - centre), length(p1 - centre)), length(p2 - centre));
+  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  for (int i = 0; i < count; ++i) {
+    FdphongCone l = fdphongCone3(fdphongToLight(i, p0), fdphongToLight(i, p1), fdphongToLight(i, p2));
+    if (fdphongBoundSpecular(i, n, l, v, fdphongFactorBound(i, centre, radius)).peak >= fdphongTessParams.z) return true;
+  }
+  return false;
+}
+
+// Inner level: the largest edge level, or 1 when the triangle provably has no highlight.
+float fdphongInnerLevel(vec3 outer, bool highlight) {
+  float l = max(outer.x, max(outer.y, outer.z));
+  return highlight ? l : 1.0;
+}

@@ -3,7 +3,7 @@
 //                generated triangle;
 //   pre-clipping a patch entirely outside one clip plane is dropped; every other patch's generated
 //                triangles need no test from fdphong;
-//   H-test / levels: see fdphongEdgeLevel (levels.glsl).
+//   H-test and per-edge levels: see levels.glsl.
 #include "frame.glsl"
 #include "levels.glsl"
 
@@ -59,10 +59,17 @@ FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, 
     // both patches sharing an edge agree and no T-junction appears.
     d.outer = vec3(fdphongEdgeLevel(p1, p2, n1, n2, c1, c2), fdphongEdgeLevel(p2, p0, n2, n0, c2, c0),
                    fdphongEdgeLevel(p0, p1, n0, n1, c0, c1));
-#ifdef FDPHONG_HTEST
-    if (!fdphongHTest(p0, p1, p2, n0, n1, n2)) d.outer = vec3(1.0);
+    bool highlight = true;
+#if defined(FDPHONG_HTEST)
+    highlight = fdphongHTest(p0, p1, p2, n0, n1, n2);
 #endif
-    d.inner = fdphongInnerLevel(d.outer);
+    d.inner = fdphongInnerLevel(d.outer, highlight);
+#ifdef FDPHONG_ADAPTIVE
+    d.inner = max(max(d.outer.x, max(d.outer.y, d.outer.z)), fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));
+#elif defined(FDPHONG_HTEST)
+    // Uniform level with a highlight inside but not on any edge: the interior still needs it.
+    if (highlight) d.inner = max(d.inner, float(min(fdphongCounts.y, fdphongCounts.w)));
+#endif
     if (d.outer == vec3(1.0) && d.inner <= 1.0) d.kind = FDPHONG_PATCH_WHOLE;
   }
 #ifdef FDPHONG_STATS

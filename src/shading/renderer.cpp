@@ -27,9 +27,19 @@ const char* modeName(ShadingMode mode) {
 const char* patternName(TessellationPattern p) { return p == TessellationPattern::Native ? "native" : "lattice"; }
 
 Status Config::validate(const ContextInfo& info) const {
-  int maxLevel = info.maxTessGenLevel > 0 ? info.maxTessGenLevel : 64;
-  if (level < 1 || level > maxLevel)
-    return Error{"level " + std::to_string(level) + " is out of range (1.." + std::to_string(maxLevel) + ")"};
+  int maxTess = info.maxTessGenLevel > 0 ? info.maxTessGenLevel : 64;
+  if (level < 1 || level > maxTess)
+    return Error{"level " + std::to_string(level) + " is out of range (1.." + std::to_string(maxTess) + ")"};
+  if (maxLevel < 1 || maxLevel > maxTess)
+    return Error{"max level " + std::to_string(maxLevel) + " is out of range (1.." + std::to_string(maxTess) + ")"};
+  if (!(errorTarget > 0.0f && errorTarget <= 255.0f))
+    return Error{"error target " + std::to_string(errorTarget) + " is out of range (0..255, in 1/255 units)"};
+  if (!(pixelsPerEdge >= 0.5f && pixelsPerEdge <= 4096.0f))
+    return Error{"pixels per edge " + std::to_string(pixelsPerEdge) + " is out of range (0.5..4096)"};
+  if (!(hTestThreshold >= 0.0f && hTestThreshold < 1.0f))
+    return Error{"H-test threshold " + std::to_string(hTestThreshold) + " is out of range (0..1)"};
+  if (adaptive && pattern == TessellationPattern::Lattice)
+    return Error{"the lattice pattern needs one level for all edges; adaptive levels need the native pattern"};
   if (batchTriangleBudget < 0)
     return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
   if (uniformBinding > 1000) return Error{"uniform binding " + std::to_string(uniformBinding) + " is implausible"};
@@ -95,6 +105,8 @@ struct Renderer::Impl {
         if (config.dualSpace) d.defines.push_back("FDPHONG_DUAL_SPACE");
         if (config.cullBackFaces && !material.twoSided) d.defines.push_back("FDPHONG_CULL");
         if (config.clip) d.defines.push_back("FDPHONG_CLIP");
+        if (config.hTest) d.defines.push_back("FDPHONG_HTEST");
+        if (config.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
         if (statsCounters()) {
           d.defines.push_back("FDPHONG_STATS");
           d.glslVersion = 420;
@@ -162,7 +174,10 @@ struct Renderer::Impl {
     f.counts[0] = std::int32_t(lights.size());
     f.counts[1] = config.level;
     f.counts[2] = flags;
-    f.counts[3] = context->info.maxTessGenLevel;
+    f.counts[3] = std::min(config.maxLevel, context->info.maxTessGenLevel);
+    f.tessParams[0] = config.pixelsPerEdge;
+    f.tessParams[1] = config.errorTarget;
+    f.tessParams[2] = config.hTestThreshold;
     const float degrees = 3.14159265358979f / 180.0f;
     for (std::size_t i = 0; i < lights.size(); ++i) {
       const Light& l = lights[i];

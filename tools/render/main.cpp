@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
   int level = 4, lights = 3, frames = 5, batchBudget = 0;
   float shininess = 0;
   bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, conventional = false;
-  bool blinn = false, srgb = false;
+  bool blinn = false, srgb = false, noHTest = false, adaptive = false;
+  float errorTarget = 2.0f, pixelsPerEdge = 6.0f;
+  int maxLevel = 64;
   app.add_option("model", model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + [] {
     std::string s;
     for (auto& n : io::builtinSceneNames()) s += (s.empty() ? "" : ", ") + n;
@@ -74,6 +76,13 @@ int main(int argc, char** argv) {
   app.add_option("--batch-budget", batchBudget, "generated triangles per draw call (0 = automatic)")->capture_default_str();
   app.add_flag("--no-cull", noCull, "no back-face culling (pre-culling per patch in subdiv mode)");
   app.add_flag("--no-clip", noClip, "no pre-clipping of patches outside the frustum");
+  app.add_flag("--adaptive", adaptive, "per-edge levels from screen size and specular need instead of --level");
+  app.add_option("--error-target", errorTarget, "adaptive: tolerated RMS colour error over covered pixels, in 1/255 units")
+      ->capture_default_str();
+  app.add_option("--pixels-per-edge", pixelsPerEdge, "adaptive: shortest generated edge worth making, in pixels")
+      ->capture_default_str();
+  app.add_option("--max-level", maxLevel, "adaptive: cap on any edge's level (1..64)")->capture_default_str();
+  app.add_flag("--no-htest", noHTest, "subdivide patches that cannot hold a highlight too (no H-test)");
   app.add_flag("--no-recovery", noRecovery, "naive forward differences on shared edges (shows the paper's Fig. 3 anomaly)");
   app.add_flag("--no-dual-space", noDualSpace, "project every generated vertex instead of the corners only");
   app.add_flag("--conventional", conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
@@ -100,6 +109,13 @@ int main(int argc, char** argv) {
     return usage("--shininess " + std::to_string(shininess) + " is out of range (1..1024)");
   if (frames < 1 || frames > 1000) return usage("--frames " + std::to_string(frames) + " is out of range (1..1000)");
   if (batchBudget < 0) return usage("--batch-budget must be >= 0");
+  if (app.count("--level") && adaptive) return usage("--level and --adaptive exclude each other");
+  if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !adaptive)
+    return usage("--error-target, --pixels-per-edge and --max-level need --adaptive");
+  if (!(errorTarget > 0 && errorTarget <= 255)) return usage("--error-target " + std::to_string(errorTarget) + " is out of range (0..255]");
+  if (!(pixelsPerEdge >= 0.5f && pixelsPerEdge <= 4096)) return usage("--pixels-per-edge is out of range (0.5..4096)");
+  if (maxLevel < 1 || maxLevel > 64) return usage("--max-level " + std::to_string(maxLevel) + " is out of range (1..64)");
+  if (adaptive && pattern == "lattice") return usage("--adaptive needs --pattern native (the lattice takes one level for all edges)");
   if (!compareTo.empty() && compareTo != "phong") return usage("--compare-to " + compareTo + ": only phong is supported");
   std::vector<int> wh;
   std::string sizeText = size;
@@ -126,6 +142,11 @@ int main(int argc, char** argv) {
   config.reflection = blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
   config.srgbOutput = srgb;
   config.batchTriangleBudget = batchBudget;
+  config.hTest = !noHTest;
+  config.adaptive = adaptive;
+  config.errorTarget = errorTarget;
+  config.pixelsPerEdge = pixelsPerEdge;
+  config.maxLevel = maxLevel;
 
   Result<HeadlessBackend> backend = backendName.empty() ? defaultBackend() : parseBackend(backendName);
   if (!backend) return usage(backend.error());
@@ -162,13 +183,16 @@ int main(int argc, char** argv) {
   j["backend"] = fdphong::backendName(*backend);
   j["model"] = model;
   j["mode"] = modeName(config.mode);
-  j["level"] = config.mode == ShadingMode::Subdivision ? level : 0;
+  j["level"] = config.mode != ShadingMode::Subdivision ? 0 : adaptive ? -1 : level;  // -1: adaptive
   j["pattern"] = config.mode == ShadingMode::Subdivision ? patternName(config.pattern) : "none";
   j["conventional"] = conventional;
   j["recovery"] = config.recovery;
   j["dual_space"] = config.dualSpace;
   j["cull"] = config.cullBackFaces;
   j["clip"] = config.clip;
+  j["htest"] = config.hTest;
+  j["adaptive"] = config.adaptive;
+  if (adaptive) j["error_target"] = errorTarget;
   j["width"] = wh[0];
   j["height"] = wh[1];
   j["lights"] = lights;
