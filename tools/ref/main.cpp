@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -68,21 +69,27 @@ json countersJson(const ref::OperationCounters& c) {
           {"setup_cost_3x3_equivalent", c.setupCost3x3Equivalent()}};
 }
 
+/// Integral values as JSON integers (counts), others as numbers.
+json number(double value) {
+  if (value == std::floor(value) && std::fabs(value) < 9.0e15) return json(static_cast<long long>(value));
+  return json(value);
+}
+
 json reportJson(const ref::Table1Report& r) {
   json rows = json::array();
   for (const auto& row : r.rows) {
     json j = {{"key", row.key},
               {"label", row.label},
               {"source", row.source},
-              {"conventional", row.conventional},
-              {"proposed", row.proposedRounded()},
+              {"conventional", number(row.conventional)},
+              {"proposed", number(row.proposedRounded())},
               {"proposed_exact", row.proposed},
               {"reduction_percent", row.reductionPercent()},
               {"reduction_percent_exact", row.reductionPercentExact()},
               {"note", row.note}};
     if (row.paperConventional) {
-      j["paper"] = {{"conventional", *row.paperConventional},
-                    {"proposed", *row.paperProposed},
+      j["paper"] = {{"conventional", number(*row.paperConventional)},
+                    {"proposed", number(*row.paperProposed)},
                     {"reduction_percent", row.paperReductionPercent.value_or(0)}};
       j["matches_paper"] = row.matchesPaper();
     }
