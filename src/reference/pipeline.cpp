@@ -373,12 +373,13 @@ std::string formatTable1Levels(const std::vector<Table1Report>& reports) {
     const Table1Row* s = r.find("setup_3x3_multiplications");
     if (!m || !p || !c || !s) continue;
     std::snprintf(line, sizeof line,
-                  "%4d %6d %6d | %8.0f %8.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %8.0f %9.2f %6.2f%%\n",
-                  r.level, r.subTriangles, r.vertices, m->conventional, m->proposed, m->reductionPercent(), p->conventional,
+                  "%3d%c %6d %6d | %8.0f %8.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %8.0f %9.2f %6.2f%%\n",
+                  r.level, (r.level & (r.level - 1)) ? '*' : ' ', r.subTriangles, r.vertices, m->conventional, m->proposed, m->reductionPercent(), p->conventional,
                   p->proposed, p->reductionPercent(), c->conventional, c->proposed, c->reductionPercent(), s->conventional,
                   s->proposed, s->reductionPercentExact());
     out += line;
   }
+  out += "* not a power of two: the recursion is generalised by prime-factor splits (not the paper's scheme)\n";
   return out;
 }
 

@@ -275,7 +275,7 @@ std::string formatStressReport(const StressReport& report) {
                 report.options.tileSize);
   out += line;
   std::snprintf(line, sizeof line, "%-11s %-9s %12s %10s %10s %10s %16s %s\n", "arithmetic", "scheme", "inside px",
-                "lost", "double", "spill", "anomalous cells", "levels with anomalies");
+                "lost", "double", "spill", "anomalous c*L", "levels with anomalies");
   out += line;
   for (Arithmetic format : report.options.arithmetics) {
     for (StressScheme scheme : {StressScheme::Naive, StressScheme::Recovery}) {
