@@ -1,0 +1,519 @@
+#include "app.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <fdphong/image_io.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+namespace fdphong::viewer {
+namespace {
+constexpr float kDegrees = 3.14159265358979f / 180.0f;
+
+double seconds() { return glfwGetTime(); }
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+Vec3 rotateY(Vec3 v, float degrees) {
+  float c = std::cos(degrees * kDegrees), s = std::sin(degrees * kDegrees);
+  return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
+}
+}  // namespace
+
+App::App(GLFWwindow* window, Options options) : window_(window), options_(std::move(options)) {
+  view_ = options_.view;
+  showPanel_ = options_.panel;
+  vsync_ = options_.vsync;
+  screenshotUi_ = options_.screenshotUi;
+  orbit_.azimuth = options_.azimuth;
+  orbit_.elevation = options_.elevation;
+  orbit_.distance = options_.distance;
+  config_.mode = options_.mode;
+  config_.level = options_.level;
+  config_.pattern = options_.pattern;
+  config_.adaptive = options_.adaptive;
+  config_.wireframe = options_.wireframe;
+  config_.shaderDirectory = options_.shaderDir;
+  watchShaders_ = !options_.shaderDir.empty();
+}
+
+App::~App() {
+  // fdphong objects before the Context (the window's GL context outlives the App).
+  wire_.reset();
+  reference_.reset();
+  current_.reset();
+  wireTarget_.reset();
+  referenceTarget_.reset();
+  currentTarget_.reset();
+  scene_.reset();
+  context_.reset();
+}
+
+void App::setError(const std::string& message) {
+  loadError_ = message;
+  std::fprintf(stderr, "fdphong-viewer: %s\n", message.c_str());
+  std::fflush(stderr);
+}
+
+bool App::init(std::string& error) {
+  ContextOptions contextOptions;
+  contextOptions.log = [](LogLevel level, std::string_view message) {
+    if (level >= LogLevel::Warning)
+      std::fprintf(stderr, "fdphong-viewer: %.*s\n", int(message.size()), message.data());
+  };
+  Result<Context> context = Context::create([](const char* name) { return glfwGetProcAddress(name); }, contextOptions);
+  if (!context) {
+    error = context.error();
+    return false;
+  }
+  context_.emplace(std::move(context).value());
+  rendererName_ = context_->info().renderer;
+  glVersion_ = context_->info().version;
+  if (!compositor_.init(error)) return false;
+
+  Result<Renderer> renderer = Renderer::create(*context_, config_);
+  if (!renderer && !config_.shaderDirectory.empty()) {
+    // Broken shaders on disk: start on the embedded copies and say so; hot reload can recover.
+    renderError_ = "shaders in " + config_.shaderDirectory + ": " + renderer.error() + "\n(using the embedded shaders)";
+    std::fprintf(stderr, "fdphong-viewer: %s\n", renderError_.c_str());
+    config_.shaderDirectory.clear();
+    watchShaders_ = false;
+    renderer = Renderer::create(*context_, config_);
+  }
+  if (!renderer) {
+    error = renderer.error();
+    return false;
+  }
+  current_.emplace(std::move(renderer).value());
+  for (auto* slot : {&reference_, &wire_}) {
+    Result<Renderer> r = Renderer::create(*context_, config_);
+    if (!r) {
+      error = r.error();
+      return false;
+    }
+    slot->emplace(std::move(r).value());
+  }
+  configDirty_ = true;
+
+  if (!loadModel(options_.model, false)) {
+    if (options_.model == io::defaultSceneName() || !loadModel(io::defaultSceneName(), false)) {
+      error = loadError_;
+      return false;
+    }
+    // keep the banner naming the model that failed
+    setError(options_.model + " could not be opened; showing " + io::defaultSceneName() + " instead.\n" + loadError_);
+  }
+  std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", scene_->source.c_str());
+  resetLights(options_.lights);
+  if (!config_.shaderDirectory.empty()) {
+    lastShaderCheck_ = -1;
+    checkShaderFiles();  // record the current stamp
+  }
+  glfwSwapInterval(options_.frames > 0 ? 0 : (vsync_ ? 1 : 0));
+  lastFrame_ = std::chrono::steady_clock::now();
+  return true;
+}
+
+bool App::loadModel(const std::string& source, bool resetViewAfter) {
+  Result<io::Scene> scene = io::loadScene(source);
+  if (!scene) {
+    setError("cannot load " + source + ": " + scene.error() + (scene_ ? "\nThe previous scene is kept." : ""));
+    return false;
+  }
+  if (scene->objects.empty()) {
+    setError("cannot load " + source + ": the scene has no triangles to draw" +
+             std::string(scene_ ? "\nThe previous scene is kept." : ""));
+    return false;
+  }
+  Result<tools::GpuScene> gpu = tools::upload(*context_, *scene);
+  if (!gpu) {
+    setError("cannot load " + source + ": " + gpu.error() + (scene_ ? "\nThe previous scene is kept." : ""));
+    return false;
+  }
+  auto loaded = std::make_unique<LoadedScene>();
+  loaded->source = source;
+  loaded->scene = std::move(scene).value();
+  loaded->gpu = std::move(gpu).value();
+  warnings_.clear();
+  for (const std::string& w : loaded->scene.warnings) {
+    warnings_ += w + "\n";
+    std::fprintf(stderr, "fdphong-viewer: warning: %s\n", w.c_str());
+  }
+  scene_ = std::move(loaded);
+  loadError_.clear();
+  if (!scene_->gpu.materials.empty()) {
+    Material m = scene_->gpu.materials.front();
+    material_.ambient = m.ambient;
+    material_.diffuse = m.diffuse;
+    material_.specular = m.specular;
+    material_.shininess = m.shininess;
+  }
+  std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", source.c_str());
+  std::string title = "fdphong-viewer - " + source;
+  glfwSetWindowTitle(window_, title.c_str());
+  if (resetViewAfter) {
+    resetView();
+    resetLights(int(lights_.size()));
+  }
+  comparisonAge_ = 1000;
+  std::printf("fdphong-viewer: loaded %s (%zu objects, %zu triangles)\n", source.c_str(), scene_->scene.objects.size(),
+              scene_->gpu.triangles);
+  std::fflush(stdout);
+  return true;
+}
+
+void App::resetView() {
+  orbit_ = Orbit{};
+  orbit_.azimuth = options_.azimuth;
+  orbit_.elevation = options_.elevation;
+  orbit_.distance = options_.distance;
+}
+
+void App::resetLights(int count) {
+  std::vector<Light> defaults = tools::defaultLights(scene_->scene, count);
+  lights_ = defaults;
+  lightAngle_ = 0;
+}
+
+std::vector<Light> App::effectiveLights() const {
+  std::vector<Light> lights = lights_;
+  if (lightAngle_ == 0) return lights;
+  Vec3 centre = sceneCentre(scene_->scene);
+  for (Light& l : lights) {
+    l.position = centre + rotateY(l.position - centre, lightAngle_);
+    l.direction = rotateY(l.direction, lightAngle_);
+  }
+  return lights;
+}
+
+void App::setMode(ShadingMode mode) {
+  config_.mode = mode;
+  configDirty_ = true;
+}
+
+void App::applyConfig() {
+  configDirty_ = false;
+  comparisonAge_ = 1000;
+  Config c = config_;
+  c.wireframe = false;
+  std::string errors;
+  if (Status s = current_->setConfig(c); !s) errors += s.error() + "\n";
+  Config r = c;
+  r.mode = ShadingMode::Phong;
+  if (Status s = reference_->setConfig(r); !s) errors += "Phong reference: " + s.error() + "\n";
+  Config w = c;
+  w.wireframe = true;
+  w.collectStats = false;
+  if (Status s = wire_->setConfig(w); !s) errors += "wireframe: " + s.error() + "\n";
+  renderError_ = errors;
+  if (!errors.empty()) std::fprintf(stderr, "fdphong-viewer: %s", errors.c_str());
+}
+
+void App::reloadShaders() {
+  std::string errors;
+  for (auto* r : {&current_, &reference_, &wire_})
+    if (Status s = (*r)->reloadShaders(); !s) errors = s.error() + "\n";
+  renderError_ = errors;
+  comparisonAge_ = 1000;
+  if (!errors.empty()) std::fprintf(stderr, "fdphong-viewer: shader reload: %s", errors.c_str());
+  else std::printf("fdphong-viewer: shaders reloaded from %s\n", config_.shaderDirectory.empty() ? "the library" : config_.shaderDirectory.c_str());
+  std::fflush(stdout);
+}
+
+void App::checkShaderFiles() {
+  if (!watchShaders_ || config_.shaderDirectory.empty()) return;
+  double now = seconds();
+  if (lastShaderCheck_ >= 0 && now - lastShaderCheck_ < 0.5) return;
+  bool first = lastShaderCheck_ < 0;
+  lastShaderCheck_ = now;
+  std::error_code ec;
+  std::filesystem::file_time_type newest{};
+  for (auto it = std::filesystem::recursive_directory_iterator(config_.shaderDirectory, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    auto t = it->last_write_time(ec);
+    if (!ec && t > newest) newest = t;
+  }
+  if (first) {
+    shaderStamp_ = newest;
+    return;
+  }
+  if (newest != shaderStamp_) {
+    shaderStamp_ = newest;
+    reloadShaders();
+  }
+}
+
+void App::ensureTargets(int width, int height) {
+  if (currentTarget_ && currentTarget_->width() == width && currentTarget_->height() == height) return;
+  currentTarget_.reset();
+  referenceTarget_.reset();
+  wireTarget_.reset();
+  for (auto* slot : {&currentTarget_, &referenceTarget_, &wireTarget_}) {
+    Result<OffscreenTarget> t = OffscreenTarget::create(*context_, width, height);
+    if (!t) {
+      renderError_ = "offscreen target " + std::to_string(width) + "x" + std::to_string(height) + ": " + t.error();
+      return;
+    }
+    slot->emplace(std::move(t).value());
+  }
+  comparisonAge_ = 1000;
+}
+
+Status App::drawObjects(Renderer& renderer, Stats* total) {
+  Stats sum;
+  sum.gpuMilliseconds = 0;
+  const tools::GpuScene& g = scene_->gpu;
+  for (std::size_t i = 0; i < g.meshes.size(); ++i) {
+    Material m = g.materials[i];
+    if (overrideShininess_) m.shininess = material_.shininess;
+    if (overrideColours_) {
+      m.ambient = material_.ambient;
+      m.diffuse = material_.diffuse;
+      m.specular = material_.specular;
+    }
+    if (Status s = renderer.setMaterial(m); !s) return s;
+    if (Status s = renderer.draw(g.meshes[i], g.transforms[i]); !s) return s;
+    if (!total) continue;
+    const Stats& s = renderer.stats();
+    sum.patches += s.patches;
+    sum.patchesCulledBackFace += s.patchesCulledBackFace;
+    sum.patchesCulledFrustum += s.patchesCulledFrustum;
+    sum.patchesWhole += s.patchesWhole;
+    sum.patchesSubdivided += s.patchesSubdivided;
+    sum.primitivesGenerated += s.primitivesGenerated;
+    sum.evaluationInvocations += s.evaluationInvocations;
+    sum.drawCalls += s.drawCalls;
+    sum.patchCountsMeasured = s.patchCountsMeasured;
+    sum.invocationsMeasured = s.invocationsMeasured;
+    if (s.gpuMilliseconds >= 0 && sum.gpuMilliseconds >= 0) sum.gpuMilliseconds += s.gpuMilliseconds;
+    else sum.gpuMilliseconds = -1;
+  }
+  if (total) *total = sum;
+  return Status::success();
+}
+
+void App::animate(double dt) {
+  if (animateLights_) lightAngle_ = std::fmod(lightAngle_ + float(dt) * lightSpeed_, 360.0f);
+}
+
+void App::handleMouse() {
+  const ImGuiIO& io = ImGui::GetIO();
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  int winW = 1, winH = 1;
+  glfwGetWindowSize(window_, &winW, &winH);
+  int button = -1;
+  for (int b : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOUSE_BUTTON_MIDDLE})
+    if (glfwGetMouseButton(window_, b) == GLFW_PRESS) {
+      button = b;
+      break;
+    }
+  if (button < 0) {
+    dragging_ = false;
+    return;
+  }
+  if (!dragging_) {
+    if (io.WantCaptureMouse) return;
+    dragging_ = true;
+    dragButton_ = button;
+    lastX_ = x;
+    lastY_ = y;
+    return;
+  }
+  float dx = float(x - lastX_), dy = float(y - lastY_);
+  lastX_ = x;
+  lastY_ = y;
+  if (dx == 0 && dy == 0) return;
+  bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT && !shift) orbit_.rotate(dx, dy);
+  else orbit_.movePan(scene_->scene, dx, dy, winW, winH);
+}
+
+void App::onScroll(double dy) {
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  int w = 1, h = 1;
+  glfwGetFramebufferSize(window_, &w, &h);
+  orbit_.zoom(scene_->scene, float(dy), w, h);
+}
+
+void App::onDrop(const std::string& path) { pendingLoad_ = path; }
+
+void App::onKey(int key, int mods) {
+  if (ImGui::GetIO().WantTextInput) return;
+  (void)mods;
+  switch (key) {
+    case GLFW_KEY_1: case GLFW_KEY_KP_1: setMode(ShadingMode::Phong); break;
+    case GLFW_KEY_2: case GLFW_KEY_KP_2: setMode(ShadingMode::Gouraud); break;
+    case GLFW_KEY_3: case GLFW_KEY_KP_3: setMode(ShadingMode::Subdivision); break;
+    case GLFW_KEY_UP: case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD:
+      config_.level = std::min(config_.level + 1, std::min(64, context_->info().maxTessGenLevel));
+      configDirty_ = true;
+      break;
+    case GLFW_KEY_DOWN: case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT:
+      config_.level = std::max(config_.level - 1, 1);
+      configDirty_ = true;
+      break;
+    case GLFW_KEY_A: config_.adaptive = !config_.adaptive; configDirty_ = true; break;
+    case GLFW_KEY_W: config_.wireframe = !config_.wireframe; break;
+    case GLFW_KEY_E: view_ = view_ == View::Heatmap ? View::Shaded : View::Heatmap; comparisonAge_ = 1000; break;
+    case GLFW_KEY_S: view_ = view_ == View::Split ? View::Shaded : View::Split; comparisonAge_ = 1000; break;
+    case GLFW_KEY_L: animateLights_ = !animateLights_; break;
+    case GLFW_KEY_V:
+      vsync_ = !vsync_;
+      glfwSwapInterval(vsync_ ? 1 : 0);
+      break;
+    case GLFW_KEY_R: resetView(); break;
+    case GLFW_KEY_P: screenshotRequested_ = true; break;
+    case GLFW_KEY_F5: reloadShaders(); break;
+    case GLFW_KEY_TAB: showPanel_ = !showPanel_; break;
+    case GLFW_KEY_H: case GLFW_KEY_F1: showHelp_ = !showHelp_; break;
+    case GLFW_KEY_ESCAPE:
+      if (showHelp_) showHelp_ = false;
+      else glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      break;
+    case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+    default: break;
+  }
+}
+
+void App::renderFrame(int width, int height) {
+  ensureTargets(width, height);
+  if (configDirty_) applyConfig();
+  if (!currentTarget_ || !referenceTarget_ || !wireTarget_) {
+    compositor_.bindWindow(width, height, background_);
+    return;
+  }
+  Camera camera = orbit_.camera(scene_->scene, width, height);
+  std::vector<Light> lights = effectiveLights();
+  std::string drawErrors;
+  for (auto* r : {&current_, &reference_, &wire_}) {
+    (*r)->setCamera(camera);
+    if (Status s = (*r)->setLights(lights); !s) drawErrors = s.error();
+  }
+  auto start = std::chrono::steady_clock::now();
+  currentTarget_->clear(background_, 0.0f);
+  if (Status s = drawObjects(*current_, &stats_); !s) drawErrors = s.error();
+  drawMs_ = msSince(start);
+  gpuMs_ = stats_.gpuMilliseconds;
+  bool needReference = view_ != View::Shaded;
+  if (needReference) {
+    referenceTarget_->clear(background_, 0.0f);
+    if (Status s = drawObjects(*reference_, nullptr); !s) drawErrors = "Phong reference: " + s.error();
+    if (++comparisonAge_ >= 10) {
+      comparison_ = compareImages(referenceTarget_->read(), currentTarget_->read());
+      comparisonAge_ = 0;
+    }
+  }
+  bool wire = config_.wireframe;
+  if (wire) {
+    compositor_.prepareWirePass(currentTarget_->framebuffer(), wireTarget_->framebuffer(), width, height);
+    compositor_.lineOffset(true);
+    if (Status s = drawObjects(*wire_, nullptr); !s) drawErrors = "wireframe: " + s.error();
+    compositor_.lineOffset(false);
+  }
+  if (!drawErrors.empty() && renderError_.empty()) renderError_ = drawErrors;
+  compositor_.bindWindow(width, height, background_);
+  CompositeParams p;
+  p.width = width;
+  p.height = height;
+  p.current = currentTarget_->colourTexture();
+  p.reference = needReference ? referenceTarget_->colourTexture() : 0;
+  p.wire = wire ? wireTarget_->colourTexture() : 0;
+  p.view = view_ == View::Shaded ? 0 : view_ == View::Split ? 1 : 2;
+  p.splitX = std::round(split_ * float(width));
+  p.heatFullScale = heatScale_;
+  p.wireColour = wireColour_;
+  p.wireOpacity = wireOpacity_;
+  p.background = background_;
+  compositor_.composite(p);
+}
+
+std::string App::nextScreenshotPath() {
+  std::error_code ec;
+  std::filesystem::create_directories(options_.screenshotDir, ec);
+  for (;;) {
+    char name[64];
+    std::snprintf(name, sizeof name, "viewer-%04d.png", ++screenshotCounter_);
+    std::filesystem::path path = std::filesystem::path(options_.screenshotDir) / name;
+    if (!std::filesystem::exists(path, ec)) return path.string();
+  }
+}
+
+std::string App::takeScreenshot(const std::string& path, int width, int height) {
+  Image image = compositor_.readWindow(width, height);
+  std::string part = path + ".part";
+  if (Status s = writePng(part, image); !s) return s.error();
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) return path + ": " + ec.message();
+  lastScreenshot_ = path;
+  std::printf("fdphong-viewer: screenshot %s (%dx%d, %s, level %d, %s)\n", path.c_str(), width, height,
+              modeName(config_.mode), config_.level, viewName(view_));
+  std::fflush(stdout);
+  return {};
+}
+
+int App::run() {
+  int exitCode = 0;
+  while (!glfwWindowShouldClose(window_)) {
+    auto frameStart = std::chrono::steady_clock::now();
+    ++frame_;
+    glfwPollEvents();
+    if (options_.modelAfter && frame_ == options_.modelAfter->first) loadModel(options_.modelAfter->second, true);
+    if (!pendingLoad_.empty()) {
+      std::string path = pendingLoad_;
+      pendingLoad_.clear();
+      loadModel(path, true);
+    }
+    checkShaderFiles();
+    double dt = std::chrono::duration<double>(frameStart - lastFrame_).count();
+    lastFrame_ = frameStart;
+    animate(dt);
+
+    int fbW = 0, fbH = 0;
+    glfwGetFramebufferSize(window_, &fbW, &fbH);
+    if (fbW <= 0 || fbH <= 0) {  // minimised
+      glfwWaitEventsTimeout(0.1);
+      continue;
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    handleMouse();
+    drawUi(fbW, fbH);  // widgets change the state drawn below
+    renderFrame(fbW, fbH);
+
+    bool last = options_.frames > 0 && frame_ >= options_.frames;
+    std::string shotPath;
+    if (last && !options_.screenshot.empty()) shotPath = options_.screenshot;
+    else if (screenshotRequested_) shotPath = nextScreenshotPath();
+    screenshotRequested_ = false;
+    std::string shotError;
+    if (!shotPath.empty() && !screenshotUi_) shotError = takeScreenshot(shotPath, fbW, fbH);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!shotPath.empty() && screenshotUi_) shotError = takeScreenshot(shotPath, fbW, fbH);
+    if (!shotError.empty()) {
+      setError("screenshot: " + shotError);
+      if (last) exitCode = 1;
+    }
+    glfwSwapBuffers(window_);
+    cpuFrameMs_ = msSince(frameStart);
+    frameHistory_.push_back(float(cpuFrameMs_));
+    if (frameHistory_.size() > 120) frameHistory_.pop_front();
+    if (last) break;
+  }
+  return exitCode;
+}
+
+}  // namespace fdphong::viewer
