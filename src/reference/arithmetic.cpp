@@ -34,9 +34,11 @@ double fromRaw(Arithmetic format, std::int64_t raw) {
 
 /// numerator / 2^shift rounded to nearest, ties to even, for shift >= 1.
 std::int64_t shiftRoundNearestEven(std::int64_t numerator, int shift) {
-  std::int64_t floorPart = numerator >> shift;  // arithmetic shift: floor division
-  std::int64_t remainder = numerator - (floorPart << shift);
-  std::int64_t half = std::int64_t(1) << (shift - 1);
+  const std::int64_t divisor = std::int64_t(1) << shift;
+  std::int64_t floorPart = numerator / divisor;  // truncates toward zero: make it floor division
+  if (numerator % divisor < 0) --floorPart;
+  std::int64_t remainder = numerator - floorPart * divisor;  // in [0, divisor)
+  std::int64_t half = divisor / 2;
   if (remainder > half || (remainder == half && (floorPart & 1) != 0)) ++floorPart;
   return floorPart;
 }

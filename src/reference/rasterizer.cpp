@@ -16,7 +16,8 @@ double fromGrid(GridCoord grid) { return std::ldexp(double(grid), -kGridFraction
 
 GridPoint pixelCentre(int x, int y) {
   const GridCoord half = GridCoord(1) << (kGridFractionBits - 1);
-  return {(GridCoord(x) << kGridFractionBits) + half, (GridCoord(y) << kGridFractionBits) + half};
+  const GridCoord one = GridCoord(1) << kGridFractionBits;
+  return {GridCoord(x) * one + half, GridCoord(y) * one + half};  // multiply: x may be negative
 }
 
 EdgeFunction EdgeFunction::through(GridPoint from, GridPoint to) {
