@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.19)
 project(fdphong VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Forward-difference subdivision that approximates Phong shading in GL tessellation shaders")
 

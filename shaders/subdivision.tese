@@ -36,6 +36,9 @@ out vec2 vTexCoord;
 #ifdef FDPHONG_CAPTURE
 out vec4 fdCaptureClip;      // transform feedback: the generated vertex as the rasteriser sees it
 out vec3 fdCaptureEye;
+out vec3 fdCaptureOuter;     // the levels the tessellator used, and which patch this is
+out float fdCaptureInner;
+flat out int fdCapturePatch;
 #endif
 
 struct FdphongVertex {
@@ -132,5 +135,8 @@ void main() {
 #ifdef FDPHONG_CAPTURE
   fdCaptureClip = gl_Position;
   fdCaptureEye = v.position;
+  fdCaptureOuter = vec3(gl_TessLevelOuter[0], gl_TessLevelOuter[1], gl_TessLevelOuter[2]);
+  fdCaptureInner = gl_TessLevelInner[0];
+  fdCapturePatch = gl_PrimitiveID;
 #endif
 }

@@ -169,6 +169,9 @@ class Renderer {
     Vec3 eye;        ///< eye-space position the vertex was lit at
     Vec3 diffuse;    ///< lit colour, before the base-colour texture (linear)
     Vec3 specular;
+    float outerLevels[3];  ///< the patch's gl_TessLevelOuter[0..2] (edges 1-2, 2-0, 0-1) as the tessellator used them
+    float innerLevel;      ///< gl_TessLevelInner[0]
+    std::int32_t patch;    ///< gl_PrimitiveID: index of the patch (triangle) in the draw
   };
   /// Subdivision mode only: runs the current configuration with rasterisation discarded and
   /// returns every generated triangle's vertices (three per triangle, in emission order). For

@@ -37,10 +37,13 @@ class Shading : public ::testing::Test {
     lastStats = r->stats();
     return image;
   }
+  // Uniform subdivision with every patch at the level: these tests are about the evaluation
+  // stage; the H-test has tests of its own (filter_test.cpp).
   static Config mode(ShadingMode m, int level = 1) {
     Config c;
     c.mode = m;
     c.level = level;
+    c.hTest = false;
     return c;
   }
   Material material;

@@ -41,6 +41,7 @@ class TessellationCounts : public ::testing::Test {
     c.mode = ShadingMode::Subdivision;
     c.level = level;
     c.pattern = pattern;
+    c.hTest = false;  // every edge at the level: this is about the tessellator, not the filter
     return c;
   }
   Renderer makeRenderer(const Config& c) {
