@@ -105,12 +105,12 @@ bool App::init(std::string& error) {
   configDirty_ = true;
 
   if (!loadModel(options_.model, false)) {
+    std::string why = loadError_;
     if (options_.model == io::defaultSceneName() || !loadModel(io::defaultSceneName(), false)) {
-      error = loadError_;
+      error = why;
       return false;
     }
-    // keep the banner naming the model that failed
-    setError(options_.model + " could not be opened; showing " + io::defaultSceneName() + " instead.\n" + loadError_);
+    loadError_ = why + "\nShowing " + io::defaultSceneName() + " instead.";  // the banner names the model that failed
   }
   std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", scene_->source.c_str());
   resetLights(options_.lights);
@@ -123,10 +123,17 @@ bool App::init(std::string& error) {
   return true;
 }
 
+namespace {
+// Loader errors already name the file; say it once.
+std::string cannotLoad(const std::string& source, const std::string& error) {
+  return "cannot load " + (error.rfind(source, 0) == 0 ? error : source + ": " + error);
+}
+}  // namespace
+
 bool App::loadModel(const std::string& source, bool resetViewAfter) {
   Result<io::Scene> scene = io::loadScene(source);
   if (!scene) {
-    setError("cannot load " + source + ": " + scene.error() + (scene_ ? "\nThe previous scene is kept." : ""));
+    setError(cannotLoad(source, scene.error()) + (scene_ ? "\nThe previous scene is kept." : ""));
     return false;
   }
   if (scene->objects.empty()) {
@@ -136,7 +143,7 @@ bool App::loadModel(const std::string& source, bool resetViewAfter) {
   }
   Result<tools::GpuScene> gpu = tools::upload(*context_, *scene);
   if (!gpu) {
-    setError("cannot load " + source + ": " + gpu.error() + (scene_ ? "\nThe previous scene is kept." : ""));
+    setError(cannotLoad(source, gpu.error()) + (scene_ ? "\nThe previous scene is kept." : ""));
     return false;
   }
   auto loaded = std::make_unique<LoadedScene>();
