@@ -264,7 +264,7 @@ void App::drawStats() {
   ImGui::SetNextWindowBgAlpha(0.6f);
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
-                           ImGuiWindowFlags_NoMove;
+                           ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
   if (!ImGui::Begin("stats", nullptr, flags)) {
     ImGui::End();
     return;
@@ -307,7 +307,7 @@ void App::drawLegend(int, int) {
   ImGui::SetNextWindowBgAlpha(0.7f);
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
-                           ImGuiWindowFlags_NoMove;
+                           ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
   if (!ImGui::Begin("legend", nullptr, flags)) {
     ImGui::End();
     return;

@@ -171,7 +171,7 @@ def case_keys():
                 xdo("mousemove", "--window", window, 100 + step * 20, 120 + step * 4)
                 time.sleep(0.05)
             xdo("mouseup", 1)
-            s7 = press(["e", "w", "p"], 7)  # shaded, no wireframe: as s4 but orbited
+            s7 = press(["w", "p"], 7)  # wireframe off: as s4 but orbited
             s8 = press(["r", "p"], 8)
             png("differ", s7, s4, 500)
             png("same", s8, s4, 0, 0)
