@@ -32,6 +32,7 @@ Vec3 rotateY(Vec3 v, float degrees) {
 App::App(GLFWwindow* window, Options options) : window_(window), options_(std::move(options)) {
   view_ = options_.view;
   showPanel_ = options_.panel;
+  showStats_ = options_.stats;
   vsync_ = options_.vsync;
   screenshotUi_ = options_.screenshotUi;
   orbit_.azimuth = options_.azimuth;
@@ -66,9 +67,11 @@ void App::setError(const std::string& message) {
 
 bool App::init(std::string& error) {
   ContextOptions contextOptions;
-  contextOptions.log = [](LogLevel level, std::string_view message) {
-    if (level >= LogLevel::Warning)
-      std::fprintf(stderr, "fdphong-viewer: %.*s\n", int(message.size()), message.data());
+  contextOptions.log = [last = std::string()](LogLevel level, std::string_view message) mutable {
+    // A broken shader fails again on every draw: say it once.
+    if (level < LogLevel::Warning || message == last) return;
+    last = std::string(message);
+    std::fprintf(stderr, "fdphong-viewer: %.*s\n", int(message.size()), message.data());
   };
   Result<Context> context = Context::create([](const char* name) { return glfwGetProcAddress(name); }, contextOptions);
   if (!context) {
@@ -228,7 +231,7 @@ void App::applyConfig() {
 void App::reloadShaders() {
   std::string errors;
   for (auto* r : {&current_, &reference_, &wire_})
-    if (Status s = (*r)->reloadShaders(); !s) errors = s.error() + "\n";
+    if (Status s = (*r)->reloadShaders(); !s && errors.find(s.error()) == std::string::npos) errors += s.error() + "\n";
   renderError_ = errors;
   comparisonAge_ = 1000;
   if (!errors.empty()) std::fprintf(stderr, "fdphong-viewer: shader reload: %s", errors.c_str());
@@ -243,7 +246,7 @@ void App::checkShaderFiles() {
   bool first = lastShaderCheck_ < 0;
   lastShaderCheck_ = now;
   std::error_code ec;
-  std::filesystem::file_time_type newest{};
+  auto newest = std::filesystem::file_time_type::min();  // libstdc++ file_clock times before 2174 are negative
   for (auto it = std::filesystem::recursive_directory_iterator(config_.shaderDirectory, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
@@ -277,6 +280,7 @@ void App::ensureTargets(int width, int height) {
 }
 
 Status App::drawObjects(Renderer& renderer, Stats* total) {
+  if (total) *total = Stats{};  // nothing drawn yet: no stale counts when a draw fails
   Stats sum;
   sum.gpuMilliseconds = 0;
   const tools::GpuScene& g = scene_->gpu;
@@ -428,7 +432,7 @@ void App::renderFrame(int width, int height) {
     if (Status s = drawObjects(*wire_, nullptr); !s) drawErrors = "wireframe: " + s.error();
     compositor_.lineOffset(false);
   }
-  if (!drawErrors.empty() && renderError_.empty()) renderError_ = drawErrors;
+  drawError_ = drawErrors;
   compositor_.bindWindow(width, height, background_);
   CompositeParams p;
   p.width = width;

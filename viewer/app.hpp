@@ -110,7 +110,8 @@ class App {
   std::string pendingLoad_;
   char pathBuffer_[1024] = {};
   std::string loadError_;       ///< shown in the banner until dismissed or a load succeeds
-  std::string renderError_;     ///< draw / shader errors (hot reload), shown while they last
+  std::string renderError_;     ///< configuration / shader errors (hot reload), until the next apply or reload
+  std::string drawError_;       ///< the last frame's draw error, if any
   std::string warnings_;
 
   // Hot reload.

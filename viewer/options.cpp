@@ -46,7 +46,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& o) {
                "Needs a display with OpenGL 4.0; without one use fdphong-render (headless)."};
   std::string mode = "subdiv", pattern = "native", view = "shaded", size, camera;
   std::vector<std::string> modelAfter;
-  bool noVsync = false, noPanel = false, embedded = false;
+  bool noVsync = false, noPanel = false, noStats = false, embedded = false;
 #ifdef FDPHONG_VIEWER_SHADER_DIR
   o.shaderDir = FDPHONG_VIEWER_SHADER_DIR;
 #endif
@@ -62,6 +62,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& o) {
   app.add_option("--camera", camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; 0 frames the scene)");
   app.add_flag("--no-vsync", noVsync, "start with vsync off");
   app.add_flag("--no-panel", noPanel, "start with the panel hidden (Tab shows it)");
+  app.add_flag("--no-stats", noStats, "start with the stats overlay hidden");
   app.add_option("--frames", o.frames, "render N frames, write --screenshot, exit 0 (automation)");
   app.add_option("--screenshot", o.screenshot, "with --frames: PNG written after the last frame");
   app.add_option("--screenshot-dir", o.screenshotDir, "where P writes viewer-NNNN.png")->capture_default_str();
@@ -128,6 +129,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& o) {
   if (!(o.uiScale == 0 || (o.uiScale >= 0.5f && o.uiScale <= 4.0f))) return usage("--ui-scale must be 0.5..4");
   o.vsync = !noVsync;
   o.panel = !noPanel;
+  o.stats = !noStats;
   if (embedded) o.shaderDir.clear();
   if (!o.shaderDir.empty() && !std::filesystem::is_directory(o.shaderDir)) {
     if (app.count("--shader-dir")) return usage("--shader-dir " + o.shaderDir + " is not a directory");

@@ -26,6 +26,7 @@ struct Options {
   float azimuth = 30, elevation = 20, distance = 0;  ///< fdphong-render's default camera
   bool vsync = true;
   bool panel = true;
+  bool stats = true;                  ///< the stats overlay
 
   // Automation.
   int frames = 0;                     ///< > 0: render this many frames, then exit 0

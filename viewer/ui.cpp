@@ -246,12 +246,6 @@ void App::drawPanel() {
     }
     if (ImGui::Button("reload shaders (F5)")) reloadShaders();
   }
-  if (!renderError_.empty()) {
-    ImGui::Separator();
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
-    ImGui::TextWrapped("%s", renderError_.c_str());
-    ImGui::PopStyleColor();
-  }
   ImGui::Separator();
   ImGui::TextDisabled("H: help  Tab: panel  P: screenshot");
   ImGui::PopItemWidth();
@@ -359,7 +353,14 @@ void App::drawSplitLabels(int fbWidth, int) {
 }
 
 void App::drawBanner() {
-  if (loadError_.empty()) return;
+  // Load errors until dismissed; shader and draw errors while they last (a reload that works ends them).
+  std::string text = loadError_;
+  for (const std::string* e : {&renderError_, &drawError_}) {
+    if (e->empty() || text.find(*e) != std::string::npos) continue;
+    text += (text.empty() ? "" : "\n") + *e;
+  }
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  if (text.empty()) return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   float scale = ImGui::GetFontSize() / 13.0f;
   ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 12), ImGuiCond_Always,
@@ -370,9 +371,9 @@ void App::drawBanner() {
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
   if (ImGui::Begin("error", nullptr, flags)) {
     ImGui::PushTextWrapPos(std::min(vp->WorkSize.x - 40, 620 * scale));
-    ImGui::TextUnformatted(loadError_.c_str());
+    ImGui::TextUnformatted(text.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("dismiss")) loadError_.clear();
+    if (!loadError_.empty() && ImGui::Button("dismiss")) loadError_.clear();
   }
   ImGui::End();
   ImGui::PopStyleColor();
