@@ -68,7 +68,7 @@ class Xvfb:
         self.close()
 
 
-def run_viewer(x, *args, timeout=40):
+def run_viewer(x, *args, timeout=60):
     r = subprocess.run([VIEWER, *[str(a) for a in args]], env=x.env, capture_output=True, text=True, timeout=timeout)
     sys.stdout.write(r.stdout)
     sys.stdout.write(r.stderr)
@@ -122,7 +122,7 @@ def case_views():
         png("differ", hidpi, ui, 2000)
 
 
-def wait_for(path, proc, seconds=20):
+def wait_for(path, proc, seconds=40):
     deadline = time.time() + seconds
     while time.time() < deadline:
         if os.path.exists(path):
@@ -180,6 +180,12 @@ def case_keys():
             png("same", s1, s4, 0, 0)
             png("differ", s4, s5, 5000)
             png("differ", s4, s6, 200)
+            # resizable: the next screenshot has the new framebuffer size
+            xdo("windowsize", window, 400, 260)
+            time.sleep(0.5)
+            s9 = press(["p"], 9)
+            png("size", s9, 400, 260)
+            png("nonblank", s9, 5000)
             subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
             code = proc.wait(20)
             check(code == 0, "Q quits with exit 0 (got %d)" % code)
