@@ -15,6 +15,12 @@ out vec3 tNormal[];
 out vec4 tClipPosition[];
 out vec2 tTexCoord[];
 
+#ifdef FDPHONG_CAPTURE
+// Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
+// not one number per patch (measured: about 340 distinct ids for 1000 patches), vertex ids are.
+flat in int cVertexId[];
+patch out ivec3 fdCaptureCorners;
+#endif
 #ifndef FDPHONG_CONVENTIONAL
 patch out vec3 fdPositionDx;
 patch out vec3 fdPositionDy;
@@ -33,6 +39,9 @@ void main() {
   tClipPosition[gl_InvocationID] = cClipPosition[gl_InvocationID];
   tTexCoord[gl_InvocationID] = cTexCoord[gl_InvocationID];
   if (gl_InvocationID != 0) return;
+#ifdef FDPHONG_CAPTURE
+  fdCaptureCorners = ivec3(cVertexId[0], cVertexId[1], cVertexId[2]);
+#endif
 
 #ifdef FDPHONG_CONVENTIONAL
   float level = float(fdphongCounts.y);

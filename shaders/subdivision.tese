@@ -18,6 +18,9 @@ in vec3 tNormal[];
 in vec4 tClipPosition[];
 in vec2 tTexCoord[];
 
+#ifdef FDPHONG_CAPTURE
+patch in ivec3 fdCaptureCorners;
+#endif
 #ifndef FDPHONG_CONVENTIONAL
 patch in vec3 fdPositionDx;
 patch in vec3 fdPositionDy;
@@ -38,7 +41,7 @@ out vec4 fdCaptureClip;      // transform feedback: the generated vertex as the 
 out vec3 fdCaptureEye;
 out vec3 fdCaptureOuter;     // the levels the tessellator used, and which patch this is
 out float fdCaptureInner;
-flat out int fdCapturePatch;
+flat out ivec3 fdCaptureCornerIds;  // the patch's corner vertex ids (its element-buffer indices)
 #endif
 
 struct FdphongVertex {
@@ -137,6 +140,6 @@ void main() {
   fdCaptureEye = v.position;
   fdCaptureOuter = vec3(gl_TessLevelOuter[0], gl_TessLevelOuter[1], gl_TessLevelOuter[2]);
   fdCaptureInner = gl_TessLevelInner[0];
-  fdCapturePatch = gl_PrimitiveID;
+  fdCaptureCornerIds = fdCaptureCorners;
 #endif
 }

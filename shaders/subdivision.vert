@@ -13,6 +13,9 @@ out vec3 cPosition;      // eye space (object space in the conventional variant)
 out vec3 cNormal;        // eye space (object space in the conventional variant)
 out vec4 cClipPosition;
 out vec2 cTexCoord;
+#ifdef FDPHONG_CAPTURE
+flat out int cVertexId;
+#endif
 
 void main() {
 #ifdef FDPHONG_CONVENTIONAL
@@ -26,4 +29,7 @@ void main() {
   cClipPosition = fdphongProjection * eye;
 #endif
   cTexCoord = fdphongTexCoord;
+#ifdef FDPHONG_CAPTURE
+  cVertexId = gl_VertexID;
+#endif
 }

@@ -91,7 +91,8 @@ struct Config {
   float hTestThreshold = 1.0f / 255.0f;  ///< specular term (0..1) below which a highlight is invisible
   bool adaptive = false;       ///< per-edge levels from screen size and specular need, not `level`
   float errorTarget = 2.0f;    ///< adaptive: tolerated colour error, in 1/255 units
-  float pixelsPerEdge = 6.0f;  ///< adaptive: a generated edge need not be shorter than this (pixels)
+  float pixelsPerEdge = 1.0f;  ///< adaptive: a generated edge need not be shorter than this (pixels);
+                               ///< larger values trade the error target for speed
   int maxLevel = 64;           ///< adaptive: cap on any edge's level (also capped by GL_MAX_TESS_GEN_LEVEL)
 
   // Draw path.
@@ -171,7 +172,7 @@ class Renderer {
     Vec3 specular;
     float outerLevels[3];  ///< the patch's gl_TessLevelOuter[0..2] (edges 1-2, 2-0, 0-1) as the tessellator used them
     float innerLevel;      ///< gl_TessLevelInner[0]
-    std::int32_t patch;    ///< gl_PrimitiveID: index of the patch (triangle) in the draw
+    std::int32_t corners[3];  ///< the patch's corner vertex indices (as in the element buffer)
   };
   /// Subdivision mode only: runs the current configuration with rasterisation discarded and
   /// returns every generated triangle's vertices (three per triangle, in emission order). For

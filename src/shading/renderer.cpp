@@ -92,7 +92,7 @@ struct Renderer::Impl {
         if (capturing) {
           d.defines.push_back("FDPHONG_CAPTURE");
           d.feedbackVaryings = {"fdCaptureClip", "fdCaptureEye", "vDiffuse", "vSpecular", "fdCaptureOuter",
-                                "fdCaptureInner", "fdCapturePatch"};
+                                "fdCaptureInner", "fdCaptureCornerIds"};
         }
         if (config.conventional) {
           d.name = "subdivision (conventional)";
@@ -433,7 +433,7 @@ Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh
   std::uint64_t triangles = impl.stats.primitivesGenerated;
   std::vector<CapturedVertex> out(std::size_t(triangles) * 3);
   if (triangles == 0) return out;
-  static_assert(sizeof(CapturedVertex) == 18 * sizeof(float), "captured vertex layout: vec4, 4 x vec3, float, int");
+  static_assert(sizeof(CapturedVertex) == 20 * sizeof(float), "captured vertex layout: vec4, 4 x vec3, float, ivec3");
   if (!impl.captureBuffer) impl.captureBuffer = gl::Buffer::create(g);
   g.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, impl.captureBuffer.id());
   g.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(out.size() * sizeof(CapturedVertex)), nullptr, GL_STREAM_READ);

@@ -52,6 +52,15 @@ lattice = stats("lattice", "--mode", "subdiv", "--level", "3", "--pattern", "lat
 check(lattice.get("pattern") == "lattice", "--pattern lattice recorded")
 conventional = stats("conventional", "--mode", "subdiv", "--level", "3", "--conventional", "--compare-to", "phong")
 check(conventional.get("conventional") is True and conventional.get("psnr", 0) > 30, "--conventional renders")
+adaptive = stats("adaptive", "--mode", "subdiv", "--adaptive", "--error-target", "2", "--compare-to", "phong")
+check(adaptive.get("adaptive") is True and adaptive.get("level") == -1 and adaptive.get("error_target") == 2, "--adaptive recorded")
+check(adaptive.get("rmse", 99) <= 2.0, "adaptive RMSE %s stays under its error target 2" % adaptive.get("rmse"))
+check(adaptive.get("crack_pixels", 1) == 0, "adaptive: no cracks")
+withh = stats("htest", "--mode", "subdiv", "--level", "6")
+noh = stats("nohtest", "--mode", "subdiv", "--level", "6", "--no-htest")
+check(withh.get("patches_whole", 0) > 0 and withh.get("htest") is True, "the H-test leaves some patches whole")
+check(noh.get("patches_whole", 1) == 0 and noh.get("htest") is False, "--no-htest subdivides every patch")
+check(noh.get("primitives_generated", 0) > withh.get("primitives_generated", 0), "--no-htest generates more triangles")
 norec = stats("norecovery", "--mode", "subdiv", "--level", "5", "--no-recovery")
 check(norec.get("recovery") is False, "--no-recovery recorded")
 for name, args in [("lights", ["--lights", "7"]), ("shininess", ["--shininess", "512"]),
@@ -70,7 +79,8 @@ check(open(a, "rb").read() == open(b, "rb").read(), "same command, same image")
 for bad in (["--level", "0"], ["--level", "65"], ["--level", "-3"], ["--level", "1000"], ["--mode", "flat"],
             ["--size", "0x10"], ["--size", "big"], ["--pattern", "hex"], ["--lights", "17"], ["--shininess", "0"],
             ["--camera", "1,2"], ["--background", "red"], ["--compare-to", "gouraud"], ["--backend", "vulkan"],
-            ["--no-such-flag"], ["--adaptive"], ["--no-htest"]):
+            ["--no-such-flag"], ["--adaptive", "--level", "4"], ["--error-target", "2"], ["--adaptive", "--error-target", "0"],
+            ["--adaptive", "--pattern", "lattice"], ["--adaptive", "--max-level", "65"], ["--adaptive", "--pixels-per-edge", "0"]):
     rc, o, e = run(*bad)
     check(rc == 2, f"{bad}: expected usage error 2, got {rc}")
     check(len(e.strip()) > 0, f"{bad}: a message on stderr")

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   float shininess = 0;
   bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, conventional = false;
   bool blinn = false, srgb = false, noHTest = false, adaptive = false;
-  float errorTarget = 2.0f, pixelsPerEdge = 6.0f;
+  float errorTarget = 2.0f, pixelsPerEdge = 1.0f;
   int maxLevel = 64;
   app.add_option("model", model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + [] {
     std::string s;
