@@ -48,8 +48,11 @@ int main(int argc, char** argv) {
       {"conventional", subdivision, {"FDPHONG_CONVENTIONAL"}, 400},
       {"conventional-capture", subdivision, {"FDPHONG_CONVENTIONAL", "FDPHONG_CAPTURE"}, 400},
   };
-  // Every combination of the subdivision switches.
-  for (int bits = 0; bits < 64; ++bits) {
+  // Every combination of the subdivision switches (the control and evaluation stages are the
+  // ones the switches change; the vertex and fragment stages are validated with the first 64).
+  const std::vector<gl::StageSource> tessellation = {subdivision[1], subdivision[2]};
+  for (int bits = 0; bits < 256; ++bits) {
+    if ((bits & 128) != 0 && (bits & 1) != 0) continue;  // adaptive + lattice is refused by Config
     std::vector<std::string> d;
     std::string name = "subdivision";
     auto flag = [&](int bit, const char* define, const char* tag) {
@@ -64,7 +67,9 @@ int main(int argc, char** argv) {
     flag(3, "FDPHONG_CULL", "cull");
     flag(4, "FDPHONG_CLIP", "clip");
     flag(5, "FDPHONG_STATS", "stats");
-    variants.push_back({name, subdivision, d, (bits & 32) ? 420 : 400});
+    flag(6, "FDPHONG_HTEST", "htest");
+    flag(7, "FDPHONG_ADAPTIVE", "adaptive");
+    variants.push_back({name, bits < 64 ? subdivision : tessellation, d, (bits & 32) ? 420 : 400});
   }
   variants.push_back({"subdivision-test-build", subdivision,
                       {"FDPHONG_RECOVERY", "FDPHONG_DUAL_SPACE", "FDPHONG_CULL", "FDPHONG_CLIP", "FDPHONG_CAPTURE",
