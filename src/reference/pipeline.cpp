@@ -342,8 +342,9 @@ std::string formatTable1(const Table1Report& report) {
                 "paper (conv / prop / reduction)");
   out += line;
   for (const auto& row : report.rows) {
-    char reduction[32];
-    std::snprintf(reduction, sizeof reduction, "%.2f%%", row.reductionPercent());
+    const bool counted = row.source == "cpu-counters";
+    char reduction[32] = "-";
+    if (counted) std::snprintf(reduction, sizeof reduction, "%.2f%%", row.reductionPercent());
     std::string paper = "-";
     if (row.paperConventional && row.paperProposed) {
       char p[96];
@@ -354,18 +355,26 @@ std::string formatTable1(const Table1Report& report) {
     std::snprintf(line, sizeof line, "%-64s %14s %14s %10s  %s\n", row.label.c_str(), formatNumber(row.conventional).c_str(),
                   formatNumber(row.proposed).c_str(), reduction, paper.c_str());
     out += line;
-    if (row.source != "cpu-counters") out += "    (source: " + row.source + ")\n";
+    if (!counted) out += "    (source: " + row.source + ")" + (row.note.empty() ? "" : " " + row.note) + "\n";
   }
   return out;
 }
 
 std::string formatTable1Levels(const std::vector<Table1Report>& reports) {
   std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%4s %6s %6s | %8s %8s %7s | %6s %4s %7s | %6s %4s %7s | %8s %9s %7s\n", "L", "tris",
+  char line[384];
+  // GPU columns (rows with source "gpu", fdphong-ref table1 --gpu) only when some report has them.
+  const bool gpu = std::any_of(reports.begin(), reports.end(),
+                               [](const Table1Report& r) { return r.find("gpu_primitives_generated") != nullptr; });
+  std::snprintf(line, sizeof line, "%4s %6s %6s | %8s %8s %7s | %6s %4s %7s | %6s %4s %7s | %8s %9s %7s", "L", "tris",
                 "verts", "mem.conv", "mem.prop", "red%", "proj.c", "p", "red%", "clip.c", "p", "red%", "3x3.conv",
                 "3x3.prop", "red%");
   out += line;
+  if (gpu) {
+    std::snprintf(line, sizeof line, " | %8s %8s %8s %8s", "gpu.n.ev", "gpu.n.pr", "gpu.l.ev", "gpu.l.pr");
+    out += line;
+  }
+  out += "\n";
   for (const auto& r : reports) {
     const Table1Row* m = r.find("memory_accesses");
     const Table1Row* p = r.find("projective_transforms");
@@ -377,9 +386,28 @@ std::string formatTable1Levels(const std::vector<Table1Report>& reports) {
                   r.level, (r.level & (r.level - 1)) ? '*' : ' ', r.subTriangles, r.vertices, m->conventional, m->proposed, m->reductionPercent(), p->conventional,
                   p->proposed, p->reductionPercent(), c->conventional, c->proposed, c->reductionPercent(), s->conventional,
                   s->proposed, s->reductionPercentExact());
-    out += line;
+    if (gpu) {
+      // strip the newline, append the GPU columns
+      std::string withGpu(line);
+      withGpu.pop_back();
+      const Table1Row* ev = r.find("gpu_evaluation_invocations");
+      const Table1Row* pr = r.find("gpu_primitives_generated");
+      char cols[96];
+      if (ev && pr) {
+        std::snprintf(cols, sizeof cols, " | %8.0f %8.0f %8.0f %8.0f\n", ev->conventional, pr->conventional, ev->proposed,
+                      pr->proposed);
+      } else {
+        std::snprintf(cols, sizeof cols, " | %8s %8s %8s %8s\n", "-", "-", "-", "-");
+      }
+      out += withGpu + cols;
+    } else {
+      out += line;
+    }
   }
   out += "* not a power of two: the recursion is generalised by prime-factor splits (not the paper's scheme)\n";
+  if (gpu) {
+    out += "gpu.n / gpu.l: native / lattice pattern, .ev evaluation invocations, .pr primitives generated per patch\n";
+  }
   return out;
 }
 

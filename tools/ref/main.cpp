@@ -1,14 +1,18 @@
 // fdphong-ref: the paper's CPU results from running code.
 //
-//   fdphong-ref table1 [--json] [--attributes N] [--max-level N]
+//   fdphong-ref table1 [--json] [--attributes N] [--max-level N] [--gpu [--backend egl|osmesa]]
 //       Table 1 (16 sub-triangles, 5 attributes) from the operation counters, then the same
 //       table for L = 2..max-level (64). Exit 1 when the counted L = 4 values differ from the paper.
+//       --gpu adds, at every level, the GPU's evaluation invocations and primitives per patch of
+//       both tessellation patterns, measured on a headless context (rows with source "gpu").
 //   fdphong-ref stress [--json] [--png FILE] [--quick] [--window N] [--tile N] [--cases N]
 //                      [--pairs N] [--min-level N] [--max-level N] [--seed N]
 //                      [--arithmetic NAME]... [--png-level N] [--png-arithmetic NAME] [--png-size N]
 //       Random and adversarial triangles at every level in every arithmetic, naive vs recovery;
 //       lost / double / spill pixel counts. Exit 1 when recovery is not 0/0 everywhere.
 // Exit codes: 0 ok, 1 failure, 2 usage.
+#include "gpu_counts.hpp"
+
 #include <fdphong/image_io.hpp>
 #include <fdphong/reference/pipeline.hpp>
 #include <fdphong/reference/stress.hpp>
@@ -19,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +33,7 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: fdphong-ref table1 [--json] [--attributes N] [--max-level N]\n"
+    "usage: fdphong-ref table1 [--json] [--attributes N] [--max-level N] [--gpu [--backend egl|osmesa]]\n"
     "       fdphong-ref stress [--json] [--png FILE] [--quick] [--window N] [--tile N] [--cases N] [--pairs N]\n"
     "                          [--min-level N] [--max-level N] [--seed N] [--arithmetic NAME]...\n"
     "                          [--png-level N] [--png-arithmetic NAME] [--png-size N]\n"
@@ -78,6 +83,15 @@ json number(double value) {
 json reportJson(const ref::Table1Report& r) {
   json rows = json::array();
   for (const auto& row : r.rows) {
+    if (row.source == "gpu") {
+      rows.push_back({{"key", row.key},
+                      {"label", row.label},
+                      {"source", row.source},
+                      {"native", number(row.conventional)},
+                      {"lattice", number(row.proposed)},
+                      {"note", row.note}});
+      continue;
+    }
     json j = {{"key", row.key},
               {"label", row.label},
               {"source", row.source},
@@ -105,12 +119,17 @@ json reportJson(const ref::Table1Report& r) {
 }
 
 int runTable1(const std::vector<std::string>& args) {
-  bool asJson = false;
+  bool asJson = false, gpu = false;
+  std::string backendName;
   long attributes = 5, maxLevel = 64;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--json") {
       asJson = true;
+    } else if (a == "--gpu") {
+      gpu = true;
+    } else if (a == "--backend" && i + 1 < args.size()) {
+      backendName = args[++i];
     } else if (a == "--attributes" && i + 1 < args.size()) {
       if (!parseInt(args[++i], 0, ref::kMaxVertexAttributes, attributes)) return usage("bad --attributes");
     } else if (a == "--max-level" && i + 1 < args.size()) {
@@ -119,9 +138,27 @@ int runTable1(const std::vector<std::string>& args) {
       return usage("unknown table1 option " + a);
     }
   }
-  const ref::Table1Report paperCase = ref::makeTable1Report(4, int(attributes));
+  if (!backendName.empty() && !gpu) return usage("--backend needs --gpu");
+  ref::Table1Report paperCase = ref::makeTable1Report(4, int(attributes));
   std::vector<ref::Table1Report> levels;
   for (int level = 2; level <= maxLevel; ++level) levels.push_back(ref::makeTable1Report(level, int(attributes)));
+  std::optional<fdphong::reftool::GpuCounts> gpuCounts;
+  if (gpu) {
+    fdphong::Result<fdphong::HeadlessBackend> backend =
+        backendName.empty() ? fdphong::defaultBackend() : fdphong::parseBackend(backendName);
+    if (!backend) return usage(backend.error());
+    std::vector<int> gpuLevels;
+    for (int level = 2; level <= maxLevel; ++level) gpuLevels.push_back(level);
+    if (maxLevel < 4) gpuLevels.push_back(4);
+    fdphong::Result<fdphong::reftool::GpuCounts> measured = fdphong::reftool::measureGpuCounts(*backend, gpuLevels);
+    if (!measured) {
+      std::cerr << "fdphong-ref: --gpu: " << measured.error() << "\n";
+      return 1;
+    }
+    gpuCounts = std::move(measured).value();
+    fdphong::reftool::appendGpuRows(paperCase, *gpuCounts);
+    for (auto& r : levels) fdphong::reftool::appendGpuRows(r, *gpuCounts);
+  }
   bool matches = true;
   for (const auto& row : paperCase.rows) {
     if (row.paperConventional && !row.matchesPaper()) matches = false;
@@ -140,10 +177,24 @@ int runTable1(const std::vector<std::string>& args) {
       ablation.push_back({{"configuration", name}, {"counters", countersJson(counters)}});
     }
     out["ablation_level4"] = ablation;
+    if (gpuCounts) {
+      out["gpu"] = {{"backend", gpuCounts->backend},
+                    {"renderer", gpuCounts->renderer},
+                    {"version", gpuCounts->version},
+                    {"invocations_measured", gpuCounts->invocationsMeasured},
+                    {"invocations_exact", gpuCounts->exactInvocations},
+                    {"max_tess_gen_level", gpuCounts->maxLevel},
+                    {"levels_measured", gpuCounts->levels.size()}};
+    }
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << ref::formatTable1(paperCase);
     std::cout << (matches ? "all four rows match the paper's Table 1\n" : "MISMATCH against the paper's Table 1\n");
+    if (gpuCounts) {
+      std::cout << "GPU rows: one patch per draw, H-test off, measured on " << gpuCounts->backend << " ("
+                << gpuCounts->renderer << ", " << gpuCounts->version << ")"
+                << (gpuCounts->invocationsMeasured ? "" : "; no pipeline-statistics query: invocations read 0") << "\n";
+    }
     std::cout << "\nAblation at L = 4 (memory / projections / clip-cull / 3x3-equivalent setup):\n";
     for (const auto& [name, c] : ref::ablationCounters(4, int(attributes))) {
       std::printf("  %-44s %5llu %5llu %5llu %8.2f\n", name.c_str(), static_cast<unsigned long long>(c.memoryAccesses()),

@@ -22,4 +22,15 @@ if(TARGET fdphong-ref)
   set_tests_properties(reference.tool.table1_json reference.tool.stress reference.tool.usage
     PROPERTIES LABELS unit)
   set_tests_properties(reference.tool.stress PROPERTIES TIMEOUT 120)
+  # table1 --gpu: the GPU's counts per patch beside the CPU's, on a headless context (label gl).
+  set(_backends egl)
+  if(FDPHONG_WITH_OSMESA)
+    list(APPEND _backends osmesa)
+  endif()
+  foreach(_backend IN LISTS _backends)
+    add_test(NAME reference.table1_gpu.${_backend}
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:fdphong-ref> -DMODE=table1_gpu -DBACKEND=${_backend} -DOUT=${_out}
+              -P ${_check})
+    set_tests_properties(reference.table1_gpu.${_backend} PROPERTIES LABELS "gl;${_backend}" TIMEOUT 120)
+  endforeach()
 endif()
