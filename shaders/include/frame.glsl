@@ -16,6 +16,9 @@
 #define FDPHONG_FLAG_TEXTURE 4
 #define FDPHONG_FLAG_BLINN 8
 
+// The CPU mirror (tests/unit/core/levels_mirror_test.cpp) compiles the control-stage snippets as
+// C++ with glm and supplies these declarations itself.
+#ifndef FDPHONG_CPU_MIRROR
 struct FdphongLight {
   vec4 position;     // eye space; w = type (0 directional, 1 point, 2 spot)
   vec4 direction;    // eye space, unit, the way the light points (directional, spot); w = cos outer cone
@@ -37,3 +40,4 @@ layout(std140) uniform FdphongFrame {
                                  // z = H-test threshold, w = unused
   FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
 };
+#endif  // FDPHONG_CPU_MIRROR

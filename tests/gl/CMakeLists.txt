@@ -2,4 +2,6 @@ fdphong_add_gl_test(fdphong_gl_tessellation_counts SOURCES tessellation_counts_t
 fdphong_add_gl_test(fdphong_gl_shading SOURCES shading_test.cpp LABELS golden)
 fdphong_add_gl_test(fdphong_gl_embedding SOURCES embedding_test.cpp)
 fdphong_add_gl_test(fdphong_gl_filter SOURCES filter_test.cpp LABELS stability)
+find_package(glm CONFIG REQUIRED)
+target_link_libraries(fdphong_gl_filter PRIVATE glm::glm)
 fdphong_add_gl_test(fdphong_gl_reference_gpu SOURCES reference_gpu_test.cpp LABELS stability)

@@ -1,6 +1,7 @@
 // Triangle filtering in the control stage: exact culling counts on constructed scenes, the H-test
 // against brute force, per-edge levels that both neighbours agree on, and adaptive error.
 #include "gl_fixture.hpp"
+#include "levels_mirror.hpp"
 
 #include <fdphong/metrics.hpp>
 
@@ -316,6 +317,75 @@ TEST(Filtering, AdaptiveLevelsAgreeOnEverySharedEdge) {
       }
     }
   }
+}
+
+TEST(Filtering, GpuLevelsMatchTheCpuMirror) {
+  // The same levels.glsl source compiled as C++ (levels_mirror.hpp) predicts the GPU's levels.
+  Target t;
+  MeshData sphere = io::makeUvSphere(16, 8);
+  Mesh mesh = upload(sphere);
+  Camera cam = orbitCamera(35, 25, 3.2f, kSize, kSize);
+  std::vector<Light> lights = testLights(3);
+  Material material;
+  material.shininess = 128;
+  Config c;
+  c.mode = ShadingMode::Subdivision;
+  c.adaptive = true;
+  c.errorTarget = 1.5f;
+  c.cullBackFaces = false;
+  Renderer r = renderer(c, cam, lights, material);
+  t.target->bind();
+  auto captured = r.capture(mesh);
+  ASSERT_TRUE(captured) << captured.error();
+  // The frame block as the renderer fills it (src/shading/renderer.cpp, fillFrame).
+  namespace m = fdphong::mirror;
+  auto toGlm = [](const Mat4& a) {
+    glm::mat4 g;
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) g[col][row] = a(row, col);
+    return g;
+  };
+  glm::mat4 view = toGlm(cam.view), projection = toGlm(cam.projection);
+  glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(view)));
+  m::fdphongProjection = projection;
+  m::fdphongViewport = glm::vec4(0, 0, kSize, kSize);
+  m::fdphongDiffuse = glm::vec4(material.diffuse.x, material.diffuse.y, material.diffuse.z, 1);
+  m::fdphongSpecular = glm::vec4(material.specular.x, material.specular.y, material.specular.z, material.shininess);
+  m::fdphongCounts = glm::ivec4(int(lights.size()), c.level, 0, 64);
+  m::fdphongTessParams = glm::vec4(c.pixelsPerEdge, c.errorTarget, c.hTestThreshold, 0);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    glm::vec4 p = view * glm::vec4(lights[i].position.x, lights[i].position.y, lights[i].position.z, 1);
+    m::fdphongLights[i].position = glm::vec4(glm::vec3(p), 1);
+    m::fdphongLights[i].colour = glm::vec4(lights[i].colour.x, lights[i].colour.y, lights[i].colour.z, 1) * lights[i].intensity;
+    m::fdphongLights[i].attenuation = glm::vec4(lights[i].constantAttenuation, lights[i].linearAttenuation,
+                                                lights[i].quadraticAttenuation, 0);
+  }
+  std::map<std::array<int, 3>, std::array<float, 3>> gpu;
+  for (const auto& v : *captured) gpu[{v.corners[0], v.corners[1], v.corners[2]}] = {v.outerLevels[0], v.outerLevels[1], v.outerLevels[2]};
+  long edges = 0, exact = 0, offByMore = 0;
+  for (auto& [corners, outer] : gpu) {
+    glm::vec3 p[3], n[3];
+    glm::vec4 cl[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& q = sphere.positions[std::size_t(corners[std::size_t(k)])];
+      const Vec3& qn = sphere.normals[std::size_t(corners[std::size_t(k)])];
+      glm::vec4 eye = view * glm::vec4(q.x, q.y, q.z, 1);
+      p[k] = glm::vec3(eye);
+      n[k] = normalMatrix * glm::vec3(qn.x, qn.y, qn.z);
+      cl[k] = projection * eye;
+    }
+    const int a[3] = {1, 2, 0}, b[3] = {2, 0, 1};
+    for (int e = 0; e < 3; ++e) {
+      float cpu = m::adaptive::fdphongEdgeLevel(p[a[e]], p[b[e]], n[a[e]], n[b[e]], cl[a[e]], cl[b[e]]);
+      ++edges;
+      if (cpu == outer[std::size_t(e)]) ++exact;
+      else if (std::fabs(cpu - outer[std::size_t(e)]) > 1) ++offByMore;
+    }
+  }
+  std::printf("GPU vs CPU mirror: %ld of %ld edge levels identical, %ld off by more than one\n", exact, edges, offByMore);
+  EXPECT_EQ(edges, long(3 * sphere.triangleCount()));
+  EXPECT_GE(exact, edges * 97 / 100);  // float rounding of the inputs (normal matrix, acos) may tip a ceil()
+  EXPECT_EQ(offByMore, 0);
 }
 
 TEST(Filtering, AdaptiveErrorStaysUnderItsTargetWithoutCracks) {
