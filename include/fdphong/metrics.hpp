@@ -27,6 +27,9 @@ ImageComparison compareImages(const Image& reference, const Image& test);
 /// Pixels that are background in `test` while the reference's coverage, eroded by one pixel
 /// (8-neighbourhood), is covered there: holes between patches, not silhouette differences.
 long crackPixels(const Image& reference, const Image& test);
+/// As above with the reference's coverage eroded by `radius` pixels (square neighbourhood), for
+/// renders whose silhouette may legitimately move by up to radius - 1 pixels.
+long crackPixels(const Image& reference, const Image& test, int radius);
 
 /// Largest per-channel (RGBA) absolute difference over all pixels.
 int maxChannelDifference(const Image& a, const Image& b);

@@ -57,15 +57,17 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
   return result;
 }
 
-long crackPixels(const Image& reference, const Image& test) {
-  if (!sameSize(reference, test)) return 0;
+long crackPixels(const Image& reference, const Image& test) { return crackPixels(reference, test, 1); }
+
+long crackPixels(const Image& reference, const Image& test, int radius) {
+  if (!sameSize(reference, test) || radius < 0) return 0;
   long cracks = 0;
-  for (int y = 1; y + 1 < reference.height; ++y) {
-    for (int x = 1; x + 1 < reference.width; ++x) {
+  for (int y = radius; y + radius < reference.height; ++y) {
+    for (int x = radius; x + radius < reference.width; ++x) {
       if (covered(test, x, y)) continue;
       bool interior = true;
-      for (int dy = -1; dy <= 1 && interior; ++dy)
-        for (int dx = -1; dx <= 1 && interior; ++dx) interior = covered(reference, x + dx, y + dy);
+      for (int dy = -radius; dy <= radius && interior; ++dy)
+        for (int dx = -radius; dx <= radius && interior; ++dx) interior = covered(reference, x + dx, y + dy);
       if (interior) ++cracks;
     }
   }

@@ -1,0 +1,122 @@
+// Watertightness, after Khronos dEQP's common-edge test: a test build of the evaluation stage
+// moves every generated vertex whose position bits have odd parity FDPHONG_PARITY_OFFSET pixels
+// to the right. Two patches that disagree by a single bit on a shared vertex then open a visible
+// crack, which shows the background through a closed mesh (back faces are culled). With recovery:
+// 0 crack pixels at every level; without it (naive forward differences, the paper's Fig. 3
+// anomaly) the detector must find cracks.
+#include "gl_fixture.hpp"
+
+#include <fdphong/image_io.hpp>
+#include <fdphong/metrics.hpp>
+
+namespace fdphong::testing {
+namespace {
+
+constexpr int kSize = 200;
+constexpr int kOffset = 3;  // pixels; the crack test erodes the coverage by kOffset + 1
+
+struct Closed {
+  const char* name;
+  MeshData mesh;
+  float elevation;  // degrees; the torus is seen from high above so that the background through its
+                    // hole is a wide disc: a thin sliver of background behind a fold would move with
+                    // the parity offset itself and read as a crack.
+};
+
+std::vector<Closed> closedMeshes() {
+  return {{"icosphere", io::makeIcosphere(1), 20},     // welded
+          {"torus", io::makeTorus(16, 8), 70},         // unwelded seams (same positions, other indices)
+          {"uvsphere", io::makeUvSphere(12, 6), 20}};  // unwelded seam and poles
+}
+
+class Watertight : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto t = OffscreenTarget::create(context(), kSize, kSize);
+    ASSERT_TRUE(t);
+    target = std::make_unique<OffscreenTarget>(std::move(t).value());
+  }
+  Image draw(const Mesh& mesh, Config c, bool parity, float elevation) {
+    if (parity) c.extraDefines = {"FDPHONG_PARITY_OFFSET " + std::to_string(kOffset)};
+    auto r = Renderer::create(context(), c);
+    EXPECT_TRUE(r) << r.error();
+    r->setCamera(orbitCamera(30, elevation, 3.0f, kSize, kSize));
+    EXPECT_TRUE(r->setLights(testLights(2)));
+    target->clear({0, 0, 0});
+    Status s = r->draw(mesh);
+    EXPECT_TRUE(s) << s.error();
+    return target->read();
+  }
+  static Config uniform(int level, TessellationPattern pattern, bool recovery) {
+    Config c;
+    c.mode = ShadingMode::Subdivision;
+    c.level = level;
+    c.pattern = pattern;
+    c.recovery = recovery;
+    c.hTest = false;
+    return c;
+  }
+  std::unique_ptr<OffscreenTarget> target;
+};
+
+TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
+  for (auto& closed : closedMeshes()) {
+    auto mesh = Mesh::create(context(), closed.mesh);
+    ASSERT_TRUE(mesh);
+    Image coverage = draw(*mesh, uniform(1, TessellationPattern::Native, true), false, closed.elevation);
+    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice}) {
+      long total = 0;
+      for (int level = 1; level <= 64; ++level) {
+        Image image = draw(*mesh, uniform(level, pattern, true), true, closed.elevation);
+        long cracks = crackPixels(coverage, image, kOffset + 1);
+        total += cracks;
+        if (cracks) {
+          (void)writePng(outputDirectory() + "/crack-" + closed.name + "-" + patternName(pattern) + "-" +
+                             std::to_string(level) + ".png", image);
+          ADD_FAILURE() << closed.name << " " << patternName(pattern) << " level " << level << ": " << cracks
+                        << " crack pixels with recovery (picture in " << outputDirectory() << ")";
+        }
+      }
+      EXPECT_EQ(total, 0) << closed.name << " " << patternName(pattern);
+    }
+    // Adaptive levels: per-edge levels that differ from patch to patch.
+    for (float errorTarget : {0.5f, 2.0f, 8.0f}) {
+      Config c;
+      c.mode = ShadingMode::Subdivision;
+      c.adaptive = true;
+      c.errorTarget = errorTarget;
+      Image image = draw(*mesh, c, true, closed.elevation);
+      EXPECT_EQ(crackPixels(coverage, image, kOffset + 1), 0) << closed.name << " adaptive, target " << errorTarget;
+    }
+  }
+}
+
+TEST_F(Watertight, NaiveForwardDifferencesCrackAndTheDetectorSeesIt) {
+  for (auto& closed : closedMeshes()) {
+    auto mesh = Mesh::create(context(), closed.mesh);
+    ASSERT_TRUE(mesh);
+    Image coverage = draw(*mesh, uniform(1, TessellationPattern::Native, true), false, closed.elevation);
+    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice}) {
+      int cracked = 0;
+      std::string counts;
+      const int levels[] = {2, 3, 5, 8, 16, 33, 64};
+      for (int level : levels) {
+        Image image = draw(*mesh, uniform(level, pattern, false), true, closed.elevation);
+        long cracks = crackPixels(coverage, image, kOffset + 1);
+        counts += " L" + std::to_string(level) + ":" + std::to_string(cracks);
+        if (cracks > 0) ++cracked;
+        if (level == 8)
+          (void)writePng(outputDirectory() + "/naive-" + closed.name + "-" + patternName(pattern) + "-8.png", image);
+      }
+      std::printf("no recovery, %s %s: crack pixels%s\n", closed.name, patternName(pattern), counts.c_str());
+      // Without recovery neighbours compute shared vertices from different corners: at least most
+      // levels must show cracks (a level can be lucky when the bits happen to agree).
+      EXPECT_GE(cracked, 5) << closed.name << " " << patternName(pattern) << ":" << counts;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fdphong::testing
+
+int main(int argc, char** argv) { return fdphong::testing::runGlTests(argc, argv); }
