@@ -115,12 +115,12 @@ TEST_F(Shading, GoldenImagesOfEachMode) {
   // (SIMD width) or LLVM version rounds shader arithmetic differently by up to 2-3/255, and may
   // flip the coverage of pixels whose centres lie on an edge: at most 0.2% of pixels beyond 3/255.
   GoldenTolerance t{3, 0.002, 256};
-  EXPECT_TRUE(matchesGolden("sphere-phong", shade(mode(ShadingMode::Phong)), t));
-  EXPECT_TRUE(matchesGolden("sphere-gouraud", shade(mode(ShadingMode::Gouraud)), t));
-  EXPECT_TRUE(matchesGolden("sphere-subdiv-native-4", shade(mode(ShadingMode::Subdivision, 4)), t));
+  EXPECT_TRUE(matchesGolden("shading-sphere-phong", shade(mode(ShadingMode::Phong)), t));
+  EXPECT_TRUE(matchesGolden("shading-sphere-gouraud", shade(mode(ShadingMode::Gouraud)), t));
+  EXPECT_TRUE(matchesGolden("shading-sphere-subdiv-native-4", shade(mode(ShadingMode::Subdivision, 4)), t));
   Config lattice = mode(ShadingMode::Subdivision, 4);
   lattice.pattern = TessellationPattern::Lattice;
-  EXPECT_TRUE(matchesGolden("sphere-subdiv-lattice-4", shade(lattice), t));
+  EXPECT_TRUE(matchesGolden("shading-sphere-subdiv-lattice-4", shade(lattice), t));
 }
 
 TEST_F(Shading, BackFacingPatchesOfASphereAreCulledOncePerPatch) {
