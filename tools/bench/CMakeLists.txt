@@ -1,0 +1,35 @@
+# fdphong-bench: run time against error for every mode and peer (issue 9, docs/benchmarks.md).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# The CPU recursive peer draws with a program of its own; libepoxy is its loader on fdphong's
+# context (never plain libGL symbols: see docs/field-notes on mixing libraries).
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+
+# shaders/include/lighting.glsl compiled as C++ (cpu_lighting.cpp): GLSL's `out T name` parameters
+# become `T& name`; everything else is the very text the GPU compiles. Regenerated when it changes.
+set(_glsl ${PROJECT_SOURCE_DIR}/shaders/include)
+set(_mirror ${CMAKE_CURRENT_BINARY_DIR}/glsl_mirror)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_glsl}/lighting.glsl ${_glsl}/frame.glsl)
+file(READ ${_glsl}/lighting.glsl _lighting)
+string(REGEX REPLACE "([(,] *)out ([A-Za-z0-9_]+) " "\\1\\2& " _lighting "${_lighting}")
+file(WRITE ${_mirror}/lighting.glsl.tmp "${_lighting}")
+configure_file(${_mirror}/lighting.glsl.tmp ${_mirror}/lighting.glsl COPYONLY)
+configure_file(${_glsl}/frame.glsl ${_mirror}/frame.glsl COPYONLY)
+
+# The commit the binary was built from (the bench also asks git at run time).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
+                OUTPUT_VARIABLE _commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git)
+if(NOT _git EQUAL 0)
+  set(_commit unknown)
+endif()
+
+add_executable(fdphong-bench main.cpp sweep.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)
+target_include_directories(fdphong-bench PRIVATE ${_mirror})
+target_compile_definitions(fdphong-bench PRIVATE
+  FDPHONG_BENCH_BUILD_COMMIT="${_commit}" FDPHONG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fdphong-bench PRIVATE fdphong_toolkit fdphong_headless fdphong_reference CLI11::CLI11
+                      nlohmann_json::nlohmann_json glm::glm PkgConfig::EPOXY)
+fdphong_warnings(fdphong-bench)
+install(TARGETS fdphong-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

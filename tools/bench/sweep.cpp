@@ -1,0 +1,196 @@
+#include "sweep.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+
+namespace fdphong::bench {
+namespace {
+
+const std::vector<int> kLevels = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32};
+const std::vector<float> kErrorTargets = {0.5f, 1, 2, 4, 8, 16};
+constexpr double kMaxSingleDraw = 2e6;  // generated triangles one draw may take in an ablation
+
+bool wanted(const std::vector<std::string>& filter, const std::string& name) {
+  return filter.empty() || std::find(filter.begin(), filter.end(), name) != filter.end();
+}
+
+Method libraryMethod(const std::string& family, ShadingMode mode) {
+  Method m;
+  m.family = family;
+  m.config.mode = mode;
+  return m;
+}
+
+Method uniform(int level, TessellationPattern pattern, std::size_t patches) {
+  Method m = libraryMethod("uniform", ShadingMode::Subdivision);
+  m.config.level = level;
+  m.config.pattern = pattern;
+  m.estimatedTriangles =
+      double(patches) * (pattern == TessellationPattern::Lattice ? latticeTriangles(level) : nativeTriangles(level));
+  return m;
+}
+
+Method adaptive(float target) {
+  Method m = libraryMethod("adaptive", ShadingMode::Subdivision);
+  m.config.adaptive = true;
+  m.config.errorTarget = target;
+  return m;
+}
+
+Method conventional(int level, std::size_t patches) {
+  Method m = uniform(level, TessellationPattern::Native, patches);
+  m.family = "conventional";
+  m.config.conventional = true;
+  return m;
+}
+
+Method cpuRecursive(int level, std::size_t patches) {
+  Method m;
+  m.peer = Peer::CpuRecursive;
+  m.family = "cpu-recursive";
+  m.config.mode = ShadingMode::Subdivision;
+  m.config.level = level;
+  m.estimatedTriangles = double(patches) * level * level;
+  return m;
+}
+
+// Each scheme of the paper switched off alone, around `on` (uniform or adaptive, all schemes on).
+std::vector<Method> ablations(const Method& on) {
+  std::vector<Method> out;
+  for (const char* scheme : {"dual_space", "culling", "htest", "recovery", "batching"}) {
+    Method m = on;
+    m.family = "ablation";
+    m.ablation = scheme;
+    std::string s = scheme;
+    if (s == "dual_space") m.config.dualSpace = false;
+    if (s == "culling") m.config.cullBackFaces = m.config.clip = false;
+    if (s == "htest") m.config.hTest = false;
+    if (s == "recovery") m.config.recovery = false;
+    if (s == "batching") {
+      m.config.batchTriangleBudget = INT_MAX;  // one draw call per mesh
+      m.singleDrawOf = on.label();
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+double nativeTriangles(int level) {
+  double l2 = double(level) * level;
+  return level % 2 == 0 ? 1.5 * l2 : (3 * l2 - 1) / 2;
+}
+double latticeTriangles(int level) { return 2.0 * level * level; }
+
+int Method::level() const {
+  if (peer == Peer::CpuRecursive) return config.level;
+  if (config.mode != ShadingMode::Subdivision) return 0;
+  return config.adaptive ? -1 : config.level;
+}
+
+std::string Method::pattern() const {
+  if (peer == Peer::CpuRecursive) return "recursive";
+  if (config.mode != ShadingMode::Subdivision) return "none";
+  return patternName(config.pattern);
+}
+
+std::string Method::label() const {
+  if (family == "phong" || family == "gouraud") return family;
+  char target[32];
+  std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
+  std::string where = config.adaptive ? std::string("e") + target : "L" + std::to_string(config.level);
+  if (family == "uniform") return "uniform " + pattern() + " " + where;
+  if (family == "ablation" && config.adaptive) return "ablation " + ablation + " adaptive " + where;
+  if (family == "ablation") return "ablation " + ablation + " " + where;
+  return family + " " + where;  // adaptive eT, conventional LN, cpu-recursive LN
+}
+
+std::string View::id(const std::vector<SceneSpec>& scenes) const {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", double(shininess));
+  return scenes[std::size_t(scene)].label + "-" + std::to_string(width) + "x" + std::to_string(height) + "-l" +
+         std::to_string(lights) + "-s" + s;
+}
+
+std::vector<SceneSpec> planScenes(const PlanOptions& options) {
+  if (options.quick) return {{"sphere", "builtin:sphere"}};
+  std::vector<SceneSpec> all = {{"sphere", "builtin:sphere"},
+                                {"spheres", "builtin:spheres"},
+                                {"engine", options.enginePath},
+                                {"dense", "builtin:dense"}};
+  std::vector<SceneSpec> out;
+  for (auto& s : all)
+    if (wanted(options.scenes, s.label)) out.push_back(s);
+  return out;
+}
+
+Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTriangles) {
+  Plan plan;
+  plan.scenes = planScenes(options);
+  auto patches = [&](int scene) { return baseTriangles[std::size_t(scene)]; };
+
+  if (options.quick) {
+    // A small sweep for ./scripts/test: every family once, small frame.
+    View base{"base", 0, 640, 360, 8, 64};
+    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+    for (int l : {1, 2, 4, 8}) m.push_back(uniform(l, TessellationPattern::Native, patches(0)));
+    m.push_back(uniform(4, TessellationPattern::Lattice, patches(0)));
+    for (float t : {1.0f, 4.0f}) m.push_back(adaptive(t));
+    m.push_back(conventional(4, patches(0)));
+    for (Method& a : ablations(uniform(4, TessellationPattern::Native, patches(0)))) m.push_back(a);
+    for (int l : {2, 4}) m.push_back(cpuRecursive(l, patches(0)));
+    plan.views.push_back(base);
+    plan.methods.push_back(m);
+    View oneLight{"lights", 0, 640, 360, 1, 64};
+    plan.views.push_back(oneLight);
+    plan.methods.push_back({libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
+                            uniform(4, TessellationPattern::Native, patches(0)), adaptive(2)});
+    return plan;
+  }
+
+  // Base view of every scene: every family.
+  for (int s = 0; s < int(plan.scenes.size()); ++s) {
+    if (!wanted(options.axes, "scene")) break;
+    View v{"scene", s, 1920, 1080, 8, 64};
+    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches(s)));
+    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Lattice, patches(s)));
+    for (float t : kErrorTargets) m.push_back(adaptive(t));
+    for (int l : kLevels) m.push_back(conventional(l, patches(s)));
+    // Ablation around uniform level 8 (or the largest level whose single draw stays under the
+    // cap on the dense scenes) and around adaptive at the default target.
+    int ablationLevel = 8;
+    while (ablationLevel > 1 && double(patches(s)) * nativeTriangles(ablationLevel) > kMaxSingleDraw) ablationLevel /= 2;
+    for (Method& a : ablations(uniform(ablationLevel, TessellationPattern::Native, patches(s)))) m.push_back(a);
+    for (Method& a : ablations(adaptive(2))) m.push_back(a);
+    for (int l : kLevels) m.push_back(cpuRecursive(l, patches(s)));
+    plan.views.push_back(v);
+    plan.methods.push_back(m);
+  }
+
+  // One axis at a time around the base, on the multi-object scene.
+  int axisScene = 0;
+  for (int s = 0; s < int(plan.scenes.size()); ++s)
+    if (plan.scenes[std::size_t(s)].label == "spheres") axisScene = s;
+  std::vector<View> axisViews;
+  if (wanted(options.axes, "size"))
+    for (auto [w, h] : {std::pair{1280, 720}, std::pair{3840, 2160}}) axisViews.push_back({"size", axisScene, w, h, 8, 64});
+  if (wanted(options.axes, "lights"))
+    for (int n : {1, 4, 16}) axisViews.push_back({"lights", axisScene, 1920, 1080, n, 64});
+  if (wanted(options.axes, "shininess"))
+    for (float sh : {16.0f, 256.0f}) axisViews.push_back({"shininess", axisScene, 1920, 1080, 8, sh});
+  for (const View& v : axisViews) {
+    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches(v.scene)));
+    for (float t : kErrorTargets) m.push_back(adaptive(t));
+    for (int l : {2, 4, 8, 16}) m.push_back(conventional(l, patches(v.scene)));
+    for (int l : {2, 4, 8}) m.push_back(cpuRecursive(l, patches(v.scene)));
+    plan.views.push_back(v);
+    plan.methods.push_back(m);
+  }
+  return plan;
+}
+
+}  // namespace fdphong::bench

@@ -1,0 +1,69 @@
+// What fdphong-bench runs: views (scene, size, lights, shininess), one axis varied at a time
+// around the base (1920x1080, 8 lights, shininess 64), and per view the methods (modes, peers,
+// levels, adaptive targets, ablations). docs/benchmarks.md describes the sweep.
+#pragma once
+
+#include <fdphong/renderer.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fdphong::bench {
+
+struct SceneSpec {
+  std::string label;   ///< short name in the tables: sphere, spheres, engine, dense
+  std::string source;  ///< for io::loadScene: builtin:NAME or a file
+};
+
+struct View {
+  std::string axis;    ///< which axis this view varies: scene (the base of each scene), size, lights, shininess
+  int scene = 0;       ///< index into Plan::scenes
+  int width = 1920, height = 1080;
+  int lights = 8;
+  float shininess = 64;
+  std::string id(const std::vector<SceneSpec>& scenes) const;  ///< e.g. sphere-1920x1080-l8-s64
+};
+
+enum class Peer { Library, CpuRecursive };
+
+struct Method {
+  Peer peer = Peer::Library;
+  std::string family;      ///< phong, gouraud, uniform, adaptive, conventional, ablation, cpu-recursive
+  Config config;           ///< the library's configuration (CpuRecursive: only `level` matters)
+  std::string ablation = "none";  ///< ablation: the scheme switched off (dual_space, culling, htest, recovery, batching)
+  /// Estimated generated triangles before any filtering (for the skip caps); <= 0 unknown.
+  double estimatedTriangles = 0;
+  /// batching off: the label of the run with batching on whose measured triangles this draw gets
+  /// in one call (the skip cap for one huge draw applies to them).
+  std::string singleDrawOf;
+
+  int level() const;                 ///< 0 phong/gouraud, -1 adaptive, else the uniform level
+  std::string pattern() const;       ///< native, lattice or none
+  std::string label() const;         ///< unique within a view, e.g. "uniform native L8", "ablation htest L8"
+};
+
+struct PlanOptions {
+  bool quick = false;
+  std::string enginePath = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  std::vector<std::string> scenes;  ///< restrict to these labels (empty: all)
+  std::vector<std::string> axes;    ///< restrict to these axes (empty: all)
+};
+
+struct Plan {
+  std::vector<SceneSpec> scenes;
+  std::vector<View> views;
+  std::vector<std::vector<Method>> methods;  ///< per view; the first is always per-pixel Phong
+};
+
+/// `baseTriangles[i]`: triangles of scene i (for the estimates).
+Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTriangles);
+/// The scenes a plan with these options uses (load them, then call makePlan with their sizes).
+std::vector<SceneSpec> planScenes(const PlanOptions& options);
+
+/// Triangles GL's triangle domain makes at uniform level L (docs/field-notes: 3L^2/2 even,
+/// (3L^2-1)/2 odd) and the lattice pattern's 2L^2 (half degenerate).
+double nativeTriangles(int level);
+double latticeTriangles(int level);
+
+}  // namespace fdphong::bench
