@@ -55,6 +55,7 @@ struct Renderer::Impl {
   Camera camera;
   Stats stats;
   std::map<std::string, gl::Program> programs;
+  std::map<std::string, std::string> failedPrograms;  // key -> error: not recompiled on every draw
   gl::Buffer frameBuffer;
   gl::Buffer counterBuffer;
   gl::Query primitivesQuery, invocationsQuery, timeQuery;
@@ -131,9 +132,11 @@ struct Renderer::Impl {
     std::string key = keyOf(d);
     auto found = programs.find(key);
     if (found != programs.end()) return found->second.id();
+    if (auto failed = failedPrograms.find(key); failed != failedPrograms.end()) return Error{failed->second};
     Result<gl::Program> built = gl::buildProgram(*context, sources, d);
     if (!built) {
-      context->log(LogLevel::Error, built.error());
+      context->log(LogLevel::Error, built.error());  // once: later draws return the same error quietly
+      failedPrograms.emplace(key, built.error());
       return Error{built.error()};
     }
     const gl::Functions& g = gl();
@@ -237,6 +240,7 @@ Status Renderer::setConfig(const Config& config) {
   if (newSources) {
     impl_->sources = gl::ShaderSources(config.shaderDirectory);
     impl_->programs.clear();
+    impl_->failedPrograms.clear();
   }
   impl_->lastTrianglesPerPatch = 0;
   Result<GLuint> program = impl_->program();
@@ -248,6 +252,7 @@ const Config& Renderer::config() const { return impl_->config; }
 
 Status Renderer::reloadShaders() {
   impl_->programs.clear();
+  impl_->failedPrograms.clear();
   Result<GLuint> program = impl_->program();
   if (!program) return Error{program.error()};
   return Status::success();

@@ -19,7 +19,14 @@ function(fdphong_add_gl_test name)
   endif()
   foreach(backend IN LISTS backends)
     add_test(NAME ${name}.${backend} COMMAND ${name} --backend=${backend})
+    set(environment "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/${name}.${backend}")
+    if("golden" IN_LIST ARG_LABELS)
+      # Goldens are llvmpipe images: pin Mesa's software rasteriser (and Mesa's EGL vendor under
+      # glvnd) so a machine with a GPU driver reproduces them too.
+      list(APPEND environment "LIBGL_ALWAYS_SOFTWARE=1" "GALLIUM_DRIVER=llvmpipe"
+           "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json")
+    endif()
     set_tests_properties(${name}.${backend} PROPERTIES LABELS "gl;${backend};${ARG_LABELS}"
-      ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/${name}.${backend}")
+      ENVIRONMENT "${environment}")
   endforeach()
 endfunction()
