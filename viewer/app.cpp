@@ -295,19 +295,7 @@ Status App::drawObjects(Renderer& renderer, Stats* total) {
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(g.meshes[i], g.transforms[i]); !s) return s;
     if (!total) continue;
-    const Stats& s = renderer.stats();
-    sum.patches += s.patches;
-    sum.patchesCulledBackFace += s.patchesCulledBackFace;
-    sum.patchesCulledFrustum += s.patchesCulledFrustum;
-    sum.patchesWhole += s.patchesWhole;
-    sum.patchesSubdivided += s.patchesSubdivided;
-    sum.primitivesGenerated += s.primitivesGenerated;
-    sum.evaluationInvocations += s.evaluationInvocations;
-    sum.drawCalls += s.drawCalls;
-    sum.patchCountsMeasured = s.patchCountsMeasured;
-    sum.invocationsMeasured = s.invocationsMeasured;
-    if (s.gpuMilliseconds >= 0 && sum.gpuMilliseconds >= 0) sum.gpuMilliseconds += s.gpuMilliseconds;
-    else sum.gpuMilliseconds = -1;
+    sum += renderer.stats();
   }
   if (total) *total = sum;
   return Status::success();

@@ -127,6 +127,10 @@ struct Stats {
   bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
   bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query
   double gpuMilliseconds = -1;               ///< GL_TIME_ELAPSED; -1 when not measured
+
+  /// Adds another draw's counters (a frame of several objects): counts add up, GPU times add
+  /// while both are measured, the "measured" flags are those of the last draw.
+  Stats& operator+=(const Stats& other);
 };
 
 class Renderer {

@@ -46,6 +46,21 @@ Status Config::validate(const ContextInfo& info) const {
   return Status::success();
 }
 
+Stats& Stats::operator+=(const Stats& s) {
+  patches += s.patches;
+  patchesCulledBackFace += s.patchesCulledBackFace;
+  patchesCulledFrustum += s.patchesCulledFrustum;
+  patchesWhole += s.patchesWhole;
+  patchesSubdivided += s.patchesSubdivided;
+  primitivesGenerated += s.primitivesGenerated;
+  evaluationInvocations += s.evaluationInvocations;
+  drawCalls += s.drawCalls;
+  patchCountsMeasured = s.patchCountsMeasured;
+  invocationsMeasured = s.invocationsMeasured;
+  gpuMilliseconds = s.gpuMilliseconds >= 0 && gpuMilliseconds >= 0 ? gpuMilliseconds + s.gpuMilliseconds : -1;
+  return *this;
+}
+
 struct Renderer::Impl {
   const Context::Impl* context = nullptr;
   Config config;

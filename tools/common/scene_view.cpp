@@ -79,19 +79,7 @@ Status drawScene(Renderer& renderer, const GpuScene& scene, Stats& total, float 
     if (shininessOverride > 0) m.shininess = shininessOverride;
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(scene.meshes[i], scene.transforms[i]); !s) return s;
-    const Stats& s = renderer.stats();
-    total.patches += s.patches;
-    total.patchesCulledBackFace += s.patchesCulledBackFace;
-    total.patchesCulledFrustum += s.patchesCulledFrustum;
-    total.patchesWhole += s.patchesWhole;
-    total.patchesSubdivided += s.patchesSubdivided;
-    total.primitivesGenerated += s.primitivesGenerated;
-    total.evaluationInvocations += s.evaluationInvocations;
-    total.drawCalls += s.drawCalls;
-    total.patchCountsMeasured = s.patchCountsMeasured;
-    total.invocationsMeasured = s.invocationsMeasured;
-    if (s.gpuMilliseconds >= 0 && total.gpuMilliseconds >= 0) total.gpuMilliseconds += s.gpuMilliseconds;
-    else total.gpuMilliseconds = -1;
+    total += renderer.stats();
   }
   return Status::success();
 }
