@@ -81,14 +81,13 @@ std::optional<int> parseOptions(int argc, char** argv, Options& o) {
     app.exit(e);
     return 2;
   }
-  if (mode == "phong") o.mode = ShadingMode::Phong;
-  else if (mode == "gouraud") o.mode = ShadingMode::Gouraud;
-  else if (mode == "subdiv") o.mode = ShadingMode::Subdivision;
-  else return usage("--mode " + mode + ": expected phong, gouraud or subdiv");
+  Result<ShadingMode> parsedMode = parseMode(mode);
+  if (!parsedMode) return usage("--" + parsedMode.error());
+  o.mode = *parsedMode;
   if (o.level < 1 || o.level > 64) return usage("--level " + std::to_string(o.level) + " is out of range (1..64)");
-  if (pattern == "native") o.pattern = TessellationPattern::Native;
-  else if (pattern == "lattice") o.pattern = TessellationPattern::Lattice;
-  else return usage("--pattern " + pattern + ": expected native or lattice");
+  Result<TessellationPattern> parsedPattern = parsePattern(pattern);
+  if (!parsedPattern) return usage("--" + parsedPattern.error());
+  o.pattern = *parsedPattern;
   if (view == "shaded") o.view = View::Shaded;
   else if (view == "split") o.view = View::Split;
   else if (view == "heatmap") o.view = View::Heatmap;

@@ -193,5 +193,8 @@ class Renderer {
 
 const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv"
 const char* patternName(TessellationPattern p);  ///< "native", "lattice"
+/// The inverses of modeName and patternName; the error names the value and the choices.
+Result<ShadingMode> parseMode(const std::string& name);
+Result<TessellationPattern> parsePattern(const std::string& name);
 
 }  // namespace fdphong

@@ -26,6 +26,18 @@ const char* modeName(ShadingMode mode) {
 
 const char* patternName(TessellationPattern p) { return p == TessellationPattern::Native ? "native" : "lattice"; }
 
+Result<ShadingMode> parseMode(const std::string& name) {
+  for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision})
+    if (name == modeName(m)) return m;
+  return Error{"mode \"" + name + "\": expected phong, gouraud or subdiv"};
+}
+
+Result<TessellationPattern> parsePattern(const std::string& name) {
+  for (TessellationPattern p : {TessellationPattern::Native, TessellationPattern::Lattice})
+    if (name == patternName(p)) return p;
+  return Error{"pattern \"" + name + "\": expected native or lattice"};
+}
+
 Status Config::validate(const ContextInfo& info) const {
   int maxTess = info.maxTessGenLevel > 0 ? info.maxTessGenLevel : 64;
   if (level < 1 || level > maxTess)

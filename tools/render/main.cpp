@@ -98,12 +98,12 @@ int main(int argc, char** argv) {
   }
 
   Config config;
-  if (mode == "phong") config.mode = ShadingMode::Phong;
-  else if (mode == "gouraud") config.mode = ShadingMode::Gouraud;
-  else if (mode == "subdiv") config.mode = ShadingMode::Subdivision;
-  else return usage("--mode " + mode + ": expected phong, gouraud or subdiv");
+  Result<ShadingMode> parsedMode = parseMode(mode);
+  if (!parsedMode) return usage("--" + parsedMode.error());
+  config.mode = *parsedMode;
+  Result<TessellationPattern> parsedPattern = parsePattern(pattern);
+  if (!parsedPattern) return usage("--" + parsedPattern.error());
   if (level < 1 || level > 64) return usage("--level " + std::to_string(level) + " is out of range (1..64)");
-  if (pattern != "native" && pattern != "lattice") return usage("--pattern " + pattern + ": expected native or lattice");
   if (lights < 0 || lights > kMaxLights) return usage("--lights " + std::to_string(lights) + " is out of range (0..16)");
   if (app.count("--shininess") && !(shininess >= 1 && shininess <= 1024))
     return usage("--shininess " + std::to_string(shininess) + " is out of range (1..1024)");
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   if (!(errorTarget > 0 && errorTarget <= 255)) return usage("--error-target " + std::to_string(errorTarget) + " is out of range (0..255]");
   if (!(pixelsPerEdge >= 0.5f && pixelsPerEdge <= 4096)) return usage("--pixels-per-edge is out of range (0.5..4096)");
   if (maxLevel < 1 || maxLevel > 64) return usage("--max-level " + std::to_string(maxLevel) + " is out of range (1..64)");
-  if (adaptive && pattern == "lattice") return usage("--adaptive needs --pattern native (the lattice takes one level for all edges)");
+  if (adaptive && *parsedPattern == TessellationPattern::Lattice) return usage("--adaptive needs --pattern native (the lattice takes one level for all edges)");
   if (!compareTo.empty() && compareTo != "phong") return usage("--compare-to " + compareTo + ": only phong is supported");
   std::vector<int> wh;
   std::string sizeText = size;
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   for (float v : cam)
     if (!std::isfinite(v)) return usage("--camera " + camera + ": values must be finite");
   config.level = level;
-  config.pattern = pattern == "lattice" ? TessellationPattern::Lattice : TessellationPattern::Native;
+  config.pattern = *parsedPattern;
   config.cullBackFaces = !noCull;
   config.clip = !noClip;
   config.recovery = !noRecovery;
