@@ -87,7 +87,8 @@ struct Config {
   bool cullBackFaces = true;   ///< pre-culling (ignored for two-sided materials)
   bool clip = true;            ///< pre-clipping: drop patches outside one clip plane
   bool hTest = true;           ///< H-test: a patch no light can give a specular term above
-                               ///< hTestThreshold is drawn whole (level 1, plain Gouraud)
+                               ///< hTestThreshold is drawn whole (level 1, plain Gouraud). Native
+                               ///< pattern only: the lattice needs one level everywhere
   float hTestThreshold = 1.0f / 255.0f;  ///< specular term (0..1) below which a highlight is invisible
   bool adaptive = false;       ///< per-edge levels from screen size and specular need, not `level`
   float errorTarget = 2.0f;    ///< adaptive: tolerated colour error, in 1/255 units

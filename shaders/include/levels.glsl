@@ -218,8 +218,3 @@ bool fdphongHTest(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
   return false;
 }
 
-// Inner level: the largest edge level, or 1 when the triangle provably has no highlight.
-float fdphongInnerLevel(vec3 outer, bool highlight) {
-  float l = max(outer.x, max(outer.y, outer.z));
-  return highlight ? l : 1.0;
-}

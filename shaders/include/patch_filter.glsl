@@ -59,16 +59,16 @@ FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, 
     // both patches sharing an edge agree and no T-junction appears.
     d.outer = vec3(fdphongEdgeLevel(p1, p2, n1, n2, c1, c2), fdphongEdgeLevel(p2, p0, n2, n0, c2, c0),
                    fdphongEdgeLevel(p0, p1, n0, n1, c0, c1));
-    bool highlight = true;
-#if defined(FDPHONG_HTEST)
-    highlight = fdphongHTest(p0, p1, p2, n0, n1, n2);
-#endif
-    d.inner = fdphongInnerLevel(d.outer, highlight);
 #ifdef FDPHONG_ADAPTIVE
+    // The triangle's own need already gates its specular term by the H-test bound.
     d.inner = max(max(d.outer.x, max(d.outer.y, d.outer.z)), fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));
 #elif defined(FDPHONG_HTEST)
-    // Uniform level with a highlight inside but not on any edge: the interior still needs it.
-    if (highlight) d.inner = max(d.inner, float(min(fdphongCounts.y, fdphongCounts.w)));
+    // Uniform level: the interior is subdivided when the triangle can hold a highlight, even one
+    // that touches none of its edges.
+    d.inner = fdphongHTest(p0, p1, p2, n0, n1, n2) ? float(min(fdphongCounts.y, fdphongCounts.w))
+                                                    : max(d.outer.x, max(d.outer.y, d.outer.z));
+#else
+    d.inner = max(d.outer.x, max(d.outer.y, d.outer.z));
 #endif
     if (d.outer == vec3(1.0) && d.inner <= 1.0) d.kind = FDPHONG_PATCH_WHOLE;
   }

@@ -134,7 +134,9 @@ struct Renderer::Impl {
         if (config.dualSpace) d.defines.push_back("FDPHONG_DUAL_SPACE");
         if (config.cullBackFaces && !material.twoSided) d.defines.push_back("FDPHONG_CULL");
         if (config.clip) d.defines.push_back("FDPHONG_CLIP");
-        if (config.hTest) d.defines.push_back("FDPHONG_HTEST");
+        // The lattice takes one level for every edge of every patch: an H-test that left some
+        // patches (or edges) at level 1 would open T-junctions against their neighbours.
+        if (config.hTest && config.pattern == TessellationPattern::Native) d.defines.push_back("FDPHONG_HTEST");
         if (config.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
         if (statsCounters()) {
           d.defines.push_back("FDPHONG_STATS");
@@ -263,13 +265,19 @@ Result<Renderer> Renderer::create(const Context& context, const Config& config) 
 Status Renderer::setConfig(const Config& config) {
   if (Status valid = config.validate(impl_->context->info); !valid) return valid;
   bool newSources = config.shaderDirectory != impl_->config.shaderDirectory;
+  const Config& o = impl_->config;
+  // The measured triangles per patch (batch sizing) stays valid unless the levels can change.
+  bool sameLevels = o.mode == config.mode && o.level == config.level && o.adaptive == config.adaptive &&
+                    o.pattern == config.pattern && o.hTest == config.hTest && o.errorTarget == config.errorTarget &&
+                    o.pixelsPerEdge == config.pixelsPerEdge && o.maxLevel == config.maxLevel &&
+                    o.conventional == config.conventional;
+  if (!sameLevels) impl_->lastTrianglesPerPatch = 0;
   impl_->config = config;
   if (newSources) {
     impl_->sources = gl::ShaderSources(config.shaderDirectory);
     impl_->programs.clear();
     impl_->failedPrograms.clear();
   }
-  impl_->lastTrianglesPerPatch = 0;
   Result<GLuint> program = impl_->program();
   if (!program) return Error{program.error()};
   return Status::success();

@@ -79,6 +79,16 @@ TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
       }
       EXPECT_EQ(total, 0) << closed.name << " " << patternName(pattern);
     }
+    // The default filters (H-test on): per-edge levels 1 or L on the native pattern; the lattice
+    // must ignore the H-test, since it cannot take different levels per edge.
+    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice})
+      for (int level : {2, 5, 8, 16, 33}) {
+        Config c = uniform(level, pattern, true);
+        c.hTest = true;
+        Image image = draw(*mesh, c, true, closed.elevation);
+        EXPECT_EQ(crackPixels(coverage, image, kOffset + 1), 0)
+            << closed.name << " " << patternName(pattern) << " level " << level << " with the H-test";
+      }
     // Adaptive levels: per-edge levels that differ from patch to patch.
     for (float errorTarget : {0.5f, 2.0f, 8.0f}) {
       Config c;
