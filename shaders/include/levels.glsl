@@ -35,7 +35,8 @@ FdphongCone fdphongCone2(vec3 a, vec3 b) {
   float ls = length(s);
   if (!(ls > 1e-6)) { c.axis = a; c.radius = 4.0; return c; }
   c.axis = s / ls;
-  c.radius = max(acos(clamp(dot(c.axis, a), -1.0, 1.0)), acos(clamp(dot(c.axis, b), -1.0, 1.0))) + FDPHONG_CONE_SLACK;
+  // Two unit vectors: the bisector is exactly half their angle from each (one acos, not two).
+  c.radius = 0.5 * acos(clamp(dot(a, b), -1.0, 1.0)) + FDPHONG_CONE_SLACK;
   return c;
 }
 
