@@ -136,7 +136,10 @@ struct Renderer::Impl {
         if (config.clip) d.defines.push_back("FDPHONG_CLIP");
         // The lattice takes one level for every edge of every patch: an H-test that left some
         // patches (or edges) at level 1 would open T-junctions against their neighbours.
-        if (config.hTest && config.pattern == TessellationPattern::Native) d.defines.push_back("FDPHONG_HTEST");
+        // At uniform level 1 every edge is at level 1 anyway: the H-test could change nothing and
+        // would only cost its light loops (measured 2.2-2.6 us per patch on llvmpipe).
+        if (config.hTest && config.pattern == TessellationPattern::Native && (config.adaptive || config.level > 1))
+          d.defines.push_back("FDPHONG_HTEST");
         if (config.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
         if (statsCounters()) {
           d.defines.push_back("FDPHONG_STATS");
