@@ -166,7 +166,9 @@ class Renderer {
   Status drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize = 4,
                          const Mat4& model = Mat4::identity());
 
-  /// Counters of the last draw (complete after it; reading them waits for the GPU).
+  /// Counters of the last draw. The query results are read here (or before the next draw), so
+  /// this call waits for the GPU to finish that draw; a host that never calls it never waits.
+  /// Needs the GL context current, like every other call.
   const Stats& stats() const;
 
   /// One generated vertex as the evaluation stage emitted it (transform feedback).

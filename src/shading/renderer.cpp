@@ -241,6 +241,55 @@ struct Renderer::Impl {
 
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model);
   gl::Buffer captureBuffer;
+
+  struct Pending {
+    bool queries = false, invocations = false, counters = false;
+  } pending;
+
+  // Reads the last draw's query results and patch counters into `stats`. With wait false (before
+  // the next draw) results the GPU has not produced yet are dropped instead of waited for.
+  void resolve(bool wait = true) {
+    if (!pending.queries && !pending.invocations && !pending.counters) return;
+    const gl::Functions& g = gl();
+    if (!wait && pending.queries) {
+      GLuint64 available = 0;
+      g.GetQueryObjectui64v(primitivesQuery.id(), GL_QUERY_RESULT_AVAILABLE, &available);
+      if (!available) {
+        pending = Pending{};
+        return;
+      }
+    }
+    if (pending.queries) {
+      GLuint64 value = 0;
+      g.GetQueryObjectui64v(primitivesQuery.id(), GL_QUERY_RESULT, &value);
+      stats.primitivesGenerated = value;
+      g.GetQueryObjectui64v(timeQuery.id(), GL_QUERY_RESULT, &value);
+      stats.gpuMilliseconds = double(value) * 1e-6;
+      if (stats.patches > 0 && config.mode == ShadingMode::Subdivision)
+        lastTrianglesPerPatch = double(stats.primitivesGenerated) / double(stats.patches);
+    }
+    if (pending.invocations) {
+      GLuint64 value = 0;
+      g.GetQueryObjectui64v(invocationsQuery.id(), GL_QUERY_RESULT, &value);
+      stats.evaluationInvocations = value;
+      stats.invocationsMeasured = true;
+    }
+    if (pending.counters) {
+      GLint previous = 0;
+      g.GetIntegerv(GL_ATOMIC_COUNTER_BUFFER_BINDING, &previous);
+      g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, counterBuffer.id());
+      GLuint values[4] = {};
+      if (g.MemoryBarrier) g.MemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
+      g.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof values, values);
+      g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, GLuint(previous));
+      stats.patchesCulledBackFace = values[0];
+      stats.patchesCulledFrustum = values[1];
+      stats.patchesWhole = values[2];
+      stats.patchesSubdivided = values[3];
+      stats.patchCountsMeasured = true;
+    }
+    pending = Pending{};
+  }
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -295,7 +344,10 @@ Status Renderer::reloadShaders() {
   if (!program) return Error{program.error()};
   return Status::success();
 }
-const Stats& Renderer::stats() const { return impl_->stats; }
+const Stats& Renderer::stats() const {
+  impl_->resolve();
+  return impl_->stats;
+}
 
 Status Renderer::setLights(const std::vector<Light>& lights) {
   if (lights.size() > std::size_t(kMaxLights))
@@ -343,6 +395,7 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
 
 Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model) {
   const gl::Functions& g = gl();
+  resolve(false);  // the previous draw's results if they are in, before its queries are reused
   stats = Stats{};
   if (indexCount == 0) return Status::success();
   Result<GLuint> prog = program();
@@ -415,33 +468,14 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   if (queries) {
     g.EndQuery(GL_TIME_ELAPSED);
     g.EndQuery(GL_PRIMITIVES_GENERATED);
-    GLuint64 value = 0;
-    g.GetQueryObjectui64v(primitivesQuery.id(), GL_QUERY_RESULT, &value);
-    stats.primitivesGenerated = value;
-    g.GetQueryObjectui64v(timeQuery.id(), GL_QUERY_RESULT, &value);
-    stats.gpuMilliseconds = double(value) * 1e-6;
   }
-  if (invocations) {
-    GLuint64 value = 0;
-    g.GetQueryObjectui64v(invocationsQuery.id(), GL_QUERY_RESULT, &value);
-    stats.evaluationInvocations = value;
-    stats.invocationsMeasured = true;
-  }
-  if (counters) {
-    GLuint values[4] = {};
-    if (g.MemoryBarrier) g.MemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
-    g.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof values, values);
-    stats.patchesCulledBackFace = values[0];
-    stats.patchesCulledFrustum = values[1];
-    stats.patchesWhole = values[2];
-    stats.patchesSubdivided = values[3];
-    stats.patchCountsMeasured = true;
-  } else if (config.mode == ShadingMode::Subdivision) {
+  if (!counters && config.mode == ShadingMode::Subdivision) {
     stats.patchesSubdivided = stats.patches;  // no per-patch filtering in this variant
     stats.patchCountsMeasured = config.conventional;
   }
-  if (queries && stats.patches > 0 && config.mode == ShadingMode::Subdivision)
-    lastTrianglesPerPatch = double(stats.primitivesGenerated) / double(stats.patches);
+  // The results are read when asked for (stats()) or before the next draw, so a host that never
+  // looks at them never waits for the GPU here.
+  pending = {queries, invocations, counters};
   if (std::string errors = context->drainErrors(); !errors.empty())
     return Error{std::string("draw (") + modeName(config.mode) + ") raised " + errors};
   return Status::success();
@@ -473,6 +507,7 @@ Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh
   Status counted = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model);
   impl.config.collectStats = collect;
   if (!counted) return Error{counted.error()};
+  impl.resolve();
   std::uint64_t triangles = impl.stats.primitivesGenerated;
   std::vector<CapturedVertex> out(std::size_t(triangles) * 3);
   if (triangles == 0) return out;
@@ -485,6 +520,7 @@ Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh
   // drawIndexed binds the capture variant and brackets its draws with Begin/EndTransformFeedback.
   Status drawn = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model);
   if (!drawn) return Error{drawn.error()};
+  impl.resolve();
   if (impl.stats.primitivesGenerated != triangles)
     return Error{"capture: the two passes generated different triangle counts"};
   g.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, impl.captureBuffer.id());
