@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -80,5 +81,25 @@ std::string base64(const std::vector<unsigned char>& data) {
 }
 
 bool mentions(const std::string& message, const std::string& text) { return message.find(text) != std::string::npos; }
+
+void expectUsable(const fdphong::io::Scene& scene) {
+  ASSERT_FALSE(scene.objects.empty());
+  for (auto& o : scene.objects) {
+    EXPECT_TRUE(o.mesh.validate().ok()) << o.name << ": " << o.mesh.validate().error();
+    ASSERT_EQ(o.mesh.normals.size(), o.mesh.positions.size()) << o.name;
+    for (auto& n : o.mesh.normals) {
+      ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) << o.name;
+      ASSERT_NEAR(fdphong::length(n), 1.0f, 1e-3f) << o.name;
+    }
+    EXPECT_GT(o.mesh.triangleCount(), 0u);
+    EXPECT_GE(o.material.shininess, 1.0f);
+    EXPECT_LE(o.material.shininess, 1024.0f);
+    if (o.textureIndex >= 0) {
+      ASSERT_LT(std::size_t(o.textureIndex), scene.textures.size());
+      EXPECT_FALSE(o.mesh.texCoords.empty());
+    }
+  }
+  for (auto& t : scene.textures) EXPECT_EQ(t.pixels.size(), std::size_t(t.width) * std::size_t(t.height) * 4);
+}
 
 }  // namespace iotest

@@ -22,5 +22,8 @@ std::vector<unsigned char> boxBuffer(bool withNormals = true, bool withTexCoords
 std::string base64(const std::vector<unsigned char>& data);
 /// Checks that `message` names `file` and contains `problem`; returns a gtest-friendly text.
 bool mentions(const std::string& message, const std::string& text);
+/// Asserts what every loaded scene must satisfy: valid meshes with unit normals, triangles,
+/// shininess in 1..1024, texture indices in range, well-formed textures.
+void expectUsable(const fdphong::io::Scene& scene);
 
 }  // namespace iotest

@@ -8,29 +8,10 @@
 
 using namespace fdphong;
 using namespace fdphong::io;
+using iotest::expectUsable;
 using iotest::mentions;
 
 namespace {
-
-void expectUsable(const Scene& scene) {
-  ASSERT_FALSE(scene.objects.empty());
-  for (auto& o : scene.objects) {
-    EXPECT_TRUE(o.mesh.validate().ok()) << o.name << ": " << o.mesh.validate().error();
-    ASSERT_EQ(o.mesh.normals.size(), o.mesh.positions.size()) << o.name;
-    for (auto& n : o.mesh.normals) {
-      ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) << o.name;
-      ASSERT_NEAR(length(n), 1.0f, 1e-3f) << o.name;
-    }
-    EXPECT_GT(o.mesh.triangleCount(), 0u);
-    EXPECT_GE(o.material.shininess, 1.0f);
-    EXPECT_LE(o.material.shininess, 1024.0f);
-    if (o.textureIndex >= 0) {
-      ASSERT_LT(std::size_t(o.textureIndex), scene.textures.size());
-      EXPECT_FALSE(o.mesh.texCoords.empty());
-    }
-  }
-  for (auto& t : scene.textures) EXPECT_EQ(t.pixels.size(), std::size_t(t.width) * std::size_t(t.height) * 4);
-}
 
 Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
   std::string path = iotest::tempPath(name);

@@ -7,18 +7,10 @@
 
 using namespace fdphong;
 using namespace fdphong::io;
+using iotest::expectUsable;
 using iotest::mentions;
 
 namespace {
-
-void expectUsable(const Scene& scene) {
-  ASSERT_FALSE(scene.objects.empty());
-  for (auto& o : scene.objects) {
-    EXPECT_TRUE(o.mesh.validate().ok()) << o.name << ": " << o.mesh.validate().error();
-    ASSERT_EQ(o.mesh.normals.size(), o.mesh.positions.size());
-    for (auto& n : o.mesh.normals) ASSERT_NEAR(length(n), 1.0f, 1e-3f) << o.name;
-  }
-}
 
 Result<Scene> fromText(const std::string& text, const std::string& name, const std::string& mtl = {}) {
   return loadObjFromMemory(text.data(), text.size(), name, mtl);
