@@ -17,6 +17,7 @@ add_library(fdphong_io
   builtin.cpp
   gltf.cpp
   obj.cpp
+  obj_numbers.cpp
   tinygltf_impl.cpp
   tinyobj_impl.cpp
   load_util.cpp

@@ -1,10 +1,13 @@
-// Wavefront OBJ (+ MTL) through tinyobjloader. tinyobjloader tokenises; fdphong checks every
-// index, value and face itself, triangulates polygons (ear clipping) and builds one SceneObject
-// per (shape, material) pair (docs/loaders.md).
+// Wavefront OBJ (+ MTL) through tinyobjloader. tinyobjloader tokenises; fdphong reads every
+// number itself first (obj_numbers.cpp: complete, finite, positions kept in double), checks every
+// index, value and face, triangulates polygons (ear clipping) and builds one SceneObject per
+// (shape, material) pair, re-centred on its bounds with the offset in its transform
+// (docs/loaders.md).
 #include <fdphong/image_io.hpp>
 #include <fdphong/io.hpp>
 
 #include "load_util.hpp"
+#include "obj_numbers.hpp"
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
@@ -17,6 +20,7 @@
 #endif
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -163,16 +167,49 @@ void triangulate(const std::vector<Vec3>& pos, const std::vector<std::uint32_t>&
 }
 
 struct ObjectBuilder {
-  MeshData mesh;
+  MeshData mesh;                        // positions are filled by recentre()
+  std::vector<std::uint32_t> source;    // the file's vertex of each mesh vertex
+  std::vector<std::uint32_t> corners;   // polygons (mesh vertex indices), one after another
+  std::vector<std::uint32_t> sizes;     // corners of each polygon
   bool allNormals = true;
   bool anyTexCoords = false;
   std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
 };
 
+// Re-centres one object on its bounds, in double: the centre c is rounded to float once, the
+// positions become float(p - c), subtracted in double, and translation(c) is the transform. So a
+// mesh 1e6 units out keeps float precision relative to its own size, and transform * position
+// is the file's position up to float rounding. Returns an error text, empty on success.
+std::string recentre(ObjectBuilder& b, const std::vector<double>& filePositions, Mat4& transform) {
+  double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
+  for (std::uint32_t v : b.source)
+    for (int a = 0; a < 3; ++a) {
+      double x = filePositions[3 * std::size_t(v) + std::size_t(a)];
+      lo[a] = std::min(lo[a], x);
+      hi[a] = std::max(hi[a], x);
+    }
+  float centre[3] = {0, 0, 0};
+  if (!b.source.empty())
+    for (int a = 0; a < 3; ++a) centre[a] = float(0.5 * lo[a] + 0.5 * hi[a]);  // |p| <= FLT_MAX: no overflow
+  b.mesh.positions.resize(b.source.size());
+  for (std::size_t i = 0; i < b.source.size(); ++i) {
+    double d[3];
+    for (int a = 0; a < 3; ++a) {
+      d[a] = filePositions[3 * std::size_t(b.source[i]) + std::size_t(a)] - double(centre[a]);
+      if (!(std::fabs(d[a]) <= double(FLT_MAX))) return "the object is larger than the float range";
+    }
+    b.mesh.positions[i] = {float(d[0]), float(d[1]), float(d[2])};
+  }
+  transform = translation(Vec3{centre[0], centre[1], centre[2]});
+  return {};
+}
+
 Result<Scene> loadText(const std::string& text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
   auto fail = [&](const std::string& why) { return Error{file + ": " + why}; };
   if (text.empty()) return fail("the file is empty");
   if (text.find('\0') != std::string::npos) return fail("contains NUL bytes; not an OBJ text file");
+  detail::ObjNumbers numbers;
+  if (std::string e = detail::readObjNumbers(text, file, numbers); !e.empty()) return Error{e};
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
@@ -196,8 +233,12 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
   if (attrib.vertices.size() % 3 != 0 || attrib.normals.size() % 3 != 0 || attrib.texcoords.size() % 2 != 0)
     return fail("vertex arrays have an odd length");
   const std::size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3, nt = attrib.texcoords.size() / 2;
-  for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
-    if (!std::isfinite(attrib.vertices[i])) return fail("vertex " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)");
+  // Positions come from fdphong's own reading (double, exact); tinyobjloader's vertex i must be
+  // the same i-th `v` line.
+  if (numbers.positions.size() != attrib.vertices.size() || numbers.normalLines != nn || numbers.texCoordLines != nt)
+    return fail("tinyobjloader read " + std::to_string(nv) + " vertices, " + std::to_string(nn) + " normals and " +
+                std::to_string(nt) + " texture coordinates, fdphong " + std::to_string(numbers.positions.size() / 3) +
+                ", " + std::to_string(numbers.normalLines) + " and " + std::to_string(numbers.texCoordLines));
   for (std::size_t i = 0; i < attrib.normals.size(); ++i)
     if (!std::isfinite(attrib.normals[i])) return fail("normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)");
   for (std::size_t i = 0; i < attrib.texcoords.size(); ++i)
@@ -236,10 +277,6 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
     return slot;
   };
 
-  std::vector<Vec3> positions(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-    positions[i] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
-
   std::size_t lineShapes = 0, pointShapes = 0;
   for (std::size_t s = 0; s < shapes.size(); ++s) {
     const auto& shape = shapes[s];
@@ -252,15 +289,10 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
       return fail("shape " + shape.name + ": a face has more than 255 vertices");
     std::map<int, ObjectBuilder> byMaterial;
     std::size_t corner = 0;
-    std::vector<std::uint32_t> poly;
     for (std::size_t f = 0; f < m.num_face_vertices.size(); ++f) {
       const std::size_t k = m.num_face_vertices[f];
-      int materialId = m.material_ids[f];
-      if (materialId < -1 || materialId >= int(materials.size())) materialId = -1;
-      ObjectBuilder& b = byMaterial[materialId];
-      poly.clear();
-      for (std::size_t c = 0; c < k; ++c, ++corner) {
-        const tinyobj::index_t& ix = m.indices[corner];
+      for (std::size_t c = corner; c < corner + k; ++c) {
+        const tinyobj::index_t& ix = m.indices[c];
         if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= nv)
           return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses vertex " +
                       std::to_string(ix.vertex_index + 1) + ", out of range (the file has " + std::to_string(nv) + ")");
@@ -272,6 +304,17 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
                       std::to_string(ix.texcoord_index + 1) + ", out of range (the file has " + std::to_string(nt) + ")");
         if (ix.normal_index < -1 || ix.texcoord_index < -1)
           return fail("face " + std::to_string(f + 1) + " has an invalid relative index");
+      }
+      if (k < 3) {
+        warnOnce("faces with fewer than 3 vertices are skipped");
+        corner += k;
+        continue;
+      }
+      int materialId = m.material_ids[f];
+      if (materialId < -1 || materialId >= int(materials.size())) materialId = -1;
+      ObjectBuilder& b = byMaterial[materialId];
+      for (std::size_t c = 0; c < k; ++c, ++corner) {
+        const tinyobj::index_t& ix = m.indices[corner];
         std::uint64_t key = (std::uint64_t(std::uint32_t(ix.vertex_index)) << 40) ^
                             (std::uint64_t(std::uint32_t(ix.texcoord_index + 1)) << 20) ^
                             std::uint64_t(std::uint32_t(ix.normal_index + 1));
@@ -283,8 +326,8 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
         if (it != b.remap.end()) {
           vi = it->second;
         } else {
-          vi = std::uint32_t(b.mesh.positions.size());
-          b.mesh.positions.push_back(positions[std::size_t(ix.vertex_index)]);
+          vi = std::uint32_t(b.source.size());
+          b.source.push_back(std::uint32_t(ix.vertex_index));
           if (ix.normal_index >= 0) {
             std::size_t n = std::size_t(ix.normal_index);
             b.mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
@@ -302,22 +345,25 @@ Result<Scene> loadText(const std::string& text, const std::string& file, MtlRead
           }
           if (exact) b.remap.emplace(key, vi);
         }
-        poly.push_back(vi);
+        b.corners.push_back(vi);
       }
-      if (k < 3) {
-        warnOnce("faces with fewer than 3 vertices are skipped");
-        continue;
-      }
-      triangulate(b.mesh.positions, poly, b.mesh.indices);
+      b.sizes.push_back(std::uint32_t(k));
     }
     for (auto& [materialId, b] : byMaterial) {
+      SceneObject obj;
+      if (std::string e = recentre(b, numbers.positions, obj.transform); !e.empty()) return fail("shape '" + shape.name + "': " + e);
+      // Triangulated relative to the centre, where float resolves the polygon's own size.
+      std::vector<std::uint32_t> poly;
+      for (std::size_t i = 0, at = 0; i < b.sizes.size(); at += b.sizes[i], ++i) {
+        poly.assign(b.corners.begin() + std::ptrdiff_t(at), b.corners.begin() + std::ptrdiff_t(at + b.sizes[i]));
+        triangulate(b.mesh.positions, poly, b.mesh.indices);
+      }
       if (b.mesh.indices.empty()) continue;
       if (!b.anyTexCoords) b.mesh.texCoords.clear();
       std::string fixed = detail::finishNormals(b.mesh, b.allNormals);
       if (!fixed.empty()) warnOnce("shape '" + shape.name + "': " + fixed);
       Status valid = b.mesh.validate();
       if (!valid) return fail(valid.error());
-      SceneObject obj;
       obj.name = shape.name.empty() ? "shape " + std::to_string(s) : shape.name;
       if (materialId >= 0) {
         obj.material = phongFromMtl(materials[std::size_t(materialId)]);

@@ -5,6 +5,7 @@ add_executable(fdphong_io_tests
   test_gltf.cpp
   test_gltf_bad.cpp
   test_obj.cpp
+  test_obj_numbers.cpp
   test_builtin.cpp)
 target_link_libraries(fdphong_io_tests PRIVATE fdphong::io GTest::gtest_main)
 target_compile_definitions(fdphong_io_tests PRIVATE

@@ -123,16 +123,14 @@ TEST(ObjBad, OutOfRangeIndex) {
 }
 
 TEST(ObjBad, NaNCoordinates) {
+  // Never loaded as 0 or Inf (tinyobjloader's reading): an error naming file, line and token
+  // (every bad-number case is in test_obj_numbers.cpp).
   auto scene = fromText("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
-  if (!scene.ok()) {
-    EXPECT_TRUE(mentions(scene.error(), "nan.obj: vertex 2 is not finite")) << scene.error();
-  } else {
-    // tinyobjloader may parse "nan" as 0; then the mesh must still be finite.
-    expectUsable(*scene);
-  }
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "nan.obj:2: \"nan\" is not a finite number")) << scene.error();
   scene = fromText("v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", "inf.obj");
-  if (!scene.ok()) { EXPECT_TRUE(mentions(scene.error(), "inf.obj: ")) << scene.error(); }
-  else { expectUsable(*scene); }
+  ASSERT_FALSE(scene.ok());
+  EXPECT_TRUE(mentions(scene.error(), "inf.obj:2: \"1e999\" is not a finite number")) << scene.error();
 }
 
 TEST(ObjBad, EmptyBinaryAndMissing) {
@@ -157,7 +155,12 @@ TEST(ObjBad, AssimpOddFilesDoNotCrash) {
                         "OBJ/box_without_lineending.obj", "OBJ/regr01.obj"}) {
     std::string path = iotest::assimpModel(f);
     auto scene = loadObj(path);
-    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error(); }
+    // "<path>: problem" or, for a bad line, "<path>:<line>: problem".
+    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ":", 0), 0u) << scene.error(); }
     else { expectUsable(*scene); }
   }
+  // number_formats.obj has "3.1+e2" on line 11, which tinyobjloader reads as 3.1.
+  auto formats = loadObj(iotest::assimpModel("OBJ/number_formats.obj"));
+  ASSERT_FALSE(formats.ok());
+  EXPECT_TRUE(mentions(formats.error(), "number_formats.obj:11: \"3.1+e2\" is not a number")) << formats.error();
 }
