@@ -16,6 +16,9 @@ add_library(fdphong_io
   scene.cpp
   builtin.cpp
   gltf.cpp
+  gltf_fields.cpp
+  gltf_input.cpp
+  gltf_reader.cpp
   obj.cpp
   obj_numbers.cpp
   tinygltf_impl.cpp

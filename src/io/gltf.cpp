@@ -1,8 +1,13 @@
 // glTF 2.0 (.gltf and .glb) through tinygltf, with fdphong's own validation of every accessor,
-// buffer view, buffer, index and value before anything is read (docs/loaders.md).
+// buffer view, buffer, index and value before anything is read (docs/loaders.md): the container
+// and JSON checks and tinygltf's callbacks are in gltf_input.cpp, the JSON field types in
+// gltf_fields.cpp, the accessor reads in gltf_reader.cpp; this file builds the scene.
 #include <fdphong/image_io.hpp>
 #include <fdphong/io.hpp>
 
+#include "gltf_fields.hpp"
+#include "gltf_input.hpp"
+#include "gltf_reader.hpp"
 #include "load_util.hpp"
 #include "tinygltf_config.hpp"
 
@@ -17,372 +22,16 @@
 #include <map>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace fdphong::io {
 namespace {
 
-constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 30;   // 1 GiB
-constexpr std::uint64_t kMaxElements = std::uint64_t(1) << 26;    // per accessor
+using detail::kMaxGltfBytes;
+using detail::kMaxJsonDepth;
 constexpr std::uint64_t kMaxSceneVertices = std::uint64_t(1) << 26;
-constexpr int kMaxJsonDepth = 64;
 constexpr int kMaxNodeDepth = 256;
-
-// Required extensions the loader handles: quantized attributes are read through the generic,
-// normalisation-aware accessor path.
-const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization"};
-
-struct FsContext {
-  bool allowExternal = true;
-};
-
-bool fsFileExists(const std::string& path, void* user) {
-  auto* ctx = static_cast<FsContext*>(user);
-  if (!ctx->allowExternal) return false;
-  std::error_code ec;
-  return std::filesystem::is_regular_file(path, ec);
-}
-
-std::string fsExpand(const std::string& path, void*) { return path; }  // no shell expansion, ever
-
-bool fsRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  auto* ctx = static_cast<FsContext*>(user);
-  if (!ctx->allowExternal) {
-    if (err) *err += "external file '" + path + "' cannot be read when loading from memory\n";
-    return false;
-  }
-  std::string why;
-  if (!detail::readWholeFile(path, *out, kMaxFileBytes, why)) {
-    if (err) *err += why + "\n";
-    return false;
-  }
-  return true;
-}
-
-bool fsWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err) *err += "writing is not supported\n";
-  return false;
-}
-
-struct ImageContext {
-  std::string file;
-  std::vector<std::string>* warnings = nullptr;
-};
-
-// tinygltf calls this for every image. For an image in a buffer view (image->bufferView != -1)
-// tinygltf does not check the view against its buffer, so the bytes are NOT touched here: those
-// images are decoded after parsing, from a range fdphong validated itself.
-bool loadImageCallback(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
-                       const unsigned char* bytes, int size, void* user) {
-  auto* ctx = static_cast<ImageContext*>(user);
-  if (image->bufferView != -1) return true;
-  if (!bytes || size <= 0) {
-    ctx->warnings->push_back("image " + std::to_string(index) + " is empty; its texture is ignored");
-    return true;
-  }
-  auto decoded = decodeImage(bytes, std::size_t(size), "image " + std::to_string(index));
-  if (!decoded) {
-    ctx->warnings->push_back(decoded.error() + "; its texture is ignored");
-    return true;
-  }
-  image->width = decoded->width;
-  image->height = decoded->height;
-  image->component = 4;
-  image->bits = 8;
-  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-  image->image = std::move(decoded->pixels);
-  return true;
-}
-
-std::string trimMessage(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  std::string out;
-  for (char c : s)
-    if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
-  return out;
-}
-
-// Walks the JSON text once: brackets nested deeper than kMaxJsonDepth would make tinygltf's
-// recursive value conversion overflow the stack, so such a file is refused up front.
-bool jsonTooDeep(const char* text, std::size_t size) {
-  int depth = 0;
-  bool inString = false, escaped = false;
-  for (std::size_t i = 0; i < size; ++i) {
-    char c = text[i];
-    if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
-      continue;
-    }
-    if (c == '"') inString = true;
-    else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) return true;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return false;
-}
-
-std::uint32_t readU32(const unsigned char* p) {
-  return std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) | (std::uint32_t(p[3]) << 24);
-}
-
-// Checks the GLB container before tinygltf sees it, for errors that say what is wrong.
-// On success jsonBegin/jsonSize give the JSON chunk.
-std::string checkGlb(const unsigned char* bytes, std::size_t size, std::size_t& jsonBegin, std::size_t& jsonSize) {
-  if (size < 12) return "truncated GLB: " + std::to_string(size) + " bytes, the header alone is 12";
-  std::uint32_t version = readU32(bytes + 4), length = readU32(bytes + 8);
-  if (version != 2) return "GLB version " + std::to_string(version) + " is not supported (only glTF 2.0)";
-  if (length > size)
-    return "truncated GLB: the header says " + std::to_string(length) + " bytes but the file has " +
-           std::to_string(size);
-  if (length < 20) return "truncated GLB: no JSON chunk";
-  std::uint32_t chunkLength = readU32(bytes + 12), chunkType = readU32(bytes + 16);
-  if (chunkType != 0x4E4F534Au) return "GLB: the first chunk is not JSON";
-  if (std::uint64_t(chunkLength) + 20 > length)
-    return "truncated GLB: the JSON chunk says " + std::to_string(chunkLength) + " bytes but only " +
-           std::to_string(length - 20) + " follow";
-  if (chunkLength == 0) return "GLB: the JSON chunk is empty";
-  jsonBegin = 20;
-  jsonSize = chunkLength;
-  std::uint64_t next = 20 + std::uint64_t(chunkLength);
-  if (next < length) {
-    if (next + 8 > length) return "truncated GLB: a chunk header after the JSON chunk is cut short";
-    std::uint32_t binLength = readU32(bytes + next);
-    if (next + 8 + binLength > length)
-      return "truncated GLB: the BIN chunk says " + std::to_string(binLength) + " bytes but only " +
-             std::to_string(length - next - 8) + " follow";
-  }
-  return {};
-}
-
-// Reads "extensionsRequired" before tinygltf parses (tinygltf would otherwise fail first on the
-// accessors a compression extension leaves without buffer views, with a less helpful message).
-std::string checkRequiredExtensions(const char* text, std::size_t size) {
-  auto json = nlohmann::json::parse(text, text + size, nullptr, false);
-  if (json.is_discarded()) return "not valid JSON";
-  if (!json.is_object()) return "the top-level JSON value is not an object";
-  auto it = json.find("extensionsRequired");
-  if (it == json.end()) return {};
-  if (!it->is_array()) return "extensionsRequired is not an array";
-  for (auto& e : *it) {
-    if (!e.is_string()) return "extensionsRequired holds a value that is not a string";
-    std::string name = e.get<std::string>();
-    if (!kSupportedRequired.count(name))
-      return "requires the extension " + name + ", which fdphong does not support" +
-             (name == "KHR_draco_mesh_compression" ? " (Draco-compressed meshes)" : "");
-  }
-  return {};
-}
-
-bool fits(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
-  return offset <= size && length <= size - offset;
-}
-
-int componentSize(int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
-
-const char* componentName(int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return "DOUBLE";
-    default: return "unknown";
-  }
-}
-
-const char* typeName(int components) {
-  switch (components) {
-    case 1: return "SCALAR";
-    case 2: return "VEC2";
-    case 3: return "VEC3";
-    case 4: return "VEC4";
-    default: return "?";
-  }
-}
-
-float readComponent(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(p[0]) / 255.0f : float(p[0]);
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      auto v = std::int8_t(p[0]);
-      return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v; std::memcpy(&v, p, 2);
-      return normalized ? float(v) / 65535.0f : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v; std::memcpy(&v, p, 2);
-      return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return float(v); }
-    default: return 0.0f;
-  }
-}
-
-std::uint32_t readIndex(const unsigned char* p, int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-    default: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-  }
-}
-
-// A validated, readable range: element i is at base + i * stride, elementSize bytes long.
-struct Range {
-  const unsigned char* base = nullptr;
-  std::size_t stride = 0;
-  std::size_t count = 0;
-};
-
-class Reader {
- public:
-  Reader(const tinygltf::Model& model) : model_(model) {}
-
-  // Resolves a buffer view window of `count` elements of `elementSize` bytes at `offset`,
-  // with the view's stride when `strided`. Returns an error text, empty on success.
-  std::string window(int viewIndex, std::uint64_t offset, std::uint64_t count, std::uint64_t elementSize,
-                     bool strided, std::uint64_t alignment, Range& out) const {
-    if (viewIndex < 0 || std::size_t(viewIndex) >= model_.bufferViews.size())
-      return "buffer view " + std::to_string(viewIndex) + " does not exist (the file has " +
-             std::to_string(model_.bufferViews.size()) + ")";
-    const auto& view = model_.bufferViews[std::size_t(viewIndex)];
-    if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
-      return "buffer view " + std::to_string(viewIndex) + " names buffer " + std::to_string(view.buffer) +
-             ", which does not exist";
-    const auto& buffer = model_.buffers[std::size_t(view.buffer)];
-    if (buffer.data.empty())
-      return "buffer " + std::to_string(view.buffer) + " has no data (missing or empty)";
-    if (!fits(view.byteOffset, view.byteLength, buffer.data.size()))
-      return "buffer view " + std::to_string(viewIndex) + " (offset " + std::to_string(view.byteOffset) +
-             ", length " + std::to_string(view.byteLength) + ") runs past the end of buffer " +
-             std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)";
-    std::uint64_t stride = elementSize;
-    if (strided && view.byteStride != 0) {
-      if (view.byteStride < elementSize)
-        return "buffer view " + std::to_string(viewIndex) + " has byteStride " + std::to_string(view.byteStride) +
-               ", smaller than its " + std::to_string(elementSize) + "-byte elements";
-      if (view.byteStride > 252 || view.byteStride % alignment != 0)
-        return "buffer view " + std::to_string(viewIndex) + " has an invalid byteStride " +
-               std::to_string(view.byteStride);
-      stride = view.byteStride;
-    }
-    if (count > kMaxElements) return std::to_string(count) + " elements is more than fdphong loads";
-    std::uint64_t span = count == 0 ? 0 : stride * (count - 1) + elementSize;
-    if (!fits(offset, span, view.byteLength))
-      return "needs " + std::to_string(span) + " bytes at offset " + std::to_string(offset) +
-             " of buffer view " + std::to_string(viewIndex) + ", which has " + std::to_string(view.byteLength);
-    out.base = buffer.data.data() + view.byteOffset + offset;
-    out.stride = std::size_t(stride);
-    out.count = std::size_t(count);
-    return {};
-  }
-
-  // Reads accessor `index` as floats: `components` per element, component types from `allowed`.
-  std::string floats(int index, int components, std::initializer_list<int> allowed, std::vector<float>& out,
-                     std::size_t& count) const {
-    if (index < 0 || std::size_t(index) >= model_.accessors.size())
-      return "accessor " + std::to_string(index) + " does not exist";
-    const auto& acc = model_.accessors[std::size_t(index)];
-    std::string where = "accessor " + std::to_string(index) + ": ";
-    const int expectedType = components == 1   ? TINYGLTF_TYPE_SCALAR
-                             : components == 2 ? TINYGLTF_TYPE_VEC2
-                             : components == 3 ? TINYGLTF_TYPE_VEC3
-                                               : TINYGLTF_TYPE_VEC4;
-    if (acc.type != expectedType) return where + "expected type " + typeName(components);
-    if (std::find(allowed.begin(), allowed.end(), acc.componentType) == allowed.end())
-      return where + "component type " + componentName(acc.componentType) + " is not allowed here";
-    if (acc.count > kMaxElements) return where + "count " + std::to_string(acc.count) + " is more than fdphong loads";
-    const int csize = componentSize(acc.componentType);
-    const std::size_t elementSize = std::size_t(csize) * std::size_t(components);
-    out.assign(acc.count * std::size_t(components), 0.0f);
-    count = acc.count;
-    if (acc.bufferView >= 0) {
-      Range r;
-      std::string e = window(acc.bufferView, acc.byteOffset, acc.count, elementSize, true, std::uint64_t(csize), r);
-      if (!e.empty()) return where + e;
-      for (std::size_t i = 0; i < r.count; ++i)
-        for (int c = 0; c < components; ++c)
-          out[i * std::size_t(components) + std::size_t(c)] =
-              readComponent(r.base + i * r.stride + std::size_t(c * csize), acc.componentType, acc.normalized);
-    } else if (acc.byteOffset != 0) {
-      return where + "has a byteOffset but no buffer view";
-    }
-    if (acc.sparse.isSparse) {
-      const auto& sp = acc.sparse;
-      if (sp.count < 1 || std::uint64_t(sp.count) > acc.count)
-        return where + "sparse count " + std::to_string(sp.count) + " is outside 1.." + std::to_string(acc.count);
-      int itype = sp.indices.componentType;
-      if (itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-          itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-        return where + "sparse indices have component type " + componentName(itype);
-      if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) return where + "negative sparse byteOffset";
-      Range ri, rv;
-      std::string e = window(sp.indices.bufferView, std::uint64_t(sp.indices.byteOffset), std::uint64_t(sp.count),
-                             std::uint64_t(componentSize(itype)), false, 1, ri);
-      if (!e.empty()) return where + "sparse indices: " + e;
-      e = window(sp.values.bufferView, std::uint64_t(sp.values.byteOffset), std::uint64_t(sp.count), elementSize,
-                 false, 1, rv);
-      if (!e.empty()) return where + "sparse values: " + e;
-      for (std::size_t k = 0; k < ri.count; ++k) {
-        std::uint32_t target = readIndex(ri.base + k * ri.stride, itype);
-        if (target >= acc.count)
-          return where + "sparse index " + std::to_string(target) + " is out of range (count " +
-                 std::to_string(acc.count) + ")";
-        for (int c = 0; c < components; ++c)
-          out[std::size_t(target) * std::size_t(components) + std::size_t(c)] =
-              readComponent(rv.base + k * rv.stride + std::size_t(c * csize), acc.componentType, acc.normalized);
-      }
-    }
-    for (std::size_t i = 0; i < out.size(); ++i)
-      if (!std::isfinite(out[i]))
-        return where + "element " + std::to_string(i / std::size_t(components)) + " is not finite (NaN or Inf)";
-    return {};
-  }
-
-  std::string indices(int index, std::vector<std::uint32_t>& out) const {
-    if (index < 0 || std::size_t(index) >= model_.accessors.size())
-      return "accessor " + std::to_string(index) + " does not exist";
-    const auto& acc = model_.accessors[std::size_t(index)];
-    std::string where = "index accessor " + std::to_string(index) + ": ";
-    if (acc.type != TINYGLTF_TYPE_SCALAR) return where + "expected type SCALAR";
-    int t = acc.componentType;
-    if (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-        t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-      return where + "component type " + componentName(t) + " is not an index type (UNSIGNED_BYTE, SHORT or INT)";
-    if (acc.sparse.isSparse) return where + "sparse index accessors are not supported";
-    if (acc.bufferView < 0) return where + "has no buffer view";
-    Range r;
-    std::string e = window(acc.bufferView, acc.byteOffset, acc.count, std::uint64_t(componentSize(t)), false,
-                           std::uint64_t(componentSize(t)), r);
-    if (!e.empty()) return where + e;
-    out.resize(r.count);
-    for (std::size_t i = 0; i < r.count; ++i) out[i] = readIndex(r.base + i * r.stride, t);
-    return {};
-  }
-
- private:
-  const tinygltf::Model& model_;
-};
 
 struct Built {
   bool valid = false;
@@ -423,7 +72,7 @@ class GltfLoader {
 
   std::string run() {
     for (auto& ext : model_.extensionsRequired)
-      if (!kSupportedRequired.count(ext)) return "requires the extension " + ext + ", which fdphong does not support";
+      if (!detail::isSupportedRequiredExtension(ext)) return "requires the extension " + ext + ", which fdphong does not support";
     built_.resize(model_.meshes.size());
     imageToTexture_.assign(model_.images.size(), -2);
     std::vector<int> roots;
@@ -484,26 +133,31 @@ class GltfLoader {
     return {};
   }
 
+  // The node's matrix, or T * R * S, in double. Each element is stored in Mat4's own element
+  // type (double: exact) without a float temporary, and the hierarchy is composed with Mat4's
+  // operator*, so a large translation high up the tree is not rounded before it is applied.
   std::string localTransform(const tinygltf::Node& node, int index, Mat4& out) {
+    using Element = std::remove_reference_t<decltype(out(0, 0))>;
     std::string where = "node " + std::to_string(index) + ": ";
     auto finite = [](const std::vector<double>& v) {
       return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::fabs(x) < 1e30; });
     };
+    out = Mat4::identity();
     if (!node.matrix.empty()) {
       if (node.matrix.size() != 16) return where + "matrix does not have 16 numbers";
       if (!finite(node.matrix)) return where + "matrix is not finite";
-      for (int i = 0; i < 16; ++i) out.m[i] = float(node.matrix[std::size_t(i)]);
+      for (int col = 0; col < 4; ++col)  // glTF matrices are column-major, as Mat4
+        for (int row = 0; row < 4; ++row) out(row, col) = Element(node.matrix[std::size_t(col * 4 + row)]);
       return {};
     }
-    Vec3 t{0, 0, 0}, s{1, 1, 1};
-    double q[4] = {0, 0, 0, 1};
+    double t[3] = {0, 0, 0}, s[3] = {1, 1, 1}, q[4] = {0, 0, 0, 1};
     if (!node.translation.empty()) {
       if (node.translation.size() != 3 || !finite(node.translation)) return where + "invalid translation";
-      t = {float(node.translation[0]), float(node.translation[1]), float(node.translation[2])};
+      for (int i = 0; i < 3; ++i) t[i] = node.translation[std::size_t(i)];
     }
     if (!node.scale.empty()) {
       if (node.scale.size() != 3 || !finite(node.scale)) return where + "invalid scale";
-      s = {float(node.scale[0]), float(node.scale[1]), float(node.scale[2])};
+      for (int i = 0; i < 3; ++i) s[i] = node.scale[std::size_t(i)];
     }
     if (!node.rotation.empty()) {
       if (node.rotation.size() != 4 || !finite(node.rotation)) return where + "invalid rotation";
@@ -516,13 +170,10 @@ class GltfLoader {
     double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
                       {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
                       {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
-    const float sc[3] = {s.x, s.y, s.z};
-    out = Mat4::identity();
-    for (int row = 0; row < 3; ++row)
-      for (int col = 0; col < 3; ++col) out(row, col) = float(r[row][col]) * sc[col];
-    out(0, 3) = t.x;
-    out(1, 3) = t.y;
-    out(2, 3) = t.z;
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) out(row, col) = Element(r[row][col] * s[col]);
+      out(row, 3) = Element(t[row]);
+    }
     return {};
   }
 
@@ -585,7 +236,7 @@ class GltfLoader {
     auto& img = model_.images[std::size_t(source)];
     std::string name = "image " + std::to_string(source);
     if (img.bufferView >= 0) {
-      Range r;
+      detail::Range r;
       const std::uint64_t length = std::size_t(img.bufferView) < model_.bufferViews.size()
                                        ? model_.bufferViews[std::size_t(img.bufferView)].byteLength
                                        : 0;
@@ -723,7 +374,7 @@ class GltfLoader {
   std::string file_;
   tinygltf::Model& model_;
   Scene& scene_;
-  Reader reader_;
+  detail::Reader reader_;
   std::vector<MeshList> built_;
   std::vector<int> imageToTexture_;
   std::vector<char> state_;
@@ -735,32 +386,37 @@ Result<Scene> loadBytes(const unsigned char* bytes, std::size_t size, const std:
                         const std::string& baseDir, bool allowExternal) {
   auto fail = [&](const std::string& why) { return Error{file + ": " + why}; };
   if (!bytes || size == 0) return fail("the file is empty");
-  if (size > kMaxFileBytes) return fail("the file is larger than 1 GiB");
+  if (size > kMaxGltfBytes) return fail("the file is larger than 1 GiB");
   const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
   std::size_t jsonBegin = 0, jsonSize = size;
   if (binary) {
-    std::string e = checkGlb(bytes, size, jsonBegin, jsonSize);
+    std::string e = detail::checkGlb(bytes, size, jsonBegin, jsonSize);
     if (!e.empty()) return fail(e);
   }
   const char* json = reinterpret_cast<const char*>(bytes + jsonBegin);
-  if (jsonTooDeep(json, jsonSize)) return fail("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-  {
-    std::string e = checkRequiredExtensions(json, jsonSize);
-    if (!e.empty()) return fail(e);
-  }
+  if (detail::jsonTooDeep(json, jsonSize)) return fail("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  // fdphong's own reading of the JSON: required extensions, then every geometry field's type
+  // (gltf_fields.cpp); the material fields are checked against it after tinygltf.
+  auto doc = nlohmann::json::parse(json, json + jsonSize, nullptr, false);
+  if (doc.is_discarded()) return fail("not valid JSON");
+  if (std::string e = detail::checkRequiredExtensions(doc); !e.empty()) return fail(e);
+  if (std::string e = detail::checkGeometryFields(doc); !e.empty()) return fail(e);
+  // What the material check needs stays; embedded buffers and images (large base64 strings) go.
+  doc.erase("buffers");
+  if (auto images = doc.find("images"); images != doc.end())
+    for (auto& image : *images) image.erase("uri");
 
   Scene scene;
   tinygltf::Model model;
   tinygltf::TinyGLTF parser;
-  FsContext fsContext{allowExternal};
-  parser.SetFsCallbacks(tinygltf::FsCallbacks{&fsFileExists, &fsExpand, &fsRead, &fsWrite, &fsContext});
-  ImageContext imageContext{file, &scene.warnings};
-  parser.SetImageLoader(&loadImageCallback, &imageContext);
+  detail::GltfCallbacks callbacks{allowExternal, &scene.warnings};
+  detail::installCallbacks(parser, callbacks);
   std::string err, warn;
   bool ok = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), baseDir)
                    : parser.LoadASCIIFromString(&model, &err, &warn, json, unsigned(jsonSize), baseDir);
-  if (!ok) return fail(err.empty() ? "tinygltf could not parse the file" : trimMessage(err));
-  if (!warn.empty()) scene.warnings.push_back(trimMessage(warn));
+  if (!ok) return fail(err.empty() ? "tinygltf could not parse the file" : detail::trimMessage(err));
+  if (!warn.empty()) scene.warnings.push_back(detail::trimMessage(warn));
+  detail::checkAppearanceFields(doc, model, scene.warnings);
   GltfLoader loader(file, model, scene);
   std::string e = loader.run();
   if (!e.empty()) return fail(e);
@@ -773,7 +429,7 @@ Result<Scene> loadGltf(const std::string& path) {
   try {
     std::vector<unsigned char> bytes;
     std::string why;
-    if (!detail::readWholeFile(path, bytes, kMaxFileBytes, why)) return Error{why};
+    if (!detail::readWholeFile(path, bytes, kMaxGltfBytes, why)) return Error{why};
     std::string base = std::filesystem::path(path).parent_path().string();
     return loadBytes(bytes.data(), bytes.size(), path, base, true);
   } catch (const std::bad_alloc&) {

@@ -94,6 +94,28 @@ rc, o, e = run("builtin:nothing")
 check(rc == 1 and "builtin:nothing" in e, f"unknown builtin: exit {rc}, {e.strip()}")
 rc, o, e = run("model.xyz")
 check(rc == 1 and "model.xyz" in e, f"unknown format: exit {rc}")
+# A number the loader cannot read is an error naming file, line and token, never a silent 0.
+nan_obj = os.path.join(out, "nan-vertex.obj")
+with open(nan_obj, "w") as f:
+    f.write("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")
+rc, o, e = run(nan_obj)
+check(rc == 1 and 'nan-vertex.obj:2: "nan"' in e, f"OBJ with v nan: exit {rc}, {e.strip()}")
+# A glTF field of the wrong value loads with a warning naming the field.
+import base64, struct
+tri = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<6f", 0, 0, 1, 0, 0, 1)
+gltf = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "buffers": [{"byteLength": len(tri), "uri": "data:application/octet-stream;base64," + base64.b64encode(tri).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                      {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": -1}}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0}]}]}
+bad_gltf = os.path.join(out, "texture-minus-one.gltf")
+with open(bad_gltf, "w") as f:
+    json.dump(gltf, f)
+rc, o, e = run("--out", os.path.join(out, "texture-minus-one.png"), bad_gltf)
+check(rc == 0 and "fdphong-render: warning: materials[0].pbrMetallicRoughness.baseColorTexture.index: -1" in e,
+      f"glTF with texture index -1: exit {rc}, {e.strip()}")
 rc, o, e = subprocess.run([render, "--help"], capture_output=True, text=True).returncode, None, None
 check(rc == 0, "--help exits 0")
 

@@ -4,6 +4,7 @@ add_executable(fdphong_io_tests
   io_test_util.cpp
   test_gltf.cpp
   test_gltf_bad.cpp
+  test_gltf_fields.cpp
   test_obj.cpp
   test_obj_numbers.cpp
   test_builtin.cpp)

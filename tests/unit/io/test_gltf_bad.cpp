@@ -58,14 +58,29 @@ TEST(GltfBad, Infinities) {
 }
 
 TEST(GltfBad, WrongTypes) {
-  for (const char* f : {"badNumber", "badObject", "badUint", "badArray", "badString", "badExtension"}) {
+  // assimp's wrongTypes files: a field fdphong reads, of the wrong type, is a warning (material)
+  // or an error (geometry) naming its JSON path; the others (a scene's name, a texture transform
+  // fdphong does not support) stay silent. Every field case is in test_gltf_fields.cpp.
+  const std::pair<const char*, const char*> named[] = {
+      {"badNumber", "materials[0].normalTexture.scale: \"not a number\" is not a number"},
+      {"badObject", "materials[0].pbrMetallicRoughness: [\"not an object\"] is not an object"},
+      {"badUint", "materials[0].pbrMetallicRoughness.baseColorTexture.index: -1 is not a texture index"},
+      {"badString", nullptr},
+      {"badExtension", nullptr}};
+  for (auto [f, warning] : named) {
     std::string path = iotest::assimpModel(std::string("glTF2/wrongTypes/") + f + ".gltf");
     auto scene = loadGltf(path);
-    // tinygltf tolerates some of these; whatever happens, no crash, and an error names the file.
-    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error(); }
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    std::string all;
+    for (auto& w : scene->warnings) all += w + "\n";
+    if (warning) { EXPECT_TRUE(mentions(all, warning)) << f << ":\n" << all; }
+    else { EXPECT_TRUE(scene->warnings.empty()) << f << ":\n" << all; }
   }
-  std::string e = assimpError("glTF2/SchemaFailures/sceneWrongType.gltf");
-  EXPECT_FALSE(e.empty());
+  std::string e = assimpError("glTF2/wrongTypes/badArray.gltf");
+  EXPECT_TRUE(mentions(e, "meshes[0].primitives: {")) << e;
+  EXPECT_TRUE(mentions(e, "is not an array")) << e;
+  e = assimpError("glTF2/SchemaFailures/sceneWrongType.gltf");
+  EXPECT_TRUE(mentions(e, "scene: \"hello\" is not a scene index")) << e;
 }
 
 TEST(GltfBad, DracoIsAClearError) {

@@ -1,0 +1,242 @@
+// glTF fields of the wrong type or value are never ignored without a word: fields that change how
+// an object looks (materials, textures) load with a warning naming the JSON path; fields that
+// change the geometry (nodes, meshes, accessors, buffer views, scenes) refuse the file, naming it.
+#include "io_test_util.hpp"
+
+#include <fdphong/image_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+using namespace fdphong;
+using namespace fdphong::io;
+using iotest::mentions;
+
+namespace {
+
+Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
+  std::string path = iotest::tempPath(name);
+  iotest::writeFile(path, doc.dump());
+  return loadGltf(path);
+}
+
+std::string allWarnings(const Scene& s) {
+  std::string all;
+  for (auto& w : s.warnings) all += w + "\n";
+  return all;
+}
+
+// The box with a 2x2 PNG base-colour texture on material 0.
+nlohmann::json texturedBox() {
+  auto doc = iotest::boxJson();
+  Image image(2, 2);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t(60 * i);
+  std::string png = iotest::tempPath("fields-texture.png");
+  EXPECT_TRUE(writePng(png, image));
+  std::ifstream in(png, std::ios::binary);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  doc["images"] = {{{"uri", "data:image/png;base64," + iotest::base64(bytes)}}};
+  doc["textures"] = {{{"source", 0}}};
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  return doc;
+}
+
+// Loads `doc`, expects success and a warning containing `text`; returns the scene.
+Scene loadsWithWarning(const nlohmann::json& doc, const std::string& name, const std::string& text) {
+  auto scene = loadJson(doc, name);
+  EXPECT_TRUE(scene.ok()) << name << ": " << (scene.ok() ? "" : scene.error());
+  if (!scene.ok()) return Scene{};
+  EXPECT_TRUE(mentions(allWarnings(*scene), text)) << name << ": no warning \"" << text << "\" in:\n" << allWarnings(*scene);
+  iotest::expectUsable(*scene);
+  return std::move(scene).value();
+}
+
+// Loads `doc`, expects an error starting with the file and containing `text`.
+void refused(const nlohmann::json& doc, const std::string& name, const std::string& text) {
+  auto scene = loadJson(doc, name);
+  ASSERT_FALSE(scene.ok()) << name << " loaded but should not; warnings:\n" << allWarnings(*scene);
+  EXPECT_EQ(scene.error().rfind(iotest::tempPath(name) + ": ", 0), 0u) << scene.error();
+  EXPECT_TRUE(mentions(scene.error(), text)) << name << ": " << scene.error();
+}
+
+const std::string kPbr = "materials[0].pbrMetallicRoughness";
+
+}  // namespace
+
+TEST(GltfFields, TheTexturedBoxIsClean) {
+  auto scene = loadJson(texturedBox(), "fields-clean.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_TRUE(scene->warnings.empty()) << allWarnings(*scene);
+  EXPECT_EQ(scene->objects[0].textureIndex, 0);
+}
+
+// --- appearance: warnings naming the field ---
+
+TEST(GltfFields, TextureIndexMinusOne) {
+  auto doc = texturedBox();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = -1;
+  Scene s = loadsWithWarning(doc, "tex-1.gltf", kPbr + ".baseColorTexture.index: -1 is not a texture index; the texture is ignored");
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].textureIndex, -1);
+}
+
+TEST(GltfFields, TextureIndexOutOfRange) {
+  auto doc = texturedBox();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 7;
+  Scene s = loadsWithWarning(doc, "tex7.gltf", kPbr + ".baseColorTexture.index: 7 is not a texture index");
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].textureIndex, -1);
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = "0";
+  loadsWithWarning(doc, "texstr.gltf", kPbr + ".baseColorTexture.index: \"0\" is not a texture index");
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = std::uint64_t(4294967296);  // tinygltf reads int(...) = 0
+  loadsWithWarning(doc, "texbig.gltf", kPbr + ".baseColorTexture.index: ");
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = nlohmann::json::object();
+  loadsWithWarning(doc, "texnoindex.gltf", kPbr + ".baseColorTexture: has no index");
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = 0;
+  loadsWithWarning(doc, "texnotobject.gltf", kPbr + ".baseColorTexture: 0 is not an object");
+}
+
+TEST(GltfFields, TexCoordNotAnInteger) {
+  auto doc = texturedBox();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 0.5;
+  Scene s = loadsWithWarning(doc, "texcoord.gltf", kPbr + ".baseColorTexture.texCoord: 0.5 is not a texture coordinate set");
+  EXPECT_EQ(s.objects[0].textureIndex, -1);
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = "0";
+  s = loadsWithWarning(doc, "texcoordstr.gltf", kPbr + ".baseColorTexture.texCoord: \"0\" is not a texture coordinate set");
+  EXPECT_EQ(s.objects[0].textureIndex, -1);
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = -2;
+  loadsWithWarning(doc, "texcoordneg.gltf", kPbr + ".baseColorTexture.texCoord: -2 is not a texture coordinate set");
+}
+
+TEST(GltfFields, PbrNotAnObject) {
+  auto doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"] = 5;
+  Scene s = loadsWithWarning(doc, "pbr.gltf", kPbr + ": 5 is not an object");
+  // The glTF defaults: white, fully metallic, fully rough.
+  EXPECT_FLOAT_EQ(s.objects[0].material.diffuse.x, 0.0f);
+  EXPECT_FLOAT_EQ(s.objects[0].material.specular.x, 1.0f);
+  doc["materials"][0]["pbrMetallicRoughness"] = {1, 2};
+  loadsWithWarning(doc, "pbrarray.gltf", kPbr + ": [1,2] is not an object");
+}
+
+TEST(GltfFields, NormalTextureScaleNotANumber) {
+  auto doc = texturedBox();
+  doc["materials"][0]["normalTexture"] = {{"index", 0}, {"scale", "big"}};
+  loadsWithWarning(doc, "normalscale.gltf", "materials[0].normalTexture.scale: \"big\" is not a number");
+  doc["materials"][0]["normalTexture"] = {{"index", -1}};
+  loadsWithWarning(doc, "normalindex.gltf", "materials[0].normalTexture.index: -1 is not a texture index");
+  doc["materials"][0].erase("normalTexture");
+  doc["materials"][0]["occlusionTexture"] = {{"index", 0}, {"strength", {1}}};
+  loadsWithWarning(doc, "occlusion.gltf", "materials[0].occlusionTexture.strength: [1] is not a number");
+}
+
+TEST(GltfFields, BaseColorFactorWrongTypeOrCount) {
+  auto doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = "red";
+  loadsWithWarning(doc, "bcf-string.gltf", kPbr + ".baseColorFactor: \"red\" is not an array of 4 numbers");
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1, "0", 0, 1};
+  loadsWithWarning(doc, "bcf-mixed.gltf", kPbr + ".baseColorFactor: [1,\"0\",0,1] is not an array of 4 numbers");
+  // Three numbers: tinygltf drops the whole pbrMetallicRoughness then; fdphong keeps the rest.
+  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {1, 0, 0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
+  Scene s = loadsWithWarning(doc, "bcf-three.gltf", kPbr + ".baseColorFactor: [1,0,0] is not an array of 4 numbers");
+  const Material& m = s.objects[0].material;
+  EXPECT_FLOAT_EQ(m.diffuse.x, 1.0f);  // default white base, but metallic 0 still read
+  EXPECT_NEAR(m.specular.x, 0.04f + 0.46f * 0.5f, 1e-6f);
+  EXPECT_NEAR(m.shininess, 30.0f, 1e-3f);
+}
+
+TEST(GltfFields, FactorsOutOfRangeOrNotNumbers) {
+  auto doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {2, 0, -1, 1};
+  Scene s = loadsWithWarning(doc, "bcf-range.gltf", kPbr + ".baseColorFactor[0]: 2 is outside 0..1");
+  EXPECT_TRUE(mentions(allWarnings(s), kPbr + ".baseColorFactor[2]: -1 is outside 0..1")) << allWarnings(s);
+  doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = "0";
+  s = loadsWithWarning(doc, "metallic.gltf", kPbr + ".metallicFactor: \"0\" is not a number");
+  EXPECT_FLOAT_EQ(s.objects[0].material.diffuse.x, 0.0f);  // the default 1 (metal) is what is used
+  doc = iotest::boxJson();
+  doc["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"] = 7;
+  loadsWithWarning(doc, "roughness.gltf", kPbr + ".roughnessFactor: 7 is outside 0..1");
+}
+
+TEST(GltfFields, DoubleSidedNotABoolean) {
+  auto doc = iotest::boxJson();
+  doc["materials"][0]["doubleSided"] = "true";
+  Scene s = loadsWithWarning(doc, "doublesided.gltf", "materials[0].doubleSided: \"true\" is not a boolean");
+  EXPECT_FALSE(s.objects[0].material.twoSided);
+}
+
+TEST(GltfFields, PrimitiveMaterialAndTextureSource) {
+  auto doc = iotest::boxJson();
+  doc["meshes"][0]["primitives"][0]["material"] = "0";
+  loadsWithWarning(doc, "primmat.gltf", "meshes[0].primitives[0].material: \"0\" is not a material index");
+  doc["meshes"][0]["primitives"][0]["material"] = -1;
+  loadsWithWarning(doc, "primmat-1.gltf", "meshes[0].primitives[0].material: -1 is not a material index");
+  doc = texturedBox();
+  doc["textures"][0]["source"] = -1;
+  Scene s = loadsWithWarning(doc, "source.gltf", "textures[0].source: -1 is not an image index");
+  EXPECT_EQ(s.objects[0].textureIndex, -1);
+  doc["textures"][0]["source"] = "0";
+  loadsWithWarning(doc, "sourcestr.gltf", "textures[0].source: \"0\" is not an image index");
+}
+
+// --- geometry: the file is refused, naming the field ---
+
+TEST(GltfFields, NodeFieldsOfTheWrongType) {
+  auto doc = iotest::boxJson();
+  doc["nodes"][0]["translation"] = {1, "2", 3};
+  refused(doc, "translation.gltf", "nodes[0].translation: [1,\"2\",3] is not an array of 3 numbers");
+  doc = iotest::boxJson();
+  doc["nodes"][0]["matrix"] = "identity";
+  refused(doc, "matrix.gltf", "nodes[0].matrix: \"identity\" is not an array of 16 numbers");
+  doc = iotest::boxJson();
+  doc["nodes"][0]["rotation"] = {0, 0, 0};
+  refused(doc, "rotation.gltf", "nodes[0].rotation: [0,0,0] is not an array of 4 numbers");
+  doc = iotest::boxJson();
+  doc["nodes"][0]["mesh"] = "0";
+  refused(doc, "nodemesh.gltf", "nodes[0].mesh: \"0\" is not a mesh index");
+  doc = iotest::boxJson();
+  doc["nodes"][0]["mesh"] = -3;
+  refused(doc, "nodemesh-3.gltf", "nodes[0].mesh: -3 is not a mesh index");
+  doc = iotest::boxJson();
+  doc["nodes"][0]["children"] = {"1"};
+  refused(doc, "children.gltf", "nodes[0].children[0]: \"1\" is not a node index");
+  doc = iotest::boxJson();
+  doc["scene"] = "0";
+  refused(doc, "scene.gltf", "scene: \"0\" is not a scene index");
+  doc = iotest::boxJson();
+  doc["scenes"][0]["nodes"] = 0;
+  refused(doc, "scenenodes.gltf", "scenes[0].nodes: 0 is not an array");
+}
+
+TEST(GltfFields, MeshAndAccessorFieldsOfTheWrongType) {
+  auto doc = iotest::boxJson();
+  doc["meshes"][0]["primitives"][0]["indices"] = "3";
+  refused(doc, "indices.gltf", "meshes[0].primitives[0].indices: \"3\" is not an accessor index");
+  doc = iotest::boxJson();
+  doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1.5;
+  refused(doc, "normal.gltf", "meshes[0].primitives[0].attributes.NORMAL: 1.5 is not an accessor index");
+  doc = iotest::boxJson();
+  doc["meshes"][0]["primitives"][0]["mode"] = "4";
+  refused(doc, "mode.gltf", "meshes[0].primitives[0].mode: \"4\" is not");
+  doc = iotest::boxJson();
+  doc["meshes"][0]["primitives"][0]["attributes"] = {0};
+  refused(doc, "attributes.gltf", "meshes[0].primitives[0].attributes: [0] is not an object");
+  doc = iotest::boxJson();
+  doc["accessors"][1]["normalized"] = "yes";
+  refused(doc, "normalized.gltf", "accessors[1].normalized: \"yes\" is not a boolean");
+  doc = iotest::boxJson();
+  doc["accessors"][0]["byteOffset"] = -4;
+  refused(doc, "byteoffset.gltf", "accessors[0].byteOffset: -4 is not a byte offset");
+  doc = iotest::boxJson();
+  doc["accessors"][0]["bufferView"] = "0";
+  refused(doc, "bufferview.gltf", "accessors[0].bufferView: \"0\" is not a buffer view index");
+  doc = iotest::boxJson();
+  doc["bufferViews"][0]["byteStride"] = "12";
+  refused(doc, "stride.gltf", "bufferViews[0].byteStride: \"12\" is not");
+  doc = iotest::boxJson();
+  doc["meshes"] = {{"primitives", 1}};
+  refused(doc, "meshes.gltf", "meshes: ");
+}
