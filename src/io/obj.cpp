@@ -204,8 +204,11 @@ std::string recentre(ObjectBuilder& b, const std::vector<double>& filePositions,
   return {};
 }
 
-Result<Scene> loadText(const std::string& text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
+Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
   auto fail = [&](const std::string& why) { return Error{file + ": " + why}; };
+  // A UTF-8 byte order mark (Windows tools write one) would hide the first line from
+  // tinyobjloader: a first `v` line would be lost and every index after it shifted.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
   if (text.empty()) return fail("the file is empty");
   if (text.find('\0') != std::string::npos) return fail("contains NUL bytes; not an OBJ text file");
   detail::ObjNumbers numbers;
@@ -402,8 +405,7 @@ Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::
   try {
     if (!bytes && size) return Error{name + ": no data"};
     MtlReader mtl({}, true, mtlText);
-    std::string text(static_cast<const char*>(bytes), size);
-    return loadText(text, name, mtl, {});
+    return loadText(std::string(static_cast<const char*>(bytes), size), name, mtl, {});
   } catch (const std::bad_alloc&) {
     return Error{name + ": out of memory while loading"};
   } catch (const std::exception& e) {

@@ -120,6 +120,14 @@ TEST(ObjNumbers, LineNumbersCountEveryLineEnding) {
   EXPECT_TRUE(mentions(e, "endings.obj:5: \"nan\"")) << e;
 }
 
+TEST(ObjNumbers, ByteOrderMarkDoesNotHideTheFirstVertex) {
+  // tinyobjloader does not see "\xEF\xBB\xBFv" as a v line: vertex 1 would be lost.
+  auto scene = fromText("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "bom.obj");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_EQ(scene->objects[0].mesh.positions.size(), 3u);
+  EXPECT_NEAR(scene->boundsMax.x - scene->boundsMin.x, 1.0f, 1e-6f);
+}
+
 TEST(ObjNumbers, FileLoadNamesThePath) {
   std::string path = iotest::tempPath("bad-number.obj");
   iotest::writeFile(path, std::string("v 0 0 0\nv 1 0 0\nv 0 1 0x\n") + kTriangle);
