@@ -9,6 +9,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <type_traits>
 
 using namespace fdphong;
 using namespace fdphong::io;
@@ -239,4 +240,26 @@ TEST(GltfFields, MeshAndAccessorFieldsOfTheWrongType) {
   doc = iotest::boxJson();
   doc["meshes"] = {{"primitives", 1}};
   refused(doc, "meshes.gltf", "meshes: ");
+}
+
+// --- node transforms composed in double ---
+
+TEST(GltfFields, NodeTransformsComposedInDouble) {
+  // A georeferenced root (1e6 + 0.3) and a child moving back by 1e6: in double the child sits at
+  // 0.3; a float anywhere on the way (float(1000000.3) = 1000000.3125) would put it at 0.3125.
+  if (!std::is_same_v<std::remove_reference_t<decltype(Mat4{}.m[0])>, double>)
+    GTEST_SKIP() << "fdphong::Mat4 stores float here; the composition can only be as exact as Mat4";
+  auto doc = iotest::boxJson();
+  doc["nodes"] = {{{"children", {1}}, {"translation", {1000000.3, 0, 0}}},
+                  {{"mesh", 0}, {"translation", {-1000000.0, 0, 0.1}}}};
+  auto scene = loadJson(doc, "georeferenced.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  const Mat4& t = scene->objects[0].transform;
+  EXPECT_NEAR(double(t(0, 3)), 0.3, 1e-9);
+  EXPECT_NEAR(double(t(2, 3)), 0.1, 1e-9);
+  doc["nodes"][0].erase("translation");
+  doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1000000.3, 0, 0, 1};
+  scene = loadJson(doc, "georeferenced-matrix.gltf");
+  ASSERT_TRUE(scene.ok()) << scene.error();
+  EXPECT_NEAR(double(scene->objects[0].transform(0, 3)), 0.3, 1e-9);
 }
