@@ -10,10 +10,10 @@ out vec3 vSpecular;
 out vec2 vTexCoord;
 
 void main() {
-  vec3 p = (fdphongModelView * vec4(fdphongPosition, 1.0)).xyz;
+  vec3 p = fdphongEyePosition(fdphongPosition);
   FdphongLit lit = fdphongLight(p, mat3(fdphongNormalMatrix) * fdphongNormal);
   vDiffuse = lit.diffuse;
   vSpecular = lit.specular;
   vTexCoord = fdphongTexCoord;
-  gl_Position = fdphongModelViewProjection * vec4(fdphongPosition, 1.0);
+  gl_Position = fdphongClipPosition(p);
 }

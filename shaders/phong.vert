@@ -10,8 +10,8 @@ out vec3 vEyeNormal;
 out vec2 vTexCoord;
 
 void main() {
-  vEyePosition = (fdphongModelView * vec4(fdphongPosition, 1.0)).xyz;
+  vEyePosition = fdphongEyePosition(fdphongPosition);
   vEyeNormal = mat3(fdphongNormalMatrix) * fdphongNormal;
   vTexCoord = fdphongTexCoord;
-  gl_Position = fdphongModelViewProjection * vec4(fdphongPosition, 1.0);
+  gl_Position = fdphongClipPosition(vEyePosition);
 }

@@ -81,9 +81,9 @@ void main() {
 #ifdef FDPHONG_CONVENTIONAL
   vec3 b = gl_TessCoord;
   vec3 object = b.x * tPosition[0] + b.y * tPosition[1] + b.z * tPosition[2];
-  v.position = (fdphongModelView * vec4(object, 1.0)).xyz;
+  v.position = fdphongEyePosition(object);
   v.normal = mat3(fdphongNormalMatrix) * (b.x * tNormal[0] + b.y * tNormal[1] + b.z * tNormal[2]);
-  v.clip = fdphongModelViewProjection * vec4(object, 1.0);
+  v.clip = fdphongClipPosition(v.position);
   v.texCoord = b.x * tTexCoord[0] + b.y * tTexCoord[1] + b.z * tTexCoord[2];
 #elif defined(FDPHONG_PATTERN_LATTICE)
   // Quad-domain grid (a, b) folded onto the triangle lattice: row i = a, column j = min(a, b).
@@ -118,7 +118,7 @@ void main() {
 #if defined(FDPHONG_DUAL_SPACE) || defined(FDPHONG_CONVENTIONAL)
   gl_Position = v.clip;
 #else
-  gl_Position = fdphongProjection * vec4(v.position, 1.0);  // single-space: project every vertex
+  gl_Position = fdphongClipPosition(v.position);  // single-space: project every vertex
 #endif
 
 #ifdef FDPHONG_PARITY_OFFSET

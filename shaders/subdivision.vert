@@ -21,12 +21,11 @@ void main() {
 #ifdef FDPHONG_CONVENTIONAL
   cPosition = fdphongPosition;
   cNormal = fdphongNormal;
-  cClipPosition = fdphongModelViewProjection * vec4(fdphongPosition, 1.0);  // for nothing but symmetry
+  cClipPosition = fdphongClipPosition(fdphongEyePosition(fdphongPosition));  // for nothing but symmetry
 #else
-  vec4 eye = fdphongModelView * vec4(fdphongPosition, 1.0);
-  cPosition = eye.xyz;
+  cPosition = fdphongEyePosition(fdphongPosition);
   cNormal = mat3(fdphongNormalMatrix) * fdphongNormal;
-  cClipPosition = fdphongProjection * eye;
+  cClipPosition = fdphongClipPosition(cPosition);
 #endif
   cTexCoord = fdphongTexCoord;
 #ifdef FDPHONG_CAPTURE

@@ -6,7 +6,7 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
   Mat4 r;
   for (int row = 0; row < 4; ++row)
     for (int col = 0; col < 4; ++col) {
-      float s = 0;
+      double s = 0;
       for (int k = 0; k < 4; ++k) s += a(row, k) * b(k, col);
       r(row, col) = s;
     }
@@ -14,16 +14,30 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
 }
 
 Vec4 operator*(const Mat4& a, Vec4 v) {
-  float in[4] = {v.x, v.y, v.z, v.w}, out[4];
+  double in[4] = {v.x, v.y, v.z, v.w}, out[4];
   for (int row = 0; row < 4; ++row) out[row] = a(row, 0) * in[0] + a(row, 1) * in[1] + a(row, 2) * in[2] + a(row, 3) * in[3];
-  return {out[0], out[1], out[2], out[3]};
+  return {float(out[0]), float(out[1]), float(out[2]), float(out[3])};
 }
 
-Mat4 lookAt(Vec3 eye, Vec3 centre, Vec3 up) {
-  Vec3 f = normalize(centre - eye);
-  Vec3 s = normalize(cross(f, up));
-  if (length(s) == 0) s = normalize(cross(f, Vec3{1, 0, 0}));  // looking along `up`
-  Vec3 u = cross(s, f);
+namespace {
+struct D3 {
+  double x, y, z;
+};
+D3 sub(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+D3 normalize(D3 a) {
+  double l = std::sqrt(dot(a, a));
+  return l > 0 ? D3{a.x / l, a.y / l, a.z / l} : D3{0, 0, 0};
+}
+}  // namespace
+
+Mat4 lookAt(Vec3d eyeIn, Vec3d centreIn, Vec3 upIn) {
+  D3 eye{eyeIn.x, eyeIn.y, eyeIn.z}, centre{centreIn.x, centreIn.y, centreIn.z}, up{upIn.x, upIn.y, upIn.z};
+  D3 f = normalize(sub(centre, eye));
+  D3 s = normalize(cross(f, up));
+  if (dot(s, s) == 0) s = normalize(cross(f, D3{1, 0, 0}));  // looking along `up`
+  D3 u = cross(s, f);
   Mat4 m;
   m(0, 0) = s.x; m(0, 1) = s.y; m(0, 2) = s.z; m(0, 3) = -dot(s, eye);
   m(1, 0) = u.x; m(1, 1) = u.y; m(1, 2) = u.z; m(1, 3) = -dot(u, eye);
@@ -43,7 +57,7 @@ Mat4 perspective(float fovy, float aspect, float zNear, float zFar) {
   return m;
 }
 
-Mat4 translation(Vec3 t) {
+Mat4 translation(Vec3d t) {
   Mat4 m;
   m(0, 3) = t.x; m(1, 3) = t.y; m(2, 3) = t.z;
   return m;
@@ -87,7 +101,7 @@ Mat4 inverse(const Mat4& a) {
   }
   Mat4 r;
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) r(i, j) = float(m[i][j + 4]);
+    for (int j = 0; j < 4; ++j) r(i, j) = m[i][j + 4];
   return r;
 }
 

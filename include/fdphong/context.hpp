@@ -43,11 +43,18 @@ struct ContextInfo {
   bool atomicCounters = false;      ///< GL 4.2 or ARB_shader_atomic_counters: per-patch filter stats
   bool debugOutput = false;         ///< KHR_debug (or GL 4.3)
   bool softwareRenderer = false;    ///< llvmpipe / softpipe: used to pick the default batch budget
+  /// Most vertices the tessellator may generate in one run of the evaluation stage before the
+  /// driver misdraws; 0 = no known limit. Mesa's draw module (llvmpipe, softpipe) keeps a run's
+  /// output in 16-bit indices: 65536. The renderer sizes its patch draws to stay under it.
+  std::uint32_t maxTessellatedVerticesPerRun = 0;
 };
 
 struct ContextOptions {
   LogCallback log;                 ///< may be empty
   bool debugOutput = false;        ///< route KHR_debug messages to `log` (needs a debug context for all)
+  /// Overrides ContextInfo::maxTessellatedVerticesPerRun: -1 = detect from the renderer, 0 = assume
+  /// no limit (tests use it to show the driver defect the limit avoids), N = at most N.
+  std::int64_t tessellatedVerticesPerRun = -1;
 };
 
 class Context {

@@ -20,7 +20,8 @@ struct SceneObject {
   std::string name;
   MeshData mesh;                 ///< always has normals (computed, angle-weighted, when the file has none)
   Material material;             ///< baseColourTexture is 0 here; see textureIndex
-  Mat4 transform;                ///< object -> world (node hierarchy flattened)
+  Mat4 transform;                ///< object -> world, in double: glTF node hierarchy flattened; OBJ objects
+                                 ///< are re-centred on their bounds and the offset is this translation
   int textureIndex = -1;         ///< index into Scene::textures, -1 for none
 };
 
@@ -30,9 +31,12 @@ struct Scene {
   std::vector<std::string> warnings;   ///< things skipped (points, lines, unsupported optional data)
   Vec3 boundsMin{0, 0, 0};             ///< world-space bounds of every object
   Vec3 boundsMax{0, 0, 0};
+  /// The bounds' centre in double: aim a camera at it (lookAt takes Vec3d) so a scene 1e6 units
+  /// from the origin is framed as exactly as one at the origin; boundsMin/Max are rounded to float.
+  Vec3d boundsCentre{0, 0, 0};
 
   std::size_t triangleCount() const;
-  /// Recomputes boundsMin/boundsMax from the objects' transformed positions.
+  /// Recomputes boundsMin/boundsMax/boundsCentre from the objects' transformed positions (in double).
   void computeBounds();
 };
 

@@ -40,4 +40,19 @@ layout(std140) uniform FdphongFrame {
                                  // z = H-test threshold, w = unused
   FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
 };
+
+// The one expression every mode and stage uses to place a vertex: object -> eye by the model-view,
+// eye -> clip by the projection, never the pre-multiplied model-view-projection, and `precise` so
+// no stage fuses or reorders it differently. So a subdivision patch at level 1 covers exactly
+// Gouraud's and Phong's pixels, and a corner shared by a subdivided and an undivided triangle is
+// bit-identical in both. (With a translation of 1e6 in the model and the view the product
+// fdphongModelViewProjection would round differently from projection * (model-view * p).)
+vec3 fdphongEyePosition(vec3 objectPosition) {
+  precise vec4 eye = fdphongModelView * vec4(objectPosition, 1.0);
+  return eye.xyz;
+}
+vec4 fdphongClipPosition(vec3 eyePosition) {
+  precise vec4 clip = fdphongProjection * vec4(eyePosition, 1.0);
+  return clip;
+}
 #endif  // FDPHONG_CPU_MIRROR

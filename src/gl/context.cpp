@@ -1,5 +1,6 @@
 #include "gl/context_impl.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -82,6 +83,11 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
   info.debugOutput = (version >= 43 || hasExtension(gl, "GL_KHR_debug")) && gl.DebugMessageCallback;
   info.softwareRenderer = info.renderer.find("llvmpipe") != std::string::npos ||
                           info.renderer.find("softpipe") != std::string::npos;
+  // Mesa's gallium draw module (draw_tess.c) stores the evaluation stage's output connectivity as
+  // uint16_t indices per run: more than 65536 generated vertices in one run wrap and misdraw.
+  info.maxTessellatedVerticesPerRun = info.softwareRenderer ? 65536u : 0u;
+  if (impl->options.tessellatedVerticesPerRun >= 0)
+    info.maxTessellatedVerticesPerRun = std::uint32_t(std::min<std::int64_t>(impl->options.tessellatedVerticesPerRun, 0xffffffff));
 
   if (impl->options.debugOutput && info.debugOutput) {
     gl.Enable(GL_DEBUG_OUTPUT);

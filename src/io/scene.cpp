@@ -13,17 +13,22 @@ std::size_t Scene::triangleCount() const {
 }
 
 void Scene::computeBounds() {
-  const float inf = std::numeric_limits<float>::infinity();
-  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  const double inf = std::numeric_limits<double>::infinity();
+  double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
   for (auto& o : objects)
     for (auto& p : o.mesh.positions) {
-      Vec4 w = o.transform * Vec4{p.x, p.y, p.z, 1};
-      lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
-      hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+      const Mat4& t = o.transform;
+      for (int r = 0; r < 3; ++r) {
+        double w = t(r, 0) * p.x + t(r, 1) * p.y + t(r, 2) * p.z + t(r, 3);
+        lo[r] = std::min(lo[r], w);
+        hi[r] = std::max(hi[r], w);
+      }
     }
-  if (lo.x > hi.x) lo = hi = Vec3{0, 0, 0};
-  boundsMin = lo;
-  boundsMax = hi;
+  if (lo[0] > hi[0])
+    for (int r = 0; r < 3; ++r) lo[r] = hi[r] = 0;
+  boundsMin = Vec3{float(lo[0]), float(lo[1]), float(lo[2])};
+  boundsMax = Vec3{float(hi[0]), float(hi[1]), float(hi[2])};
+  boundsCentre = Vec3d{(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5, (lo[2] + hi[2]) * 0.5};
 }
 
 void computeNormals(MeshData& mesh) {

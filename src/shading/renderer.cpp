@@ -187,15 +187,20 @@ struct Renderer::Impl {
 
   void fillFrame(shading::FrameBlock& f, const Mat4& model) const {
     std::memset(&f, 0, sizeof f);
+    // Composed in double (Mat4 is double): a camera's and an object's large translations cancel
+    // here, before the product is rounded to float for the GPU.
     Mat4 modelView = camera.view * model;
     Mat4 mvp = camera.projection * modelView;
     Mat4 normal = transpose(inverse(modelView));
     for (int c = 0; c < 4; ++c) normal(3, c) = normal(c, 3) = 0;
     normal(3, 3) = 1;
-    std::memcpy(f.modelView, modelView.m, sizeof f.modelView);
-    std::memcpy(f.projection, camera.projection.m, sizeof f.projection);
-    std::memcpy(f.modelViewProjection, mvp.m, sizeof f.modelViewProjection);
-    std::memcpy(f.normalMatrix, normal.m, sizeof f.normalMatrix);
+    auto toFloat = [](float* out, const Mat4& m) {
+      for (int i = 0; i < 16; ++i) out[i] = float(m.m[i]);
+    };
+    toFloat(f.modelView, modelView);
+    toFloat(f.projection, camera.projection);
+    toFloat(f.modelViewProjection, mvp);
+    toFloat(f.normalMatrix, normal);
     f.viewport[2] = float(camera.viewportWidth);
     f.viewport[3] = float(camera.viewportHeight);
     auto put3 = [](float* out, Vec3 v, float w) { out[0] = v.x; out[1] = v.y; out[2] = v.z; out[3] = w; };
@@ -229,14 +234,44 @@ struct Renderer::Impl {
     }
   }
 
+  // The highest level any edge or interior of this variant can get.
+  int highestLevel() const {
+    int cap = context->info.maxTessGenLevel > 0 ? context->info.maxTessGenLevel : 64;
+    return std::min(config.adaptive ? config.maxLevel : config.level, cap);
+  }
+
+  // Vertices the tessellator generates for one patch with every level at `level`: the native
+  // triangle domain's concentric rings (3h(h+1)+1 for L = 2h, 3(h+1)^2 for L = 2h+1), or the
+  // quad domain's (L+1)^2 grid. Lower outer levels only remove vertices.
+  std::uint32_t verticesPerPatch(int level) const {
+    std::uint32_t l = std::uint32_t(std::max(level, 1));
+    if (config.pattern == TessellationPattern::Lattice && !config.conventional) return (l + 1) * (l + 1);
+    std::uint32_t h = l / 2;
+    return l % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1);
+  }
+
   std::uint32_t patchesPerBatch() const {
+    std::uint32_t limit = 0;  // 0: no limit
+    if (std::uint32_t run = context->info.maxTessellatedVerticesPerRun; run > 0) {
+      // Mesa's draw module (llvmpipe, softpipe) keeps the evaluation stage's output connectivity
+      // in 16-bit indices (draw_tess.c: `uint16_t *elts`, one array for all the patches of one
+      // run of the stage, each patch's vertices padded to a multiple of 4). A run whose patches
+      // generate more than 65536 vertices wraps those indices: its triangles connect the wrong
+      // vertices and whole wedges of the mesh vanish. The draw module cuts a draw into runs of at
+      // most 1024 indices (341 patches) but no smaller, so fdphong keeps every draw under the
+      // limit for the worst case: every patch at the highest level the variant allows. Whether a
+      // patch will be culled or left whole is only known on the GPU, so it cannot count here.
+      std::uint32_t perPatch = (verticesPerPatch(highestLevel()) + 3) / 4 * 4;
+      limit = std::max<std::uint32_t>(1, run / perPatch);
+    }
     int budget = config.batchTriangleBudget;
     if (budget == 0) budget = context->info.softwareRenderer ? 32768 : 0;
-    if (budget == 0) return 0;  // no batching
+    if (budget == 0) return limit;  // no batching beyond the driver's limit
     double level = config.level;
     double perPatch = config.pattern == TessellationPattern::Lattice ? 2 * level * level : 1.5 * level * level;
     if (lastTrianglesPerPatch > 0) perPatch = std::max(lastTrianglesPerPatch, 1.0);  // measured last draw
-    return std::uint32_t(std::max(1.0, double(budget) / std::max(perPatch, 1.0)));
+    auto byBudget = std::uint32_t(std::min(double(1u << 30), std::max(1.0, double(budget) / std::max(perPatch, 1.0))));
+    return limit ? std::min(limit, byBudget) : byBudget;
   }
 
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model);
@@ -265,8 +300,6 @@ struct Renderer::Impl {
       stats.primitivesGenerated = value;
       g.GetQueryObjectui64v(timeQuery.id(), GL_QUERY_RESULT, &value);
       stats.gpuMilliseconds = double(value) * 1e-6;
-      if (stats.patches > 0 && config.mode == ShadingMode::Subdivision)
-        lastTrianglesPerPatch = double(stats.primitivesGenerated) / double(stats.patches);
     }
     if (pending.invocations) {
       GLuint64 value = 0;
@@ -287,6 +320,22 @@ struct Renderer::Impl {
       stats.patchesWhole = values[2];
       stats.patchesSubdivided = values[3];
       stats.patchCountsMeasured = true;
+    }
+    if (pending.queries && stats.patches > 0 && config.mode == ShadingMode::Subdivision) {
+      // Triangles per patch for sizing the next draws. With the patch counters, per *subdivided*
+      // patch: subdivided patches cluster in the index buffer (a highlight, a band of slivers), so a
+      // draw may hold nothing else, and an average over culled and whole patches would let such a
+      // draw grow far past the budget (measured, fdphong-render, a 3 x 512 sliver lathe at 128x128,
+      // 535 of 2048 patches subdivided: 12.9 s -> 4.6 s a frame at level 64, 725 -> 289 ms at 16;
+      // llvmpipe's cost per draw is superlinear in what it generates).
+      if (pending.counters && stats.patchesSubdivided > 0)
+        lastTrianglesPerPatch =
+            double(stats.primitivesGenerated - std::min<std::uint64_t>(stats.patchesWhole, stats.primitivesGenerated)) /
+            double(stats.patchesSubdivided);
+      else if (pending.counters)
+        lastTrianglesPerPatch = 1;  // every patch culled or whole
+      else
+        lastTrianglesPerPatch = double(stats.primitivesGenerated) / double(stats.patches);
     }
     pending = Pending{};
   }

@@ -8,3 +8,5 @@ fdphong_add_gl_test(fdphong_gl_reference_gpu SOURCES reference_gpu_test.cpp LABE
 fdphong_add_gl_test(fdphong_gl_golden SOURCES golden_test.cpp LABELS golden)
 fdphong_add_gl_test(fdphong_gl_watertight SOURCES watertight_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_adversarial SOURCES adversarial_test.cpp LABELS stability)
+fdphong_add_gl_test(fdphong_gl_slivers SOURCES sliver_test.cpp LABELS stability)
+fdphong_add_gl_test(fdphong_gl_far_from_origin SOURCES far_from_origin_test.cpp LABELS stability)

@@ -342,7 +342,7 @@ TEST(Filtering, GpuLevelsMatchTheCpuMirror) {
   auto toGlm = [](const Mat4& a) {
     glm::mat4 g;
     for (int col = 0; col < 4; ++col)
-      for (int row = 0; row < 4; ++row) g[col][row] = a(row, col);
+      for (int row = 0; row < 4; ++row) g[col][row] = float(a(row, col));
     return g;
   };
   glm::mat4 view = toGlm(cam.view), projection = toGlm(cam.projection);

@@ -35,17 +35,18 @@ Result<GpuScene> upload(const Context& context, const io::Scene& scene) {
 }
 
 Camera orbitCamera(const io::Scene& scene, float azimuth, float elevation, float distance, int width, int height) {
-  Vec3 centre = centreOf(scene);
   float radius = radiusOf(scene);
   float aspect = float(width) / float(height);
   float halfFov = 0.5f * kFovY * kDegrees;
   float fit = std::min(std::sin(halfFov), std::sin(std::atan(std::tan(halfFov) * aspect)));
   if (distance <= 0) distance = 0.8f * radius / fit;  // bounds are a loose sphere: 0.8 still fits the objects
-  Vec3 eye = centre + Vec3{std::cos(elevation * kDegrees) * std::sin(azimuth * kDegrees), std::sin(elevation * kDegrees),
-                           std::cos(elevation * kDegrees) * std::cos(azimuth * kDegrees)} *
-                          distance;
+  Vec3 offset = Vec3{std::cos(elevation * kDegrees) * std::sin(azimuth * kDegrees), std::sin(elevation * kDegrees),
+                      std::cos(elevation * kDegrees) * std::cos(azimuth * kDegrees)} *
+                 distance;
+  // Eye and centre in double: far from the origin a float eye would be off by up to 1/16 unit.
+  Vec3d at = scene.boundsCentre;
   Camera c;
-  c.view = lookAt(eye, centre, {0, 1, 0});
+  c.view = lookAt(Vec3d{at.x + offset.x, at.y + offset.y, at.z + offset.z}, at, {0, 1, 0});
   float zNear = std::max(distance - radius * 1.5f, distance * 0.01f);
   float zFar = distance + radius * 1.5f;
   c.projection = perspective(kFovY * kDegrees, aspect, zNear, zFar);
