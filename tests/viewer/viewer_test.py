@@ -150,29 +150,39 @@ def case_keys():
             check(bool(window), "the viewer window appears (xdotool search)")
             subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=10)
 
-            def press(keys, n):
+            shots_taken = [0]
+
+            def press(keys):
+                # Every step waits on the frame it needs, never on wall time: P writes a screenshot
+                # at the end of the next frame, so its file proves that a frame has seen the keys
+                # (and mouse events) sent before it, however loaded the machine is.
                 for k in keys:
                     subprocess.run(["xdotool", "key", k], env=x.env, timeout=10)
-                path = os.path.join(shots, "viewer-%04d.png" % n)
+                shots_taken[0] += 1
+                path = os.path.join(shots, "viewer-%04d.png" % shots_taken[0])
                 check(wait_for(path, proc), "keys %s: screenshot %s" % (" ".join(keys), os.path.basename(path)))
                 return path
 
-            s1 = press(["p"], 1)          # subdivision (from --mode)
-            s2 = press(["1", "p"], 2)     # per-pixel Phong
-            s3 = press(["2", "p"], 3)     # Gouraud
-            s4 = press(["3", "p"], 4)     # subdivision again
-            s5 = press(["e", "p"], 5)     # heatmap
-            s6 = press(["e", "w", "p"], 6)  # shaded + wireframe
-            # orbit with a left drag across the middle of the window, then R resets the view
+            s1 = press(["p"])          # subdivision (from --mode)
+            s2 = press(["1", "p"])     # per-pixel Phong
+            s3 = press(["2", "p"])     # Gouraud
+            s4 = press(["3", "p"])     # subdivision again
+            s5 = press(["e", "p"])     # heatmap
+            s6 = press(["e", "w", "p"])  # shaded + wireframe
+            # orbit with a left drag across the middle of the window, then R resets the view; a
+            # frame (screenshot) after the button goes down and after every move, so the viewer
+            # sees the button held across frames whatever the load
             xdo = lambda *a: subprocess.run(["xdotool", *[str(v) for v in a]], env=x.env, timeout=10)
             xdo("mousemove", "--window", window, 100, 120)
+            press(["p"])
             xdo("mousedown", 1)
+            press(["p"])
             for step in range(1, 6):
                 xdo("mousemove", "--window", window, 100 + step * 20, 120 + step * 4)
-                time.sleep(0.05)
+                press(["p"])
             xdo("mouseup", 1)
-            s7 = press(["w", "p"], 7)  # wireframe off: as s4 but orbited
-            s8 = press(["r", "p"], 8)
+            s7 = press(["w", "p"])  # wireframe off: as s4 but orbited
+            s8 = press(["r", "p"])
             png("differ", s7, s4, 500)
             png("same", s8, s4, 0, 0)
             png("differ", s1, s2, 20)
@@ -180,10 +190,14 @@ def case_keys():
             png("same", s1, s4, 0, 0)
             png("differ", s4, s5, 5000)
             png("differ", s4, s6, 200)
-            # resizable: the next screenshot has the new framebuffer size
+            # resizable: a screenshot after the resize has the new framebuffer size; the resize is
+            # an X event the viewer handles in some frame, so wait for the first such screenshot
             xdo("windowsize", window, 400, 260)
-            time.sleep(0.5)
-            s9 = press(["p"], 9)
+            s9 = None
+            for attempt in range(40):
+                s9 = press(["p"])
+                if subprocess.run([PNGCHECK, "size", s9, "400", "260"], capture_output=True).returncode == 0:
+                    break
             png("size", s9, 400, 260)
             png("nonblank", s9, 5000)
             subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
