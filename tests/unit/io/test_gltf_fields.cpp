@@ -247,8 +247,7 @@ TEST(GltfFields, MeshAndAccessorFieldsOfTheWrongType) {
 TEST(GltfFields, NodeTransformsComposedInDouble) {
   // A georeferenced root (1e6 + 0.3) and a child moving back by 1e6: in double the child sits at
   // 0.3; a float anywhere on the way (float(1000000.3) = 1000000.3125) would put it at 0.3125.
-  if (!std::is_same_v<std::remove_reference_t<decltype(Mat4{}.m[0])>, double>)
-    GTEST_SKIP() << "fdphong::Mat4 stores float here; the composition can only be as exact as Mat4";
+  static_assert(std::is_same_v<std::remove_reference_t<decltype(Mat4{}.m[0])>, double>, "Mat4 composes in double");
   auto doc = iotest::boxJson();
   doc["nodes"] = {{{"children", {1}}, {"translation", {1000000.3, 0, 0}}},
                   {{"mesh", 0}, {"translation", {-1000000.0, 0, 0.1}}}};
