@@ -1,13 +1,20 @@
-// Golden images of every mode on builtin scenes and a real glTF, on each headless backend.
+// Golden images of every mode on builtin scenes, a curved textured sphere with a sharp highlight
+// and a real glTF, on each headless backend.
 //
-// Thresholds (GoldenTolerance): the goldens are llvmpipe images. The same Mesa build renders them
-// bit for bit (so on this project's machines the comparison is exact in practice); another CPU
-// (llvmpipe picks 4/8/16-wide SIMD at run time) or LLVM version rounds shader arithmetic
-// differently by up to 2-3/255, and can flip the coverage of pixels whose centres lie on an edge.
-// So: a pixel matches within 3/255 per channel, and at most 0.3% of pixels may exceed that
-// (piglit's per-channel tolerance plus Filament's failing-pixel budget).
+// Thresholds (golden.hpp): on the renderer recorded in tests/golden/RENDERER the comparison is
+// exact (the same Mesa build renders the goldens bit for bit: max difference 0 on all of them, both
+// backends). On another renderer - another CPU (llvmpipe picks 4/8/16-wide SIMD at run time) or
+// LLVM version rounds shader arithmetic differently by up to 2-3/255 and can flip the coverage of
+// pixels whose centres lie on an edge - a pixel matches within 3/255 per channel, at most 0.3% of
+// pixels may exceed that, and none away from a silhouette by more than 24/255 (piglit's
+// per-channel tolerance, Filament's failing-pixel budget).
+//
+// Back-face culling cannot show in an image of a closed mesh (the depth test hides back faces
+// either way), so it is checked by the patch statistics instead (CullingShowsInStatistics).
 #include "gl_fixture.hpp"
 #include "golden.hpp"
+
+#include <fdphong/metrics.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -16,7 +23,8 @@ namespace fdphong::testing {
 namespace {
 
 constexpr int kWidth = 160, kHeight = 120;
-const GoldenTolerance kTolerance{3, 0.003, 256};
+const GoldenTolerance kTolerance{3, 0.003, 24};
+const char* const kTexturedSphere = "procedural:textured-sphere";
 
 struct SceneOnGpu {
   io::Scene scene;
@@ -25,8 +33,36 @@ struct SceneOnGpu {
   Camera camera;
 };
 
+// A curved, textured, sharply lit model: a UV sphere with a checker texture (8 x 4 squares of two
+// colours) and shininess 128, so every mode differs from every other in the highlight and the
+// texture is sampled across curved, lit triangles.
+io::Scene texturedSphere() {
+  io::Scene scene;
+  io::SceneObject o;
+  o.name = "textured sphere";
+  o.mesh = io::makeUvSphere(16, 8);
+  o.material.diffuse = {0.9f, 0.9f, 0.9f};
+  o.material.specular = {1, 1, 1};
+  o.material.shininess = 128;
+  o.textureIndex = 0;
+  scene.objects.push_back(o);
+  Image checker(64, 32);
+  for (int y = 0; y < checker.height; ++y)
+    for (int x = 0; x < checker.width; ++x) {
+      bool odd = ((x / 8) + (y / 8)) % 2 != 0;
+      std::uint8_t* p = checker.at(x, y);
+      p[0] = odd ? 230 : 40;
+      p[1] = odd ? 120 : 140;
+      p[2] = odd ? 30 : 210;
+      p[3] = 255;
+    }
+  scene.textures.push_back(checker);
+  scene.computeBounds();
+  return scene;
+}
+
 std::unique_ptr<SceneOnGpu> load(const std::string& source) {
-  auto scene = io::loadScene(source);
+  auto scene = source == kTexturedSphere ? Result<io::Scene>(texturedSphere()) : io::loadScene(source);
   EXPECT_TRUE(scene) << scene.error();
   if (!scene) return nullptr;
   auto s = std::make_unique<SceneOnGpu>();
@@ -98,8 +134,6 @@ std::vector<ModeCase> modes() {
   c.hTest = false;
   c.clip = false;
   out.push_back({"subdiv-4-unfiltered", c});  // every patch at level 4, culling only
-  c.cullBackFaces = false;
-  out.push_back({"subdiv-4-nocull", c});
   c = Config{};
   c.level = 4;
   out.push_back({"subdiv-4-filtered", c});    // H-test, culling, clipping
@@ -118,9 +152,14 @@ std::vector<ModeCase> modes() {
 
 class Golden : public ::testing::TestWithParam<std::string> {};
 
+std::string goldenName(const std::string& source) {
+  if (source == kTexturedSphere) return "textured-sphere";
+  return source.rfind("builtin:", 0) == 0 ? source.substr(8) : "boxtextured";
+}
+
 TEST_P(Golden, EveryMode) {
   std::string source = GetParam();
-  std::string name = source.rfind("builtin:", 0) == 0 ? source.substr(8) : "boxtextured";
+  std::string name = goldenName(source);
   if (source.find('/') != std::string::npos) {
     std::ifstream probe(source);
     ASSERT_TRUE(probe.good()) << source << " is missing: install Debian's assimp-testmodels (./scripts/deps does)";
@@ -129,18 +168,80 @@ TEST_P(Golden, EveryMode) {
   ASSERT_TRUE(scene);
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
+  std::vector<Image> images;
   for (const ModeCase& m : modes()) {
-    Image image = renderScene(*scene, m.config, *target);
-    EXPECT_TRUE(matchesGolden(name + "-" + m.name, image, kTolerance)) << source << " " << m.name;
+    images.push_back(renderScene(*scene, m.config, *target));
+    EXPECT_TRUE(matchesGolden(name + "-" + m.name, images.back(), kTolerance)) << source << " " << m.name;
   }
+  // The goldens tell the modes apart: no two modes of one scene render the same image, so a golden
+  // swapped for another mode's (or a mode that silently renders as another) fails.
+  const std::vector<ModeCase> all = modes();
+  // One pair is exempt: forward differences and the conventional TES at the same level compute
+  // the same vertices up to float rounding (within 1/255, shading_test.cpp), and on some scenes
+  // (builtin:spheres) the rounding happens to agree in every pixel.
+  auto exempt = [&](std::size_t a, std::size_t b) {
+    return std::string(all[a].name) == "subdiv-4-unfiltered" && std::string(all[b].name) == "subdiv-4-conventional";
+  };
+  for (std::size_t a = 0; a < images.size(); ++a)
+    for (std::size_t b = a + 1; b < images.size(); ++b)
+      if (!exempt(a, b))
+          EXPECT_GT(pixelsOverTolerance(images[a], images[b], 0), 0)
+            << name << ": " << all[a].name << " and " << all[b].name << " render identical images";
   EXPECT_EQ(context().debugErrorCount(), 0);
 }
 
+// Back-face culling per patch: a closed mesh's image is the same with and without it (the depth
+// test hides back faces), so the statistics must show it: patches culled as back faces, fewer
+// primitives generated, and the same image.
+TEST_P(Golden, CullingShowsInStatistics) {
+  std::string source = GetParam();
+  if (source.find('/') != std::string::npos && !std::ifstream(source).good()) GTEST_FAIL() << source << " is missing";
+  auto scene = load(source);
+  ASSERT_TRUE(scene);
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  Config c;
+  c.level = 4;
+  c.hTest = false;
+  c.clip = false;
+  auto statsOf = [&](const Config& config, Image& image) {
+    auto r = Renderer::create(context(), config);
+    EXPECT_TRUE(r) << r.error();
+    Stats total;
+    r->setCamera(scene->camera);
+    EXPECT_TRUE(r->setLights(lightsFor(*scene)));
+    target->clear({0.1f, 0.1f, 0.12f});
+    for (std::size_t i = 0; i < scene->meshes.size(); ++i) {
+      Material m = scene->scene.objects[i].material;
+      int t = scene->scene.objects[i].textureIndex;
+      if (t >= 0) m.baseColourTexture = scene->textures[std::size_t(t)].id();
+      EXPECT_TRUE(r->setMaterial(m));
+      EXPECT_TRUE(r->draw(scene->meshes[i], scene->scene.objects[i].transform));
+      total += r->stats();
+    }
+    image = target->read();
+    return total;
+  };
+  Image culledImage, unculledImage;
+  Stats culled = statsOf(c, culledImage);
+  c.cullBackFaces = false;
+  Stats unculled = statsOf(c, unculledImage);
+  ASSERT_TRUE(culled.patchCountsMeasured && unculled.patchCountsMeasured);
+  EXPECT_GT(culled.patchesCulledBackFace, culled.patches / 5) << "a closed mesh shows at least a fifth of its back";
+  EXPECT_EQ(unculled.patchesCulledBackFace, 0u);
+  EXPECT_LT(culled.primitivesGenerated, unculled.primitivesGenerated);
+  EXPECT_EQ(culled.primitivesGenerated, (culled.patches - culled.patchesCulledBackFace) * 24)
+      << "level 4, native pattern: 24 primitives per patch that is drawn";
+  EXPECT_EQ(pixelsOverTolerance(culledImage, unculledImage, 0), 0) << "culling changed a closed mesh's image";
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
-                         ::testing::Values("builtin:sphere", "builtin:spheres", "builtin:torus",
+                         ::testing::Values("builtin:sphere", "builtin:spheres", "builtin:torus", kTexturedSphere,
                                            "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"),
                          [](const ::testing::TestParamInfo<std::string>& param) {
-                           return std::string(param.index == 3 ? "BoxTextured" : param.param.substr(8));
+                           std::string n = goldenName(param.param);
+                           for (char& ch : n) if (ch == '-') ch = '_';
+                           return n;
                          });
 
 }  // namespace

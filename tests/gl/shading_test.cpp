@@ -114,7 +114,7 @@ TEST_F(Shading, GoldenImagesOfEachMode) {
   // Thresholds: the goldens are llvmpipe images; the same llvmpipe is bit-exact. Another CPU
   // (SIMD width) or LLVM version rounds shader arithmetic differently by up to 2-3/255, and may
   // flip the coverage of pixels whose centres lie on an edge: at most 0.2% of pixels beyond 3/255.
-  GoldenTolerance t{3, 0.002, 256};
+  GoldenTolerance t{3, 0.002};  // exact on the recorded renderer; elsewhere hard limit 24 away from silhouettes
   EXPECT_TRUE(matchesGolden("shading-sphere-phong", shade(mode(ShadingMode::Phong)), t));
   EXPECT_TRUE(matchesGolden("shading-sphere-gouraud", shade(mode(ShadingMode::Gouraud)), t));
   EXPECT_TRUE(matchesGolden("shading-sphere-subdiv-native-4", shade(mode(ShadingMode::Subdivision, 4)), t));

@@ -1,10 +1,13 @@
-// Golden-image comparison (after piglit and Filament): an image passes when no more than
-// `maxFraction` of its pixels differ from the golden by more than `tolerance` in any channel,
-// and none by more than `hardLimit`. Thresholds are stated and justified where each test calls
-// this (docs/testing.md lists them).
+// Golden-image comparison. On the renderer recorded in tests/golden/RENDERER (the llvmpipe build
+// that made the goldens, which renders them bit for bit) the comparison is exact: one changed
+// channel of one pixel fails. On any other renderer (after piglit and Filament) an image passes
+// when no more than `maxFraction` of its pixels differ from the golden by more than `tolerance`
+// in any channel, and none by more than `hardLimit`. Thresholds are stated and justified where
+// each test calls this (docs/testing.md lists them).
 //
-// FDPHONG_UPDATE_GOLDENS=1 writes the actual image into tests/golden/ instead of comparing (the one
-// reviewed path to new goldens), with the GL_RENDERER string in tests/golden/RENDERER.
+// FDPHONG_UPDATE_GOLDENS=1 writes the actual image into tests/golden/ (the one reviewed path to
+// new goldens), with the GL_RENDERER string in tests/golden/RENDERER, and then FAILS: a run that
+// rewrote the goldens has compared nothing and must never be green.
 #pragma once
 
 #include <fdphong/image.hpp>
@@ -18,7 +21,7 @@ namespace fdphong::testing {
 struct GoldenTolerance {
   int tolerance = 3;          ///< per-channel difference a pixel may have and still match
   double maxFraction = 0.001; ///< fraction of pixels allowed beyond `tolerance`
-  int hardLimit = 256;        ///< no pixel may differ by more than this (256 = no limit)
+  int hardLimit = 24;         ///< no pixel may differ by more than this, on any renderer
 };
 
 /// Compares with tests/golden/<name>.png; on failure writes <name>.actual.png and <name>.diff.png
