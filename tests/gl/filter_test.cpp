@@ -384,7 +384,10 @@ TEST(Filtering, GpuLevelsMatchTheCpuMirror) {
   }
   std::printf("GPU vs CPU mirror: %ld of %ld edge levels identical, %ld off by more than one\n", exact, edges, offByMore);
   EXPECT_EQ(edges, long(3 * sphere.triangleCount()));
-  EXPECT_GE(exact, edges * 97 / 100);  // float rounding of the inputs (normal matrix, acos) may tip a ceil()
+  // Measured: every edge level identical (672 of 672). The mirror rounds its inputs as the frame
+  // block does, so a difference would mean a different level function: allow one tipped ceil()
+  // (float rounding of acos near an integer level) and no more.
+  EXPECT_GE(exact, edges - 1);
   EXPECT_EQ(offByMore, 0);
 }
 
@@ -409,6 +412,25 @@ TEST(Filtering, AdaptiveErrorStaysUnderItsTargetWithoutCracks) {
     phong.mode = ShadingMode::Phong;
     Renderer ref = renderer(phong, cam, testLights(4));
     Image reference = draw(ref);
+    // A ceiling on the triangles, so over-subdividing cannot pass: every edge at level 16 with no
+    // H-test (measured: adaptive at target 1 generates 41%, 56% and 27% of it on sphere, spheres
+    // and torus; the ceiling is 75%).
+    auto primitives = [&](Renderer& r) {
+      std::uint64_t n = 0;
+      t.target->clear({0.1f, 0.1f, 0.12f});
+      for (std::size_t i = 0; i < meshes.size(); ++i) {
+        EXPECT_TRUE(r.setMaterial(scene->objects[i].material));
+        EXPECT_TRUE(r.draw(meshes[i], scene->objects[i].transform));
+        n += r.stats().primitivesGenerated;
+      }
+      return n;
+    };
+    Config dense;
+    dense.level = 16;
+    dense.hTest = false;
+    Renderer uniform16 = renderer(dense, cam, testLights(4));
+    const std::uint64_t ceiling = primitives(uniform16);
+    std::uint64_t previous = ceiling;
     for (float target : {1.0f, 2.0f, 4.0f, 8.0f}) {
       Config c;
       c.mode = ShadingMode::Subdivision;
@@ -421,6 +443,12 @@ TEST(Filtering, AdaptiveErrorStaysUnderItsTargetWithoutCracks) {
                   e.crackPixels);
       EXPECT_LE(e.rmse, double(target)) << name;
       EXPECT_EQ(e.crackPixels, 0) << name;
+      std::uint64_t generated = primitives(r);
+      std::printf("%s, error target %.0f: %llu triangles (uniform level 16: %llu)\n", name, double(target),
+                  static_cast<unsigned long long>(generated), static_cast<unsigned long long>(ceiling));
+      EXPECT_LT(generated * 4, ceiling * 3) << name << ": adaptive must not over-subdivide";
+      EXPECT_LE(generated, previous) << name << ": a looser target must not generate more triangles";
+      previous = generated;
     }
   }
 }

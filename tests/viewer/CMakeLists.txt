@@ -1,12 +1,23 @@
 # fdphong-viewer tests (label "viewer"): each case starts its own Xvfb on a free display.
+# When the viewer is wanted but it or its test tools are missing, the tests do not vanish: one
+# test stands in for them and fails, naming the packages (./scripts/deps installs them).
+function(fdphong_viewer_tests_missing why)
+  message(WARNING "viewer tests cannot run: ${why}")
+  add_test(NAME viewer.missing COMMAND ${CMAKE_COMMAND} -E echo "FAILED: the viewer tests cannot run: ${why}")
+  set_tests_properties(viewer.missing PROPERTIES LABELS "viewer" PASS_REGULAR_EXPRESSION "^never matches$")
+endfunction()
+
 if(NOT TARGET fdphong-viewer)
+  if(FDPHONG_BUILD_VIEWER)
+    fdphong_viewer_tests_missing("fdphong-viewer was not built (GLFW 3.3 libglfw3-dev, Dear ImGui libimgui-dev, libepoxy-dev)")
+  endif()
   return()
 endif()
 find_program(FDPHONG_XVFB Xvfb)
 find_program(FDPHONG_XDOTOOL xdotool)
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT FDPHONG_XVFB OR NOT FDPHONG_XDOTOOL OR NOT Python3_Interpreter_FOUND)
-  message(WARNING "viewer tests are not added: they need Xvfb (xvfb), xdotool and python3")
+  fdphong_viewer_tests_missing("they need Xvfb (xvfb), xdotool and python3")
   return()
 endif()
 
