@@ -19,10 +19,15 @@ struct FdphongPatchDecision {
 };
 
 #ifdef FDPHONG_STATS
-layout(binding = 0, offset = 0) uniform atomic_uint fdphongStatCulledBack;
-layout(binding = 0, offset = 4) uniform atomic_uint fdphongStatCulledFrustum;
-layout(binding = 0, offset = 8) uniform atomic_uint fdphongStatWhole;
-layout(binding = 0, offset = 12) uniform atomic_uint fdphongStatSubdivided;
+// The binding point is the renderer's Config::atomicCounterBinding, passed as a define (a host
+// that keeps its own counters at binding 0 must find them untouched).
+#ifndef FDPHONG_ATOMIC_COUNTER_BINDING
+#define FDPHONG_ATOMIC_COUNTER_BINDING 0
+#endif
+layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 0) uniform atomic_uint fdphongStatCulledBack;
+layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 4) uniform atomic_uint fdphongStatCulledFrustum;
+layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 8) uniform atomic_uint fdphongStatWhole;
+layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 12) uniform atomic_uint fdphongStatSubdivided;
 #endif
 
 // Orientation from clip-space x, y, w (2D homogeneous coordinates, Olano & Greer): the

@@ -143,6 +143,7 @@ struct Renderer::Impl {
         if (config.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
         if (statsCounters()) {
           d.defines.push_back("FDPHONG_STATS");
+          d.defines.push_back("FDPHONG_ATOMIC_COUNTER_BINDING " + std::to_string(config.atomicCounterBinding));
           d.glslVersion = 420;
           if (context->info.majorVersion * 10 + context->info.minorVersion < 42)
             d.extensions.push_back("GL_ARB_shader_atomic_counters");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs fdphong from BUILD into a scratch prefix, extracts the CMake and C++ blocks of
 # docs/embedding.md into an outside project, builds it against the installed package with
-# find_package(fdphong CONFIG) and runs it. Usage: run_consumer.sh SOURCE BUILD SCRATCH
+# find_package(fdphong CONFIG) and runs it; then builds and runs tests/install/bindings (a host
+# that keeps its own buffers at binding 0) the same way. Usage: run_consumer.sh SOURCE BUILD SCRATCH
 set -euo pipefail
 source=$1 build=$2 scratch=$3
 rm -rf "$scratch" && mkdir -p "$scratch/app"
@@ -21,3 +22,7 @@ PY
 cmake -S "$scratch/app" -B "$scratch/app/build" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/app/build" >/dev/null
 "$scratch/app/build/host"
+# A host with its own buffers at binding 0 that gives fdphong other binding points.
+cmake -S "$source/tests/install/bindings" -B "$scratch/bindings" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake --build "$scratch/bindings" >/dev/null
+"$scratch/bindings/bindings_host"
