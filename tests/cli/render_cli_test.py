@@ -590,6 +590,7 @@ def usage_errors():
                        (["--size", "big"], "--size big"), (["--pattern", "hex"], "hex"), (["--lights", "17"], "--lights 17"),
                        (["--shininess", "0"], "--shininess"), (["--shininess", "2000"], "--shininess"),
                        (["--camera", "1,2"], "--camera 1,2"), (["--background", "red"], "--background red"),
+                       (["--background", "2,0,0"], "--background 2,0,0"), (["--background", "0,-0.5,0"], "--background 0,-0.5,0"),
                        (["--compare-to", "gouraud"], "gouraud"), (["--backend", "vulkan"], "vulkan"),
                        (["--no-such-flag"], "--no-such-flag"), (["--adaptive", "--level", "4"], "--level"),
                        (["--error-target", "2"], "--error-target"), (["--adaptive", "--error-target", "0"], "--error-target"),

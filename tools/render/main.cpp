@@ -124,6 +124,8 @@ int main(int argc, char** argv) {
     return usage("--size " + size + ": expected WIDTHxHEIGHT, each 1..16384");
   std::vector<float> bg;
   if (!parseList(background, ',', bg) || bg.size() != 3) return usage("--background " + background + ": expected R,G,B");
+  for (float c : bg)
+    if (!(c >= 0.0f && c <= 1.0f)) return usage("--background " + background + ": each of R,G,B must be in 0..1");
   std::vector<float> cam = {30, 20, 0};
   if (!camera.empty()) {
     cam.clear();
