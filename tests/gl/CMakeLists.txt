@@ -10,3 +10,6 @@ fdphong_add_gl_test(fdphong_gl_watertight SOURCES watertight_test.cpp LABELS sta
 fdphong_add_gl_test(fdphong_gl_adversarial SOURCES adversarial_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_slivers SOURCES sliver_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_far_from_origin SOURCES far_from_origin_test.cpp LABELS stability)
+fdphong_add_gl_test(fdphong_gl_api_errors SOURCES api_errors_test.cpp)
+fdphong_add_gl_test(fdphong_gl_detector_controls SOURCES detector_controls_test.cpp)
+fdphong_add_gl_test(fdphong_gl_hot_reload SOURCES hot_reload_test.cpp)
