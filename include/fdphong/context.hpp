@@ -38,6 +38,10 @@ struct ContextInfo {
   int minorVersion = 0;
   int maxTessGenLevel = 0;     ///< GL_MAX_TESS_GEN_LEVEL (at least 64 on any GL 4.0 implementation)
   int maxPatchVertices = 0;
+  int maxUniformBufferBindings = 0;
+  int maxAtomicCounterBufferBindings = 0;
+  int maxCombinedTextureImageUnits = 0;
+  int maxVertexAttribs = 0;
   bool pipelineStatistics = false;  ///< ARB_pipeline_statistics_query (or GL 4.6)
   bool timerQuery = false;          ///< GL 3.3 timer queries
   bool atomicCounters = false;      ///< GL 4.2 or ARB_shader_atomic_counters: per-patch filter stats

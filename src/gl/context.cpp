@@ -74,12 +74,18 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
 
   gl.GetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessGenLevel);
   gl.GetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
+  gl.GetIntegerv(GL_MAX_UNIFORM_BUFFER_BINDINGS, &info.maxUniformBufferBindings);
+  gl.GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &info.maxCombinedTextureImageUnits);
+  gl.GetIntegerv(GL_MAX_VERTEX_ATTRIBS, &info.maxVertexAttribs);
   if (gl.GetError() != GL_NO_ERROR || info.maxTessGenLevel < 1 || info.maxPatchVertices < 3)
     return Error{"tessellation shaders are not available (GL_MAX_TESS_GEN_LEVEL unreadable) on " + who};
   int version = info.majorVersion * 10 + info.minorVersion;
   info.pipelineStatistics = version >= 46 || hasExtension(gl, "GL_ARB_pipeline_statistics_query");
   info.timerQuery = true;  // core since 3.3
   info.atomicCounters = version >= 42 || hasExtension(gl, "GL_ARB_shader_atomic_counters");
+  if (info.atomicCounters) gl.GetIntegerv(GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, &info.maxAtomicCounterBufferBindings);
+  while (gl.GetError() != GL_NO_ERROR) {
+  }
   info.debugOutput = (version >= 43 || hasExtension(gl, "GL_KHR_debug")) && gl.DebugMessageCallback;
   info.softwareRenderer = info.renderer.find("llvmpipe") != std::string::npos ||
                           info.renderer.find("softpipe") != std::string::npos;

@@ -71,6 +71,7 @@ namespace fdphong::gl {
   X(PFNGLBUFFERDATAPROC, BufferData)                                             \
   X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                       \
   X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)                                 \
+  X(PFNGLGETBUFFERPARAMETERIVPROC, GetBufferParameteriv)                         \
   X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                     \
   X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)                                   \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                   \

@@ -54,7 +54,18 @@ Status Config::validate(const ContextInfo& info) const {
     return Error{"the lattice pattern needs one level for all edges; adaptive levels need the native pattern"};
   if (batchTriangleBudget < 0)
     return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
+  auto range = [](const char* what, std::uint32_t value, int limit) -> Status {
+    if (limit > 0 && value >= std::uint32_t(limit))
+      return Error{std::string(what) + " " + std::to_string(value) + " is out of range (0.." + std::to_string(limit - 1) + ")"};
+    return Status::success();
+  };
   if (uniformBinding > 1000) return Error{"uniform binding " + std::to_string(uniformBinding) + " is implausible"};
+  if (Status s = range("uniform binding", uniformBinding, info.maxUniformBufferBindings); !s) return s;
+  if (Status s = range("atomic counter binding", atomicCounterBinding, info.maxAtomicCounterBufferBindings); !s) return s;
+  if (Status s = range("texture unit", textureUnit, info.maxCombinedTextureImageUnits); !s) return s;
+  if (Status s = range("position location", locations.position, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("normal location", locations.normal, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("texture coordinate location", locations.texCoord, info.maxVertexAttribs); !s) return s;
   return Status::success();
 }
 
@@ -162,7 +173,7 @@ struct Renderer::Impl {
 
   Result<GLuint> program() {
     gl::ProgramDescription d = describe();
-    std::string key = keyOf(d);
+    std::string key = keyOf(d) + "|ubo " + std::to_string(config.uniformBinding) + "|unit " + std::to_string(config.textureUnit);
     auto found = programs.find(key);
     if (found != programs.end()) return found->second.id();
     if (auto failed = failedPrograms.find(key); failed != failedPrograms.end()) return Error{failed->second};
@@ -404,11 +415,16 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
     return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) + " are supported"};
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    float values[] = {l.position.x, l.position.y, l.position.z, l.direction.x, l.direction.y, l.direction.z,
-                      l.colour.x, l.colour.y, l.colour.z, l.intensity, l.constantAttenuation,
-                      l.linearAttenuation, l.quadraticAttenuation, l.spotInnerDegrees, l.spotOuterDegrees};
-    for (float v : values)
-      if (!std::isfinite(v)) return Error{"light " + std::to_string(i) + " has a non-finite value"};
+    const std::pair<const char*, float> values[] = {
+        {"position.x", l.position.x}, {"position.y", l.position.y}, {"position.z", l.position.z},
+        {"direction.x", l.direction.x}, {"direction.y", l.direction.y}, {"direction.z", l.direction.z},
+        {"colour.r", l.colour.x}, {"colour.g", l.colour.y}, {"colour.b", l.colour.z}, {"intensity", l.intensity},
+        {"constantAttenuation", l.constantAttenuation}, {"linearAttenuation", l.linearAttenuation},
+        {"quadraticAttenuation", l.quadraticAttenuation}, {"spotInnerDegrees", l.spotInnerDegrees},
+        {"spotOuterDegrees", l.spotOuterDegrees}};
+    for (auto& [name, v] : values)
+      if (!std::isfinite(v))
+        return Error{"light " + std::to_string(i) + " " + name + " is " + std::to_string(v) + " (must be finite)"};
     if (l.type != LightType::Point && length(l.direction) == 0)
       return Error{"light " + std::to_string(i) + " has a zero direction"};
   }
@@ -419,11 +435,12 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
 Status Renderer::setMaterial(const Material& material) {
   if (!(material.shininess >= 1.0f && material.shininess <= 1024.0f))
     return Error{"shininess " + std::to_string(material.shininess) + " is out of range (1..1024)"};
-  float values[] = {material.ambient.x, material.ambient.y, material.ambient.z, material.diffuse.x,
-                    material.diffuse.y, material.diffuse.z, material.specular.x, material.specular.y,
-                    material.specular.z};
-  for (float v : values)
-    if (!std::isfinite(v)) return Error{"material colour is not finite"};
+  const std::pair<const char*, float> values[] = {
+      {"ambient.r", material.ambient.x}, {"ambient.g", material.ambient.y}, {"ambient.b", material.ambient.z},
+      {"diffuse.r", material.diffuse.x}, {"diffuse.g", material.diffuse.y}, {"diffuse.b", material.diffuse.z},
+      {"specular.r", material.specular.x}, {"specular.g", material.specular.y}, {"specular.b", material.specular.z}};
+  for (auto& [name, v] : values)
+    if (!std::isfinite(v)) return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
   impl_->material = material;
   return Status::success();
 }
@@ -440,6 +457,26 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
   if (indexSize != 1 && indexSize != 2 && indexSize != 4)
     return Error{"index size " + std::to_string(indexSize) + " is not 1, 2 or 4 bytes"};
   if (vertexArray == 0) return Error{"vertex array 0 is not a VAO (core profile needs one)"};
+  if (indexCount > 0) {
+    const gl::Functions& g = impl_->gl();
+    GLint previous = 0, elements = 0, bytes = 0;
+    g.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &previous);
+    while (g.GetError() != GL_NO_ERROR) {
+    }
+    g.BindVertexArray(vertexArray);
+    GLenum bound = g.GetError();
+    if (bound == GL_NO_ERROR) {
+      g.GetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elements);
+      if (elements) g.GetBufferParameteriv(GL_ELEMENT_ARRAY_BUFFER, GL_BUFFER_SIZE, &bytes);
+    }
+    g.BindVertexArray(GLuint(previous));
+    if (bound != GL_NO_ERROR)
+      return Error{"vertex array " + std::to_string(vertexArray) + " is not a VAO (" + gl::errorName(bound) + ")"};
+    if (!elements) return Error{"vertex array " + std::to_string(vertexArray) + " has no element buffer"};
+    if (std::uint64_t(indexCount) * std::uint64_t(indexSize) > std::uint64_t(bytes))
+      return Error{"vertex array " + std::to_string(vertexArray) + ": index count " + std::to_string(indexCount) + " x " +
+                   std::to_string(indexSize) + " bytes runs past its element buffer (" + std::to_string(bytes) + " bytes)"};
+  }
   return impl_->drawIndexed(vertexArray, indexCount, indexSize, model);
 }
 
