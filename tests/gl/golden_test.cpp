@@ -183,10 +183,11 @@ TEST_P(Golden, EveryMode) {
     return std::string(all[a].name) == "subdiv-4-unfiltered" && std::string(all[b].name) == "subdiv-4-conventional";
   };
   for (std::size_t a = 0; a < images.size(); ++a)
-    for (std::size_t b = a + 1; b < images.size(); ++b)
-      if (!exempt(a, b))
-          EXPECT_GT(pixelsOverTolerance(images[a], images[b], 0), 0)
-            << name << ": " << all[a].name << " and " << all[b].name << " render identical images";
+    for (std::size_t b = a + 1; b < images.size(); ++b) {
+      if (exempt(a, b)) continue;
+      EXPECT_GT(pixelsOverTolerance(images[a], images[b], 0), 0)
+          << name << ": " << all[a].name << " and " << all[b].name << " render identical images";
+    }
   EXPECT_EQ(context().debugErrorCount(), 0);
 }
 
