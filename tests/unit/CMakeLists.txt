@@ -1,6 +1,5 @@
-# Unit tests: no GL context. Each room of the code has its own folder.
-foreach(room core image io reference)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
-    add_subdirectory(${room})
-  endif()
+# Unit tests: no GL context. Each room of the code that has unit tests has its own folder here
+# (the image metrics are tested in core/); a folder listed here must exist.
+foreach(room core io reference)
+  add_subdirectory(${room})
 endforeach()
