@@ -25,9 +25,11 @@ add_executable(fdphong_viewer_pngcheck pngcheck.cpp)
 target_link_libraries(fdphong_viewer_pngcheck PRIVATE fdphong_image)
 fdphong_warnings(fdphong_viewer_pngcheck)
 
-foreach(case modes views keys bad_model no_display no_gl4 usage)
+foreach(case modes views keys hot_reload bad_model no_display no_gl4 usage)
   add_test(NAME viewer.${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.py ${case} $<TARGET_FILE:fdphong-viewer>
             $<TARGET_FILE:fdphong_viewer_pngcheck> ${PROJECT_BINARY_DIR}/test-output/viewer.${case})
   set_tests_properties(viewer.${case} PROPERTIES LABELS "viewer" TIMEOUT 120)
 endforeach()
+# The watcher polls every half second and each step waits for frames: more room under load.
+set_tests_properties(viewer.hot_reload PROPERTIES TIMEOUT 300)

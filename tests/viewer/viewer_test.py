@@ -144,11 +144,12 @@ def case_keys():
         proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "subdiv",
                                  "--no-vsync", "--no-panel"], env=x.env)
         try:
-            r = subprocess.run(["xdotool", "search", "--sync", "--name", "^fdphong-viewer"], env=x.env,
-                               capture_output=True, text=True, timeout=20)
+            r = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "^fdphong-viewer"],
+                               env=x.env, capture_output=True, text=True, timeout=30)
             window = r.stdout.split()[0] if r.stdout.split() else ""
             check(bool(window), "the viewer window appears (xdotool search)")
-            subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=10)
+            focused = subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=20)
+            check(focused.returncode == 0, "the viewer window takes the keyboard focus")
 
             shots_taken = [0]
 
@@ -207,6 +208,86 @@ def case_keys():
             if proc.poll() is None:
                 proc.kill()
                 proc.wait()
+
+
+def case_hot_reload():
+    # The viewer's shader watcher: an edit of a shader in --shader-dir shows in a later frame, a
+    # broken edit is reported with file:line and the viewer keeps running, and restoring the file
+    # brings back the original image bit for bit. Every step waits on screenshots (frames), the
+    # watcher's own half-second poll included, never on a fixed sleep.
+    if not shutil.which("xdotool"):
+        raise SystemExit("viewer_test: xdotool is not installed")
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shaders")
+    shaders = os.path.join(OUT, "shaders")
+    shutil.rmtree(shaders, ignore_errors=True)
+    shutil.copytree(source, shaders)
+    frag = os.path.join(shaders, "colour.frag")
+    original = open(frag).read()
+    shots = os.path.join(OUT, "reload")
+    shutil.rmtree(shots, ignore_errors=True)
+    os.makedirs(shots)
+    err_path = os.path.join(OUT, "reload-stderr.txt")
+    with Xvfb() as x, open(err_path, "w") as err:
+        proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "gouraud",
+                                 "--no-vsync", "--no-panel", "--shader-dir", shaders], env=x.env, stderr=err)
+        try:
+            # The mapped window only (--onlyvisible), focused before any key is sent: without a window
+            # manager a key goes to whatever has the focus.
+            r = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "^fdphong-viewer"],
+                               env=x.env, capture_output=True, text=True, timeout=30)
+            window = r.stdout.split()[0] if r.stdout.split() else ""
+            check(bool(window), "the viewer window appears (xdotool search)")
+            focused = subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=20)
+            check(focused.returncode == 0, "the viewer window takes the keyboard focus")
+            taken = [0]
+
+            def screenshot():
+                subprocess.run(["xdotool", "key", "p"], env=x.env, timeout=10)
+                taken[0] += 1
+                path = os.path.join(shots, "viewer-%04d.png" % taken[0])
+                check(wait_for(path, proc), "screenshot %s" % os.path.basename(path))
+                return path
+
+            def until(predicate, what, attempts=300):
+                for _ in range(attempts):
+                    path = screenshot()
+                    if predicate(path):
+                        return path
+                check(False, what)
+                return path
+
+            def differs(a, b, n):
+                return subprocess.run([PNGCHECK, "differ", a, b, str(n)], capture_output=True).returncode == 0
+
+            def same(a, b):
+                return subprocess.run([PNGCHECK, "same", a, b, "0", "0"], capture_output=True).returncode == 0
+
+            before = screenshot()
+            with open(frag, "w") as f:
+                f.write(original.replace("fdphongColour = fdphongCombine(vDiffuse, vSpecular, vTexCoord);",
+                                         "fdphongColour = vec4(0.0, 1.0, 0.0, 1.0);"))
+            green = until(lambda p: differs(p, before, 5000), "an edit of colour.frag shows up (flat green)")
+            with open(frag, "w") as f:
+                f.write(original.replace("void main() {", "void main() { this is not GLSL;"))
+
+            def reported():
+                err.flush()
+                return "colour.frag:" in open(err_path).read()
+            until(lambda p: reported(), "a broken colour.frag is reported with file:line")
+            check(proc.poll() is None, "the viewer keeps running after a broken shader")
+            with open(frag, "w") as f:
+                f.write(original)
+            restored = until(lambda p: same(p, before), "restoring colour.frag brings back the original image")
+            png("same", restored, before, 0, 0)
+            png("differ", green, before, 5000)
+            subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
+            code = proc.wait(20)
+            check(code == 0, "Q quits with exit 0 (got %d)" % code)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+    print(open(err_path).read())
 
 
 def case_bad_model():
