@@ -77,6 +77,7 @@ namespace fdphong::gl {
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                   \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                             \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                   \
+  X(PFNGLISVERTEXARRAYPROC, IsVertexArray)                                       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                   \
   X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray)                 \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                           \

@@ -459,19 +459,16 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
   if (vertexArray == 0) return Error{"vertex array 0 is not a VAO (core profile needs one)"};
   if (indexCount > 0) {
     const gl::Functions& g = impl_->gl();
+    // Asked with glIsVertexArray, not by provoking and draining a GL error: the host's pending
+    // errors stay the host's.
+    if (!g.IsVertexArray(vertexArray))
+      return Error{"vertex array " + std::to_string(vertexArray) + " is not a VAO (GL_INVALID_OPERATION)"};
     GLint previous = 0, elements = 0, bytes = 0;
     g.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &previous);
-    while (g.GetError() != GL_NO_ERROR) {
-    }
     g.BindVertexArray(vertexArray);
-    GLenum bound = g.GetError();
-    if (bound == GL_NO_ERROR) {
-      g.GetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elements);
-      if (elements) g.GetBufferParameteriv(GL_ELEMENT_ARRAY_BUFFER, GL_BUFFER_SIZE, &bytes);
-    }
+    g.GetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elements);
+    if (elements) g.GetBufferParameteriv(GL_ELEMENT_ARRAY_BUFFER, GL_BUFFER_SIZE, &bytes);
     g.BindVertexArray(GLuint(previous));
-    if (bound != GL_NO_ERROR)
-      return Error{"vertex array " + std::to_string(vertexArray) + " is not a VAO (" + gl::errorName(bound) + ")"};
     if (!elements) return Error{"vertex array " + std::to_string(vertexArray) + " has no element buffer"};
     if (std::uint64_t(indexCount) * std::uint64_t(indexSize) > std::uint64_t(bytes))
       return Error{"vertex array " + std::to_string(vertexArray) + ": index count " + std::to_string(indexCount) + " x " +

@@ -211,14 +211,16 @@ TEST(DetectorControls, GlErrorChecksCatchProvokedErrors) {
     const Image drawn = target->read();
     ASSERT_GT(covered(drawn), 0);
 
-    // 2. drawVertexArray with a VAO name that does not exist: the draw reports the GL error it
-    //    raised (glBindVertexArray, then a draw with no VAO bound), KHR_debug counts them.
+    // 2. drawVertexArray with a VAO name that does not exist: refused up front (glIsVertexArray),
+    //    naming the VAO, without raising a GL error in the host's context (cases 1 and 3 are the
+    //    KHR_debug detector's positive controls).
     target->clear({0, 0, 0});
     before = context().debugErrorCount();
     Status bogus = r->drawVertexArray(kNoSuchVao, mesh->indexCount());
     EXPECT_FALSE(bogus) << "a draw through a VAO name that does not exist succeeded";
     EXPECT_NE(bogus.error().find("GL_INVALID_OPERATION"), std::string::npos) << bogus.error();
-    EXPECT_GE(context().debugErrorCount(), before + 1) << "KHR_debug missed the error";
+    EXPECT_NE(bogus.error().find("vertex array " + std::to_string(kNoSuchVao)), std::string::npos) << bogus.error();
+    EXPECT_EQ(context().debugErrorCount(), before) << "the refusal raised a GL error in the host's context";
     EXPECT_EQ(context().drainErrors(), "") << "the draw drained (and reported) its own errors";
     EXPECT_EQ(covered(target->read()), 0) << "nothing can have been drawn";
     std::printf("%s, VAO that does not exist: \"%s\", %d KHR_debug error(s)\n", modeName(c.mode),

@@ -133,6 +133,18 @@ def wait_for(path, proc, seconds=40):
     return False
 
 
+def focused_window(x):
+    """The viewer's mapped window (--onlyvisible), given the keyboard focus before any key is sent:
+    without a window manager a key goes to whatever has the focus."""
+    r = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "^fdphong-viewer"],
+                       env=x.env, capture_output=True, text=True, timeout=30)
+    window = r.stdout.split()[0] if r.stdout.split() else ""
+    check(bool(window), "the viewer window appears (xdotool search)")
+    focused = subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=20)
+    check(focused.returncode == 0, "the viewer window takes the keyboard focus")
+    return window
+
+
 def case_keys():
     if not shutil.which("xdotool"):
         raise SystemExit("viewer_test: xdotool is not installed")
@@ -144,12 +156,7 @@ def case_keys():
         proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "subdiv",
                                  "--no-vsync", "--no-panel"], env=x.env)
         try:
-            r = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "^fdphong-viewer"],
-                               env=x.env, capture_output=True, text=True, timeout=30)
-            window = r.stdout.split()[0] if r.stdout.split() else ""
-            check(bool(window), "the viewer window appears (xdotool search)")
-            focused = subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=20)
-            check(focused.returncode == 0, "the viewer window takes the keyboard focus")
+            window = focused_window(x)
 
             shots_taken = [0]
 
@@ -231,14 +238,7 @@ def case_hot_reload():
         proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "gouraud",
                                  "--no-vsync", "--no-panel", "--shader-dir", shaders], env=x.env, stderr=err)
         try:
-            # The mapped window only (--onlyvisible), focused before any key is sent: without a window
-            # manager a key goes to whatever has the focus.
-            r = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "^fdphong-viewer"],
-                               env=x.env, capture_output=True, text=True, timeout=30)
-            window = r.stdout.split()[0] if r.stdout.split() else ""
-            check(bool(window), "the viewer window appears (xdotool search)")
-            focused = subprocess.run(["xdotool", "windowfocus", "--sync", window], env=x.env, timeout=20)
-            check(focused.returncode == 0, "the viewer window takes the keyboard focus")
+            window = focused_window(x)
             taken = [0]
 
             def screenshot():
