@@ -35,8 +35,14 @@ add_library(fdphong
   gl/program.cpp
   gl/state_guard.cpp
   gl/offscreen.cpp
+  shading/batching.cpp
+  shading/capture.cpp
+  shading/config.cpp
+  shading/frame_block.cpp
   shading/mesh.cpp
+  shading/program_cache.cpp
   shading/renderer.cpp
+  shading/statistics_queries.cpp
   ${_embedded})
 add_library(fdphong::fdphong ALIAS fdphong)
 set_target_properties(fdphong PROPERTIES EXPORT_NAME fdphong)

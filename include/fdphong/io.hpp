@@ -7,7 +7,7 @@
 #include <fdphong/image.hpp>
 #include <fdphong/math.hpp>
 #include <fdphong/mesh.hpp>
-#include <fdphong/renderer.hpp>
+#include <fdphong/scene_types.hpp>
 #include <fdphong/result.hpp>
 
 #include <cstddef>

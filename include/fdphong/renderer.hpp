@@ -15,6 +15,7 @@
 #include <fdphong/math.hpp>
 #include <fdphong/mesh.hpp>
 #include <fdphong/result.hpp>
+#include <fdphong/scene_types.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -36,40 +37,6 @@ enum class TessellationPattern {
 };
 
 enum class ReflectionModel { Phong, BlinnPhong };
-
-enum class LightType { Directional, Point, Spot };
-
-/// A light in world space (transformed to eye space with the camera's view at draw time).
-struct Light {
-  LightType type = LightType::Point;
-  Vec3 position{0, 0, 10};       ///< point and spot
-  Vec3 direction{0, 0, -1};      ///< directional and spot: the way the light travels
-  Vec3 colour{1, 1, 1};
-  float intensity = 1.0f;
-  float constantAttenuation = 1.0f;   ///< point and spot: 1 / (c + l d + q d^2)
-  float linearAttenuation = 0.0f;
-  float quadraticAttenuation = 0.0f;
-  float spotInnerDegrees = 20.0f;     ///< full intensity inside this half-angle
-  float spotOuterDegrees = 30.0f;     ///< nothing outside this half-angle
-};
-
-constexpr int kMaxLights = 16;
-
-struct Material {
-  Vec3 ambient{0.05f, 0.05f, 0.05f};  ///< already multiplied by the scene's ambient light
-  Vec3 diffuse{0.6f, 0.6f, 0.6f};
-  Vec3 specular{0.8f, 0.8f, 0.8f};
-  float shininess = 64.0f;            ///< 1 .. 1024
-  bool twoSided = false;              ///< no back-face culling; back faces lit with the flipped normal
-  std::uint32_t baseColourTexture = 0;  ///< GL texture name (host-owned or fdphong::Texture::id()), 0 = none
-};
-
-struct Camera {
-  Mat4 view;         ///< world -> eye
-  Mat4 projection;   ///< eye -> clip
-  int viewportWidth = 1;   ///< pixels, for screen-space levels and tests
-  int viewportHeight = 1;
-};
 
 struct Config {
   ShadingMode mode = ShadingMode::Subdivision;
@@ -199,5 +166,8 @@ const char* patternName(TessellationPattern p);  ///< "native", "lattice"
 /// The inverses of modeName and patternName; the error names the value and the choices.
 Result<ShadingMode> parseMode(const std::string& name);
 Result<TessellationPattern> parsePattern(const std::string& name);
+/// The highest tessellation level of a context: GL_MAX_TESS_GEN_LEVEL, or GL 4.0's guaranteed
+/// minimum (64) for a ContextInfo not read from a context (a front-end checking flags early).
+int maxTessellationLevel(const ContextInfo& info);
 
 }  // namespace fdphong

@@ -2,19 +2,12 @@
 // src/shading/frame_block.hpp and the byte layout is documented in shaders/README.md.
 // Bound at the binding point Config::uniformBinding (default 0).
 
-#ifndef FDPHONG_MAX_LIGHTS
-#define FDPHONG_MAX_LIGHTS 16
+// FDPHONG_MAX_LIGHTS, FDPHONG_LIGHT_* (FdphongLight.position.w) and FDPHONG_FLAG_* (bits of
+// fdphongCounts.z) are emitted by the program assembly from src/shading/shader_interface.hpp, the
+// one place they are defined.
+#if !defined(FDPHONG_CPU_MIRROR) && (!defined(FDPHONG_MAX_LIGHTS) || !defined(FDPHONG_FLAG_BLINN))
+#error "FDPHONG_MAX_LIGHTS / FDPHONG_FLAG_*: build this stage through fdphong's program assembly"
 #endif
-
-#define FDPHONG_LIGHT_DIRECTIONAL 0
-#define FDPHONG_LIGHT_POINT 1
-#define FDPHONG_LIGHT_SPOT 2
-
-// flags (fdphongCounts.z)
-#define FDPHONG_FLAG_SRGB 1
-#define FDPHONG_FLAG_TWO_SIDED 2
-#define FDPHONG_FLAG_TEXTURE 4
-#define FDPHONG_FLAG_BLINN 8
 
 // The CPU mirror (tests/unit/core/levels_mirror_test.cpp) compiles the control-stage snippets as
 // C++ with glm and supplies these declarations itself.

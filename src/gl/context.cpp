@@ -35,6 +35,13 @@ void APIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsize
   impl->log(level, text);
 }
 
+// Reads an implementation limit; false (and the error it raised consumed: it is fdphong's own
+// query, not the host's) when the driver refuses it.
+bool readLimit(const Context::Impl& impl, GLenum name, int& value) {
+  impl.gl.GetIntegerv(name, &value);
+  return impl.readErrors().empty();
+}
+
 }  // namespace
 
 Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -69,23 +76,21 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
 
   if (Status loaded = gl::loadFunctions(gl, getProcAddress); !loaded)
     return Error{loaded.error() + " (" + who + ")"};
-  while (gl.GetError() != GL_NO_ERROR) {
-  }
+  gl::ErrorScope scope(*impl, "Context::create");
 
   gl.GetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessGenLevel);
   gl.GetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
   gl.GetIntegerv(GL_MAX_UNIFORM_BUFFER_BINDINGS, &info.maxUniformBufferBindings);
   gl.GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &info.maxCombinedTextureImageUnits);
   gl.GetIntegerv(GL_MAX_VERTEX_ATTRIBS, &info.maxVertexAttribs);
-  if (gl.GetError() != GL_NO_ERROR || info.maxTessGenLevel < 1 || info.maxPatchVertices < 3)
+  if (!scope.raised().empty() || info.maxTessGenLevel < 1 || info.maxPatchVertices < 3)
     return Error{"tessellation shaders are not available (GL_MAX_TESS_GEN_LEVEL unreadable) on " + who};
   int version = info.majorVersion * 10 + info.minorVersion;
   info.pipelineStatistics = version >= 46 || hasExtension(gl, "GL_ARB_pipeline_statistics_query");
   info.timerQuery = true;  // core since 3.3
   info.atomicCounters = version >= 42 || hasExtension(gl, "GL_ARB_shader_atomic_counters");
-  if (info.atomicCounters) gl.GetIntegerv(GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, &info.maxAtomicCounterBufferBindings);
-  while (gl.GetError() != GL_NO_ERROR) {
-  }
+  if (info.atomicCounters && !readLimit(*impl, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, info.maxAtomicCounterBufferBindings))
+    info.atomicCounters = false;  // advertised but unreadable: treat as absent
   info.debugOutput = (version >= 43 || hasExtension(gl, "GL_KHR_debug")) && gl.DebugMessageCallback;
   info.softwareRenderer = info.renderer.find("llvmpipe") != std::string::npos ||
                           info.renderer.find("softpipe") != std::string::npos;
@@ -111,6 +116,24 @@ void Context::finish() const { impl_->gl.Finish(); }
 std::string Context::drainErrors() const { return impl_->drainErrors(); }
 
 std::string Context::Impl::drainErrors() const {
+  std::string errors = std::move(hostErrors);
+  hostErrors.clear();
+  std::string now = readErrors();
+  if (!errors.empty() && !now.empty()) errors += ", ";
+  return errors + now;
+}
+
+gl::ErrorScope::ErrorScope(const Context::Impl& context, const char* operation) : context_(context) {
+  std::string pending = context.readErrors();
+  if (pending.empty()) return;
+  context.log(LogLevel::Warning, std::string("GL error(s) pending before fdphong's ") + operation + ": " + pending +
+                                     " (raised by the host's calls, not fdphong's; kept for Context::drainErrors())");
+  if (context.hostErrors.size() > 4096) return;  // a host that never drains: the log has them
+  if (!context.hostErrors.empty()) context.hostErrors += ", ";
+  context.hostErrors += pending;
+}
+
+std::string Context::Impl::readErrors() const {
   std::string errors;
   for (int i = 0; i < 32; ++i) {
     GLenum e = gl.GetError();

@@ -2,6 +2,7 @@
 
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
+#include "gl/state_guard.hpp"
 
 #include <cstring>
 #include <string>
@@ -34,30 +35,30 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& context, int widt
   impl->context = &context.impl();
   impl->width = width;
   impl->height = height;
-  GLint previousFbo = 0, previousTexture = 0, previousRbo = 0;
-  gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousFbo);
-  gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &previousTexture);
-  gl.GetIntegerv(GL_RENDERBUFFER_BINDING, &previousRbo);
-  impl->colour = gl::Texture::create(gl);
-  gl.BindTexture(GL_TEXTURE_2D, impl->colour.id());
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  impl->depth = gl::Renderbuffer::create(gl);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, impl->depth.id());
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  impl->framebuffer = gl::Framebuffer::create(gl);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, impl->framebuffer.id());
-  gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, impl->colour.id(), 0);
-  gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl->depth.id());
-  GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousFbo));
-  gl.BindTexture(GL_TEXTURE_2D, GLuint(previousTexture));
-  gl.BindRenderbuffer(GL_RENDERBUFFER, GLuint(previousRbo));
+  gl::ErrorScope errors(context.impl(), "offscreen target creation");
+  GLenum status = 0;
+  {
+    auto keptFramebuffer = gl::keepFramebuffer(gl, GL_DRAW_FRAMEBUFFER);
+    auto keptTexture = gl::keepTexture2D(gl);
+    auto keptRenderbuffer = gl::keepRenderbuffer(gl);
+    impl->colour = gl::Texture::create(gl);
+    gl.BindTexture(GL_TEXTURE_2D, impl->colour.id());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    impl->depth = gl::Renderbuffer::create(gl);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, impl->depth.id());
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    impl->framebuffer = gl::Framebuffer::create(gl);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, impl->framebuffer.id());
+    gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, impl->colour.id(), 0);
+    gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl->depth.id());
+    status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+  }
   if (status != GL_FRAMEBUFFER_COMPLETE)
     return Error{"offscreen framebuffer incomplete (status 0x" + std::to_string(status) + ")"};
-  if (std::string errors = context.drainErrors(); !errors.empty())
-    return Error{"offscreen target creation failed: " + errors};
+  if (std::string raised = errors.raised(); !raised.empty())
+    return Error{"offscreen target creation failed: " + raised};
   return OffscreenTarget(std::move(impl));
 }
 
@@ -72,24 +73,21 @@ void OffscreenTarget::clear(Vec3 colour, float alpha) {
   bind();
   gl.ClearColor(colour.x, colour.y, colour.z, alpha);
   gl.ClearDepth(1.0);
-  GLboolean depthMask = GL_TRUE;
-  gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+  gl::ScopedDepthMask keptMask(gl);
   gl.DepthMask(GL_TRUE);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.DepthMask(depthMask);
 }
 
 Image OffscreenTarget::read() const {
   const gl::Functions& gl = impl_->context->gl;
-  GLint previousRead = 0, packAlignment = 4;
-  gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
-  gl.GetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->framebuffer.id());
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   Image upsideDown(impl_->width, impl_->height);
-  gl.ReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_UNSIGNED_BYTE, upsideDown.pixels.data());
-  gl.PixelStorei(GL_PACK_ALIGNMENT, packAlignment);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previousRead));
+  {
+    auto keptRead = gl::keepFramebuffer(gl, GL_READ_FRAMEBUFFER);
+    auto keptAlignment = gl::keepPixelStore(gl, GL_PACK_ALIGNMENT);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, impl_->framebuffer.id());
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_UNSIGNED_BYTE, upsideDown.pixels.data());
+  }
   Image image(impl_->width, impl_->height);
   const std::size_t row = std::size_t(impl_->width) * 4;
   for (int y = 0; y < impl_->height; ++y)

@@ -1,36 +1,98 @@
 #include "gl/state_guard.hpp"
 
 namespace fdphong::gl {
+namespace {
 
-StateGuard::StateGuard(const Functions& gl, GLuint uniformBinding, GLuint atomicBinding, GLuint textureUnit)
-    : gl_(gl), uniformBinding_(uniformBinding), atomicBinding_(atomicBinding), textureUnit_(textureUnit) {
+GLenum bufferBindingQuery(GLenum target) {
+  switch (target) {
+    case GL_UNIFORM_BUFFER: return GL_UNIFORM_BUFFER_BINDING;
+    case GL_ATOMIC_COUNTER_BUFFER: return GL_ATOMIC_COUNTER_BUFFER_BINDING;
+    case GL_TRANSFORM_FEEDBACK_BUFFER: return GL_TRANSFORM_FEEDBACK_BUFFER_BINDING;
+    case GL_ELEMENT_ARRAY_BUFFER: return GL_ELEMENT_ARRAY_BUFFER_BINDING;
+    default: return GL_ARRAY_BUFFER_BINDING;
+  }
+}
+
+struct IndexedQueries {
+  GLenum binding, start, size;
+};
+
+IndexedQueries indexedQueries(GLenum target) {
+  switch (target) {
+    case GL_ATOMIC_COUNTER_BUFFER:
+      return {GL_ATOMIC_COUNTER_BUFFER_BINDING, GL_ATOMIC_COUNTER_BUFFER_START, GL_ATOMIC_COUNTER_BUFFER_SIZE};
+    case GL_TRANSFORM_FEEDBACK_BUFFER:
+      return {GL_TRANSFORM_FEEDBACK_BUFFER_BINDING, GL_TRANSFORM_FEEDBACK_BUFFER_START,
+              GL_TRANSFORM_FEEDBACK_BUFFER_SIZE};
+    default: return {GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE};
+  }
+}
+
+}  // namespace
+
+ScopedInteger::ScopedInteger(const Functions& gl, GLenum query, GLenum target, Restore restore)
+    : gl_(gl), target_(target), restore_(restore) {
+  gl.GetIntegerv(query, &value_);
+}
+
+ScopedInteger keepProgram(const Functions& gl) {
+  return {gl, GL_CURRENT_PROGRAM, 0, [](const Functions& g, GLenum, GLint v) { g.UseProgram(GLuint(v)); }};
+}
+ScopedInteger keepVertexArray(const Functions& gl) {
+  return {gl, GL_VERTEX_ARRAY_BINDING, 0, [](const Functions& g, GLenum, GLint v) { g.BindVertexArray(GLuint(v)); }};
+}
+ScopedInteger keepBuffer(const Functions& gl, GLenum target) {
+  return {gl, bufferBindingQuery(target), target,
+          [](const Functions& g, GLenum t, GLint v) { g.BindBuffer(t, GLuint(v)); }};
+}
+ScopedInteger keepTexture2D(const Functions& gl) {
+  return {gl, GL_TEXTURE_BINDING_2D, GL_TEXTURE_2D,
+          [](const Functions& g, GLenum t, GLint v) { g.BindTexture(t, GLuint(v)); }};
+}
+ScopedInteger keepFramebuffer(const Functions& gl, GLenum target) {
+  return {gl, GLenum(target == GL_READ_FRAMEBUFFER ? GL_READ_FRAMEBUFFER_BINDING : GL_DRAW_FRAMEBUFFER_BINDING), target,
+          [](const Functions& g, GLenum t, GLint v) { g.BindFramebuffer(t, GLuint(v)); }};
+}
+ScopedInteger keepRenderbuffer(const Functions& gl) {
+  return {gl, GL_RENDERBUFFER_BINDING, GL_RENDERBUFFER,
+          [](const Functions& g, GLenum t, GLint v) { g.BindRenderbuffer(t, GLuint(v)); }};
+}
+ScopedInteger keepPixelStore(const Functions& gl, GLenum name) {
+  return {gl, name, name, [](const Functions& g, GLenum n, GLint v) { g.PixelStorei(n, v); }};
+}
+
+ScopedCapability::ScopedCapability(const Functions& gl, GLenum capability)
+    : gl_(gl), capability_(capability), enabled_(gl.IsEnabled(capability)) {}
+ScopedCapability::~ScopedCapability() { enabled_ ? gl_.Enable(capability_) : gl_.Disable(capability_); }
+
+ScopedIndexedBuffer::ScopedIndexedBuffer(const Functions& gl, GLenum target, GLuint index)
+    : gl_(gl), target_(target), index_(index) {
+  // Start and size are 64-bit state; GetInteger64i_v is GL 3.2 but not in the table, and any
+  // range a host binds for these targets fits in 32 bits.
+  IndexedQueries q = indexedQueries(target);
+  gl.GetIntegeri_v(q.binding, index, &buffer_);
+  gl.GetIntegeri_v(q.start, index, &start_);
+  gl.GetIntegeri_v(q.size, index, &size_);
+}
+ScopedIndexedBuffer::~ScopedIndexedBuffer() {
+  if (buffer_ != 0 && size_ > 0)
+    gl_.BindBufferRange(target_, index_, GLuint(buffer_), GLintptr(start_), GLsizeiptr(size_));
+  else
+    gl_.BindBufferBase(target_, index_, GLuint(buffer_));
+}
+
+StateGuard::StateGuard(const Functions& gl, GLuint uniformBinding, GLuint atomicBinding, GLuint textureUnit,
+                       bool atomicCounters)
+    : gl_(gl), textureUnit_(textureUnit),
+      uniformIndexed_(std::in_place, gl, GL_UNIFORM_BUFFER, uniformBinding) {
   gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
   gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
   gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
   gl.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &uniformBuffer_);
   gl.GetIntegerv(GL_TRANSFORM_FEEDBACK_BUFFER_BINDING, &transformFeedbackBuffer_);
-  GLint ubo = 0;
-  gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, uniformBinding, &ubo);
-  uniformIndexed_.buffer = ubo;
-  // Start/size are 64-bit queries; GetInteger64i_v is GL 3.2 but not in our table, and fdphong
-  // only ever binds whole buffers with BindBufferBase, so restoring with BindBufferBase/Range
-  // needs the range only when the host had one: read it through GetIntegeri_v (fits in 32 bits
-  // for any sane uniform block).
-  GLint start = 0, size = 0;
-  gl.GetIntegeri_v(GL_UNIFORM_BUFFER_START, uniformBinding, &start);
-  gl.GetIntegeri_v(GL_UNIFORM_BUFFER_SIZE, uniformBinding, &size);
-  uniformIndexed_.start = start;
-  uniformIndexed_.size = size;
-  while (gl.GetError() != GL_NO_ERROR) {
-  }
-  gl.GetIntegerv(GL_ATOMIC_COUNTER_BUFFER_BINDING, &atomicBuffer_);
-  atomics_ = gl.GetError() == GL_NO_ERROR;
-  if (atomics_) {
-    GLint ac = 0, acStart = 0, acSize = 0;
-    gl.GetIntegeri_v(GL_ATOMIC_COUNTER_BUFFER_BINDING, atomicBinding, &ac);
-    gl.GetIntegeri_v(GL_ATOMIC_COUNTER_BUFFER_START, atomicBinding, &acStart);
-    gl.GetIntegeri_v(GL_ATOMIC_COUNTER_BUFFER_SIZE, atomicBinding, &acSize);
-    atomicIndexed_ = {ac, acStart, acSize};
+  if (atomicCounters) {
+    gl.GetIntegerv(GL_ATOMIC_COUNTER_BUFFER_BINDING, &atomicBuffer_);
+    atomicIndexed_.emplace(gl, GL_ATOMIC_COUNTER_BUFFER, atomicBinding);
   }
   gl.GetIntegerv(GL_PATCH_VERTICES, &patchVertices_);
   gl.GetIntegerv(GL_POLYGON_MODE, polygonMode_);
@@ -50,16 +112,11 @@ StateGuard::~StateGuard() {
   gl.UseProgram(GLuint(program_));
   gl.BindVertexArray(GLuint(vertexArray_));
   gl.BindBuffer(GL_ARRAY_BUFFER, GLuint(arrayBuffer_));
-  auto restoreIndexed = [&](GLenum target, GLuint index, const IndexedBuffer& b) {
-    if (b.buffer != 0 && b.size > 0)
-      gl.BindBufferRange(target, index, GLuint(b.buffer), GLintptr(b.start), GLsizeiptr(b.size));
-    else
-      gl.BindBufferBase(target, index, GLuint(b.buffer));
-  };
-  restoreIndexed(GL_UNIFORM_BUFFER, uniformBinding_, uniformIndexed_);
+  // Restoring an indexed binding also sets the generic one: indexed first, then the generic.
+  uniformIndexed_.reset();
   gl.BindBuffer(GL_UNIFORM_BUFFER, GLuint(uniformBuffer_));
-  if (atomics_) {
-    restoreIndexed(GL_ATOMIC_COUNTER_BUFFER, atomicBinding_, atomicIndexed_);
+  if (atomicIndexed_) {
+    atomicIndexed_.reset();
     gl.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, GLuint(atomicBuffer_));
   }
   gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(transformFeedbackBuffer_));

@@ -1,11 +1,15 @@
-// C++ mirror of the std140 block FdphongFrame in shaders/include/frame.glsl. The static_asserts
-// pin the offsets documented in shaders/README.md.
+// C++ mirror of the std140 block FdphongFrame in shaders/include/frame.glsl, and the one packing of
+// a draw's camera, material, lights and levels into it. The static_asserts pin the offsets
+// documented in shaders/README.md.
 #pragma once
 
 #include <fdphong/renderer.hpp>
 
+#include "shading/shader_interface.hpp"
+
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace fdphong::shading {
 
@@ -39,6 +43,21 @@ static_assert(offsetof(FrameBlock, lights) == 352);
 static_assert(sizeof(FrameLight) == 64);
 static_assert(sizeof(FrameBlock) == 352 + 64 * kMaxLights);
 
-enum FrameFlags : std::int32_t { kFlagSrgb = 1, kFlagTwoSided = 2, kFlagTexture = 4, kFlagBlinn = 8 };
+/// A light moved to eye space by `view`, as FdphongLight: position.w the type code, direction.w and
+/// colour.w the cosines of the outer and inner cone, colour scaled by the intensity.
+FrameLight packLight(const Light& light, const Mat4& view);
+
+/// What one draw needs besides the mesh: everything packed into the block.
+struct FrameInputs {
+  const Camera& camera;
+  const Material& material;
+  const std::vector<Light>& lights;
+  const Config& config;
+  int maxTessGenLevel;
+};
+
+/// Fills `block` for a draw with `model`. Matrices are composed in double (Mat4) and rounded to
+/// float last, so a camera's and an object's large translations cancel before rounding.
+void packFrame(FrameBlock& block, const FrameInputs& inputs, const Mat4& model);
 
 }  // namespace fdphong::shading

@@ -2,6 +2,7 @@
 
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
+#include "gl/state_guard.hpp"
 
 #include <cmath>
 #include <string>
@@ -67,28 +68,28 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     Vec2 t = data.texCoords.empty() ? Vec2{} : data.texCoords[i];
     interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
   }
-  GLint previousVao = 0, previousArray = 0;
-  gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &previousVao);
-  gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &previousArray);
-  impl->vao = gl::VertexArray::create(gl);
-  impl->vertices = gl::Buffer::create(gl);
-  impl->elements = gl::Buffer::create(gl);
-  gl.BindVertexArray(impl->vao.id());
-  gl.BindBuffer(GL_ARRAY_BUFFER, impl->vertices.id());
-  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->elements.id());
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
-                GL_STATIC_DRAW);
-  const GLsizei stride = 8 * sizeof(float);
-  gl.EnableVertexAttribArray(locations.position);
-  gl.VertexAttribPointer(locations.position, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-  gl.EnableVertexAttribArray(locations.normal);
-  gl.VertexAttribPointer(locations.normal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
-  gl.EnableVertexAttribArray(locations.texCoord);
-  gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
-  gl.BindVertexArray(GLuint(previousVao));
-  gl.BindBuffer(GL_ARRAY_BUFFER, GLuint(previousArray));
-  if (std::string errors = context.drainErrors(); !errors.empty()) return Error{"mesh upload failed: " + errors};
+  gl::ErrorScope errors(context.impl(), "mesh upload");
+  {
+    auto keptVao = gl::keepVertexArray(gl);
+    auto keptArray = gl::keepBuffer(gl, GL_ARRAY_BUFFER);
+    impl->vao = gl::VertexArray::create(gl);
+    impl->vertices = gl::Buffer::create(gl);
+    impl->elements = gl::Buffer::create(gl);
+    gl.BindVertexArray(impl->vao.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, impl->vertices.id());
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->elements.id());
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+                  GL_STATIC_DRAW);
+    const GLsizei stride = 8 * sizeof(float);
+    gl.EnableVertexAttribArray(locations.position);
+    gl.VertexAttribPointer(locations.position, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.EnableVertexAttribArray(locations.normal);
+    gl.VertexAttribPointer(locations.normal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+    gl.EnableVertexAttribArray(locations.texCoord);
+    gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  }
+  if (std::string raised = errors.raised(); !raised.empty()) return Error{"mesh upload failed: " + raised};
   return Mesh(std::move(impl));
 }
 
@@ -108,22 +109,22 @@ Result<Texture> Texture::create(const Context& context, const Image& image) {
   const gl::Functions& gl = context.impl().gl;
   auto impl = std::make_unique<Impl>();
   impl->texture = gl::Texture::create(gl);
-  GLint previous = 0, alignment = 4;
-  gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
-  gl.GetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-  gl.BindTexture(GL_TEXTURE_2D, impl->texture.id());
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Image rows run top to bottom; glTF/OBJ texture coordinates have v = 0 at the top of the
-  // image, so uploading rows in order makes (u, v) sample the right texel without a flip.
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-  gl.GenerateMipmap(GL_TEXTURE_2D);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, alignment);
-  gl.BindTexture(GL_TEXTURE_2D, GLuint(previous));
-  if (std::string errors = context.drainErrors(); !errors.empty()) return Error{"texture upload failed: " + errors};
+  gl::ErrorScope errors(context.impl(), "texture upload");
+  {
+    auto keptTexture = gl::keepTexture2D(gl);
+    auto keptAlignment = gl::keepPixelStore(gl, GL_UNPACK_ALIGNMENT);
+    gl.BindTexture(GL_TEXTURE_2D, impl->texture.id());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Image rows run top to bottom; glTF/OBJ texture coordinates have v = 0 at the top of the
+    // image, so uploading rows in order makes (u, v) sample the right texel without a flip.
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+  if (std::string raised = errors.raised(); !raised.empty()) return Error{"texture upload failed: " + raised};
   return Texture(std::move(impl));
 }
 

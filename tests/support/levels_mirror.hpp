@@ -17,8 +17,13 @@
 #endif
 #include <glm/glm.hpp>
 
+#include "shading/shader_interface.hpp"
+
 namespace fdphong::mirror {
 using namespace glm;
+#define FDPHONG_MIRROR_CONSTANT(name, value) constexpr int name = value;
+FDPHONG_SHADER_CONSTANTS(FDPHONG_MIRROR_CONSTANT)
+#undef FDPHONG_MIRROR_CONSTANT
 
 struct FdphongLight {
   vec4 position, direction, colour, attenuation;
@@ -29,7 +34,7 @@ inline vec4 fdphongDiffuse{0.6f, 0.6f, 0.6f, 1};
 inline vec4 fdphongSpecular{0.8f, 0.8f, 0.8f, 64};
 inline ivec4 fdphongCounts{0, 1, 0, 64};
 inline vec4 fdphongTessParams{1.0f, 2.0f, 1.0f / 255.0f, 0};
-inline FdphongLight fdphongLights[16];
+inline FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
 
 // GLSL literals are float; C++'s are double: let mixed calls resolve as GLSL's would.
 using glm::clamp;

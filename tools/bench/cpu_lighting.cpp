@@ -12,9 +12,14 @@
 #endif
 #include <glm/glm.hpp>
 
+#include "shading/frame_block.hpp"
+
 namespace fdphong::bench {
 namespace glsl {
 using namespace glm;
+#define FDPHONG_MIRROR_CONSTANT(name, value) constexpr int name = value;
+FDPHONG_SHADER_CONSTANTS(FDPHONG_MIRROR_CONSTANT)
+#undef FDPHONG_MIRROR_CONSTANT
 
 // A vec4 of the uniform block with the swizzles lighting.glsl reads (glm has no member swizzles
 // without compiler extensions): set() keeps them consistent.
@@ -42,7 +47,7 @@ struct Block {
   };
   UniformVec4 fdphongAmbient, fdphongDiffuse, fdphongSpecular;
   ivec4 fdphongCounts{0, 1, 0, 64};
-  FdphongLight fdphongLights[16];
+  FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
 
 #include "lighting.glsl"
 };
@@ -60,21 +65,17 @@ CpuLighting& CpuLighting::operator=(CpuLighting&&) noexcept = default;
 
 void CpuLighting::setLights(const std::vector<Light>& lights, const Mat4& view) {
   glsl::Block& b = shader_->block;
-  const float degrees = 3.14159265358979f / 180.0f;
   std::size_t count = std::min<std::size_t>(lights.size(), std::size_t(kMaxLights));
   b.fdphongCounts.x = int(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const Light& l = lights[i];
-    Vec4 p = view * Vec4{l.position.x, l.position.y, l.position.z, 1};
-    Vec4 d = view * Vec4{l.direction.x, l.direction.y, l.direction.z, 0};
-    Vec3 dir = normalize(Vec3{d.x, d.y, d.z});
-    float type = l.type == LightType::Directional ? 0.f : l.type == LightType::Point ? 1.f : 2.f;
+    // The renderer's own packing, so the CPU peer lights exactly what the GPU lights.
+    const shading::FrameLight packed = shading::packLight(lights[i], view);
     auto& out = b.fdphongLights[i];
-    out.position.set(p.x, p.y, p.z, type);
-    out.direction.set(dir.x, dir.y, dir.z, std::cos(l.spotOuterDegrees * degrees));
-    out.colour.set(l.colour.x * l.intensity, l.colour.y * l.intensity, l.colour.z * l.intensity,
-                   std::cos(l.spotInnerDegrees * degrees));
-    out.attenuation.set(l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation, 0);
+    auto set = [](glsl::UniformVec4& v, const float* f) { v.set(f[0], f[1], f[2], f[3]); };
+    set(out.position, packed.position);
+    set(out.direction, packed.direction);
+    set(out.colour, packed.colour);
+    set(out.attenuation, packed.attenuation);
   }
 }
 
@@ -84,8 +85,8 @@ void CpuLighting::setMaterial(const Material& m, ReflectionModel reflection) {
   b.fdphongDiffuse.set(m.diffuse.x, m.diffuse.y, m.diffuse.z, 1);
   b.fdphongSpecular.set(m.specular.x, m.specular.y, m.specular.z, m.shininess);
   int flags = 0;
-  if (m.twoSided) flags |= FDPHONG_FLAG_TWO_SIDED;
-  if (reflection == ReflectionModel::BlinnPhong) flags |= FDPHONG_FLAG_BLINN;
+  if (m.twoSided) flags |= shading::kFlagTwoSided;
+  if (reflection == ReflectionModel::BlinnPhong) flags |= shading::kFlagBlinn;
   b.fdphongCounts.z = flags;
 }
 

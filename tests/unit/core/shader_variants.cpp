@@ -2,6 +2,7 @@
 // expanded #includes) into a directory, so glslangValidator can check each stage offline, with no
 // GL context. Usage: fdphong_shader_variants OUTDIR
 #include "gl/program.hpp"
+#include "shading/shader_interface.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -80,7 +81,8 @@ int main(int argc, char** argv) {
     gl::ProgramDescription description;
     description.name = v.name;
     description.stages = v.stages;
-    description.defines = v.defines;
+    description.defines = shading::interfaceDefines();  // as the renderer's program assembly emits them
+    description.defines.insert(description.defines.end(), v.defines.begin(), v.defines.end());
     description.glslVersion = v.version;
     for (const gl::StageSource& stage : v.stages) {
       auto assembled = gl::assembleStage(sources, description, stage);

@@ -1,0 +1,67 @@
+#include "shading/batching.hpp"
+
+#include <algorithm>
+
+namespace fdphong::shading {
+
+int highestLevel(const Config& config, const ContextInfo& info) {
+  return std::min(config.adaptive ? config.maxLevel : config.level, maxTessellationLevel(info));
+}
+
+std::uint32_t verticesPerPatch(const Config& config, int level) {
+  // The native triangle domain's concentric rings (3h(h+1)+1 for L = 2h, 3(h+1)^2 for L = 2h+1),
+  // or the quad domain's (L+1)^2 grid. Lower outer levels only remove vertices.
+  std::uint32_t l = std::uint32_t(std::max(level, 1));
+  if (config.pattern == TessellationPattern::Lattice && !config.conventional) return (l + 1) * (l + 1);
+  std::uint32_t h = l / 2;
+  return l % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1);
+}
+
+bool levelsMayDiffer(const Config& a, const Config& b) {
+  return a.mode != b.mode || a.level != b.level || a.adaptive != b.adaptive || a.pattern != b.pattern ||
+         a.hTest != b.hTest || a.errorTarget != b.errorTarget || a.pixelsPerEdge != b.pixelsPerEdge ||
+         a.maxLevel != b.maxLevel || a.conventional != b.conventional;
+}
+
+std::uint32_t BatchSizer::patchesPerBatch(const Config& config, const ContextInfo& info) const {
+  std::uint32_t limit = 0;  // 0: no limit
+  if (std::uint32_t run = info.maxTessellatedVerticesPerRun; run > 0) {
+    // Mesa's draw module (llvmpipe, softpipe) keeps the evaluation stage's output connectivity in
+    // 16-bit indices (draw_tess.c: `uint16_t *elts`, one array for all the patches of one run of
+    // the stage, each patch's vertices padded to a multiple of 4). A run whose patches generate
+    // more than 65536 vertices wraps those indices: its triangles connect the wrong vertices and
+    // whole wedges of the mesh vanish. The draw module cuts a draw into runs of at most 1024
+    // indices (341 patches) but no smaller, so every draw stays under the limit for the worst
+    // case: every patch at the highest level. Which patches are culled or left whole is only
+    // known on the GPU, so that cannot count here.
+    std::uint32_t perPatch = (verticesPerPatch(config, highestLevel(config, info)) + 3) / 4 * 4;
+    limit = std::max<std::uint32_t>(1, run / perPatch);
+  }
+  int budget = config.batchTriangleBudget;
+  if (budget == 0) budget = info.softwareRenderer ? 32768 : 0;
+  if (budget == 0) return limit;  // no batching beyond the driver's limit
+  double level = config.level;
+  double perPatch = config.pattern == TessellationPattern::Lattice ? 2 * level * level : 1.5 * level * level;
+  if (trianglesPerPatch_ > 0) perPatch = std::max(trianglesPerPatch_, 1.0);
+  auto byBudget = std::uint32_t(std::min(double(1u << 30), std::max(1.0, double(budget) / std::max(perPatch, 1.0))));
+  return limit ? std::min(limit, byBudget) : byBudget;
+}
+
+void BatchSizer::observe(const Stats& stats, bool counters) {
+  if (stats.patches == 0) return;
+  // With the patch counters, triangles per *subdivided* patch: subdivided patches cluster in the
+  // index buffer (a highlight, a band of slivers), so a draw may hold nothing else, and an average
+  // over culled and whole patches would let such a draw grow far past the budget (measured,
+  // fdphong-render, a 3 x 512 sliver lathe at 128x128, 535 of 2048 patches subdivided: 12.9 s ->
+  // 4.6 s a frame at level 64, 725 -> 289 ms at 16).
+  if (counters && stats.patchesSubdivided > 0)
+    trianglesPerPatch_ =
+        double(stats.primitivesGenerated - std::min<std::uint64_t>(stats.patchesWhole, stats.primitivesGenerated)) /
+        double(stats.patchesSubdivided);
+  else if (counters)
+    trianglesPerPatch_ = 1;  // every patch culled or whole
+  else
+    trianglesPerPatch_ = double(stats.primitivesGenerated) / double(stats.patches);
+}
+
+}  // namespace fdphong::shading

@@ -1,0 +1,83 @@
+// The value types of the renderer's interface: names and parsing of the modes and patterns,
+// Config::validate and Stats accumulation. No GL here.
+#include <fdphong/renderer.hpp>
+
+#include <string>
+
+namespace fdphong {
+
+const char* modeName(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::Phong: return "phong";
+    case ShadingMode::Gouraud: return "gouraud";
+    case ShadingMode::Subdivision: return "subdiv";
+  }
+  return "unknown";
+}
+
+const char* patternName(TessellationPattern p) { return p == TessellationPattern::Native ? "native" : "lattice"; }
+
+Result<ShadingMode> parseMode(const std::string& name) {
+  for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision})
+    if (name == modeName(m)) return m;
+  return Error{"mode \"" + name + "\": expected phong, gouraud or subdiv"};
+}
+
+Result<TessellationPattern> parsePattern(const std::string& name) {
+  for (TessellationPattern p : {TessellationPattern::Native, TessellationPattern::Lattice})
+    if (name == patternName(p)) return p;
+  return Error{"pattern \"" + name + "\": expected native or lattice"};
+}
+
+int maxTessellationLevel(const ContextInfo& info) {
+  // GL 4.0 guarantees GL_MAX_TESS_GEN_LEVEL >= 64: the bound for a ContextInfo not read from a context.
+  return info.maxTessGenLevel > 0 ? info.maxTessGenLevel : 64;
+}
+
+Status Config::validate(const ContextInfo& info) const {
+  int maxTess = maxTessellationLevel(info);
+  if (level < 1 || level > maxTess)
+    return Error{"level " + std::to_string(level) + " is out of range (1.." + std::to_string(maxTess) + ")"};
+  if (maxLevel < 1 || maxLevel > maxTess)
+    return Error{"max level " + std::to_string(maxLevel) + " is out of range (1.." + std::to_string(maxTess) + ")"};
+  if (!(errorTarget > 0.0f && errorTarget <= 255.0f))
+    return Error{"error target " + std::to_string(errorTarget) + " is out of range (0..255, in 1/255 units)"};
+  if (!(pixelsPerEdge >= 0.5f && pixelsPerEdge <= 4096.0f))
+    return Error{"pixels per edge " + std::to_string(pixelsPerEdge) + " is out of range (0.5..4096)"};
+  if (!(hTestThreshold >= 0.0f && hTestThreshold < 1.0f))
+    return Error{"H-test threshold " + std::to_string(hTestThreshold) + " is out of range (0..1)"};
+  if (adaptive && pattern == TessellationPattern::Lattice)
+    return Error{"the lattice pattern needs one level for all edges; adaptive levels need the native pattern"};
+  if (batchTriangleBudget < 0)
+    return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
+  auto range = [](const char* what, std::uint32_t value, int limit) -> Status {
+    if (limit > 0 && value >= std::uint32_t(limit))
+      return Error{std::string(what) + " " + std::to_string(value) + " is out of range (0.." + std::to_string(limit - 1) + ")"};
+    return Status::success();
+  };
+  if (uniformBinding > 1000) return Error{"uniform binding " + std::to_string(uniformBinding) + " is implausible"};
+  if (Status s = range("uniform binding", uniformBinding, info.maxUniformBufferBindings); !s) return s;
+  if (Status s = range("atomic counter binding", atomicCounterBinding, info.maxAtomicCounterBufferBindings); !s) return s;
+  if (Status s = range("texture unit", textureUnit, info.maxCombinedTextureImageUnits); !s) return s;
+  if (Status s = range("position location", locations.position, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("normal location", locations.normal, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("texture coordinate location", locations.texCoord, info.maxVertexAttribs); !s) return s;
+  return Status::success();
+}
+
+Stats& Stats::operator+=(const Stats& s) {
+  patches += s.patches;
+  patchesCulledBackFace += s.patchesCulledBackFace;
+  patchesCulledFrustum += s.patchesCulledFrustum;
+  patchesWhole += s.patchesWhole;
+  patchesSubdivided += s.patchesSubdivided;
+  primitivesGenerated += s.primitivesGenerated;
+  evaluationInvocations += s.evaluationInvocations;
+  drawCalls += s.drawCalls;
+  patchCountsMeasured = s.patchCountsMeasured;
+  invocationsMeasured = s.invocationsMeasured;
+  gpuMilliseconds = s.gpuMilliseconds >= 0 && gpuMilliseconds >= 0 ? gpuMilliseconds + s.gpuMilliseconds : -1;
+  return *this;
+}
+
+}  // namespace fdphong

@@ -1,0 +1,125 @@
+#include "shading/program_cache.hpp"
+
+#include "gl/state_guard.hpp"
+#include "shading/shader_interface.hpp"
+
+namespace fdphong::shading {
+namespace {
+
+using Stages = std::vector<gl::StageSource>;
+
+Stages stagesOf(const Config& config) {
+  switch (config.mode) {
+    case ShadingMode::Phong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+    case ShadingMode::Gouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
+    case ShadingMode::Subdivision: break;
+  }
+  return {{GL_VERTEX_SHADER, "subdivision.vert"},
+          {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
+          {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
+          {GL_FRAGMENT_SHADER, "colour.frag"}};
+}
+
+// The paper's schemes and filters of a subdivision variant, each one #define.
+void addSubdivisionDefines(gl::ProgramDescription& d, const VariantRequest& r, const ContextInfo& info) {
+  const Config& c = r.config;
+  d.name = std::string("subdivision (") + patternName(c.pattern) + (c.recovery ? ", recovery" : "") +
+           (c.dualSpace ? ", dual space" : "") + ")";
+  if (c.pattern == TessellationPattern::Lattice) d.defines.push_back("FDPHONG_PATTERN_LATTICE");
+  if (c.recovery) d.defines.push_back("FDPHONG_RECOVERY");
+  if (c.dualSpace) d.defines.push_back("FDPHONG_DUAL_SPACE");
+  if (c.cullBackFaces && !r.twoSided) d.defines.push_back("FDPHONG_CULL");
+  if (c.clip) d.defines.push_back("FDPHONG_CLIP");
+  // The lattice takes one level for every edge of every patch: an H-test that left some patches
+  // (or edges) at level 1 would open T-junctions against their neighbours. At uniform level 1
+  // every edge is at level 1 anyway: the H-test could change nothing and would only cost its
+  // light loops (measured 2.2-2.6 us per patch on llvmpipe).
+  if (c.hTest && c.pattern == TessellationPattern::Native && (c.adaptive || c.level > 1))
+    d.defines.push_back("FDPHONG_HTEST");
+  if (c.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
+  if (usesPatchCounters(r, info)) {
+    d.defines.push_back("FDPHONG_STATS");
+    d.defines.push_back("FDPHONG_ATOMIC_COUNTER_BINDING " + std::to_string(c.atomicCounterBinding));
+    d.glslVersion = 420;
+    if (info.majorVersion * 10 + info.minorVersion < 42) d.extensions.push_back("GL_ARB_shader_atomic_counters");
+  }
+}
+
+}  // namespace
+
+bool usesPatchCounters(const VariantRequest& r, const ContextInfo& info) {
+  return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Subdivision && !r.config.conventional;
+}
+
+gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInfo& info) {
+  const Config& c = r.config;
+  gl::ProgramDescription d;
+  d.attributeLocations = {{"fdphongPosition", c.locations.position},
+                          {"fdphongNormal", c.locations.normal},
+                          {"fdphongTexCoord", c.locations.texCoord}};
+  d.defines = interfaceDefines();
+  d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
+  d.stages = stagesOf(c);
+  d.name = c.mode == ShadingMode::Phong ? "phong" : "gouraud";
+  if (c.mode != ShadingMode::Subdivision) return d;
+  if (r.capture) {
+    d.defines.push_back("FDPHONG_CAPTURE");
+    d.feedbackVaryings = {"fdCaptureClip",  "fdCaptureEye",   "vDiffuse",          "vSpecular",
+                          "fdCaptureOuter", "fdCaptureInner", "fdCaptureCornerIds"};
+  }
+  if (c.conventional) {
+    d.name = "subdivision (conventional)";
+    d.defines.push_back("FDPHONG_CONVENTIONAL");
+    return d;
+  }
+  addSubdivisionDefines(d, r, info);
+  return d;
+}
+
+ProgramCache::ProgramCache(const Context::Impl& context, const std::string& shaderDirectory)
+    : context_(&context), sources_(shaderDirectory) {}
+
+void ProgramCache::clear() {
+  programs_.clear();
+  failed_.clear();
+}
+
+void ProgramCache::setShaderDirectory(const std::string& directory) {
+  sources_ = gl::ShaderSources(directory);
+  clear();
+}
+
+Result<GLuint> ProgramCache::get(const gl::ProgramDescription& d, GLuint uniformBinding, GLuint textureUnit) {
+  std::string key = d.name + "|" + std::to_string(d.glslVersion) + (d.feedbackVaryings.empty() ? "" : "|capture");
+  for (auto& s : d.defines) key += "|" + s;
+  key += "|ubo " + std::to_string(uniformBinding) + "|unit " + std::to_string(textureUnit);
+  if (auto found = programs_.find(key); found != programs_.end()) return found->second.id();
+  if (auto failed = failed_.find(key); failed != failed_.end()) return Error{failed->second};
+  Result<gl::Program> built = build(d, uniformBinding, textureUnit);
+  if (!built) {
+    context_->log(LogLevel::Error, built.error());  // once: later draws return the same error quietly
+    failed_.emplace(key, built.error());
+    return Error{built.error()};
+  }
+  GLuint id = built->id();
+  programs_.emplace(key, std::move(built).value());
+  return id;
+}
+
+Result<gl::Program> ProgramCache::build(const gl::ProgramDescription& d, GLuint uniformBinding, GLuint textureUnit) {
+  Result<gl::Program> built = gl::buildProgram(*context_, sources_, d);
+  if (!built) return built;
+  const gl::Functions& g = context_->gl;
+  GLuint id = built->id();
+  GLuint block = g.GetUniformBlockIndex(id, "FdphongFrame");
+  if (block != GL_INVALID_INDEX) g.UniformBlockBinding(id, block, uniformBinding);
+  GLint sampler = g.GetUniformLocation(id, "fdphongBaseColour");
+  if (sampler >= 0) {
+    auto kept = gl::keepProgram(g);
+    g.UseProgram(id);
+    g.Uniform1i(sampler, GLint(textureUnit));
+  }
+  return built;
+}
+
+}  // namespace fdphong::shading

@@ -1,0 +1,57 @@
+// Renderer::Impl: the composition of the shading units (program cache, frame packing, batching,
+// statistics queries) that renderer.cpp and capture.cpp share.
+#pragma once
+
+#include <fdphong/renderer.hpp>
+
+#include "gl/context_impl.hpp"
+#include "gl/handle.hpp"
+#include "shading/batching.hpp"
+#include "shading/program_cache.hpp"
+#include "shading/statistics_queries.hpp"
+
+#include <vector>
+
+namespace fdphong {
+
+/// What a draw is for: a host's frame, or one of capture()'s two passes. Passed explicitly, so
+/// no mode flag of the configuration changes meaning behind the caller.
+struct DrawRequest {
+  bool collectStats = true;
+  bool capture = false;
+};
+
+struct Renderer::Impl {
+  const Context::Impl* context = nullptr;
+  Config config;
+  std::vector<Light> lights;
+  Material material;
+  Camera camera;
+  Stats stats;
+  shading::ProgramCache programs;
+  shading::BatchSizer batches;
+  shading::StatisticsQueries queries;
+  gl::Buffer frameBuffer;
+  gl::Buffer captureBuffer;
+
+  const gl::Functions& gl() const { return context->gl; }
+
+  /// A draw of the host's: statistics as configured, no capture.
+  DrawRequest hostDraw() const { return {config.collectStats, false}; }
+  shading::VariantRequest variant(const DrawRequest& request) const {
+    return {config, material.twoSided, request.capture, request.collectStats};
+  }
+  Result<GLuint> program(const DrawRequest& request);
+  /// Reads the last draw's results into `stats` (and the batch sizer); wait false drops what the
+  /// GPU has not produced yet.
+  void resolve(bool wait = true);
+  Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
+                     const DrawRequest& request);
+
+ private:
+  void uploadFrame(const Mat4& model);
+  void setPipelineState(GLuint program, GLuint vao);
+  void submit(std::uint32_t indexCount, int indexSize);
+};
+
+}  // namespace fdphong
