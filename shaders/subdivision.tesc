@@ -21,7 +21,6 @@ out vec2 tTexCoord[];
 flat in int cVertexId[];
 patch out ivec3 fdCaptureCorners;
 #endif
-#ifndef FDPHONG_CONVENTIONAL
 patch out vec3 fdPositionDx;
 patch out vec3 fdPositionDy;
 patch out vec3 fdNormalDx;
@@ -31,7 +30,6 @@ patch out vec4 fdClipDy;
 patch out vec2 fdTexCoordDx;
 patch out vec2 fdTexCoordDy;
 patch out float fdLevel;
-#endif
 
 void main() {
   tPosition[gl_InvocationID] = cPosition[gl_InvocationID];
@@ -43,16 +41,10 @@ void main() {
   fdCaptureCorners = ivec3(cVertexId[0], cVertexId[1], cVertexId[2]);
 #endif
 
-#ifdef FDPHONG_CONVENTIONAL
-  float level = float(fdphongCounts.y);
-  vec3 outer = vec3(level);
-  float inner = level;
-#else
   FdphongPatchDecision d = fdphongDecide(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
                                          cNormal[2], cClipPosition[0], cClipPosition[1], cClipPosition[2]);
   vec3 outer = d.outer;
   float inner = d.inner;
-#endif
 
 #ifdef FDPHONG_PATTERN_LATTICE
   // Quad domain folded onto the triangle: one level for every edge (the lattice needs it).
@@ -67,7 +59,6 @@ void main() {
   gl_TessLevelInner[0] = inner;
 #endif
 
-#ifndef FDPHONG_CONVENTIONAL
   // Forward differences: dy walks from Va to Vb, dx from Vb to Vc, in steps of 1/L.
   float L = max(inner, 1.0);
   float s = 1.0 / L;
@@ -80,5 +71,4 @@ void main() {
   fdClipDx = (cClipPosition[2] - cClipPosition[1]) * s;
   fdTexCoordDy = (cTexCoord[1] - cTexCoord[0]) * s;
   fdTexCoordDx = (cTexCoord[2] - cTexCoord[1]) * s;
-#endif
 }

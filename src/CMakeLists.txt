@@ -8,13 +8,17 @@ set(FDPHONG_SHADER_FILES
   include/forward_difference.glsl
   include/patch_filter.glsl
   include/levels.glsl
+  include/emit_vertex.glsl
   phong.vert
   phong.frag
   gouraud.vert
   colour.frag
   subdivision.vert
   subdivision.tesc
-  subdivision.tese)
+  subdivision.tese
+  conventional.vert
+  conventional.tesc
+  conventional.tese)
 set(FDPHONG_SHADER_FILES ${FDPHONG_SHADER_FILES} PARENT_SCOPE)
 set(_shader_paths "")
 foreach(f IN LISTS FDPHONG_SHADER_FILES)

@@ -134,18 +134,80 @@ float fdphongScreenSegments(vec3 pa, vec3 pb) {
   return pixels / max(fdphongTessParams.x, 0.5);
 }
 
-// Whether any point of the edge pa-pb (eye space) can show a specular term above the threshold.
-bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
-  FdphongCone n = fdphongCone2(na, nb);
-  FdphongCone v = fdphongCone2(-pa, -pb);
-  vec3 centre = 0.5 * (pa + pb);
-  float radius = 0.5 * length(pa - pb);
+// The region a level or an H-test is asked about: an edge (two corners) or a triangle (three), with
+// the cones of its normals and of its directions to the eye, and a sphere around it (for the
+// lights' attenuation). Edges use the two-vector cone, whose half-angle rule is exact for them.
+struct FdphongRegion {
+  vec3 p0, p1, p2;  // eye-space corners; p2 only for a triangle
+  bool edge;
+  FdphongCone n, v;
+  vec3 centre;
+  float radius;
+};
+
+FdphongRegion fdphongEdgeRegion(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
+  FdphongRegion r;
+  r.p0 = pa; r.p1 = pb; r.p2 = pb;
+  r.edge = true;
+  r.n = fdphongCone2(na, nb);
+  r.v = fdphongCone2(-pa, -pb);
+  r.centre = 0.5 * (pa + pb);
+  r.radius = 0.5 * length(pa - pb);
+  return r;
+}
+
+FdphongRegion fdphongTriangleRegion(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+  FdphongRegion r;
+  r.p0 = p0; r.p1 = p1; r.p2 = p2;
+  r.edge = false;
+  r.n = fdphongCone3(n0, n1, n2);
+  r.v = fdphongCone3(-p0, -p1, -p2);
+  r.centre = (p0 + p1 + p2) / 3.0;
+  r.radius = max(max(length(p0 - r.centre), length(p1 - r.centre)), length(p2 - r.centre));
+  return r;
+}
+
+// The cone of directions from the region to light i.
+FdphongCone fdphongLightCone(FdphongRegion r, int i) {
+  vec3 a = fdphongToLight(i, r.p0), b = fdphongToLight(i, r.p1);
+  return r.edge ? fdphongCone2(a, b) : fdphongCone3(a, b, fdphongToLight(i, r.p2));
+}
+
+// What the lights ask of a region, in the one light loop of the control stage.
+struct FdphongNeed {
+  bool highlight;  // some light's specular bound reaches the H-test threshold
+  float segments;  // >= 1: segments the lighting needs (adaptive); 1 when only `highlight` was asked
+};
+
+// With `highlightOnly` the loop answers the H-test alone and stops at the first highlight (uniform
+// levels need no more); otherwise it takes the largest diffuse and specular need over all lights,
+// the specular one only where the H-test (when on) finds a highlight.
+FdphongNeed fdphongRegionNeed(FdphongRegion r, bool highlightOnly) {
+  FdphongNeed need;
+  need.highlight = false;
+  need.segments = 1.0;
   int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
   for (int i = 0; i < count; ++i) {
-    FdphongCone l = fdphongCone2(fdphongToLight(i, pa), fdphongToLight(i, pb));
-    if (fdphongBoundSpecular(i, n, l, v, fdphongFactorBound(i, centre, radius)).peak >= fdphongTessParams.z) return true;
+    FdphongCone l = fdphongLightCone(r, i);
+    float factor = fdphongFactorBound(i, r.centre, r.radius);
+    FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
+    if (s.peak >= fdphongTessParams.z) need.highlight = true;
+    if (highlightOnly) {
+      if (need.highlight) break;
+      continue;
+    }
+    need.segments = max(need.segments, fdphongDiffuseSegments(i, r.n, l, factor));
+#ifdef FDPHONG_HTEST
+    if (s.peak < fdphongTessParams.z) continue;  // no highlight here: no specular need
+#endif
+    need.segments = max(need.segments, fdphongSegments(s));
   }
-  return false;
+  return need;
+}
+
+// Whether any point of the edge pa-pb (eye space) can show a specular term above the threshold.
+bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
+  return fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), true).highlight;
 }
 
 float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
@@ -154,25 +216,9 @@ float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
     t = na; na = nb; nb = t;
   }
 #ifdef FDPHONG_ADAPTIVE
-  float maxLevel = float(fdphongCounts.w);
-  FdphongCone n = fdphongCone2(na, nb);
-  FdphongCone v = fdphongCone2(-pa, -pb);
-  vec3 centre = 0.5 * (pa + pb);
-  float radius = 0.5 * length(pa - pb);
-  float need = 1.0;
-  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
-  for (int i = 0; i < count; ++i) {
-    FdphongCone l = fdphongCone2(fdphongToLight(i, pa), fdphongToLight(i, pb));
-    float factor = fdphongFactorBound(i, centre, radius);
-    need = max(need, fdphongDiffuseSegments(i, n, l, factor));
-    FdphongSpecularBound s = fdphongBoundSpecular(i, n, l, v, factor);
-#ifdef FDPHONG_HTEST
-    if (s.peak < fdphongTessParams.z) continue;  // no highlight on this edge: no specular need
-#endif
-    need = max(need, fdphongSegments(s));
-  }
+  float need = fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), false).segments;
   need = min(need, max(fdphongScreenSegments(pa, pb), 1.0));
-  return clamp(ceil(need), 1.0, maxLevel);
+  return clamp(ceil(need), 1.0, float(fdphongCounts.w));
 #else
 #ifdef FDPHONG_HTEST
   if (!fdphongEdgeHTest(pa, pb, na, nb)) return 1.0;
@@ -184,22 +230,7 @@ float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 #ifdef FDPHONG_ADAPTIVE
 // Adaptive inner level: the triangle's own need (its interior may swing further than any edge).
 float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
-  FdphongCone n = fdphongCone3(n0, n1, n2);
-  FdphongCone v = fdphongCone3(-p0, -p1, -p2);
-  vec3 centre = (p0 + p1 + p2) / 3.0;
-  float radius = max(max(length(p0 - centre), length(p1 - centre)), length(p2 - centre));
-  float need = 1.0;
-  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
-  for (int i = 0; i < count; ++i) {
-    FdphongCone l = fdphongCone3(fdphongToLight(i, p0), fdphongToLight(i, p1), fdphongToLight(i, p2));
-    float factor = fdphongFactorBound(i, centre, radius);
-    need = max(need, fdphongDiffuseSegments(i, n, l, factor));
-    FdphongSpecularBound s = fdphongBoundSpecular(i, n, l, v, factor);
-#ifdef FDPHONG_HTEST
-    if (s.peak < fdphongTessParams.z) continue;
-#endif
-    need = max(need, fdphongSegments(s));
-  }
+  float need = fdphongRegionNeed(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false).segments;
   float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
   return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
 }
@@ -207,15 +238,5 @@ float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2)
 
 // The triangle's own H-test (its interior may hold a highlight that no edge touches).
 bool fdphongHTest(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
-  FdphongCone n = fdphongCone3(n0, n1, n2);
-  FdphongCone v = fdphongCone3(-p0, -p1, -p2);
-  vec3 centre = (p0 + p1 + p2) / 3.0;
-  float radius = max(max(length(p0 - centre), length(p1 - centre)), length(p2 - centre));
-  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
-  for (int i = 0; i < count; ++i) {
-    FdphongCone l = fdphongCone3(fdphongToLight(i, p0), fdphongToLight(i, p1), fdphongToLight(i, p2));
-    if (fdphongBoundSpecular(i, n, l, v, fdphongFactorBound(i, centre, radius)).peak >= fdphongTessParams.z) return true;
-  }
-  return false;
+  return fdphongRegionNeed(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true).highlight;
 }
-

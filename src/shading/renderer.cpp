@@ -135,7 +135,10 @@ struct Renderer::Impl {
         }
         if (config.conventional) {
           d.name = "subdivision (conventional)";
-          d.defines.push_back("FDPHONG_CONVENTIONAL");
+          d.stages = {{GL_VERTEX_SHADER, "conventional.vert"},
+                      {GL_TESS_CONTROL_SHADER, "conventional.tesc"},
+                      {GL_TESS_EVALUATION_SHADER, "conventional.tese"},
+                      {GL_FRAGMENT_SHADER, "colour.frag"}};
           break;
         }
         d.name = std::string("subdivision (") + patternName(config.pattern) + (config.recovery ? ", recovery" : "") +

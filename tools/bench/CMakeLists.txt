@@ -26,7 +26,8 @@ if(NOT _git EQUAL 0)
 endif()
 
 add_executable(fdphong-bench main.cpp sweep.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)
-target_include_directories(fdphong-bench PRIVATE ${_mirror})
+# src: shading/glsl_as_cpp.hpp, the shim that compiles GLSL snippets as C++ (shared with the CPU mirror tests).
+target_include_directories(fdphong-bench PRIVATE ${_mirror} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(fdphong-bench PRIVATE
   FDPHONG_BENCH_BUILD_COMMIT="${_commit}" FDPHONG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fdphong-bench PRIVATE fdphong_toolkit fdphong_headless fdphong_reference CLI11::CLI11

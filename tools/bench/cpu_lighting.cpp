@@ -3,38 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wfloat-conversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#endif
-#include <glm/glm.hpp>
+#include "shading/glsl_as_cpp.hpp"
 
 namespace fdphong::bench {
 namespace glsl {
-using namespace glm;
+using namespace fdphong::glsl_as_cpp;
 
-// A vec4 of the uniform block with the swizzles lighting.glsl reads (glm has no member swizzles
-// without compiler extensions): set() keeps them consistent.
-struct UniformVec4 {
-  vec3 xyz{0.0f}, rgb{0.0f};
-  float x = 0, y = 0, z = 0, w = 0, a = 0;
-  void set(float x0, float y0, float z0, float w0) {
-    x = x0; y = y0; z = z0; w = a = w0;
-    xyz = rgb = vec3(x0, y0, z0);
-  }
-};
-
-// GLSL literals are float, C++'s double: let mixed calls resolve as GLSL's do.
-inline float clamp(float v, double lo, double hi) { return glm::clamp(v, float(lo), float(hi)); }
-inline float min(float a, double b) { return glm::min(a, float(b)); }
-inline float max(float a, double b) { return glm::max(a, float(b)); }
-inline float max(double a, float b) { return glm::max(float(a), b); }
-inline int min(int a, int b) { return a < b ? a : b; }
-
-#define FDPHONG_CPU_MIRROR
 // Member functions see the "uniforms" as members: each CpuLighting has its own block.
 struct Block {
   struct FdphongLight {
@@ -46,8 +20,12 @@ struct Block {
 
 #include "lighting.glsl"
 };
-#undef FDPHONG_CPU_MIRROR
 }  // namespace glsl
+}  // namespace fdphong::bench
+
+#include "shading/glsl_as_cpp_end.hpp"
+
+namespace fdphong::bench {
 
 struct CpuLighting::Shader {
   glsl::Block block;
@@ -95,7 +73,3 @@ LitColour CpuLighting::light(const float p[3], const float n[3]) const {
 }
 
 }  // namespace fdphong::bench
-
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif

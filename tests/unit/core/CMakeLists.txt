@@ -16,6 +16,7 @@ gtest_discover_tests(fdphong_core_unit TEST_PREFIX core. PROPERTIES LABELS unit)
 find_package(glm CONFIG REQUIRED)
 add_executable(fdphong_levels_mirror levels_mirror_test.cpp)
 target_link_libraries(fdphong_levels_mirror PRIVATE glm::glm GTest::gtest_main)
-target_include_directories(fdphong_levels_mirror PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# src: shading/glsl_as_cpp.hpp, the shim levels_mirror.hpp compiles the GLSL with.
+target_include_directories(fdphong_levels_mirror PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/src)
 fdphong_warnings(fdphong_levels_mirror)
 gtest_discover_tests(fdphong_levels_mirror TEST_PREFIX core. PROPERTIES LABELS unit)

@@ -51,7 +51,8 @@ TEST(ShaderAssembly, RefusesVersionLinesAndCycles) {
 TEST(ShaderAssembly, EmbeddedShadersAreAllThere) {
   gl::ShaderSources s;
   for (const char* f : {"phong.vert", "phong.frag", "gouraud.vert", "colour.frag", "subdivision.vert",
-                        "subdivision.tesc", "subdivision.tese", "include/lighting.glsl", "include/frame.glsl"})
+                        "subdivision.tesc", "subdivision.tese", "conventional.vert", "conventional.tesc",
+                        "conventional.tese", "include/lighting.glsl", "include/frame.glsl"})
     EXPECT_TRUE(s.read(f)) << f;
   EXPECT_FALSE(s.read("nope.glsl"));
 }

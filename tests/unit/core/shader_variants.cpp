@@ -41,12 +41,17 @@ int main(int argc, char** argv) {
                                                     {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
                                                     {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
                                                     {GL_FRAGMENT_SHADER, "colour.frag"}};
+  const std::vector<gl::StageSource> conventional = {{GL_VERTEX_SHADER, "conventional.vert"},
+                                                     {GL_TESS_CONTROL_SHADER, "conventional.tesc"},
+                                                     {GL_TESS_EVALUATION_SHADER, "conventional.tese"},
+                                                     {GL_FRAGMENT_SHADER, "colour.frag"}};
   std::vector<Variant> variants = {
       {"phong", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {}, 400},
       {"gouraud", {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}}, {}, 400},
       {"phong-marked", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {"FDPHONG_MARK_NONFINITE"}, 400},
-      {"conventional", subdivision, {"FDPHONG_CONVENTIONAL"}, 400},
-      {"conventional-capture", subdivision, {"FDPHONG_CONVENTIONAL", "FDPHONG_CAPTURE"}, 400},
+      {"conventional", conventional, {}, 400},
+      {"conventional-capture", conventional, {"FDPHONG_CAPTURE"}, 400},
+      {"conventional-test-build", conventional, {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"}, 400},
   };
   // Every combination of the subdivision switches (the control and evaluation stages are the
   // ones the switches change; the vertex and fragment stages are validated with the first 64).
