@@ -14,9 +14,11 @@ Stages stagesOf(const Config& config) {
     case ShadingMode::Gouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
     case ShadingMode::Subdivision: break;
   }
-  return {{GL_VERTEX_SHADER, "subdivision.vert"},
-          {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
-          {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
+  // The conventional baseline has stages of its own (no forward differences, no filtering).
+  const std::string stem = config.conventional ? "conventional" : "subdivision";
+  return {{GL_VERTEX_SHADER, stem + ".vert"},
+          {GL_TESS_CONTROL_SHADER, stem + ".tesc"},
+          {GL_TESS_EVALUATION_SHADER, stem + ".tese"},
           {GL_FRAGMENT_SHADER, "colour.frag"}};
 }
 
@@ -69,7 +71,6 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   }
   if (c.conventional) {
     d.name = "subdivision (conventional)";
-    d.defines.push_back("FDPHONG_CONVENTIONAL");
     return d;
   }
   addSubdivisionDefines(d, r, info);

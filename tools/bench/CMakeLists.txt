@@ -26,8 +26,8 @@ if(NOT _git EQUAL 0)
 endif()
 
 add_executable(fdphong-bench main.cpp sweep.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)
-# src/: the renderer's light packing and shader constants (shading/frame_block.hpp), shared by the
-# CPU peer's lighting so both light the same values.
+# src: shading/glsl_as_cpp.hpp (the shim that compiles GLSL snippets as C++) and the renderer's
+# light packing (shading/frame_block.hpp), so the CPU peer lights exactly what the GPU lights.
 target_include_directories(fdphong-bench PRIVATE ${_mirror} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(fdphong-bench PRIVATE
   FDPHONG_BENCH_BUILD_COMMIT="${_commit}" FDPHONG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,8 @@ gtest_discover_tests(fdphong_core_unit TEST_PREFIX core. PROPERTIES LABELS unit)
 find_package(glm CONFIG REQUIRED)
 add_executable(fdphong_levels_mirror levels_mirror_test.cpp)
 target_link_libraries(fdphong_levels_mirror PRIVATE glm::glm GTest::gtest_main)
+# src: shading/glsl_as_cpp.hpp and shader_interface.hpp (the shim and the shared constants the
+# mirror compiles the GLSL with); include: the value types shader_interface.hpp names.
 target_include_directories(fdphong_levels_mirror PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/src
                                                    ${PROJECT_SOURCE_DIR}/include)
 fdphong_warnings(fdphong_levels_mirror)
