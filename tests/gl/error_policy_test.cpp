@@ -19,6 +19,11 @@ constexpr GLuint kNoSuchVao = 987654;
 // The host's mistake: glBindVertexArray of a name never generated (GL_INVALID_OPERATION).
 void hostError() { context().impl().gl.BindVertexArray(kNoSuchVao); }
 
+template <typename T>
+Status statusOf(const Result<T>& r) {
+  return r ? Status::success() : Status(Error{r.error()});
+}
+
 int covered(const Image& image) {
   int n = 0;
   for (int y = 0; y < image.height; ++y)
@@ -59,14 +64,14 @@ TEST(ErrorPolicy, TheHostsPendingErrorIsNeitherSwallowedNorBlamedOnFdphong) {
     std::function<Status()> run;
   };
   const Step steps[] = {
-      {"mesh upload", [&] { return Mesh::create(*own, scene->objects[0].mesh).status(); }},
-      {"texture upload", [&] { return Texture::create(*own, Image(4, 4)).status(); }},
-      {"offscreen target creation", [&] { return OffscreenTarget::create(*own, 8, 8).status(); }},
+      {"mesh upload", [&] { return statusOf(Mesh::create(*own, scene->objects[0].mesh)); }},
+      {"texture upload", [&] { return statusOf(Texture::create(*own, Image(4, 4))); }},
+      {"offscreen target creation", [&] { return statusOf(OffscreenTarget::create(*own, 8, 8)); }},
       {"draw", [&] {
          target->clear({0, 0, 0}, 0);
          return renderer->draw(*mesh);
        }},
-      {"capture", [&] { return renderer->capture(*mesh).status(); }},
+      {"capture", [&] { return statusOf(renderer->capture(*mesh)); }},
   };
   for (const Step& step : steps) {
     SCOPED_TRACE(step.what);
@@ -103,3 +108,4 @@ TEST(ErrorPolicy, TheHostsPendingErrorIsNeitherSwallowedNorBlamedOnFdphong) {
 
 }  // namespace
 }  // namespace fdphong::testing
+int main(int argc, char** argv) { return fdphong::testing::runGlTests(argc, argv); }
