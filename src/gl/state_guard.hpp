@@ -11,13 +11,18 @@
 
 namespace fdphong::gl {
 
+/// Scoped state is neither copied nor moved: each object restores exactly once, where it was made.
+struct NonCopyable {
+  NonCopyable() = default;
+  NonCopyable(const NonCopyable&) = delete;
+  NonCopyable& operator=(const NonCopyable&) = delete;
+};
+
 /// One integer piece of state (a binding, a pixel-store value), read now and put back at scope end.
-class ScopedInteger {
+class ScopedInteger : NonCopyable {
  public:
   using Restore = void (*)(const Functions& gl, GLenum target, GLint value);
   ScopedInteger(const Functions& gl, GLenum query, GLenum target, Restore restore);
-  ScopedInteger(const ScopedInteger&) = delete;
-  ScopedInteger& operator=(const ScopedInteger&) = delete;
   ~ScopedInteger() { restore_(gl_, target_, value_); }
 
  private:
@@ -40,11 +45,9 @@ ScopedInteger keepRenderbuffer(const Functions& gl);
 ScopedInteger keepPixelStore(const Functions& gl, GLenum name);
 
 /// An enable bit, read now and restored at scope end.
-class ScopedCapability {
+class ScopedCapability : NonCopyable {
  public:
   ScopedCapability(const Functions& gl, GLenum capability);
-  ScopedCapability(const ScopedCapability&) = delete;
-  ScopedCapability& operator=(const ScopedCapability&) = delete;
   ~ScopedCapability();
 
  private:
@@ -54,11 +57,9 @@ class ScopedCapability {
 };
 
 /// The depth write mask, restored at scope end.
-class ScopedDepthMask {
+class ScopedDepthMask : NonCopyable {
  public:
   explicit ScopedDepthMask(const Functions& gl) : gl_(gl) { gl.GetBooleanv(GL_DEPTH_WRITEMASK, &mask_); }
-  ScopedDepthMask(const ScopedDepthMask&) = delete;
-  ScopedDepthMask& operator=(const ScopedDepthMask&) = delete;
   ~ScopedDepthMask() { gl_.DepthMask(mask_); }
 
  private:
@@ -67,11 +68,9 @@ class ScopedDepthMask {
 };
 
 /// An indexed buffer binding (buffer, and the range when the host bound one), restored at scope end.
-class ScopedIndexedBuffer {
+class ScopedIndexedBuffer : NonCopyable {
  public:
   ScopedIndexedBuffer(const Functions& gl, GLenum target, GLuint index);
-  ScopedIndexedBuffer(const ScopedIndexedBuffer&) = delete;
-  ScopedIndexedBuffer& operator=(const ScopedIndexedBuffer&) = delete;
   ~ScopedIndexedBuffer();
 
  private:
@@ -81,13 +80,11 @@ class ScopedIndexedBuffer {
   GLint buffer_ = 0, start_ = 0, size_ = 0;
 };
 
-class StateGuard {
+class StateGuard : NonCopyable {
  public:
   /// `atomicCounters`: the context has atomic counter buffers (ContextInfo::atomicCounters), so
   /// their bindings are part of the state to keep.
   StateGuard(const Functions& gl, GLuint uniformBinding, GLuint atomicBinding, GLuint textureUnit, bool atomicCounters);
-  StateGuard(const StateGuard&) = delete;
-  StateGuard& operator=(const StateGuard&) = delete;
   ~StateGuard();
 
  private:

@@ -2,31 +2,48 @@
 // Config::validate and Stats accumulation. No GL here.
 #include <fdphong/renderer.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace fdphong {
 
-const char* modeName(ShadingMode mode) {
-  switch (mode) {
-    case ShadingMode::Phong: return "phong";
-    case ShadingMode::Gouraud: return "gouraud";
-    case ShadingMode::Subdivision: return "subdiv";
-  }
+namespace {
+
+template <typename E>
+struct Named {
+  E value;
+  const char* name;
+};
+// One table per enum: the names the CLIs and logs use, and what parse accepts.
+constexpr Named<ShadingMode> kModes[] = {
+    {ShadingMode::Phong, "phong"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Subdivision, "subdiv"}};
+constexpr Named<TessellationPattern> kPatterns[] = {{TessellationPattern::Native, "native"},
+                                                    {TessellationPattern::Lattice, "lattice"}};
+
+template <typename E, std::size_t N>
+const char* nameIn(const Named<E> (&table)[N], E value) {
+  for (const Named<E>& n : table)
+    if (n.value == value) return n.name;
   return "unknown";
 }
 
-const char* patternName(TessellationPattern p) { return p == TessellationPattern::Native ? "native" : "lattice"; }
-
-Result<ShadingMode> parseMode(const std::string& name) {
-  for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision})
-    if (name == modeName(m)) return m;
-  return Error{"mode \"" + name + "\": expected phong, gouraud or subdiv"};
+template <typename E, std::size_t N>
+Result<E> parseIn(const Named<E> (&table)[N], const std::string& name, const char* what, const char* choices) {
+  for (const Named<E>& n : table)
+    if (name == n.name) return n.value;
+  return Error{std::string(what) + " \"" + name + "\": expected " + choices};
 }
 
+}  // namespace
+
+const char* modeName(ShadingMode mode) { return nameIn(kModes, mode); }
+const char* patternName(TessellationPattern p) { return nameIn(kPatterns, p); }
+Result<ShadingMode> parseMode(const std::string& name) {
+  return parseIn(kModes, name, "mode", "phong, gouraud or subdiv");
+}
 Result<TessellationPattern> parsePattern(const std::string& name) {
-  for (TessellationPattern p : {TessellationPattern::Native, TessellationPattern::Lattice})
-    if (name == patternName(p)) return p;
-  return Error{"pattern \"" + name + "\": expected native or lattice"};
+  return parseIn(kPatterns, name, "pattern", "native or lattice");
 }
 
 int maxTessellationLevel(const ContextInfo& info) {
@@ -66,14 +83,12 @@ Status Config::validate(const ContextInfo& info) const {
 }
 
 Stats& Stats::operator+=(const Stats& s) {
-  patches += s.patches;
-  patchesCulledBackFace += s.patchesCulledBackFace;
-  patchesCulledFrustum += s.patchesCulledFrustum;
-  patchesWhole += s.patchesWhole;
-  patchesSubdivided += s.patchesSubdivided;
-  primitivesGenerated += s.primitivesGenerated;
-  evaluationInvocations += s.evaluationInvocations;
-  drawCalls += s.drawCalls;
+  using Count = std::uint64_t Stats::*;
+  static constexpr Count kCounts[] = {&Stats::patches,           &Stats::patchesCulledBackFace,
+                                      &Stats::patchesCulledFrustum, &Stats::patchesWhole,
+                                      &Stats::patchesSubdivided,    &Stats::primitivesGenerated,
+                                      &Stats::evaluationInvocations, &Stats::drawCalls};
+  for (Count c : kCounts) this->*c += s.*c;
   patchCountsMeasured = s.patchCountsMeasured;
   invocationsMeasured = s.invocationsMeasured;
   gpuMilliseconds = s.gpuMilliseconds >= 0 && gpuMilliseconds >= 0 ? gpuMilliseconds + s.gpuMilliseconds : -1;
