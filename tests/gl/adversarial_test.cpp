@@ -2,6 +2,7 @@
 // duplicated data, bad normals, extreme shininess, lights inside the mesh. In every mode: no NaN
 // or Inf in any pixel (test build: non-finite colours come out magenta), no GL error (KHR_debug),
 // and no crack pixels (background inside the level-1 coverage, eroded by one pixel).
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include <fdphong/image_io.hpp>
@@ -135,6 +136,14 @@ std::vector<Case> cases() {
   return out;
 }
 
+const std::vector<NamedConfig> kModes = {{"phong", phongConfig()},
+                                         {"gouraud", gouraudConfig()},
+                                         {"subdiv 2", subdivisionConfig(2)},
+                                         {"subdiv 7", subdivisionConfig(7)},
+                                         {"subdiv 64", subdivisionConfig(64)},
+                                         {"lattice 9", subdivisionConfig(9, TessellationPattern::Lattice)},
+                                         {"adaptive", adaptiveConfig()}};
+
 TEST(Adversarial, NoNanNoGlErrorNoCrack) {
   auto target = OffscreenTarget::create(context(), kSize, kSize);
   ASSERT_TRUE(target);
@@ -143,47 +152,13 @@ TEST(Adversarial, NoNanNoGlErrorNoCrack) {
     auto mesh = Mesh::create(context(), k.mesh);
     ASSERT_TRUE(mesh) << k.name << ": " << mesh.error();
     auto render = [&](Config c) {
+      SCOPED_TRACE(k.name);
       c.extraDefines = {"FDPHONG_MARK_NONFINITE"};
-      auto r = Renderer::create(context(), c);
-      EXPECT_TRUE(r) << r.error();
-      r->setCamera(k.camera);
-      EXPECT_TRUE(r->setLights(k.lights));
-      EXPECT_TRUE(r->setMaterial(k.material));
-      target->clear({0, 0, 0});
-      Status s = r->draw(*mesh, k.model);
-      EXPECT_TRUE(s) << k.name << ": " << s.error();
-      return target->read();
+      return renderFrame(c, View{k.camera, k.lights, k.material}, *mesh, *target, {0, 0, 0}, k.model).image;
     };
-    Config base;
-    base.mode = ShadingMode::Subdivision;
-    base.level = 1;
-    Image coverage = render(base);
-    long coveredPixels = 0;
-    for (std::size_t i = 3; i < coverage.pixels.size(); i += 4) coveredPixels += coverage.pixels[i] != 0;
-    EXPECT_GT(coveredPixels, 0) << k.name << ": the case must draw something";
-    struct Mode {
-      const char* name;
-      Config config;
-    };
-    std::vector<Mode> modes;
-    Config c;
-    c.mode = ShadingMode::Phong;
-    modes.push_back({"phong", c});
-    c.mode = ShadingMode::Gouraud;
-    modes.push_back({"gouraud", c});
-    for (int level : {2, 7, 64}) {
-      c = Config{};
-      c.level = level;
-      modes.push_back({level == 2 ? "subdiv 2" : level == 7 ? "subdiv 7" : "subdiv 64", c});
-    }
-    c = Config{};
-    c.level = 9;
-    c.pattern = TessellationPattern::Lattice;
-    modes.push_back({"lattice 9", c});
-    c = Config{};
-    c.adaptive = true;
-    modes.push_back({"adaptive", c});
-    for (const Mode& m : modes) {
+    Image coverage = render(subdivisionConfig(1));
+    EXPECT_GT(coveredPixels(coverage), 0) << k.name << ": the case must draw something";
+    for (const NamedConfig& m : kModes) {
       Image image = render(m.config);
       EXPECT_EQ(countColour(image, 255, 0, 255), 0) << k.name << ", " << m.name << ": NaN or Inf pixels";
       if (k.closed && m.config.mode == ShadingMode::Subdivision) {

@@ -13,7 +13,9 @@
 // config came through create() or through setConfig() on a renderer that has drawn before, and
 // where the field cannot change pixels (bindings, units, the batch budget) the same pixels and patch
 // counts as the default config.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
+#include "host_vertex_arrays.hpp"
 
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
@@ -103,7 +105,6 @@ struct Scene {
   Material material;
 };
 
-// Created by the test and destroyed before the context (GL objects must not outlive it).
 Scene* gScene = nullptr;
 Scene& scene() { return *gScene; }
 
@@ -122,6 +123,18 @@ std::unique_ptr<Scene> makeScene() {
   return out;
 }
 
+// The scene the rows draw, for the length of one test: made at its start and destroyed before the
+// context (GL objects must not outlive it).
+class SceneInUse {
+ public:
+  SceneInUse() : owned_(makeScene()) { gScene = owned_.get(); }
+  ~SceneInUse() { gScene = nullptr; }
+  explicit operator bool() const { return owned_ != nullptr; }
+
+ private:
+  std::unique_ptr<Scene> owned_;
+};
+
 const Vec3 kBackground{0.1f, 0.1f, 0.12f};
 
 void prepare(Renderer& r) {
@@ -130,26 +143,7 @@ void prepare(Renderer& r) {
   EXPECT_TRUE(r.setMaterial(scene().material));
 }
 
-struct Drawn {
-  Status status;
-  Image image;
-};
-
-Drawn drawScene(Renderer& r) {
-  scene().target.clear(kBackground, 0.0f);
-  Status s = r.draw(scene().mesh);
-  return {s, scene().target.read()};
-}
-
-long covered(const Image& image) {
-  long n = 0;
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] != 0;
-  return n;
-}
-
-bool sameImage(const Image& a, const Image& b) {
-  return a.width == b.width && a.height == b.height && a.pixels == b.pixels;
-}
+Frame drawScene(Renderer& r) { return drawFrame(r, scene().mesh, scene().target, kBackground); }
 
 // The message names every one of `parts` (field and value).
 ::testing::AssertionResult names(const std::string& message, const std::vector<std::string>& parts) {
@@ -187,62 +181,6 @@ struct ApiRow {
   std::vector<std::string> names;  ///< empty: the call must succeed
   bool drawsScene = false;         ///< the call draws the scene itself: compare its image with the default's
 };
-
-struct HostVertexArrays {
-  gl::Buffer vertices, elements8, elements16, elements32;
-  gl::VertexArray vao8, vao16, vao32;
-  std::uint32_t indexCount = 0;
-};
-
-// The scene's mesh as a host would hand it over: its own VAOs, with 8-, 16- and 32-bit indices.
-HostVertexArrays hostVertexArrays(const MeshData& m) {
-  const gl::Functions& g = G();
-  HostVertexArrays h;
-  h.indexCount = std::uint32_t(m.indices.size());
-  std::vector<float> interleaved;
-  for (std::size_t i = 0; i < m.positions.size(); ++i)
-    interleaved.insert(interleaved.end(), {m.positions[i].x, m.positions[i].y, m.positions[i].z, m.normals[i].x,
-                                           m.normals[i].y, m.normals[i].z, m.texCoords[i].x, m.texCoords[i].y});
-  std::vector<std::uint8_t> i8(m.indices.begin(), m.indices.end());
-  std::vector<std::uint16_t> i16(m.indices.begin(), m.indices.end());
-  h.vertices = gl::Buffer::create(g);
-  g.BindBuffer(GL_ARRAY_BUFFER, h.vertices.id());
-  g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
-  auto make = [&](gl::VertexArray& vao, gl::Buffer& elements, const void* data, std::size_t bytes) {
-    vao = gl::VertexArray::create(g);
-    elements = gl::Buffer::create(g);
-    g.BindVertexArray(vao.id());
-    g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements.id());
-    g.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-    const GLsizei stride = 8 * sizeof(float);
-    for (GLuint a = 0; a < 3; ++a) g.EnableVertexAttribArray(a);
-    g.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    g.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
-    g.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
-    g.BindVertexArray(0);
-  };
-  make(h.vao8, h.elements8, i8.data(), i8.size());
-  make(h.vao16, h.elements16, i16.data(), i16.size() * 2);
-  make(h.vao32, h.elements32, m.indices.data(), m.indices.size() * 4);
-  g.BindBuffer(GL_ARRAY_BUFFER, 0);
-  return h;
-}
-
-struct PatchCounts {
-  std::uint64_t patches, culled, frustum, whole, subdivided, primitives;
-  bool operator==(const PatchCounts& o) const {
-    return patches == o.patches && culled == o.culled && frustum == o.frustum && whole == o.whole &&
-           subdivided == o.subdivided && primitives == o.primitives;
-  }
-};
-PatchCounts counts(const Stats& s) {
-  return {s.patches, s.patchesCulledBackFace, s.patchesCulledFrustum, s.patchesWhole, s.patchesSubdivided,
-          s.primitivesGenerated};
-}
-std::ostream& operator<<(std::ostream& o, const PatchCounts& c) {
-  return o << "{patches " << c.patches << ", back " << c.culled << ", frustum " << c.frustum << ", whole " << c.whole
-           << ", subdivided " << c.subdivided << ", primitives " << c.primitives << "}";
-}
 
 std::vector<ConfigRow> configRows() {
   const int maxTess = context().info().maxTessGenLevel;
@@ -422,12 +360,8 @@ std::vector<ApiRow> apiRows(const HostVertexArrays& host) {
 TEST(ApiErrors, EveryFieldAndErrorPath) {
   auto started = std::chrono::steady_clock::now();
   const ContextInfo& info = context().info();
-  std::unique_ptr<Scene> owned = makeScene();
-  ASSERT_TRUE(owned);
-  gScene = owned.get();
-  struct Release {
-    ~Release() { gScene = nullptr; }
-  } release;
+  SceneInUse inUse;
+  ASSERT_TRUE(inUse);
   GlErrorWatch watch;
   watch.take();
 
@@ -435,10 +369,10 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
   auto base = Renderer::create(context(), Config{});
   ASSERT_TRUE(base) << base.error();
   prepare(*base);
-  Drawn reference = drawScene(*base);
+  Frame reference = drawScene(*base);
   ASSERT_TRUE(reference.status) << reference.status.error();
-  ASSERT_GT(covered(reference.image), kSize * kSize / 8) << "the scene must cover part of the image";
-  const PatchCounts referenceCounts = counts(base->stats());
+  ASSERT_GT(coveredPixels(reference.image), kSize * kSize / 8) << "the scene must cover part of the image";
+  const PatchCounts referenceCounts = patchCounts(base->stats());
   ASSERT_GT(referenceCounts.subdivided, 0u);
   ASSERT_EQ(watch.take(), "");
   const std::string defaultDescription = describe(Config{});
@@ -462,7 +396,7 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
         // Accepted: say where the bad value surfaces instead (a GL error at draw time, if at all).
         std::string consequence = "setConfig refused it";
         if (set) {
-          Drawn drawn = drawScene(*existing);
+          Frame drawn = drawScene(*existing);
           consequence = drawn.status ? "the draw after setConfig succeeded" : "the draw after setConfig failed: " + drawn.status.error();
           std::string errors = watch.take();
           if (!errors.empty()) consequence += "; GL: " + errors;
@@ -477,7 +411,7 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
         EXPECT_EQ(created.error(), validated.error()) << "create and validate disagree";
         EXPECT_EQ(set.error(), validated.error()) << "setConfig and validate disagree";
         EXPECT_EQ(describe(existing->config()), defaultDescription) << "a refused setConfig changed config()";
-        Drawn after = drawScene(*existing);
+        Frame after = drawScene(*existing);
         EXPECT_TRUE(after.status) << after.status.error();
         EXPECT_TRUE(sameImage(after.image, reference.image)) << "the draw after a refused setConfig differs from before";
         EXPECT_EQ(watch.take(), "");
@@ -487,16 +421,16 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
       auto created = Renderer::create(context(), bad);
       ASSERT_TRUE(created) << created.error();
       prepare(*created);
-      Drawn fresh = drawScene(*created);
+      Frame fresh = drawScene(*created);
       EXPECT_TRUE(fresh.status) << fresh.status.error();
-      PatchCounts freshCounts = counts(created->stats());
-      EXPECT_GT(covered(fresh.image), kSize * kSize / 8) << "a valid config must draw the scene";
+      PatchCounts freshCounts = patchCounts(created->stats());
+      EXPECT_GT(coveredPixels(fresh.image), kSize * kSize / 8) << "a valid config must draw the scene";
       EXPECT_EQ(watch.take(), "") << "through create()";
       EXPECT_TRUE(set) << set.error();
       EXPECT_EQ(describe(existing->config()), describe(bad));
-      Drawn switched = drawScene(*existing);
+      Frame switched = drawScene(*existing);
       EXPECT_TRUE(switched.status) << switched.status.error();
-      PatchCounts switchedCounts = counts(existing->stats());
+      PatchCounts switchedCounts = patchCounts(existing->stats());
       EXPECT_EQ(watch.take(), "") << "through setConfig()";
       EXPECT_TRUE(sameImage(fresh.image, switched.image))
           << "create() and setConfig() draw the same config differently: max difference "
@@ -523,7 +457,7 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
     auto r = Renderer::create(context(), Config{});
     ASSERT_TRUE(r) << r.error();
     prepare(*r);
-    Drawn before = drawScene(*r);
+    Frame before = drawScene(*r);
     ASSERT_TRUE(sameImage(before.image, reference.image));
     const std::string configBefore = describe(r->config());
     scene().target.clear(kBackground, 0.0f);
@@ -535,7 +469,7 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
       EXPECT_TRUE(names(s.error(), row.names));
       EXPECT_TRUE(sameImage(afterCall, cleared)) << "a refused call drew something";
       EXPECT_EQ(describe(r->config()), configBefore);
-      Drawn after = drawScene(*r);
+      Frame after = drawScene(*r);
       EXPECT_TRUE(after.status) << after.status.error();
       EXPECT_TRUE(sameImage(after.image, reference.image))
           << "a refused call changed what the renderer draws: max difference "
@@ -547,9 +481,9 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
             << "the host VAO draws differently from the Mesh: max difference "
             << maxChannelDifference(afterCall, reference.image);
       }
-      Drawn after = drawScene(*r);
+      Frame after = drawScene(*r);
       EXPECT_TRUE(after.status) << after.status.error();
-      EXPECT_GT(covered(after.image), kSize * kSize / 8);
+      EXPECT_GT(coveredPixels(after.image), kSize * kSize / 8);
     }
     EXPECT_EQ(watch.take(), "");
     std::printf("API row    %-32s %s\n", row.name.c_str(),
@@ -574,22 +508,10 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
 // process (a death test, re-executed with the same --backend), so a crash fails this test only.
 TEST(ApiErrors, HostVertexArrayWithoutEnoughIndicesIsRefused) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  std::unique_ptr<Scene> owned = makeScene();
-  ASSERT_TRUE(owned);
-  gScene = owned.get();
-  struct Release {
-    ~Release() { gScene = nullptr; }
-  } release;
+  SceneInUse inUse;
+  ASSERT_TRUE(inUse);
   HostVertexArrays host = hostVertexArrays(octahedron());
-  gl::VertexArray noElements = gl::VertexArray::create(G());
-  G().BindVertexArray(noElements.id());
-  for (GLuint a = 0; a < 3; ++a) G().EnableVertexAttribArray(a);
-  G().BindBuffer(GL_ARRAY_BUFFER, host.vertices.id());
-  G().VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float), nullptr);
-  G().VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-  G().VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void*>(6 * sizeof(float)));
-  G().BindVertexArray(0);
-  G().BindBuffer(GL_ARRAY_BUFFER, 0);
+  gl::VertexArray noElements = vertexArrayWithoutElements(host);
   scene().target.bind();  // draws need a complete framebuffer (the headless default one is not)
   ASSERT_EQ(context().drainErrors(), "");
   struct Case {

@@ -11,6 +11,7 @@
 //     Context::debugErrorCount() (KHR_debug errors, asserted zero by the adversarial and embedding
 //     tests). Faults: a VAO name that was never generated, a VAO without an element buffer, and a
 //     host's own bad call.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include "gl/context_impl.hpp"
@@ -31,40 +32,17 @@ constexpr int kSize = 64;
 
 const gl::Functions& G() { return context().impl().gl; }
 
-long covered(const Image& image) {
-  long n = 0;
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] != 0;
-  return n;
-}
-
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-struct Mode {
-  const char* name;
-  Config config;
-};
-
-std::vector<Mode> modes() {
-  std::vector<Mode> out;
-  Config c;
-  c.mode = ShadingMode::Phong;
-  out.push_back({"phong", c});
-  c.mode = ShadingMode::Gouraud;
-  out.push_back({"gouraud", c});
-  c = Config{};
-  c.level = 4;
-  out.push_back({"subdiv native 4", c});
-  c.pattern = TessellationPattern::Lattice;
-  out.push_back({"subdiv lattice 4", c});
-  c = Config{};
-  c.conventional = true;
-  out.push_back({"subdiv conventional 4", c});
-  c = Config{};
-  c.adaptive = true;
-  out.push_back({"subdiv adaptive", c});
-  return out;
+std::vector<NamedConfig> modes() {
+  return {{"phong", phongConfig()},
+          {"gouraud", gouraudConfig()},
+          {"subdiv native 4", subdivisionConfig(4)},
+          {"subdiv lattice 4", subdivisionConfig(4, TessellationPattern::Lattice)},
+          {"subdiv conventional 4", conventionalConfig(4)},
+          {"subdiv adaptive", adaptiveConfig()}};
 }
 
 struct Injection {
@@ -91,9 +69,7 @@ std::vector<Injection> injections() {
 
 TEST(DetectorControls, NanMarkerFiresOnInjectedNonFiniteColours) {
   auto started = std::chrono::steady_clock::now();
-  auto scene = io::builtinScene("sphere");
-  ASSERT_TRUE(scene) << scene.error();
-  auto mesh = Mesh::create(context(), scene->objects[0].mesh);
+  auto mesh = builtinMesh("sphere");
   ASSERT_TRUE(mesh) << mesh.error();
   auto target = OffscreenTarget::create(context(), kSize, kSize);
   ASSERT_TRUE(target);
@@ -102,7 +78,7 @@ TEST(DetectorControls, NanMarkerFiresOnInjectedNonFiniteColours) {
   for (const Injection& inj : injections()) {
     std::vector<Light> lights = testLights(1);
     lights[0].intensity = inj.intensity;
-    for (const Mode& m : modes()) {
+    for (const NamedConfig& m : modes()) {
       SCOPED_TRACE(std::string(inj.name) + ", " + m.name);
       Image images[2];
       for (bool marked : {false, true}) {
@@ -135,20 +111,20 @@ TEST(DetectorControls, NanMarkerFiresOnInjectedNonFiniteColours) {
       }
       const Image& plain = images[0];
       const Image& marked = images[1];
-      ASSERT_GT(covered(plain), kSize * kSize / 8) << "the scene must be drawn";
+      ASSERT_GT(coveredPixels(plain), kSize * kSize / 8) << "the scene must be drawn";
       long magentaPlain = countColour(plain, 255, 0, 255);
       long magentaMarked = countColour(marked, 255, 0, 255);
       EXPECT_EQ(magentaPlain, 0) << "magenta without the marker: the control would not tell the marker from the scene";
       bool injected = inj.inf > 0 || inj.nan > 0;
       if (injected) {
         // Most of the lit half of the sphere: at least a tenth of what is covered.
-        EXPECT_GT(magentaMarked, covered(marked) / 10) << "the marker did not fire on a non-finite colour";
+        EXPECT_GT(magentaMarked, coveredPixels(marked) / 10) << "the marker did not fire on a non-finite colour";
       } else {
         EXPECT_EQ(magentaMarked, 0) << "the marker fired on finite colours";
         EXPECT_EQ(plain.pixels, marked.pixels) << "the marker changed finite pixels";
       }
-      std::printf("%-26s %-22s covered %5ld, magenta %5ld marked / %ld plain\n", inj.name, m.name, covered(marked),
-                  magentaMarked, magentaPlain);
+      std::printf("%-26s %-22s covered %5ld, magenta %5ld marked / %ld plain\n", inj.name, m.name.c_str(),
+                  coveredPixels(marked), magentaMarked, magentaPlain);
       if (::testing::Test::HasFailure()) {
         std::string name = std::string(inj.name) + "-" + m.name;
         for (char& ch : name)
@@ -171,9 +147,7 @@ TEST(DetectorControls, GlErrorChecksCatchProvokedErrors) {
   auto started = std::chrono::steady_clock::now();
   const gl::Functions& g = G();
   ASSERT_TRUE(context().info().debugOutput) << "KHR_debug is not available: debugErrorCount() would always be 0";
-  auto scene = io::builtinScene("sphere");
-  ASSERT_TRUE(scene);
-  auto mesh = Mesh::create(context(), scene->objects[0].mesh);
+  auto mesh = builtinMesh("sphere");
   ASSERT_TRUE(mesh) << mesh.error();
   auto target = OffscreenTarget::create(context(), kSize, kSize);
   ASSERT_TRUE(target);
@@ -209,7 +183,7 @@ TEST(DetectorControls, GlErrorChecksCatchProvokedErrors) {
     EXPECT_TRUE(good) << good.error();
     EXPECT_EQ(context().debugErrorCount(), before);
     const Image drawn = target->read();
-    ASSERT_GT(covered(drawn), 0);
+    ASSERT_GT(coveredPixels(drawn), 0);
 
     // 2. drawVertexArray with a VAO name that does not exist: refused up front (glIsVertexArray),
     //    naming the VAO, without raising a GL error in the host's context (cases 1 and 3 are the
@@ -222,7 +196,7 @@ TEST(DetectorControls, GlErrorChecksCatchProvokedErrors) {
     EXPECT_NE(bogus.error().find("vertex array " + std::to_string(kNoSuchVao)), std::string::npos) << bogus.error();
     EXPECT_EQ(context().debugErrorCount(), before) << "the refusal raised a GL error in the host's context";
     EXPECT_EQ(context().drainErrors(), "") << "the draw drained (and reported) its own errors";
-    EXPECT_EQ(covered(target->read()), 0) << "nothing can have been drawn";
+    EXPECT_EQ(coveredPixels(target->read()), 0) << "nothing can have been drawn";
     std::printf("%s, VAO that does not exist: \"%s\", %d KHR_debug error(s)\n", modeName(c.mode),
                 bogus.error().c_str(), context().debugErrorCount() - before);
 

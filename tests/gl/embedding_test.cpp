@@ -1,9 +1,14 @@
-// The embedding contract: fdphong restores every piece of GL state it changes, reports broken
-// shaders by file and line, and refuses what it cannot draw with a clear error.
+// The embedding contract: fdphong restores every piece of GL state it changes, draws a host's own
+// VAO with 8-, 16- and 32-bit indices as it draws its own Mesh, reports broken shaders by file and
+// line, and refuses what it cannot draw with a clear error.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
+#include "host_vertex_arrays.hpp"
 
 #include "gl/context_impl.hpp"
 #include "gl/program.hpp"
+
+#include <fdphong/metrics.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -69,6 +74,8 @@ TEST(Embedding, EveryModeRestoresTheHostsState) {
   ASSERT_TRUE(target);
   auto texture = Texture::create(context(), Image(4, 4));
   ASSERT_TRUE(texture);
+  // The same mesh in the host's own VAOs, made before the sentinels are bound.
+  const HostVertexArrays host = hostVertexArrays(scene->objects[0].mesh);
 
   // Sentinels: objects of the host's own, bound where fdphong will want to bind its own.
   gl::ShaderSources sources;
@@ -125,9 +132,12 @@ TEST(Embedding, EveryModeRestoresTheHostsState) {
         ASSERT_TRUE(captured) << captured.error();
         EXPECT_TRUE(snapshot() == before) << "state changed by capture()";
       }
-      // A host VAO with 16-bit indices through drawVertexArray.
-      ASSERT_TRUE(r->drawVertexArray(mesh->vertexArray(), 0, 2));
-      EXPECT_TRUE(snapshot() == before);
+      // The host's VAOs through drawVertexArray, every index size, every index.
+      for (int indexSize : {1, 2, 4}) {
+        Status drawn = r->drawVertexArray(host.vertexArray(indexSize), host.indexCount, indexSize);
+        ASSERT_TRUE(drawn) << drawn.error();
+        EXPECT_TRUE(snapshot() == before) << "state changed by drawVertexArray with " << indexSize << "-byte indices";
+      }
     }
   }
   EXPECT_EQ(context().drainErrors(), "");
@@ -142,53 +152,117 @@ TEST(Embedding, EveryModeRestoresTheHostsState) {
   g.ActiveTexture(GL_TEXTURE0);
 }
 
-std::string writeShaderDir(const std::string& name, const std::string& file, const std::string& text) {
-  std::string dir = outputDirectory() + "/" + name;
+// A host's own VAO draws what fdphong's Mesh of the same data draws, whatever its index type: the
+// same pixels, the same patch counts and draw calls, in every mode, and with one patch per draw
+// call (each batch's offset into the element buffer is then counted in indices of that size).
+// An index type read as another draws other triangles (or reads past the buffer): other pixels.
+TEST(Embedding, HostVertexArraysOfEveryIndexSizeDrawAsTheMesh) {
+  constexpr int kSize = 96;
+  const Vec3 background{0.1f, 0.1f, 0.12f};
+  auto scene = io::builtinScene("sphere");  // 153 vertices: 8-bit indices reach them all
+  ASSERT_TRUE(scene) << scene.error();
+  const MeshData& data = scene->objects[0].mesh;
+  auto mesh = Mesh::create(context(), data);
+  ASSERT_TRUE(mesh) << mesh.error();
+  const HostVertexArrays host = hostVertexArrays(data);
+  ASSERT_EQ(host.indexCount, mesh->indexCount());
+  auto target = OffscreenTarget::create(context(), kSize, kSize);
+  ASSERT_TRUE(target);
+  // A texture of four colours, so texture coordinates read from the wrong vertex show too.
+  Image texels(2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) {
+      std::uint8_t* p = texels.at(x, y);
+      p[0] = x ? 230 : 40;
+      p[1] = y ? 200 : 60;
+      p[2] = x == y ? 220 : 30;
+      p[3] = 255;
+    }
+  auto texture = Texture::create(context(), texels);
+  ASSERT_TRUE(texture) << texture.error();
+  View view{orbitCamera(20, 15, 3.0f, kSize, kSize), testLights(2), scene->objects[0].material};
+  view.material.baseColourTexture = texture->id();
+  const int debugBefore = context().debugErrorCount();
+  Config batched = subdivisionConfig(4);
+  batched.batchTriangleBudget = 1;
+  const std::vector<NamedConfig> modes = {{"phong", phongConfig()},
+                                          {"gouraud", gouraudConfig()},
+                                          {"subdiv 4", subdivisionConfig(4)},
+                                          {"lattice 5", subdivisionConfig(5, TessellationPattern::Lattice)},
+                                          {"conventional 4", conventionalConfig(4)},
+                                          {"adaptive", adaptiveConfig()},
+                                          {"subdiv 4, one patch per draw", batched}};
+  for (const NamedConfig& m : modes) {
+    SCOPED_TRACE(m.name);
+    auto r = Renderer::create(context(), m.config);
+    ASSERT_TRUE(r) << r.error();
+    applyView(*r, view);
+    const Frame reference = drawFrame(*r, *mesh, *target, background);
+    ASSERT_TRUE(reference.status) << reference.status.error();
+    // The sphere fills about a third of the image from this distance.
+    ASSERT_GT(coveredPixels(reference.image), kSize * kSize / 8);
+    ASSERT_GT(reference.stats.primitivesGenerated, 0u);
+    if (m.config.batchTriangleBudget == 1) {
+      EXPECT_EQ(reference.stats.drawCalls, host.indexCount / 3);
+    }
+    for (int indexSize : {1, 2, 4}) {
+      SCOPED_TRACE(std::to_string(indexSize) + "-byte indices");
+      const Frame frame =
+          drawVertexArrayFrame(*r, host.vertexArray(indexSize), host.indexCount, indexSize, *target, background);
+      ASSERT_TRUE(frame.status) << frame.status.error();
+      EXPECT_GT(coveredPixels(frame.image), 0);
+      EXPECT_TRUE(sameImage(frame.image, reference.image))
+          << "the host VAO draws differently from the Mesh: max difference "
+          << maxChannelDifference(frame.image, reference.image) << " in "
+          << pixelsOverTolerance(frame.image, reference.image, 0) << " pixels";
+      EXPECT_EQ(patchCounts(frame.stats), patchCounts(reference.stats));
+      EXPECT_EQ(frame.stats.drawCalls, reference.stats.drawCalls);
+    }
+  }
+  EXPECT_EQ(context().drainErrors(), "");
+  EXPECT_EQ(context().debugErrorCount(), debugBefore);
+}
+
+// The error of Renderer::create for `config` with a shader directory (under the test output) whose
+// only file is `file` with `text`; the embedded shaders fill in the rest. Fails the test when
+// create() succeeds.
+std::string errorWithShaderFile(Config config, const std::string& name, const std::string& file,
+                                const std::string& text) {
+  const std::string dir = outputDirectory() + "/" + name;
   std::filesystem::create_directories(dir + "/include");
   std::ofstream(dir + "/" + file) << text;
-  return dir;
+  config.shaderDirectory = dir;
+  auto r = Renderer::create(context(), config);
+  EXPECT_FALSE(r) << "a renderer was made from a broken " << file;
+  return r ? std::string() : r.error();
 }
 
 TEST(Embedding, BrokenShaderReportsFileAndLine) {
-  std::string dir = writeShaderDir("broken-stage", "phong.frag",
-                                   "#include \"include/lighting.glsl\"\n"
-                                   "#include \"include/output.glsl\"\n"
-                                   "out vec4 fdphongColour;\n"
-                                   "void main() {\n"
-                                   "  fdphongColour = undeclaredThing;\n"
-                                   "}\n");
-  Config c;
-  c.mode = ShadingMode::Phong;
-  c.shaderDirectory = dir;
-  auto r = Renderer::create(context(), c);
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("shaders/phong.frag:5"), std::string::npos) << r.error();
-  EXPECT_NE(r.error().find("undeclaredThing"), std::string::npos) << "the driver's log is kept: " << r.error();
+  const std::string e = errorWithShaderFile(phongConfig(), "broken-stage", "phong.frag",
+                                            "#include \"include/lighting.glsl\"\n"
+                                            "#include \"include/output.glsl\"\n"
+                                            "out vec4 fdphongColour;\n"
+                                            "void main() {\n"
+                                            "  fdphongColour = undeclaredThing;\n"
+                                            "}\n");
+  EXPECT_NE(e.find("shaders/phong.frag:5"), std::string::npos) << e;
+  EXPECT_NE(e.find("undeclaredThing"), std::string::npos) << "the driver's log is kept: " << e;
 }
 
 TEST(Embedding, BrokenIncludeReportsTheIncludedFile) {
-  std::string dir = writeShaderDir("broken-include", "include/output.glsl",
-                                   "// line 1\n"
-                                   "vec4 fdphongCombine(vec3 d, vec3 s, vec2 uv) {\n"
-                                   "  return vec4(d + s, 1.0) +;\n"
-                                   "}\n");
-  Config c;
-  c.mode = ShadingMode::Gouraud;
-  c.shaderDirectory = dir;
-  auto r = Renderer::create(context(), c);
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("shaders/include/output.glsl:3"), std::string::npos) << r.error();
+  const std::string e = errorWithShaderFile(gouraudConfig(), "broken-include", "include/output.glsl",
+                                            "// line 1\n"
+                                            "vec4 fdphongCombine(vec3 d, vec3 s, vec2 uv) {\n"
+                                            "  return vec4(d + s, 1.0) +;\n"
+                                            "}\n");
+  EXPECT_NE(e.find("shaders/include/output.glsl:3"), std::string::npos) << e;
 }
 
 TEST(Embedding, MissingIncludeIsNamed) {
-  std::string dir = writeShaderDir("missing-include", "phong.vert", "#include \"include/nope.glsl\"\nvoid main() {}\n");
-  Config c;
-  c.mode = ShadingMode::Phong;
-  c.shaderDirectory = dir;
-  auto r = Renderer::create(context(), c);
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("shaders/include/nope.glsl: no such shader file"), std::string::npos) << r.error();
-  EXPECT_NE(r.error().find("included from shaders/phong.vert:1"), std::string::npos) << r.error();
+  const std::string e = errorWithShaderFile(phongConfig(), "missing-include", "phong.vert",
+                                            "#include \"include/nope.glsl\"\nvoid main() {}\n");
+  EXPECT_NE(e.find("shaders/include/nope.glsl: no such shader file"), std::string::npos) << e;
+  EXPECT_NE(e.find("included from shaders/phong.vert:1"), std::string::npos) << e;
 }
 
 TEST(Embedding, BadInputIsRefusedWithAClearError) {

@@ -6,6 +6,7 @@
 //     object, the offset moving into its transform).
 // Coverage IoU against the render at the origin >= 0.98, and 0 crack pixels against per-pixel
 // Phong's coverage (the same clip-position expression in every mode).
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include <fdphong/image_io.hpp>
@@ -31,39 +32,18 @@ double coverageIoU(const Image& a, const Image& b) {
   return either ? double(both) / double(either) : 0.0;
 }
 
-struct NamedConfig {
-  std::string name;
-  Config config;
-};
-
 std::vector<NamedConfig> everyMode() {
-  std::vector<NamedConfig> out;
-  Config c;
-  c.mode = ShadingMode::Phong;
-  out.push_back({"phong", c});
-  c.mode = ShadingMode::Gouraud;
-  out.push_back({"gouraud", c});
-  for (int level : {1, 4, 16}) {
-    c = Config{};
-    c.level = level;
-    out.push_back({"subdiv " + std::to_string(level), c});
-  }
-  c = Config{};
-  c.level = 6;
-  c.pattern = TessellationPattern::Lattice;
-  out.push_back({"lattice 6", c});
-  c = Config{};
-  c.adaptive = true;
-  out.push_back({"adaptive", c});
-  c = Config{};
-  c.level = 4;
-  c.conventional = true;
-  out.push_back({"conventional 4", c});
-  c = Config{};
-  c.level = 4;
-  c.dualSpace = false;
-  out.push_back({"single space 4", c});
-  return out;
+  Config singleSpace = subdivisionConfig(4);
+  singleSpace.dualSpace = false;
+  return {{"phong", phongConfig()},
+          {"gouraud", gouraudConfig()},
+          {"subdiv 1", subdivisionConfig(1)},
+          {"subdiv 4", subdivisionConfig(4)},
+          {"subdiv 16", subdivisionConfig(16)},
+          {"lattice 6", subdivisionConfig(6, TessellationPattern::Lattice)},
+          {"adaptive", adaptiveConfig()},
+          {"conventional 4", conventionalConfig(4)},
+          {"single space 4", singleSpace}};
 }
 
 // Camera looking at `at` from at + kEyeOffset, composed in double.
@@ -81,23 +61,11 @@ std::vector<Light> lightsAt(Vec3d at) {
   return lights;
 }
 
-class FarFromOrigin : public ::testing::Test {
+class FarFromOrigin : public OffscreenTest {
  protected:
-  void SetUp() override {
-    auto t = OffscreenTarget::create(context(), kSize, kSize);
-    ASSERT_TRUE(t);
-    target = std::make_unique<OffscreenTarget>(std::move(t).value());
-  }
+  FarFromOrigin() : OffscreenTest(kSize, kSize) {}
   Image draw(const Mesh& mesh, const Config& c, const Camera& camera, const std::vector<Light>& lights, const Mat4& model) {
-    auto r = Renderer::create(context(), c);
-    EXPECT_TRUE(r) << r.error();
-    if (!r) return {};
-    r->setCamera(camera);
-    EXPECT_TRUE(r->setLights(lights));
-    target->clear({0, 0, 0});
-    Status s = r->draw(mesh, model);
-    EXPECT_TRUE(s) << s.error();
-    return target->read();
+    return renderFrame(c, View{camera, lights, Material{}}, mesh, *target, {0, 0, 0}, model).image;
   }
   // Renders the mesh at the origin and far away in every mode; checks IoU and cracks vs Phong.
   // Every mode covers Phong's pixels: no background inside Phong's coverage (eroded by 1).
@@ -134,7 +102,6 @@ class FarFromOrigin : public ::testing::Test {
     }
     EXPECT_EQ(context().drainErrors(), "");
   }
-  std::unique_ptr<OffscreenTarget> target;
 };
 
 TEST_F(FarFromOrigin, PlacedByTheModelMatrix) {

@@ -1,5 +1,6 @@
 // Triangle filtering in the control stage: exact culling counts on constructed scenes, the H-test
 // against brute force, per-edge levels that both neighbours agree on, and adaptive error.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 #include "levels_mirror.hpp"
 
@@ -35,16 +36,13 @@ Mesh upload(const MeshData& data) {
 Renderer renderer(const Config& c, const Camera& camera, const std::vector<Light>& lights, const Material& material = {}) {
   auto r = Renderer::create(context(), c);
   EXPECT_TRUE(r) << r.error();
-  r->setCamera(camera);
-  EXPECT_TRUE(r->setLights(lights));
-  EXPECT_TRUE(r->setMaterial(material));
+  applyView(*r, View{camera, lights, material});
   return std::move(r).value();
 }
 
+// Every patch at `level` (no H-test).
 Config uniform(int level) {
-  Config c;
-  c.mode = ShadingMode::Subdivision;
-  c.level = level;
+  Config c = subdivisionConfig(level);
   c.hTest = false;
   return c;
 }

@@ -11,6 +11,7 @@
 //
 // Back-face culling cannot show in an image of a closed mesh (the depth test hides back faces
 // either way), so it is checked by the patch statistics instead (CullingShowsInStatistics).
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 #include "golden.hpp"
 
@@ -99,13 +100,15 @@ std::vector<Light> lightsFor(const SceneOnGpu& s) {
   return lights;
 }
 
-Image renderScene(SceneOnGpu& s, const Config& config, OffscreenTarget& target) {
+// Every object of the scene, each with its material and texture: the image and the summed Stats.
+Frame renderScene(SceneOnGpu& s, const Config& config, OffscreenTarget& target) {
   auto r = Renderer::create(context(), config);
   EXPECT_TRUE(r) << r.error();
-  if (!r) return Image();
+  if (!r) return {Status(Error{r.error()}), Image(), Stats()};
   r->setCamera(s.camera);
   EXPECT_TRUE(r->setLights(lightsFor(s)));
   target.clear({0.1f, 0.1f, 0.12f});
+  Frame frame;
   for (std::size_t i = 0; i < s.meshes.size(); ++i) {
     Material m = s.scene.objects[i].material;
     int t = s.scene.objects[i].textureIndex;
@@ -113,41 +116,29 @@ Image renderScene(SceneOnGpu& s, const Config& config, OffscreenTarget& target) 
     EXPECT_TRUE(r->setMaterial(m));
     Status drawn = r->draw(s.meshes[i], s.scene.objects[i].transform);
     EXPECT_TRUE(drawn) << drawn.error();
+    if (!drawn) frame.status = drawn;
+    frame.stats += r->stats();
   }
-  return target.read();
+  frame.image = target.read();
+  return frame;
 }
 
-struct ModeCase {
-  const char* name;
-  Config config;
-};
-
-std::vector<ModeCase> modes() {
-  std::vector<ModeCase> out;
-  Config c;
-  c.mode = ShadingMode::Phong;
-  out.push_back({"phong", c});
-  c.mode = ShadingMode::Gouraud;
-  out.push_back({"gouraud", c});
-  c = Config{};
-  c.level = 4;
+// Every patch at `level`, back-face culling only (no H-test, no clipping).
+Config unfiltered(int level) {
+  Config c = subdivisionConfig(level);
   c.hTest = false;
   c.clip = false;
-  out.push_back({"subdiv-4-unfiltered", c});  // every patch at level 4, culling only
-  c = Config{};
-  c.level = 4;
-  out.push_back({"subdiv-4-filtered", c});    // H-test, culling, clipping
-  c.pattern = TessellationPattern::Lattice;
-  out.push_back({"subdiv-4-lattice", c});
-  c = Config{};
-  c.adaptive = true;
-  c.errorTarget = 2;
-  out.push_back({"subdiv-adaptive-2", c});
-  c = Config{};
-  c.level = 4;
-  c.conventional = true;
-  out.push_back({"subdiv-4-conventional", c});
-  return out;
+  return c;
+}
+
+std::vector<NamedConfig> modes() {
+  return {{"phong", phongConfig()},
+          {"gouraud", gouraudConfig()},
+          {"subdiv-4-unfiltered", unfiltered(4)},
+          {"subdiv-4-filtered", subdivisionConfig(4)},  // H-test, culling, clipping
+          {"subdiv-4-lattice", subdivisionConfig(4, TessellationPattern::Lattice)},
+          {"subdiv-adaptive-2", adaptiveConfig(2)},
+          {"subdiv-4-conventional", conventionalConfig(4)}};
 }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
@@ -169,18 +160,18 @@ TEST_P(Golden, EveryMode) {
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
   std::vector<Image> images;
-  for (const ModeCase& m : modes()) {
-    images.push_back(renderScene(*scene, m.config, *target));
+  for (const NamedConfig& m : modes()) {
+    images.push_back(renderScene(*scene, m.config, *target).image);
     EXPECT_TRUE(matchesGolden(name + "-" + m.name, images.back(), kTolerance)) << source << " " << m.name;
   }
   // The goldens tell the modes apart: no two modes of one scene render the same image, so a golden
   // swapped for another mode's (or a mode that silently renders as another) fails.
-  const std::vector<ModeCase> all = modes();
+  const std::vector<NamedConfig> all = modes();
   // One pair is exempt: forward differences and the conventional TES at the same level compute
   // the same vertices up to float rounding (within 1/255, shading_test.cpp), and on some scenes
   // (builtin:spheres) the rounding happens to agree in every pixel.
   auto exempt = [&](std::size_t a, std::size_t b) {
-    return std::string(all[a].name) == "subdiv-4-unfiltered" && std::string(all[b].name) == "subdiv-4-conventional";
+    return all[a].name == "subdiv-4-unfiltered" && all[b].name == "subdiv-4-conventional";
   };
   for (std::size_t a = 0; a < images.size(); ++a)
     for (std::size_t b = a + 1; b < images.size(); ++b) {
@@ -201,39 +192,19 @@ TEST_P(Golden, CullingShowsInStatistics) {
   ASSERT_TRUE(scene);
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
-  Config c;
-  c.level = 4;
-  c.hTest = false;
-  c.clip = false;
-  auto statsOf = [&](const Config& config, Image& image) {
-    auto r = Renderer::create(context(), config);
-    EXPECT_TRUE(r) << r.error();
-    Stats total;
-    r->setCamera(scene->camera);
-    EXPECT_TRUE(r->setLights(lightsFor(*scene)));
-    target->clear({0.1f, 0.1f, 0.12f});
-    for (std::size_t i = 0; i < scene->meshes.size(); ++i) {
-      Material m = scene->scene.objects[i].material;
-      int t = scene->scene.objects[i].textureIndex;
-      if (t >= 0) m.baseColourTexture = scene->textures[std::size_t(t)].id();
-      EXPECT_TRUE(r->setMaterial(m));
-      EXPECT_TRUE(r->draw(scene->meshes[i], scene->scene.objects[i].transform));
-      total += r->stats();
-    }
-    image = target->read();
-    return total;
-  };
-  Image culledImage, unculledImage;
-  Stats culled = statsOf(c, culledImage);
+  Config c = unfiltered(4);
+  const Frame culledFrame = renderScene(*scene, c, *target);
   c.cullBackFaces = false;
-  Stats unculled = statsOf(c, unculledImage);
+  const Frame unculledFrame = renderScene(*scene, c, *target);
+  const Stats& culled = culledFrame.stats;
+  const Stats& unculled = unculledFrame.stats;
   ASSERT_TRUE(culled.patchCountsMeasured && unculled.patchCountsMeasured);
   EXPECT_GT(culled.patchesCulledBackFace, culled.patches / 5) << "a closed mesh shows at least a fifth of its back";
   EXPECT_EQ(unculled.patchesCulledBackFace, 0u);
   EXPECT_LT(culled.primitivesGenerated, unculled.primitivesGenerated);
   EXPECT_EQ(culled.primitivesGenerated, (culled.patches - culled.patchesCulledBackFace) * 24)
       << "level 4, native pattern: 24 primitives per patch that is drawn";
-  EXPECT_EQ(pixelsOverTolerance(culledImage, unculledImage, 0), 0) << "culling changed a closed mesh's image";
+  EXPECT_EQ(pixelsOverTolerance(culledFrame.image, unculledFrame.image, 0), 0) << "culling changed a closed mesh's image";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,

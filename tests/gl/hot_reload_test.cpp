@@ -10,6 +10,7 @@
 //     once; another mode whose stages do not use the file still draws; fixing the file alone does
 //     not bring the program back, the next reloadShaders() does;
 //   - after the fix the image equals the original bit for bit, with the same patch counts.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include <fdphong/metrics.hpp>
@@ -96,24 +97,6 @@ struct TempShaderDirectory {
   }
 };
 
-long covered(const Image& image) {
-  long n = 0;
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] != 0;
-  return n;
-}
-
-struct Counts {
-  std::uint64_t patches, back, frustum, whole, subdivided, primitives;
-  bool operator==(const Counts& o) const {
-    return patches == o.patches && back == o.back && frustum == o.frustum && whole == o.whole &&
-           subdivided == o.subdivided && primitives == o.primitives;
-  }
-};
-Counts counts(const Stats& s) {
-  return {s.patches, s.patchesCulledBackFace, s.patchesCulledFrustum, s.patchesWhole, s.patchesSubdivided,
-          s.primitivesGenerated};
-}
-
 TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
   auto started = std::chrono::steady_clock::now();
   TempShaderDirectory dir;
@@ -124,9 +107,7 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
   ASSERT_FALSE(colourOriginal.empty());
   ASSERT_FALSE(lightingOriginal.empty());
 
-  auto scene = io::builtinScene("sphere");
-  ASSERT_TRUE(scene) << scene.error();
-  auto mesh = Mesh::create(context(), scene->objects[0].mesh);
+  auto mesh = builtinMesh("sphere");
   ASSERT_TRUE(mesh) << mesh.error();
   auto target = OffscreenTarget::create(context(), kSize, kSize);
   ASSERT_TRUE(target);
@@ -140,15 +121,7 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     r.setCamera(orbitCamera(30, 20, 3.0f, kSize, kSize));
     EXPECT_TRUE(r.setLights(testLights(2)));
   };
-  struct Drawn {
-    Status status;
-    Image image;
-  };
-  auto draw = [&](Renderer& r) {
-    target->clear(kBackground, 0.0f);
-    Status s = r.draw(*mesh);
-    return Drawn{s, target->read()};
-  };
+  auto draw = [&](Renderer& r) { return drawFrame(r, *mesh, *target, kBackground); };
   target->clear(kBackground, 0.0f);
   const Image background = target->read();
   const std::size_t logBefore = gl().logErrors.size();
@@ -160,15 +133,15 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
   auto embedded = Renderer::create(context(), embeddedConfig);
   ASSERT_TRUE(embedded) << embedded.error();
   setUp(*embedded);
-  Drawn reference = draw(*embedded);
+  Frame reference = draw(*embedded);
   ASSERT_TRUE(reference.status) << reference.status.error();
-  ASSERT_GT(covered(reference.image), kSize * kSize / 8);
-  const Counts referenceCounts = counts(embedded->stats());
+  ASSERT_GT(coveredPixels(reference.image), kSize * kSize / 8);
+  const PatchCounts referenceCounts = patchCounts(reference.stats);
 
   auto r = Renderer::create(context(), config);
   ASSERT_TRUE(r) << r.error();
   setUp(*r);
-  Drawn original = draw(*r);
+  Frame original = draw(*r);
   ASSERT_TRUE(original.status) << original.status.error();
   ASSERT_EQ(original.image.pixels, reference.image.pixels) << "the copied directory must draw what the embedded shaders draw";
 
@@ -178,15 +151,15 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     writeText(colourFrag, insertBefore(colourOriginal, "void main()",
                                        "#define fdphongCombine(d, s, uv) vec4(0.0, 1.0, 0.0, 1.0)",
                                        at));
-    Drawn unreloaded = draw(*r);
+    Frame unreloaded = draw(*r);
     EXPECT_TRUE(unreloaded.status) << unreloaded.status.error();
     EXPECT_EQ(unreloaded.image.pixels, original.image.pixels) << "an edit took effect without reloadShaders()";
     Status reloaded = r->reloadShaders();
     ASSERT_TRUE(reloaded) << reloaded.error();
-    Drawn green = draw(*r);
+    Frame green = draw(*r);
     ASSERT_TRUE(green.status) << green.status.error();
-    EXPECT_EQ(covered(green.image), covered(original.image));
-    EXPECT_EQ(countColour(green.image, 0, 255, 0), covered(green.image))
+    EXPECT_EQ(coveredPixels(green.image), coveredPixels(original.image));
+    EXPECT_EQ(countColour(green.image, 0, 255, 0), coveredPixels(green.image))
         << "after reloadShaders() the edited colour.frag must be what draws";
     writeText(colourFrag, colourOriginal);
     ASSERT_TRUE(r->reloadShaders());
@@ -225,7 +198,7 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
 
     // The old program is gone: every draw fails with the same message and touches no pixel.
     for (int attempt = 0; attempt < 2; ++attempt) {
-      Drawn refused = draw(*r);
+      Frame refused = draw(*r);
       EXPECT_FALSE(refused.status) << "draw() after a failed reload drew (with a stale program?)";
       EXPECT_EQ(refused.status.error(), error) << "draw() must report the reload's error";
       EXPECT_EQ(refused.image.pixels, background.pixels) << "a refused draw touched the framebuffer";
@@ -235,17 +208,17 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
 
     // Fixing the file alone brings nothing back: the failure is kept until the next reload.
     writeText(b.file, b.text);
-    Drawn stillRefused = draw(*r);
+    Frame stillRefused = draw(*r);
     EXPECT_FALSE(stillRefused.status);
     EXPECT_EQ(stillRefused.status.error(), error);
 
     Status fixed = r->reloadShaders();
     ASSERT_TRUE(fixed) << fixed.error();
-    Drawn again = draw(*r);
+    Frame again = draw(*r);
     ASSERT_TRUE(again.status) << again.status.error();
     EXPECT_EQ(again.image.pixels, original.image.pixels) << "after the fix the image must equal the original: max "
                                                          << maxChannelDifference(again.image, original.image);
-    EXPECT_EQ(counts(r->stats()), referenceCounts) << "after the fix the patch counts must equal the original's";
+    EXPECT_EQ(patchCounts(again.stats), referenceCounts) << "after the fix the patch counts must equal the original's";
   }
 
   // The broken stage only fails the programs that use it: Phong (phong.vert/.frag) still draws
@@ -258,9 +231,9 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     EXPECT_TRUE(namesFileLine(reloaded.error(), "colour.frag", line));
     Status toPhong = r->setConfig(phong);
     EXPECT_TRUE(toPhong) << "phong does not use colour.frag: " << toPhong.error();
-    Drawn phongDrawn = draw(*r);
+    Frame phongDrawn = draw(*r);
     EXPECT_TRUE(phongDrawn.status) << phongDrawn.status.error();
-    EXPECT_GT(covered(phongDrawn.image), kSize * kSize / 8);
+    EXPECT_GT(coveredPixels(phongDrawn.image), kSize * kSize / 8);
     Status back = r->setConfig(config);
     EXPECT_FALSE(back) << "the broken subdivision program came back without a reload";
     EXPECT_EQ(back.error(), reloaded.error());

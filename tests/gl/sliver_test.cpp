@@ -6,6 +6,7 @@
 // (ContextInfo::maxTessellatedVerticesPerRun; the renderer now sizes its draws under it). The
 // negative control draws with that limit switched off and must see the holes, so the detector
 // and the scene are shown able to catch the defect.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include <fdphong/image_io.hpp>
@@ -52,42 +53,33 @@ struct Sliver {
   int rings, segments;
 };
 
-class Slivers : public ::testing::Test {
+class Slivers : public OffscreenTest {
  protected:
-  void SetUp() override {
-    auto t = OffscreenTarget::create(context(), kSize, kSize);
-    ASSERT_TRUE(t);
-    target = std::make_unique<OffscreenTarget>(std::move(t).value());
-  }
+  Slivers() : OffscreenTest(kSize, kSize) {}
   Image draw(const Context& ctx, const Mesh& mesh, Config c, int frames = 2) {
     auto r = Renderer::create(ctx, c);
     EXPECT_TRUE(r) << r.error();
     if (!r) return {};
     // A close look at the equator (fovy 4 degrees): a few dozen slivers of each band in view, the
     // rest of the mesh culled in the control stage, so every level up to 64 stays affordable.
-    r->setCamera(orbitCamera(20, 10, 2.8f, kSize, kSize, 4.0f));
-    EXPECT_TRUE(r->setLights(testLights(2)));
-    Material m;
-    m.shininess = 64;
-    EXPECT_TRUE(r->setMaterial(m));
+    View view{orbitCamera(20, 10, 2.8f, kSize, kSize, 4.0f), testLights(2), Material{}};
+    view.material.shininess = 64;
+    applyView(*r, view);
     // Default batching: two frames, as a host draws them; the second sizes its patch draws from
-    // the first one's measured triangles per patch (the path on which the holes were first seen).
-    for (int frame = 0; frame < frames; ++frame) {
-      target->clear({0, 0, 0});
-      Status s = r->draw(mesh);
-      EXPECT_TRUE(s) << s.error();
-      (void)r->stats();
+    // the first one's measured triangles per patch, read with the first frame's Stats (the path on
+    // which the holes were first seen).
+    Frame frame;
+    for (int i = 0; i < frames; ++i) {
+      frame = drawFrame(*r, mesh, *target, {0, 0, 0});
+      EXPECT_TRUE(frame.status) << frame.status.error();
     }
-    return target->read();
+    return frame.image;
   }
   static Config subdivision(int level, bool oneDraw) {
-    Config c;
-    c.mode = ShadingMode::Subdivision;
-    c.level = level;
+    Config c = subdivisionConfig(level);
     if (oneDraw) c.batchTriangleBudget = INT_MAX;  // as if the host asked for a single draw
     return c;
   }
-  std::unique_ptr<OffscreenTarget> target;
 };
 
 TEST_F(Slivers, ClosedLathesStayClosedAtEveryLevel) {

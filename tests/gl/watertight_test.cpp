@@ -4,6 +4,7 @@
 // crack, which shows the background through a closed mesh (back faces are culled). With recovery:
 // 0 crack pixels at every level; without it (naive forward differences, the paper's Fig. 3
 // anomaly) the detector must find cracks.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 
 #include <fdphong/image_io.hpp>
@@ -29,46 +30,52 @@ std::vector<Closed> closedMeshes() {
           {"uvsphere", io::makeUvSphere(12, 6), 20}};  // unwelded seam and poles
 }
 
-class Watertight : public ::testing::Test {
+class Watertight : public OffscreenTest {
  protected:
-  void SetUp() override {
-    auto t = OffscreenTarget::create(context(), kSize, kSize);
-    ASSERT_TRUE(t);
-    target = std::make_unique<OffscreenTarget>(std::move(t).value());
-  }
+  Watertight() : OffscreenTest(kSize, kSize) {}
   Image draw(const Mesh& mesh, Config c, bool parity, float elevation) {
     if (parity) c.extraDefines = {"FDPHONG_PARITY_OFFSET " + std::to_string(kOffset)};
-    auto r = Renderer::create(context(), c);
-    EXPECT_TRUE(r) << r.error();
-    r->setCamera(orbitCamera(30, elevation, 3.0f, kSize, kSize));
-    EXPECT_TRUE(r->setLights(testLights(2)));
-    target->clear({0, 0, 0});
-    Status s = r->draw(mesh);
-    EXPECT_TRUE(s) << s.error();
-    return target->read();
+    const View view{orbitCamera(30, elevation, 3.0f, kSize, kSize), testLights(2), Material{}};
+    return renderFrame(c, view, mesh, *target, {0, 0, 0}).image;
   }
   static Config uniform(int level, TessellationPattern pattern, bool recovery) {
-    Config c;
-    c.mode = ShadingMode::Subdivision;
-    c.level = level;
-    c.pattern = pattern;
+    Config c = subdivisionConfig(level, pattern);
     c.recovery = recovery;
     c.hTest = false;
     return c;
   }
-  std::unique_ptr<OffscreenTarget> target;
+  // A closed mesh on the GPU with its coverage: the level-1 render without the parity offset,
+  // inside which no render of the mesh may show the background.
+  struct Uploaded {
+    Closed closed;
+    Mesh mesh;
+    Image coverage;
+  };
+  std::vector<Uploaded> uploaded() {
+    std::vector<Uploaded> out;
+    for (Closed& closed : closedMeshes()) {
+      auto mesh = Mesh::create(context(), closed.mesh);
+      EXPECT_TRUE(mesh) << closed.name << ": " << mesh.error();
+      if (!mesh) continue;
+      Image coverage = draw(*mesh, uniform(1, TessellationPattern::Native, true), false, closed.elevation);
+      out.push_back({std::move(closed), std::move(mesh).value(), std::move(coverage)});
+    }
+    return out;
+  }
+  // `c` with every odd-parity vertex moved (the dEQP-style crack detector).
+  Image drawShifted(const Uploaded& m, const Config& c) { return draw(m.mesh, c, true, m.closed.elevation); }
 };
 
+constexpr TessellationPattern kPatterns[] = {TessellationPattern::Native, TessellationPattern::Lattice};
+
 TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
-  for (auto& closed : closedMeshes()) {
-    auto mesh = Mesh::create(context(), closed.mesh);
-    ASSERT_TRUE(mesh);
-    Image coverage = draw(*mesh, uniform(1, TessellationPattern::Native, true), false, closed.elevation);
-    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice}) {
+  for (const Uploaded& m : uploaded()) {
+    const Closed& closed = m.closed;
+    for (auto pattern : kPatterns) {
       long total = 0;
       for (int level = 1; level <= 64; ++level) {
-        Image image = draw(*mesh, uniform(level, pattern, true), true, closed.elevation);
-        long cracks = crackPixels(coverage, image, kOffset + 1);
+        Image image = drawShifted(m, uniform(level, pattern, true));
+        long cracks = crackPixels(m.coverage, image, kOffset + 1);
         total += cracks;
         if (cracks) {
           (void)writePng(outputDirectory() + "/crack-" + closed.name + "-" + patternName(pattern) + "-" +
@@ -81,38 +88,32 @@ TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
     }
     // The default filters (H-test on): per-edge levels 1 or L on the native pattern; the lattice
     // must ignore the H-test, since it cannot take different levels per edge.
-    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice})
+    for (auto pattern : kPatterns)
       for (int level : {2, 5, 8, 16, 33}) {
         Config c = uniform(level, pattern, true);
         c.hTest = true;
-        Image image = draw(*mesh, c, true, closed.elevation);
-        EXPECT_EQ(crackPixels(coverage, image, kOffset + 1), 0)
+        Image image = drawShifted(m, c);
+        EXPECT_EQ(crackPixels(m.coverage, image, kOffset + 1), 0)
             << closed.name << " " << patternName(pattern) << " level " << level << " with the H-test";
       }
     // Adaptive levels: per-edge levels that differ from patch to patch.
     for (float errorTarget : {0.5f, 2.0f, 8.0f}) {
-      Config c;
-      c.mode = ShadingMode::Subdivision;
-      c.adaptive = true;
-      c.errorTarget = errorTarget;
-      Image image = draw(*mesh, c, true, closed.elevation);
-      EXPECT_EQ(crackPixels(coverage, image, kOffset + 1), 0) << closed.name << " adaptive, target " << errorTarget;
+      Image image = drawShifted(m, adaptiveConfig(errorTarget));
+      EXPECT_EQ(crackPixels(m.coverage, image, kOffset + 1), 0) << closed.name << " adaptive, target " << errorTarget;
     }
   }
 }
 
 TEST_F(Watertight, NaiveForwardDifferencesCrackAndTheDetectorSeesIt) {
-  for (auto& closed : closedMeshes()) {
-    auto mesh = Mesh::create(context(), closed.mesh);
-    ASSERT_TRUE(mesh);
-    Image coverage = draw(*mesh, uniform(1, TessellationPattern::Native, true), false, closed.elevation);
-    for (auto pattern : {TessellationPattern::Native, TessellationPattern::Lattice}) {
+  for (const Uploaded& m : uploaded()) {
+    const Closed& closed = m.closed;
+    for (auto pattern : kPatterns) {
       int cracked = 0;
       std::string counts;
       const int levels[] = {2, 3, 5, 8, 16, 33, 64};
       for (int level : levels) {
-        Image image = draw(*mesh, uniform(level, pattern, false), true, closed.elevation);
-        long cracks = crackPixels(coverage, image, kOffset + 1);
+        Image image = drawShifted(m, uniform(level, pattern, false));
+        long cracks = crackPixels(m.coverage, image, kOffset + 1);
         counts += " L" + std::to_string(level) + ":" + std::to_string(cracks);
         if (cracks > 0) ++cracked;
         if (level == 8)

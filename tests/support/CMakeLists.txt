@@ -1,5 +1,7 @@
-add_library(fdphong_test_support STATIC gl_fixture.cpp golden.cpp)
+add_library(fdphong_test_support STATIC gl_fixture.cpp golden.cpp drawing.cpp host_vertex_arrays.cpp)
 target_include_directories(fdphong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# host_vertex_arrays uses the library's private GL wrappers, as the GL tests may (src/).
+target_include_directories(fdphong_test_support PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fdphong_test_support PUBLIC fdphong fdphong_headless fdphong_io fdphong_image GTest::gtest)
 target_compile_definitions(fdphong_test_support PUBLIC FDPHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fdphong_warnings(fdphong_test_support)
