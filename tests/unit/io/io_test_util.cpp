@@ -80,6 +80,32 @@ std::string base64(const std::vector<unsigned char>& data) {
   return out;
 }
 
+fdphong::Result<fdphong::io::Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
+  std::string path = tempPath(name);
+  writeFile(path, doc.dump());
+  return fdphong::io::loadGltf(path);
+}
+
+std::string allWarnings(const fdphong::io::Scene& scene) {
+  std::string all;
+  for (auto& w : scene.warnings) all += w + "\n";
+  return all;
+}
+
+std::string loadFailure(const fdphong::Result<fdphong::io::Scene>& scene, const std::string& name) {
+  if (!scene.ok()) return scene.error();
+  ADD_FAILURE() << name << " loaded but should not; warnings:\n" << allWarnings(scene.value());
+  return std::string();
+}
+
+::testing::AssertionResult loadedUsable(const fdphong::Result<fdphong::io::Scene>& scene) {
+  if (!scene.ok()) return ::testing::AssertionFailure() << scene.error();
+  const bool failedBefore = ::testing::Test::HasFailure();
+  expectUsable(scene.value());
+  if (!failedBefore && ::testing::Test::HasFailure()) return ::testing::AssertionFailure() << "the scene is not usable";
+  return ::testing::AssertionSuccess();
+}
+
 bool mentions(const std::string& message, const std::string& text) { return message.find(text) != std::string::npos; }
 
 void expectUsable(const fdphong::io::Scene& scene) {

@@ -2,6 +2,7 @@
 
 #include <fdphong/io.hpp>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -22,6 +23,15 @@ std::vector<unsigned char> boxBuffer(bool withNormals = true, bool withTexCoords
 std::string base64(const std::vector<unsigned char>& data);
 /// Checks that `message` names `file` and contains `problem`; returns a gtest-friendly text.
 bool mentions(const std::string& message, const std::string& text);
+/// Writes `doc` to a fresh temporary file `name` and loads it with loadGltf.
+fdphong::Result<fdphong::io::Scene> loadJson(const nlohmann::json& doc, const std::string& name);
+/// The scene's warnings, one a line.
+std::string allWarnings(const fdphong::io::Scene& scene);
+/// The error of a load that must fail (`name` says which in the failure); when it loaded, the test
+/// fails and the result is empty.
+std::string loadFailure(const fdphong::Result<fdphong::io::Scene>& scene, const std::string& name);
+/// The load succeeded (else the failure carries its error), and then expectUsable(scene).
+::testing::AssertionResult loadedUsable(const fdphong::Result<fdphong::io::Scene>& scene);
 /// Asserts what every loaded scene must satisfy: valid meshes with unit normals, triangles,
 /// shininess in 1..1024, texture indices in range, well-formed textures.
 void expectUsable(const fdphong::io::Scene& scene);

@@ -8,16 +8,10 @@
 
 using namespace fdphong;
 using namespace fdphong::io;
-using iotest::expectUsable;
+using iotest::loadJson;
 using iotest::mentions;
 
 namespace {
-
-Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
-  std::string path = iotest::tempPath(name);
-  iotest::writeFile(path, doc.dump());
-  return loadGltf(path);
-}
 
 // Replaces the box's index accessor data with `indices` of the given component type.
 nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int componentType, int mode = 4) {
@@ -40,8 +34,7 @@ nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int compon
 
 TEST(Gltf, TwoCylinderEngineGlb) {
   auto scene = loadGltf(iotest::assimpModel("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   EXPECT_GT(scene->objects.size(), 10u);   // many nodes and meshes, flattened
   EXPECT_GT(scene->triangleCount(), 10000u);
   // The node hierarchy moves objects: not every transform is the identity.
@@ -56,8 +49,7 @@ class BoxTextured : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BoxTextured, LoadsWithTexture) {
   auto scene = loadGltf(iotest::assimpModel(GetParam()));
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   ASSERT_EQ(scene->objects.size(), 1u);
   EXPECT_EQ(scene->triangleCount(), 12u);
   ASSERT_EQ(scene->textures.size(), 1u);
@@ -99,8 +91,7 @@ TEST(Gltf, GeneratedJsonAndGlbRoundTrip) {
     o.baseColour = {1.0f, 0.5f, 0.25f};
     auto bytes = encodeGltf(sphere, o);
     auto scene = loadGltfFromMemory(bytes.data(), bytes.size(), binary ? "sphere.glb" : "sphere.gltf");
-    ASSERT_TRUE(scene.ok()) << scene.error();
-    expectUsable(*scene);
+    ASSERT_TRUE(iotest::loadedUsable(scene));
     ASSERT_EQ(scene->objects.size(), 1u);
     EXPECT_EQ(scene->objects[0].mesh.indices, sphere.indices);
     // Documented mapping: metal -> no diffuse, specular = base colour, mirror-smooth -> 1024.
@@ -154,16 +145,14 @@ TEST(Gltf, PointsAndLinesSkippedWithWarning) {
   auto scene = loadJson(doc, "lines.gltf");
   ASSERT_TRUE(scene.ok()) << scene.error();
   EXPECT_EQ(scene->objects.size(), 1u);
-  std::string all;
-  for (auto& w : scene->warnings) all += w + "\n";
+  const std::string all = iotest::allWarnings(*scene);
   EXPECT_TRUE(mentions(all, "lines are skipped")) << all;
   EXPECT_TRUE(mentions(all, "points are skipped")) << all;
 }
 
 TEST(Gltf, MissingNormalsComputedAngleWeighted) {
   auto scene = loadJson(iotest::boxJson(false, false), "nonormals.gltf");
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   // Flat faces of 4 separate vertices each: the computed normal is the face normal.
   const auto& m = scene->objects[0].mesh;
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
@@ -202,6 +191,5 @@ TEST(Gltf, ZeroNormalsAndDegenerateTrianglesGiveNoNaN) {
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}}};
   doc["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 4}};
   auto scene = loadJson(doc, "degenerate.gltf");
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
 }

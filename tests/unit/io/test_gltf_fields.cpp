@@ -9,25 +9,17 @@
 
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 using namespace fdphong;
 using namespace fdphong::io;
+using iotest::allWarnings;
+using iotest::loadJson;
 using iotest::mentions;
 
 namespace {
-
-Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
-  std::string path = iotest::tempPath(name);
-  iotest::writeFile(path, doc.dump());
-  return loadGltf(path);
-}
-
-std::string allWarnings(const Scene& s) {
-  std::string all;
-  for (auto& w : s.warnings) all += w + "\n";
-  return all;
-}
 
 // The box with a 2x2 PNG base-colour texture on material 0.
 nlohmann::json texturedBox() {
@@ -60,6 +52,23 @@ void refused(const nlohmann::json& doc, const std::string& name, const std::stri
   ASSERT_FALSE(scene.ok()) << name << " loaded but should not; warnings:\n" << allWarnings(*scene);
   EXPECT_EQ(scene.error().rfind(iotest::tempPath(name) + ": ", 0), 0u) << scene.error();
   EXPECT_TRUE(mentions(scene.error(), text)) << name << ": " << scene.error();
+}
+
+// One field of the box set to `value` (at a JSON pointer), and what the refusal must say.
+struct BadField {
+  const char* pointer;
+  nlohmann::json value;
+  const char* file;
+  std::string text;
+};
+
+// Each field alone, in a fresh box: the file is refused, naming it.
+void refusedEach(const std::vector<BadField>& fields) {
+  for (const BadField& field : fields) {
+    auto doc = iotest::boxJson();
+    doc[nlohmann::json::json_pointer(field.pointer)] = field.value;
+    refused(doc, field.file, field.text);
+  }
 }
 
 const std::string kPbr = "materials[0].pbrMetallicRoughness";
@@ -186,60 +195,34 @@ TEST(GltfFields, PrimitiveMaterialAndTextureSource) {
 // --- geometry: the file is refused, naming the field ---
 
 TEST(GltfFields, NodeFieldsOfTheWrongType) {
-  auto doc = iotest::boxJson();
-  doc["nodes"][0]["translation"] = {1, "2", 3};
-  refused(doc, "translation.gltf", "nodes[0].translation: [1,\"2\",3] is not an array of 3 numbers");
-  doc = iotest::boxJson();
-  doc["nodes"][0]["matrix"] = "identity";
-  refused(doc, "matrix.gltf", "nodes[0].matrix: \"identity\" is not an array of 16 numbers");
-  doc = iotest::boxJson();
-  doc["nodes"][0]["rotation"] = {0, 0, 0};
-  refused(doc, "rotation.gltf", "nodes[0].rotation: [0,0,0] is not an array of 4 numbers");
-  doc = iotest::boxJson();
-  doc["nodes"][0]["mesh"] = "0";
-  refused(doc, "nodemesh.gltf", "nodes[0].mesh: \"0\" is not a mesh index");
-  doc = iotest::boxJson();
-  doc["nodes"][0]["mesh"] = -3;
-  refused(doc, "nodemesh-3.gltf", "nodes[0].mesh: -3 is not a mesh index");
-  doc = iotest::boxJson();
-  doc["nodes"][0]["children"] = {"1"};
-  refused(doc, "children.gltf", "nodes[0].children[0]: \"1\" is not a node index");
-  doc = iotest::boxJson();
-  doc["scene"] = "0";
-  refused(doc, "scene.gltf", "scene: \"0\" is not a scene index");
-  doc = iotest::boxJson();
-  doc["scenes"][0]["nodes"] = 0;
-  refused(doc, "scenenodes.gltf", "scenes[0].nodes: 0 is not an array");
+  refusedEach({
+      {"/nodes/0/translation", {1, "2", 3}, "translation.gltf",
+       "nodes[0].translation: [1,\"2\",3] is not an array of 3 numbers"},
+      {"/nodes/0/matrix", "identity", "matrix.gltf", "nodes[0].matrix: \"identity\" is not an array of 16 numbers"},
+      {"/nodes/0/rotation", {0, 0, 0}, "rotation.gltf", "nodes[0].rotation: [0,0,0] is not an array of 4 numbers"},
+      {"/nodes/0/mesh", "0", "nodemesh.gltf", "nodes[0].mesh: \"0\" is not a mesh index"},
+      {"/nodes/0/mesh", -3, "nodemesh-3.gltf", "nodes[0].mesh: -3 is not a mesh index"},
+      {"/nodes/0/children", {"1"}, "children.gltf", "nodes[0].children[0]: \"1\" is not a node index"},
+      {"/scene", "0", "scene.gltf", "scene: \"0\" is not a scene index"},
+      {"/scenes/0/nodes", 0, "scenenodes.gltf", "scenes[0].nodes: 0 is not an array"},
+  });
 }
 
 TEST(GltfFields, MeshAndAccessorFieldsOfTheWrongType) {
-  auto doc = iotest::boxJson();
-  doc["meshes"][0]["primitives"][0]["indices"] = "3";
-  refused(doc, "indices.gltf", "meshes[0].primitives[0].indices: \"3\" is not an accessor index");
-  doc = iotest::boxJson();
-  doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1.5;
-  refused(doc, "normal.gltf", "meshes[0].primitives[0].attributes.NORMAL: 1.5 is not an accessor index");
-  doc = iotest::boxJson();
-  doc["meshes"][0]["primitives"][0]["mode"] = "4";
-  refused(doc, "mode.gltf", "meshes[0].primitives[0].mode: \"4\" is not");
-  doc = iotest::boxJson();
-  doc["meshes"][0]["primitives"][0]["attributes"] = {0};
-  refused(doc, "attributes.gltf", "meshes[0].primitives[0].attributes: [0] is not an object");
-  doc = iotest::boxJson();
-  doc["accessors"][1]["normalized"] = "yes";
-  refused(doc, "normalized.gltf", "accessors[1].normalized: \"yes\" is not a boolean");
-  doc = iotest::boxJson();
-  doc["accessors"][0]["byteOffset"] = -4;
-  refused(doc, "byteoffset.gltf", "accessors[0].byteOffset: -4 is not a byte offset");
-  doc = iotest::boxJson();
-  doc["accessors"][0]["bufferView"] = "0";
-  refused(doc, "bufferview.gltf", "accessors[0].bufferView: \"0\" is not a buffer view index");
-  doc = iotest::boxJson();
-  doc["bufferViews"][0]["byteStride"] = "12";
-  refused(doc, "stride.gltf", "bufferViews[0].byteStride: \"12\" is not");
-  doc = iotest::boxJson();
-  doc["meshes"] = {{"primitives", 1}};
-  refused(doc, "meshes.gltf", "meshes: ");
+  const std::string primitive = "meshes[0].primitives[0]";
+  refusedEach({
+      {"/meshes/0/primitives/0/indices", "3", "indices.gltf", primitive + ".indices: \"3\" is not an accessor index"},
+      {"/meshes/0/primitives/0/attributes/NORMAL", 1.5, "normal.gltf",
+       primitive + ".attributes.NORMAL: 1.5 is not an accessor index"},
+      {"/meshes/0/primitives/0/mode", "4", "mode.gltf", primitive + ".mode: \"4\" is not"},
+      {"/meshes/0/primitives/0/attributes", {0}, "attributes.gltf", primitive + ".attributes: [0] is not an object"},
+      {"/accessors/1/normalized", "yes", "normalized.gltf", "accessors[1].normalized: \"yes\" is not a boolean"},
+      {"/accessors/0/byteOffset", -4, "byteoffset.gltf", "accessors[0].byteOffset: -4 is not a byte offset"},
+      {"/accessors/0/bufferView", "0", "bufferview.gltf",
+       "accessors[0].bufferView: \"0\" is not a buffer view index"},
+      {"/bufferViews/0/byteStride", "12", "stride.gltf", "bufferViews[0].byteStride: \"12\" is not"},
+      {"/meshes", {{"primitives", 1}}, "meshes.gltf", "meshes: "},
+  });
 }
 
 // --- node transforms composed in double ---

@@ -8,6 +8,8 @@
 using namespace fdphong;
 using namespace fdphong::io;
 using iotest::expectUsable;
+using iotest::allWarnings;
+using iotest::loadFailure;
 using iotest::mentions;
 
 namespace {
@@ -16,18 +18,14 @@ Result<Scene> fromText(const std::string& text, const std::string& name, const s
   return loadObjFromMemory(text.data(), text.size(), name, mtl);
 }
 
-std::string allWarnings(const Scene& s) {
-  std::string all;
-  for (auto& w : s.warnings) all += w + "\n";
-  return all;
-}
+// The error of loading `text` as `name`; fails the test when it loads.
+std::string errorOf(const std::string& text, const std::string& name) { return loadFailure(fromText(text, name), name); }
 
 }  // namespace
 
 TEST(Obj, Spider) {
   auto scene = loadObj(iotest::assimpModel("OBJ/spider.obj"));
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   EXPECT_GT(scene->objects.size(), 3u);
   EXPECT_GT(scene->triangleCount(), 1000u);
   bool textured = false;
@@ -37,16 +35,14 @@ TEST(Obj, Spider) {
 
 TEST(Obj, BoxQuadsTriangulated) {
   auto scene = loadObj(iotest::assimpModel("OBJ/box.obj"));
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   EXPECT_EQ(scene->triangleCount(), 12u);  // six quads
 }
 
 TEST(Obj, ConcavePolygonEarClipped) {
   // An L-shaped hexagon: a fan from vertex 0 would cover the notch; ear clipping does not.
   auto scene = fromText("v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", "l.obj");
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   const auto& m = scene->objects[0].mesh;
   ASSERT_EQ(m.triangleCount(), 4u);
   float area = 0;
@@ -61,8 +57,7 @@ TEST(Obj, ConcavePolygonEarClipped) {
 TEST(Obj, WithAndWithoutNormalsAndTexCoords) {
   const std::string v = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n";
   auto plain = fromText(v + "f 1 2 3 4\n", "plain.obj");
-  ASSERT_TRUE(plain.ok()) << plain.error();
-  expectUsable(*plain);
+  ASSERT_TRUE(iotest::loadedUsable(plain));
   EXPECT_TRUE(plain->objects[0].mesh.texCoords.empty());
   EXPECT_NEAR(plain->objects[0].mesh.normals[0].z, 1.0f, 1e-6f);  // computed
   auto uv = fromText(v + "f 1/1 2/2 3/3 4/4\n", "uv.obj");
@@ -70,8 +65,7 @@ TEST(Obj, WithAndWithoutNormalsAndTexCoords) {
   ASSERT_EQ(uv->objects[0].mesh.texCoords.size(), 4u);
   EXPECT_FLOAT_EQ(uv->objects[0].mesh.texCoords[0].y, 1.0f);  // OBJ v=0 (bottom) -> fdphong top-row convention
   auto both = fromText(v + "f 1/1/1 2/2/1 3/3/1 4/4/1\n", "both.obj");
-  ASSERT_TRUE(both.ok()) << both.error();
-  expectUsable(*both);
+  ASSERT_TRUE(iotest::loadedUsable(both));
   auto n = fromText(v + "f 1//1 2//1 3//1\n", "n.obj");
   ASSERT_TRUE(n.ok()) << n.error();
   EXPECT_EQ(n->objects[0].mesh.triangleCount(), 1u);
@@ -108,45 +102,35 @@ TEST(Obj, LinesAndPointsWarned) {
 
 TEST(Obj, DegenerateTrianglesGiveNoNaN) {
   auto scene = fromText("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 0 0\nvn 0 0 0\nf 1//1 2//1 3//1\nf 1 4 2\n", "degenerate.obj");
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
 }
 
 TEST(ObjBad, OutOfRangeIndex) {
-  auto scene = fromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "range.obj: ")) << scene.error();
-  EXPECT_TRUE(mentions(scene.error(), "out of range")) << scene.error();
-  scene = fromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n", "nrange.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "nrange.obj: face 1")) << scene.error();
+  std::string e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj");
+  EXPECT_TRUE(mentions(e, "range.obj: ")) << e;
+  EXPECT_TRUE(mentions(e, "out of range")) << e;
+  e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n", "nrange.obj");
+  EXPECT_TRUE(mentions(e, "nrange.obj: face 1")) << e;
 }
 
 TEST(ObjBad, NaNCoordinates) {
   // Never loaded as 0 or Inf (tinyobjloader's reading): an error naming file, line and token
   // (every bad-number case is in test_obj_numbers.cpp).
-  auto scene = fromText("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "nan.obj:2: \"nan\" is not a finite number")) << scene.error();
-  scene = fromText("v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", "inf.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "inf.obj:2: \"1e999\" is not a finite number")) << scene.error();
+  std::string e = errorOf("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
+  EXPECT_TRUE(mentions(e, "nan.obj:2: \"nan\" is not a finite number")) << e;
+  e = errorOf("v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", "inf.obj");
+  EXPECT_TRUE(mentions(e, "inf.obj:2: \"1e999\" is not a finite number")) << e;
 }
 
 TEST(ObjBad, EmptyBinaryAndMissing) {
-  auto scene = fromText("", "empty.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "empty.obj: the file is empty")) << scene.error();
-  std::string binary("v 0 0 0\0\x01\x02", 10);
-  scene = fromText(binary, "binary.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "binary.obj: ")) << scene.error();
-  scene = fromText("v 0 0 0\nv 1 0 0\n", "nofaces.obj");
-  ASSERT_FALSE(scene.ok());
-  EXPECT_TRUE(mentions(scene.error(), "nofaces.obj: contains no faces")) << scene.error();
-  auto missing = loadObj(iotest::tempPath("nope.obj"));
-  ASSERT_FALSE(missing.ok());
-  EXPECT_TRUE(mentions(missing.error(), "nope.obj: file not found")) << missing.error();
+  std::string e = errorOf("", "empty.obj");
+  EXPECT_TRUE(mentions(e, "empty.obj: the file is empty")) << e;
+  e = errorOf(std::string("v 0 0 0\0\x01\x02", 10), "binary.obj");
+  EXPECT_TRUE(mentions(e, "binary.obj: ")) << e;
+  e = errorOf("v 0 0 0\nv 1 0 0\n", "nofaces.obj");
+  EXPECT_TRUE(mentions(e, "nofaces.obj: contains no faces")) << e;
+  e = loadFailure(loadObj(iotest::tempPath("nope.obj")), "nope.obj");
+  EXPECT_TRUE(mentions(e, "nope.obj: file not found")) << e;
 }
 
 TEST(ObjBad, AssimpOddFilesDoNotCrash) {

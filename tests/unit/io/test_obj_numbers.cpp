@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <vector>
 
 using namespace fdphong;
 using namespace fdphong::io;
@@ -23,9 +25,7 @@ Result<Scene> fromText(const std::string& text, const std::string& name) {
 
 // The error of loading `text` as `name`; fails the test when it loads.
 std::string errorOf(const std::string& text, const std::string& name) {
-  auto scene = fromText(text, name);
-  EXPECT_FALSE(scene.ok()) << name << " loaded but should not:\n" << text;
-  return scene.ok() ? std::string() : scene.error();
+  return iotest::loadFailure(fromText(text, name), name);
 }
 
 const std::string kTriangle = "f 1 2 3\n";
@@ -83,25 +83,24 @@ TEST(ObjNumbers, BadNormalsAndTexCoordsToo) {
 }
 
 TEST(ObjNumbers, TooFewOrTooManyComponents) {
-  std::string e = errorOf("v 0 0 0\nv 1 0\nv 0 1 0\n" + kTriangle, "few.obj");
-  EXPECT_TRUE(mentions(e, "few.obj:2: ")) << e;
-  EXPECT_TRUE(mentions(e, "a v line needs 3 numbers")) << e;
-  EXPECT_TRUE(mentions(e, "this one has 2")) << e;
-  e = errorOf("v 0 0 0\nv\t\nv 0 1 0\n" + kTriangle, "none.obj");
-  EXPECT_TRUE(mentions(e, "none.obj:2: ")) << e;
-  EXPECT_TRUE(mentions(e, "this one has 0")) << e;
-  e = errorOf("v 0 0 0\nv 1 0 0 1 1\nv 0 1 0\n" + kTriangle, "five.obj");
-  EXPECT_TRUE(mentions(e, "five.obj:2: ")) << e;
-  EXPECT_TRUE(mentions(e, "this one has 5")) << e;
-  e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 1\n" + kTriangle, "vnfew.obj");
-  EXPECT_TRUE(mentions(e, "vnfew.obj:4: ")) << e;
-  EXPECT_TRUE(mentions(e, "a vn line needs 3 numbers")) << e;
-  e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1 0\n" + kTriangle, "vnmany.obj");
-  EXPECT_TRUE(mentions(e, "vnmany.obj:4: ")) << e;
-  EXPECT_TRUE(mentions(e, "this one has 4")) << e;
-  e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5\n" + kTriangle, "vtfew.obj");
-  EXPECT_TRUE(mentions(e, "vtfew.obj:4: ")) << e;
-  EXPECT_TRUE(mentions(e, "a vt line needs 2 numbers")) << e;
+  struct Case {
+    const char* name;
+    std::string lines;                // before the face line
+    std::vector<std::string> named;   // what the error must say
+  };
+  const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const Case cases[] = {
+      {"few.obj", "v 0 0 0\nv 1 0\nv 0 1 0\n", {"few.obj:2: ", "a v line needs 3 numbers", "this one has 2"}},
+      {"none.obj", "v 0 0 0\nv\t\nv 0 1 0\n", {"none.obj:2: ", "this one has 0"}},
+      {"five.obj", "v 0 0 0\nv 1 0 0 1 1\nv 0 1 0\n", {"five.obj:2: ", "this one has 5"}},
+      {"vnfew.obj", v3 + "vn 0 1\n", {"vnfew.obj:4: ", "a vn line needs 3 numbers"}},
+      {"vnmany.obj", v3 + "vn 0 0 1 0\n", {"vnmany.obj:4: ", "this one has 4"}},
+      {"vtfew.obj", v3 + "vt 0.5\n", {"vtfew.obj:4: ", "a vt line needs 2 numbers"}},
+  };
+  for (const Case& c : cases) {
+    const std::string e = errorOf(c.lines + kTriangle, c.name);
+    for (const std::string& text : c.named) EXPECT_TRUE(mentions(e, text)) << e;
+  }
 }
 
 TEST(ObjNumbers, FaceCornersMustBeIntegers) {
@@ -184,8 +183,7 @@ TEST(ObjRecentre, FarFromTheOriginKeepsFullPrecision) {
     face(1, 3, 4, 2); face(5, 6, 8, 7); face(1, 2, 6, 5); face(3, 7, 8, 4); face(1, 5, 7, 3); face(2, 4, 8, 6);
   }
   auto scene = fromText(text, "far.obj");
-  ASSERT_TRUE(scene.ok()) << scene.error();
-  iotest::expectUsable(*scene);
+  ASSERT_TRUE(iotest::loadedUsable(scene));
   ASSERT_EQ(scene->objects.size(), 2u);
   for (int o = 0; o < 2; ++o) {
     const SceneObject& obj = scene->objects[std::size_t(o)];

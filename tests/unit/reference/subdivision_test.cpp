@@ -29,6 +29,19 @@ std::array<ref::SubdivisionVertex, 3> sampleTriangle(int attributes) {
   return t;
 }
 
+/// A scheme's run over sampleTriangle(attributes), with what it counted.
+struct Counted {
+  ref::OperationCounters counters;
+  ref::SubdivisionResult result;
+};
+template <class Scheme>
+Counted countedRun(const Scheme& scheme, int attributes) {
+  const auto t = sampleTriangle(attributes);
+  Counted out;
+  out.result = scheme.run(t[0], t[1], t[2], &out.counters);
+  return out;
+}
+
 /// The triangles of a result as sorted lattice triples (orientation-independent).
 std::set<std::vector<int>> triangleSet(const ref::SubdivisionResult& r) {
   std::set<std::vector<int>> set;
@@ -67,9 +80,7 @@ TEST(RecursiveSubdivision, TraceFollowsFigure1) {
 }
 
 TEST(RecursiveSubdivision, StackTrafficAtLevel4Is30) {
-  const auto t = sampleTriangle(5);
-  ref::OperationCounters c;
-  const auto r = ref::RecursiveSubdivision(4).run(t[0], t[1], t[2], &c);
+  const auto [c, r] = countedRun(ref::RecursiveSubdivision(4), 5);
   EXPECT_EQ(c.stackPushes, 5u);
   EXPECT_EQ(c.stackPops, 5u);
   EXPECT_EQ(c.memoryWrites, 15u);
@@ -82,11 +93,9 @@ TEST(RecursiveSubdivision, StackTrafficAtLevel4Is30) {
 }
 
 TEST(RecursiveSubdivision, PowerOfTwoTrafficFormula) {
-  const auto t = sampleTriangle(0);
   for (int d = 1; d <= 6; ++d) {
     const int level = 1 << d;
-    ref::OperationCounters c;
-    ref::RecursiveSubdivision(level).run(t[0], t[1], t[2], &c);
+    const ref::OperationCounters c = countedRun(ref::RecursiveSubdivision(level), 0).counters;
     const std::uint64_t pushes = ((std::uint64_t(1) << (2 * d)) - 1) / 3;  // 1 + 4 + ... + 4^(d-1)
     EXPECT_EQ(c.stackPushes, pushes) << level;
     EXPECT_EQ(c.memoryAccesses(), 6 * pushes) << level;
@@ -94,9 +103,7 @@ TEST(RecursiveSubdivision, PowerOfTwoTrafficFormula) {
 }
 
 TEST(ForwardDifferenceSubdivision, OneAccessPerVertex) {
-  const auto t = sampleTriangle(5);
-  ref::OperationCounters c;
-  const auto r = ref::ForwardDifferenceSubdivision(4).run(t[0], t[1], t[2], &c);
+  const auto [c, r] = countedRun(ref::ForwardDifferenceSubdivision(4), 5);
   EXPECT_EQ(c.memoryWrites, 15u);
   EXPECT_EQ(c.memoryReads, 1u);
   EXPECT_EQ(c.memoryAccesses(), 16u);
@@ -106,10 +113,8 @@ TEST(ForwardDifferenceSubdivision, OneAccessPerVertex) {
 }
 
 TEST(ForwardDifferenceSubdivision, CountsForEveryLevel) {
-  const auto t = sampleTriangle(2);
   for (int level = 1; level <= 64; ++level) {
-    ref::OperationCounters c;
-    const auto r = ref::ForwardDifferenceSubdivision(level).run(t[0], t[1], t[2], &c);
+    const auto [c, r] = countedRun(ref::ForwardDifferenceSubdivision(level), 2);
     const std::size_t vertices = std::size_t((level + 1) * (level + 2) / 2);
     EXPECT_EQ(r.vertices.size(), vertices);
     EXPECT_EQ(r.triangles.size(), std::size_t(level * level));
@@ -159,8 +164,5 @@ TEST(RecursiveSubdivision, NonPowerOfTwoSplitsByPrimeFactors) {
   EXPECT_EQ(ref::RecursiveSubdivision(12).splitFactors(), (std::vector<int>{2, 2, 3}));
   EXPECT_EQ(ref::RecursiveSubdivision(7).splitFactors(), (std::vector<int>{7}));
   EXPECT_TRUE(ref::RecursiveSubdivision(1).splitFactors().empty());
-  const auto t = sampleTriangle(0);
-  ref::OperationCounters c;
-  ref::RecursiveSubdivision(12).run(t[0], t[1], t[2], &c);
-  EXPECT_EQ(c.stackPushes, 1u + 4u + 16u);
+  EXPECT_EQ(countedRun(ref::RecursiveSubdivision(12), 0).counters.stackPushes, 1u + 4u + 16u);
 }
