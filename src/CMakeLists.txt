@@ -33,6 +33,7 @@ add_library(fdphong
   gl/functions.cpp
   gl/context.cpp
   gl/program.cpp
+  gl/shader_program.cpp
   gl/state_guard.cpp
   gl/offscreen.cpp
   shading/mesh.cpp

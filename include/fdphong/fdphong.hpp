@@ -8,3 +8,4 @@
 #include <fdphong/offscreen.hpp>
 #include <fdphong/renderer.hpp>
 #include <fdphong/result.hpp>
+#include <fdphong/shader_program.hpp>

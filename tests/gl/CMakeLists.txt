@@ -13,3 +13,4 @@ fdphong_add_gl_test(fdphong_gl_far_from_origin SOURCES far_from_origin_test.cpp 
 fdphong_add_gl_test(fdphong_gl_api_errors SOURCES api_errors_test.cpp)
 fdphong_add_gl_test(fdphong_gl_detector_controls SOURCES detector_controls_test.cpp)
 fdphong_add_gl_test(fdphong_gl_hot_reload SOURCES hot_reload_test.cpp)
+fdphong_add_gl_test(fdphong_gl_shader_program SOURCES shader_program_test.cpp)
