@@ -29,22 +29,15 @@ Vec3 rotateY(Vec3 v, float degrees) {
 }
 }  // namespace
 
-App::App(GLFWwindow* window, Options options) : window_(window), options_(std::move(options)) {
+App::App(GLFWwindow* window, Options options)
+    : window_(window), options_(std::move(options)), config_(options_.config) {
   view_ = options_.view;
   showPanel_ = options_.panel;
   showStats_ = options_.stats;
   vsync_ = options_.vsync;
   screenshotUi_ = options_.screenshotUi;
-  orbit_.azimuth = options_.azimuth;
-  orbit_.elevation = options_.elevation;
-  orbit_.distance = options_.distance;
-  config_.mode = options_.mode;
-  config_.level = options_.level;
-  config_.pattern = options_.pattern;
-  config_.adaptive = options_.adaptive;
-  config_.wireframe = options_.wireframe;
-  config_.shaderDirectory = options_.shaderDir;
-  watchShaders_ = !options_.shaderDir.empty();
+  resetView();
+  watchShaders_ = !config_.shaderDirectory.empty();
 }
 
 App::~App() {
@@ -55,6 +48,7 @@ App::~App() {
   wireTarget_.reset();
   referenceTarget_.reset();
   currentTarget_.reset();
+  compositor_.reset();
   scene_.reset();
   context_.reset();
 }
@@ -65,27 +59,11 @@ void App::setError(const std::string& message) {
   std::fflush(stderr);
 }
 
-bool App::init(std::string& error) {
-  ContextOptions contextOptions;
-  contextOptions.log = [last = std::string()](LogLevel level, std::string_view message) mutable {
-    // A broken shader fails again on every draw: say it once.
-    if (level < LogLevel::Warning || message == last) return;
-    last = std::string(message);
-    std::fprintf(stderr, "fdphong-viewer: %.*s\n", int(message.size()), message.data());
-  };
-  Result<Context> context = Context::create([](const char* name) { return glfwGetProcAddress(name); }, contextOptions);
-  if (!context) {
-    error = context.error();
-    return false;
-  }
-  context_.emplace(std::move(context).value());
-  rendererName_ = context_->info().renderer;
-  glVersion_ = context_->info().version;
-  if (!compositor_.init(error)) return false;
-
+// The current, reference and wireframe renderers; shaders on disk that fail leave the viewer on the
+// embedded copies (hot reload can recover).
+bool App::createRenderers(std::string& error) {
   Result<Renderer> renderer = Renderer::create(*context_, config_);
   if (!renderer && !config_.shaderDirectory.empty()) {
-    // Broken shaders on disk: start on the embedded copies and say so; hot reload can recover.
     renderError_ = "shaders in " + config_.shaderDirectory + ": " + renderer.error() + "\n(using the embedded shaders)";
     std::fprintf(stderr, "fdphong-viewer: %s\n", renderError_.c_str());
     config_.shaderDirectory.clear();
@@ -105,6 +83,28 @@ bool App::init(std::string& error) {
     }
     slot->emplace(std::move(r).value());
   }
+  return true;
+}
+
+bool App::init(std::string& error) {
+  ContextOptions contextOptions;
+  contextOptions.log = [last = std::string()](LogLevel level, std::string_view message) mutable {
+    // A broken shader fails again on every draw: say it once.
+    if (level < LogLevel::Warning || message == last) return;
+    last = std::string(message);
+    std::fprintf(stderr, "fdphong-viewer: %.*s\n", int(message.size()), message.data());
+  };
+  Result<Context> context = Context::create([](const char* name) { return glfwGetProcAddress(name); }, contextOptions);
+  if (!context) {
+    error = context.error();
+    return false;
+  }
+  context_.emplace(std::move(context).value());
+  rendererName_ = context_->info().renderer;
+  glVersion_ = context_->info().version;
+  compositor_.emplace();
+  if (!compositor_->init(*context_, error)) return false;
+  if (!createRenderers(error)) return false;
   configDirty_ = true;
 
   if (!loadModel(options_.model, false)) {
@@ -210,6 +210,8 @@ void App::setMode(ShadingMode mode) {
   configDirty_ = true;
 }
 
+int App::levelLimit() const { return context_->info().maxTessGenLevel; }
+
 void App::applyConfig() {
   configDirty_ = false;
   comparisonAge_ = 1000;
@@ -305,91 +307,11 @@ void App::animate(double dt) {
   if (animateLights_) lightAngle_ = std::fmod(lightAngle_ + float(dt) * lightSpeed_, 360.0f);
 }
 
-void App::handleMouse() {
-  const ImGuiIO& io = ImGui::GetIO();
-  double x = 0, y = 0;
-  glfwGetCursorPos(window_, &x, &y);
-  int winW = 1, winH = 1;
-  glfwGetWindowSize(window_, &winW, &winH);
-  int button = -1;
-  for (int b : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOUSE_BUTTON_MIDDLE})
-    if (glfwGetMouseButton(window_, b) == GLFW_PRESS) {
-      button = b;
-      break;
-    }
-  if (button < 0) {
-    dragging_ = false;
-    return;
-  }
-  if (!dragging_) {
-    if (io.WantCaptureMouse) return;
-    dragging_ = true;
-    dragButton_ = button;
-    lastX_ = x;
-    lastY_ = y;
-    return;
-  }
-  float dx = float(x - lastX_), dy = float(y - lastY_);
-  lastX_ = x;
-  lastY_ = y;
-  if (dx == 0 && dy == 0) return;
-  bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-  if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT && !shift) orbit_.rotate(dx, dy);
-  else orbit_.movePan(scene_->scene, dx, dy, winW, winH);
-}
-
-void App::onScroll(double dy) {
-  if (ImGui::GetIO().WantCaptureMouse) return;
-  int w = 1, h = 1;
-  glfwGetFramebufferSize(window_, &w, &h);
-  orbit_.zoom(scene_->scene, float(dy), w, h);
-}
-
-void App::onDrop(const std::string& path) { pendingLoad_ = path; }
-
-void App::onKey(int key, int mods) {
-  if (ImGui::GetIO().WantTextInput) return;
-  (void)mods;
-  switch (key) {
-    case GLFW_KEY_1: case GLFW_KEY_KP_1: setMode(ShadingMode::Phong); break;
-    case GLFW_KEY_2: case GLFW_KEY_KP_2: setMode(ShadingMode::Gouraud); break;
-    case GLFW_KEY_3: case GLFW_KEY_KP_3: setMode(ShadingMode::Subdivision); break;
-    case GLFW_KEY_UP: case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD:
-      config_.level = std::min(config_.level + 1, std::min(64, context_->info().maxTessGenLevel));
-      configDirty_ = true;
-      break;
-    case GLFW_KEY_DOWN: case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT:
-      config_.level = std::max(config_.level - 1, 1);
-      configDirty_ = true;
-      break;
-    case GLFW_KEY_A: config_.adaptive = !config_.adaptive; configDirty_ = true; break;
-    case GLFW_KEY_W: config_.wireframe = !config_.wireframe; break;
-    case GLFW_KEY_E: view_ = view_ == View::Heatmap ? View::Shaded : View::Heatmap; comparisonAge_ = 1000; break;
-    case GLFW_KEY_S: view_ = view_ == View::Split ? View::Shaded : View::Split; comparisonAge_ = 1000; break;
-    case GLFW_KEY_L: animateLights_ = !animateLights_; break;
-    case GLFW_KEY_V:
-      vsync_ = !vsync_;
-      glfwSwapInterval(vsync_ ? 1 : 0);
-      break;
-    case GLFW_KEY_R: resetView(); break;
-    case GLFW_KEY_P: screenshotRequested_ = true; break;
-    case GLFW_KEY_F5: reloadShaders(); break;
-    case GLFW_KEY_TAB: showPanel_ = !showPanel_; break;
-    case GLFW_KEY_H: case GLFW_KEY_F1: showHelp_ = !showHelp_; break;
-    case GLFW_KEY_ESCAPE:
-      if (showHelp_) showHelp_ = false;
-      else glfwSetWindowShouldClose(window_, GLFW_TRUE);
-      break;
-    case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
-    default: break;
-  }
-}
-
 void App::renderFrame(int width, int height) {
   ensureTargets(width, height);
   if (configDirty_) applyConfig();
   if (!currentTarget_ || !referenceTarget_ || !wireTarget_) {
-    compositor_.bindWindow(width, height, background_);
+    compositor_->bindWindow(width, height, background_);
     return;
   }
   Camera camera = orbit_.camera(scene_->scene, width, height);
@@ -415,13 +337,13 @@ void App::renderFrame(int width, int height) {
   }
   bool wire = config_.wireframe;
   if (wire) {
-    compositor_.prepareWirePass(currentTarget_->framebuffer(), wireTarget_->framebuffer(), width, height);
-    compositor_.lineOffset(true);
+    compositor_->prepareWirePass(currentTarget_->framebuffer(), wireTarget_->framebuffer(), width, height);
+    compositor_->lineOffset(true);
     if (Status s = drawObjects(*wire_, nullptr); !s) drawErrors = "wireframe: " + s.error();
-    compositor_.lineOffset(false);
+    compositor_->lineOffset(false);
   }
   drawError_ = drawErrors;
-  compositor_.bindWindow(width, height, background_);
+  compositor_->bindWindow(width, height, background_);
   CompositeParams p;
   p.width = width;
   p.height = height;
@@ -434,7 +356,7 @@ void App::renderFrame(int width, int height) {
   p.wireColour = wireColour_;
   p.wireOpacity = wireOpacity_;
   p.background = background_;
-  compositor_.composite(p);
+  compositor_->composite(p);
 }
 
 std::string App::nextScreenshotPath() {
@@ -449,7 +371,7 @@ std::string App::nextScreenshotPath() {
 }
 
 std::string App::takeScreenshot(const std::string& path, int width, int height) {
-  Image image = compositor_.readWindow(width, height);
+  Image image = compositor_->readWindow(width, height);
   std::string part = path + ".part";
   if (Status s = writePng(part, image); !s) return s.error();
   std::error_code ec;

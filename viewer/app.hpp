@@ -48,6 +48,7 @@ class App {
     tools::GpuScene gpu;
   };
 
+  bool createRenderers(std::string& error);
   bool loadModel(const std::string& source, bool resetView);
   void applyConfig();
   void ensureTargets(int width, int height);
@@ -57,6 +58,13 @@ class App {
   Status drawObjects(Renderer& renderer, Stats* total);
   void drawUi(int fbWidth, int fbHeight);
   void drawPanel();
+  void drawShadingSection();
+  void drawSubdivisionControls();
+  void drawViewSection();
+  void drawLightsSection();
+  void drawMaterialSection();
+  void drawSceneSection();
+  void drawDisplaySection();
   void drawStats();
   void drawHelp();
   void drawBanner();
@@ -68,6 +76,8 @@ class App {
   void resetLights(int count);
   std::vector<Light> effectiveLights() const;
   void setMode(ShadingMode mode);
+  /// The highest level Config::validate accepts in this context (GL_MAX_TESS_GEN_LEVEL).
+  int levelLimit() const;
   void reloadShaders();
   void checkShaderFiles();
   void setError(const std::string& message);
@@ -77,7 +87,7 @@ class App {
   std::optional<Context> context_;
   std::optional<Renderer> current_, reference_, wire_;
   std::optional<OffscreenTarget> currentTarget_, referenceTarget_, wireTarget_;
-  Compositor compositor_;
+  std::optional<Compositor> compositor_;  ///< after the Context, destroyed before it
   std::unique_ptr<LoadedScene> scene_;
 
   Config config_;

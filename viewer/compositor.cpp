@@ -16,15 +16,14 @@ const std::array<Vec3, kHeatStops>& heatStops() {
 }
 
 namespace {
-const char* kVertex = R"(#version 330 core
-void main() {
+// Stage texts without #version: the program assembly puts "#version 330 core" first.
+const char* kVertex = R"(void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
 }
 )";
 
-const char* kFragment = R"(#version 330 core
-uniform sampler2D currentImage;
+const char* kFragment = R"(uniform sampler2D currentImage;
 uniform sampler2D referenceImage;
 uniform sampler2D wireImage;
 uniform int view;          // 0 shaded, 1 split, 2 heatmap
@@ -70,62 +69,36 @@ void main() {
   colour = vec4(c, 1.0);
 }
 )";
-
-unsigned compile(GLenum stage, const char* source, std::string& error) {
-  GLuint s = glCreateShader(stage);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    error = std::string("viewer composite shader: ") + log;
-    glDeleteShader(s);
-    return 0;
-  }
-  return s;
-}
 }  // namespace
 
 Compositor::~Compositor() {
-  if (program_) glDeleteProgram(program_);
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-bool Compositor::init(std::string& error) {
-  GLuint vs = compile(GL_VERTEX_SHADER, kVertex, error);
-  if (!vs) return false;
-  GLuint fs = compile(GL_FRAGMENT_SHADER, kFragment, error);
-  if (!fs) {
-    glDeleteShader(vs);
+bool Compositor::init(const Context& context, std::string& error) {
+  ShaderProgramDescription description;
+  description.name = "viewer composite";
+  description.glslVersion = 330;
+  description.stages = {{ShaderStage::Vertex, "viewer/composite.vert", kVertex},
+                        {ShaderStage::Fragment, "viewer/composite.frag", kFragment}};
+  Result<ShaderProgram> built = ShaderProgram::build(context, description);
+  if (!built) {
+    error = built.error();
     return false;
   }
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetProgramInfoLog(program_, sizeof log, nullptr, log);
-    error = std::string("viewer composite program: ") + log;
-    return false;
-  }
-  glUseProgram(program_);
-  glUniform1i(glGetUniformLocation(program_, "currentImage"), 0);
-  glUniform1i(glGetUniformLocation(program_, "referenceImage"), 1);
-  glUniform1i(glGetUniformLocation(program_, "wireImage"), 2);
-  uView_ = glGetUniformLocation(program_, "view");
-  uSplit_ = glGetUniformLocation(program_, "splitX");
-  uScale_ = glGetUniformLocation(program_, "fullScale");
-  uWire_ = glGetUniformLocation(program_, "wire");
-  uWireColour_ = glGetUniformLocation(program_, "wireColour");
-  uBackground_ = glGetUniformLocation(program_, "background");
-  uStops_ = glGetUniformLocation(program_, "stops");
+  program_.emplace(std::move(built).value());
+  const GLuint program = program_->id();
+  glUseProgram(program);
+  glUniform1i(glGetUniformLocation(program, "currentImage"), 0);
+  glUniform1i(glGetUniformLocation(program, "referenceImage"), 1);
+  glUniform1i(glGetUniformLocation(program, "wireImage"), 2);
+  uView_ = glGetUniformLocation(program, "view");
+  uSplit_ = glGetUniformLocation(program, "splitX");
+  uScale_ = glGetUniformLocation(program, "fullScale");
+  uWire_ = glGetUniformLocation(program, "wire");
+  uWireColour_ = glGetUniformLocation(program, "wireColour");
+  uBackground_ = glGetUniformLocation(program, "background");
+  uStops_ = glGetUniformLocation(program, "stops");
   float stops[kHeatStops * 3];
   for (int i = 0; i < kHeatStops; ++i) {
     stops[i * 3 + 0] = heatStops()[std::size_t(i)].x;
@@ -154,7 +127,7 @@ void Compositor::composite(const CompositeParams& p) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glUseProgram(program_);
+  glUseProgram(program_->id());
   glUniform1i(uView_, p.view);
   glUniform1f(uSplit_, p.splitX);
   glUniform1f(uScale_, p.heatFullScale > 0 ? p.heatFullScale : 1.0f);

@@ -3,11 +3,14 @@
 // the window back for screenshots. fdphong draws only into OffscreenTargets.
 #pragma once
 
+#include <fdphong/context.hpp>
 #include <fdphong/image.hpp>
 #include <fdphong/math.hpp>
+#include <fdphong/shader_program.hpp>
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace fdphong::viewer {
@@ -36,8 +39,9 @@ class Compositor {
   Compositor& operator=(const Compositor&) = delete;
   ~Compositor();
 
-  /// Compiles the composite program; needs the window's context current. False + error on failure.
-  bool init(std::string& error);
+  /// Builds the composite program through fdphong's compile path; needs the window's context
+  /// current. False + error on failure. Destroy the Compositor before `context`.
+  bool init(const Context& context, std::string& error);
   /// Draws the composite into the window's framebuffer (0) over the whole viewport.
   void composite(const CompositeParams& p);
   /// Copies depth from one FBO to another of the same size, then binds `to` and clears its colour
@@ -53,7 +57,8 @@ class Compositor {
   static std::string glString(unsigned name);
 
  private:
-  unsigned program_ = 0, vao_ = 0;
+  std::optional<ShaderProgram> program_;
+  unsigned vao_ = 0;
   int uView_ = -1, uSplit_ = -1, uScale_ = -1, uWire_ = -1, uWireColour_ = -1, uBackground_ = -1, uStops_ = -1;
 };
 

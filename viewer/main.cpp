@@ -44,6 +44,81 @@ int fail(const std::string& what) {
 }
 
 viewer::App* appOf(GLFWwindow* w) { return static_cast<viewer::App*>(glfwGetWindowUserPointer(w)); }
+
+// GL 4.0 core is what fdphong needs (tessellation shaders); asks for the newest first.
+GLFWwindow* createWindow(const viewer::Options& options) {
+  const int versions[][2] = {{4, 6}, {4, 5}, {4, 3}, {4, 1}, {4, 0}};
+  for (auto& v : versions) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v[0]);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v[1]);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    if (GLFWwindow* window = glfwCreateWindow(options.width, options.height, "fdphong-viewer", nullptr, nullptr))
+      return window;
+  }
+  return nullptr;
+}
+
+// Installed before ImGui's backend, which chains to them.
+void installCallbacks(GLFWwindow* window, viewer::App& app) {
+  glfwSetWindowUserPointer(window, &app);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action != GLFW_RELEASE) appOf(w)->onKey(key, mods);
+  });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { appOf(w)->onScroll(dy); });
+  glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+    if (count > 0) appOf(w)->onDrop(paths[count - 1]);
+  });
+}
+
+// The monitor's content scale beyond what the framebuffer ratio already gives (2 on a Retina Mac:
+// ImGui does that part), unless --ui-scale says.
+float panelScale(GLFWwindow* window, float requested) {
+  if (requested > 0) return requested;
+  float cx = 1, cy = 1;
+  glfwGetWindowContentScale(window, &cx, &cy);
+  int fbW = 1, fbH = 1, winW = 1, winH = 1;
+  glfwGetFramebufferSize(window, &fbW, &fbH);
+  glfwGetWindowSize(window, &winW, &winH);
+  float framebufferRatio = winW > 0 ? float(fbW) / float(winW) : 1.0f;
+  return std::clamp(cx / std::max(framebufferRatio, 1.0f), 1.0f, 3.0f);
+}
+
+void startImGui(GLFWwindow* window, float uiScale) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini in the working directory
+  ImGui::StyleColorsDark();
+  float scale = panelScale(window, uiScale);
+  ImFontConfig font;
+  font.SizePixels = 13.0f * scale;
+  io.Fonts->AddFontDefault(&font);
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void stopImGui() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+// The App on the window's context, from init to the last frame; the exit code.
+int runApp(GLFWwindow* window, const viewer::Options& options) {
+  viewer::App app(window, options);
+  installCallbacks(window, app);
+  startImGui(window, options.uiScale);
+  std::string error;
+  int code = app.init(error) ? app.run() : fail("fdphong cannot run in this context: " + error);
+  stopImGui();
+  return code;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,22 +133,7 @@ int main(int argc, char** argv) {
     return fail(std::string(none ? "no display: DISPLAY (and WAYLAND_DISPLAY) is not set" : "cannot open the display") +
                 " (" + glfwLastError + ").");
   }
-
-  // GL 4.0 core is what fdphong needs (tessellation shaders); ask for the newest first.
-  GLFWwindow* window = nullptr;
-  const int versions[][2] = {{4, 6}, {4, 5}, {4, 3}, {4, 1}, {4, 0}};
-  for (auto& v : versions) {
-    glfwDefaultWindowHints();
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v[0]);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v[1]);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
-    glfwWindowHint(GLFW_DEPTH_BITS, 24);
-    window = glfwCreateWindow(options.width, options.height, "fdphong-viewer", nullptr, nullptr);
-    if (window) break;
-  }
+  GLFWwindow* window = createWindow(options);
   if (!window) {
     std::string why = glfwLastError;
     glfwTerminate();
@@ -81,52 +141,7 @@ int main(int argc, char** argv) {
                 why + ").");
   }
   glfwMakeContextCurrent(window);
-
-  int code = 0;
-  {
-    viewer::App app(window, options);
-    glfwSetWindowUserPointer(window, &app);
-    // Installed before ImGui's backend, which chains to them.
-    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
-      if (action != GLFW_RELEASE) appOf(w)->onKey(key, mods);
-    });
-    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { appOf(w)->onScroll(dy); });
-    glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
-      if (count > 0) appOf(w)->onDrop(paths[count - 1]);
-    });
-
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // no imgui.ini in the working directory
-    ImGui::StyleColorsDark();
-    float scale = options.uiScale;
-    if (scale <= 0) {
-      float cx = 1, cy = 1;
-      glfwGetWindowContentScale(window, &cx, &cy);
-      int fbW = 1, fbH = 1, winW = 1, winH = 1;
-      glfwGetFramebufferSize(window, &fbW, &fbH);
-      glfwGetWindowSize(window, &winW, &winH);
-      float framebufferRatio = winW > 0 ? float(fbW) / float(winW) : 1.0f;  // 2 on a Retina Mac: ImGui does that part
-      scale = std::clamp(cx / std::max(framebufferRatio, 1.0f), 1.0f, 3.0f);
-    }
-    ImFontConfig font;
-    font.SizePixels = 13.0f * scale;
-    io.Fonts->AddFontDefault(&font);
-    ImGui::GetStyle().ScaleAllSizes(scale);
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-
-    std::string error;
-    if (!app.init(error)) {
-      code = fail("fdphong cannot run in this context: " + error);
-    } else {
-      code = app.run();
-    }
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-  }
+  int code = runApp(window, options);
   glfwDestroyWindow(window);
   glfwTerminate();
   return code;

@@ -15,12 +15,14 @@ const char* viewName(View view);  ///< "shaded", "split", "heatmap"
 
 struct Options {
   std::string model;                  ///< file or builtin:NAME; empty = io::defaultSceneName()
-  ShadingMode mode = ShadingMode::Subdivision;
-  int level = 8;
-  TessellationPattern pattern = TessellationPattern::Native;
-  bool adaptive = false;
+  /// --mode, --level (8 here, finer than Config's default), --pattern, --adaptive, --wireframe and
+  /// --shader-dir (empty: the shaders embedded in the library, no hot reload).
+  Config config = [] {
+    Config c;
+    c.level = 8;
+    return c;
+  }();
   View view = View::Shaded;
-  bool wireframe = false;
   int width = 1280, height = 800;     ///< window size in screen coordinates
   int lights = 3;
   float azimuth = 30, elevation = 20, distance = 0;  ///< fdphong-render's default camera
@@ -35,8 +37,6 @@ struct Options {
   bool screenshotUi = false;          ///< screenshots include the panel and overlays
   std::optional<std::pair<int, std::string>> modelAfter;  ///< at frame N, load FILE as if dropped
 
-  // Shaders: the source directory is searched before the embedded copies (hot reload).
-  std::string shaderDir;
   float uiScale = 0;                  ///< 0 = from the monitor's content scale
 };
 

@@ -5,6 +5,7 @@ runs the viewer against it, and checks the screenshots with pngcheck (fdphong::i
 usage: viewer_test.py CASE VIEWER PNGCHECK OUTDIR
 cases: modes views keys bad_model no_display no_gl4 usage
 """
+import contextlib
 import os
 import select
 import shutil
@@ -133,6 +134,26 @@ def wait_for(path, proc, seconds=40):
     return False
 
 
+@contextlib.contextmanager
+def interactive_viewer(x, *args, stderr=None):
+    """The viewer without --frames (it runs until Q), at SIZE with vsync and the panel off; killed
+    on the way out if it is still running."""
+    proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--no-vsync", "--no-panel", *args], env=x.env,
+                            stderr=stderr)
+    try:
+        yield proc
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def quit_with_q(x, proc):
+    subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
+    code = proc.wait(20)
+    check(code == 0, "Q quits with exit 0 (got %d)" % code)
+
+
 def focused_window(x):
     """The viewer's mapped window (--onlyvisible), given the keyboard focus before any key is sent:
     without a window manager a key goes to whatever has the focus."""
@@ -153,9 +174,7 @@ def case_keys():
         os.makedirs(shots, exist_ok=True)
         for f in os.listdir(shots):
             os.remove(os.path.join(shots, f))
-        proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "subdiv",
-                                 "--no-vsync", "--no-panel"], env=x.env)
-        try:
+        with interactive_viewer(x, "--screenshot-dir", shots, "--mode", "subdiv") as proc:
             window = focused_window(x)
 
             shots_taken = [0]
@@ -208,13 +227,7 @@ def case_keys():
                     break
             png("size", s9, 400, 260)
             png("nonblank", s9, 5000)
-            subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
-            code = proc.wait(20)
-            check(code == 0, "Q quits with exit 0 (got %d)" % code)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-                proc.wait()
+            quit_with_q(x, proc)
 
 
 def case_hot_reload():
@@ -235,9 +248,8 @@ def case_hot_reload():
     os.makedirs(shots)
     err_path = os.path.join(OUT, "reload-stderr.txt")
     with Xvfb() as x, open(err_path, "w") as err:
-        proc = subprocess.Popen([VIEWER, "--size", "%dx%d" % SIZE, "--screenshot-dir", shots, "--mode", "gouraud",
-                                 "--no-vsync", "--no-panel", "--shader-dir", shaders], env=x.env, stderr=err)
-        try:
+        with interactive_viewer(x, "--screenshot-dir", shots, "--mode", "gouraud", "--shader-dir", shaders,
+                                stderr=err) as proc:
             window = focused_window(x)
             taken = [0]
 
@@ -280,13 +292,7 @@ def case_hot_reload():
             restored = until(lambda p: same(p, before), "restoring colour.frag brings back the original image")
             png("same", restored, before, 0, 0)
             png("differ", green, before, 5000)
-            subprocess.run(["xdotool", "key", "q"], env=x.env, timeout=10)
-            code = proc.wait(20)
-            check(code == 0, "Q quits with exit 0 (got %d)" % code)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-                proc.wait()
+            quit_with_q(x, proc)
     print(open(err_path).read())
 
 

@@ -2,6 +2,7 @@
 // axis at a time around 1920x1080, 8 lights, shininess 64; writes bench.csv, bench.json and the
 // PNG of every run to --out; bench/report turns them into FLIP scores, plots and tables.
 // Exit codes: 0 ok, 1 run error, 2 usage.
+#include "command_line.hpp"
 #include "report_files.hpp"
 #include "runner.hpp"
 #include "sweep.hpp"
@@ -75,27 +76,29 @@ class ProgressBar {
   bool tty_;
 };
 
+constexpr const char* kTool = "fdphong-bench";
+
+// Run errors start on a line of their own: the progress bar may hold the current one.
 int fail(const std::string& message) {
-  std::fprintf(stderr, "\nfdphong-bench: %s\n", message.c_str());
-  return 1;
+  std::fputc('\n', stderr);
+  return tools::toolError(kTool, message);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"fdphong-bench: run time against error of per-pixel Phong, Gouraud, forward-difference subdivision\n"
-               "(uniform, adaptive, each paper scheme switched off), the conventional TES and the CPU recursive\n"
-               "subdivision of the paper. Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
+struct BenchOptions {
   std::string out = "out/bench", backendName, scenes, axes;
   PlanOptions plan;
   RunOptions run;
   bool list = false, noImages = false;
-  app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_flag("--quick", plan.quick, "a small sweep (one scene, 640x360, every family once): for ./scripts/test");
-  app.add_option("--backend", backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl; the CPU peer needs egl)");
-  app.add_option("--scenes", scenes, "only these scenes: sphere,spheres,engine,dense");
-  app.add_option("--axes", axes, "only these axes: scene,size,lights,shininess");
-  app.add_option("--engine", plan.enginePath, "the glTF of the 'engine' scene")->capture_default_str();
+};
+
+void addOptions(CLI::App& app, BenchOptions& o) {
+  RunOptions& run = o.run;
+  app.add_option("--out", o.out, "output directory")->capture_default_str();
+  app.add_flag("--quick", o.plan.quick, "a small sweep (one scene, 640x360, every family once): for ./scripts/test");
+  app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl; the CPU peer needs egl)");
+  app.add_option("--scenes", o.scenes, "only these scenes: sphere,spheres,engine,dense");
+  app.add_option("--axes", o.axes, "only these axes: scene,size,lights,shininess");
+  app.add_option("--engine", o.plan.enginePath, "the glTF of the 'engine' scene")->capture_default_str();
   app.add_option("--warmup", run.warmup, "untimed frames before timing")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--frames", run.frames, "timed frames per run at most (frame_ms is their median)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
@@ -107,80 +110,58 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-single-draw", run.maxSingleDraw, "skip 'batching off' where one draw would take more triangles")
       ->capture_default_str();
-  app.add_flag("--no-images", noImages, "do not write PNGs (bench/report then has no FLIP)");
-  app.add_flag("--list", list, "print the planned runs and exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
-  plan.scenes = splitList(scenes);
-  plan.axes = splitList(axes);
-  if (plan.quick && (app.count("--frames") == 0)) run.frames = 3;
-  if (plan.quick && (app.count("--max-run-seconds") == 0)) run.maxRunSeconds = 0.5;
-  run.images = !noImages;
-  run.outDir = out;
+  app.add_flag("--no-images", o.noImages, "do not write PNGs (bench/report then has no FLIP)");
+  app.add_flag("--list", o.list, "print the planned runs and exit");
+}
 
-  Result<HeadlessBackend> backend = backendName.empty() ? defaultBackend() : parseBackend(backendName);
-  if (!backend) {
-    std::fprintf(stderr, "fdphong-bench: %s\n", backend.error().c_str());
-    return 2;
-  }
-  run.backend = *backend;
+// After parsing: the lists split, --quick's shorter timing where not given explicitly.
+void finishOptions(const CLI::App& app, BenchOptions& o) {
+  o.plan.scenes = splitList(o.scenes);
+  o.plan.axes = splitList(o.axes);
+  if (o.plan.quick && (app.count("--frames") == 0)) o.run.frames = 3;
+  if (o.plan.quick && (app.count("--max-run-seconds") == 0)) o.run.maxRunSeconds = 0.5;
+  o.run.images = !o.noImages;
+  o.run.outDir = o.out;
+}
 
-  std::vector<SceneSpec> specs = planScenes(plan);
-  if (specs.empty()) {
-    std::fprintf(stderr, "fdphong-bench: --scenes %s matches no scene\n", scenes.c_str());
-    return 2;
-  }
-  std::vector<io::Scene> loaded;
-  std::vector<std::size_t> triangles;
+Status loadScenes(const std::vector<SceneSpec>& specs, std::vector<io::Scene>& loaded, std::vector<std::size_t>& triangles) {
   for (const SceneSpec& s : specs) {
     Result<io::Scene> scene = io::loadScene(s.source);
-    if (!scene) return fail(s.label + ": " + scene.error());
+    if (!scene) return Error{s.label + ": " + scene.error()};
     triangles.push_back(scene->triangleCount());
     loaded.push_back(std::move(scene).value());
   }
-  Plan p = makePlan(plan, triangles);
-  if (list) {
-    for (std::size_t v = 0; v < p.views.size(); ++v)
-      for (const Method& m : p.methods[v])
-        std::printf("%s\t%s\t%.3g\n", p.views[v].id(p.scenes).c_str(), m.label().c_str(), m.estimatedTriangles);
-    return 0;
-  }
+  return Status::success();
+}
 
-  Result<HeadlessContext> headless = HeadlessContext::create(*backend);
-  if (!headless) return fail(headless.error());
-  ContextOptions options;
-  options.log = [](LogLevel severity, std::string_view message) {
-    if (severity >= LogLevel::Warning) std::fprintf(stderr, "\nfdphong-bench: %.*s\n", int(message.size()), message.data());
-  };
-  Result<Context> context = Context::create(headless->getProcAddress(), options);
-  if (!context) return fail(context.error());
+void printPlan(const Plan& p) {
+  for (std::size_t v = 0; v < p.views.size(); ++v)
+    for (const Method& m : p.methods[v])
+      std::printf("%s\t%s\t%.3g\n", p.views[v].id(p.scenes).c_str(), m.label().c_str(), m.estimatedTriangles);
+}
 
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return fail(out + ": " + ec.message());
+RunMeta describeRun(const Context& context, const BenchOptions& o, HeadlessBackend backend, int argc, char** argv) {
   RunMeta meta;
-  meta.renderer = context->info().renderer;
-  meta.vendor = context->info().vendor;
-  meta.glVersion = context->info().version;
-  meta.backend = backendName.empty() ? fdphong::backendName(*backend) : backendName;
+  meta.renderer = context.info().renderer;
+  meta.vendor = context.info().vendor;
+  meta.glVersion = context.info().version;
+  meta.backend = o.backendName.empty() ? fdphong::backendName(backend) : o.backendName;
   meta.machine = describeMachine();
   for (int i = 0; i < argc; ++i) meta.command += (i ? " " : "") + std::string(argv[i]);
   meta.startedUtc = utcNow();
-  meta.quick = plan.quick;
-  meta.options = run;
+  meta.quick = o.plan.quick;
+  meta.options = o.run;
+  return meta;
+}
+
+// Runs the plan, rewriting bench.csv and bench.json after every view and at the end.
+int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Plan& p, const std::vector<io::Scene>& loaded) {
   std::fprintf(stderr, "fdphong-bench: %s (%s), %s, %d cores, commit %.12s%s -> %s\n", meta.renderer.c_str(),
                meta.backend.c_str(), meta.machine.cpuModel.c_str(), meta.machine.usableCores,
-               meta.machine.runCommit.c_str(), meta.machine.dirty ? " (dirty)" : "", out.c_str());
-
+               meta.machine.runCommit.c_str(), meta.machine.dirty ? " (dirty)" : "", o.out.c_str());
   auto start = std::chrono::steady_clock::now();
-  const std::string csv = (std::filesystem::path(out) / "bench.csv").string();
-  const std::string json = (std::filesystem::path(out) / "bench.json").string();
+  const std::string csv = (std::filesystem::path(o.out) / "bench.csv").string();
+  const std::string json = (std::filesystem::path(o.out) / "bench.json").string();
   ProgressBar bar;
   RunResults results;
   Status writeStatus = Status::success();
@@ -189,11 +170,49 @@ int main(int argc, char** argv) {
     if (Status s = writeCsv(csv, meta, r); !s) writeStatus = s;
     if (Status s = writeJson(json, meta, r); !s) writeStatus = s;
   };
-  Status s = runPlan(*context, p, loaded, run, [&](const Progress& pr) { bar.show(pr); }, save, results);
+  Status s = runPlan(context, p, loaded, o.run, [&](const Progress& pr) { bar.show(pr); }, save, results);
   save(results);
   if (!s) return fail(s.error());
   if (!writeStatus) return fail(writeStatus.error());
   std::fprintf(stderr, "fdphong-bench: %zu runs, %zu skipped, %s: %s, %s\n", results.rows.size(), results.skipped.size(),
                duration(meta.seconds).c_str(), csv.c_str(), json.c_str());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fdphong-bench: run time against error of per-pixel Phong, Gouraud, forward-difference subdivision\n"
+               "(uniform, adaptive, each paper scheme switched off), the conventional TES and the CPU recursive\n"
+               "subdivision of the paper. Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
+  BenchOptions o;
+  addOptions(app, o);
+  if (auto code = tools::parseCommandLine(app, argc, argv)) return *code;
+  finishOptions(app, o);
+  Result<HeadlessBackend> backend = o.backendName.empty() ? defaultBackend() : parseBackend(o.backendName);
+  if (!backend) return tools::toolError(kTool, backend.error(), 2);
+  o.run.backend = *backend;
+
+  std::vector<SceneSpec> specs = planScenes(o.plan);
+  if (specs.empty()) return tools::toolError(kTool, "--scenes " + o.scenes + " matches no scene", 2);
+  std::vector<io::Scene> loaded;
+  std::vector<std::size_t> triangles;
+  if (Status s = loadScenes(specs, loaded, triangles); !s) return fail(s.error());
+  Plan p = makePlan(o.plan, triangles);
+  if (o.list) {
+    printPlan(p);
+    return 0;
+  }
+
+  Result<HeadlessContext> headless = HeadlessContext::create(*backend);
+  if (!headless) return fail(headless.error());
+  ContextOptions options;
+  options.log = tools::warningsTo("\nfdphong-bench: ");
+  Result<Context> context = Context::create(headless->getProcAddress(), options);
+  if (!context) return fail(context.error());
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) return fail(o.out + ": " + ec.message());
+  RunMeta meta = describeRun(*context, o, *backend, argc, argv);
+  return sweep(*context, o, meta, p, loaded);
 }

@@ -1,5 +1,7 @@
 #include "report_files.hpp"
 
+#include "stats_json.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -44,24 +46,13 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["cpu_generate_ms"] = r.cpuGenerateMs;
   j["cpu_submit_ms"] = r.cpuSubmitMs;
   j["base_triangles"] = r.baseTriangles;
-  j["patches"] = s.patches;
-  j["patches_culled"] = s.patchesCulledBackFace + s.patchesCulledFrustum;
-  j["patches_culled_backface"] = s.patchesCulledBackFace;
-  j["patches_culled_frustum"] = s.patchesCulledFrustum;
-  j["patches_whole"] = s.patchesWhole;
-  j["patches_subdivided"] = s.patchesSubdivided;
+  tools::putPatchCounts(j, s);
   j["patch_counts_measured"] = int(s.patchCountsMeasured);
   j["triangles_generated"] = s.primitivesGenerated;
   j["evaluation_invocations"] = s.evaluationInvocations;
   j["draw_calls"] = s.drawCalls;
   j["peak_rss_mib"] = r.peakRssMiB;
-  j["psnr"] = r.error.psnr;
-  j["rmse"] = r.error.rmse;
-  j["max_error"] = r.error.maxError;
-  j["pixels_over_2"] = r.error.pixelsOver2;
-  j["pixels_over_8"] = r.error.pixelsOver8;
-  j["covered_pixels"] = r.error.coveredPixels;
-  j["crack_pixels"] = r.error.crackPixels;
+  tools::putComparison(j, r.error);
   j["image"] = r.image;
   j["reference"] = r.reference;
   j["renderer"] = meta.renderer;
@@ -84,6 +75,16 @@ std::string csvField(const nlohmann::ordered_json& v) {
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
+}
+
+nlohmann::ordered_json machineJson(const MachineInfo& m) {
+  return {{"cpu", m.cpuModel}, {"logical_cores", m.logicalCores}, {"usable_cores", m.usableCores}, {"kernel", m.kernel}};
+}
+
+nlohmann::ordered_json optionsJson(const RunOptions& o) {
+  return {{"warmup", o.warmup}, {"frames", o.frames}, {"max_run_seconds", o.maxRunSeconds},
+          {"max_gpu_triangles", o.maxGpuTriangles}, {"max_cpu_triangles", o.maxCpuTriangles},
+          {"max_single_draw", o.maxSingleDraw}, {"images", o.images}};
 }
 
 Status writeFile(const std::string& path, const std::string& text) {
@@ -129,10 +130,7 @@ Status writeJson(const std::string& path, const RunMeta& meta, const RunResults&
   j["vendor"] = meta.vendor;
   j["gl_version"] = meta.glVersion;
   j["backend"] = meta.backend;
-  j["machine"] = {{"cpu", meta.machine.cpuModel},
-                  {"logical_cores", meta.machine.logicalCores},
-                  {"usable_cores", meta.machine.usableCores},
-                  {"kernel", meta.machine.kernel}};
+  j["machine"] = machineJson(meta.machine);
   j["commit"] = meta.machine.runCommit.empty() ? meta.machine.buildCommit : meta.machine.runCommit;
   j["build_commit"] = meta.machine.buildCommit;
   j["source_dirty"] = meta.machine.dirty;
@@ -140,13 +138,7 @@ Status writeJson(const std::string& path, const RunMeta& meta, const RunResults&
   j["started_utc"] = meta.startedUtc;
   j["seconds"] = meta.seconds;
   j["quick"] = meta.quick;
-  j["options"] = {{"warmup", meta.options.warmup},
-                  {"frames", meta.options.frames},
-                  {"max_run_seconds", meta.options.maxRunSeconds},
-                  {"max_gpu_triangles", meta.options.maxGpuTriangles},
-                  {"max_cpu_triangles", meta.options.maxCpuTriangles},
-                  {"max_single_draw", meta.options.maxSingleDraw},
-                  {"images", meta.options.images}};
+  j["options"] = optionsJson(meta.options);
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (const Row& r : results.rows) runs.push_back(record(meta, r));
   j["runs"] = runs;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace fdphong::bench {
 namespace {
@@ -78,152 +79,238 @@ const Row* findRow(const std::vector<Row>& rows, const std::string& view, const 
   return nullptr;
 }
 
+std::string estimate(double triangles) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g", triangles);
+  return text;
+}
+
+// The columns of a row that say what ran (the measured ones are filled after the run).
+Row describeRun(const Plan& plan, const View& view, const std::string& viewId, const Method& method) {
+  Row row;
+  row.view = viewId;
+  row.axis = view.axis;
+  row.scene = plan.scenes[std::size_t(view.scene)].label;
+  row.width = view.width;
+  row.height = view.height;
+  row.lights = view.lights;
+  row.shininess = view.shininess;
+  row.method = method.label();
+  row.family = method.family;
+  row.peer = method.peer == Peer::CpuRecursive ? "cpu" : "fdphong";
+  row.mode = method.peer == Peer::CpuRecursive ? "cpu-recursive" : modeName(method.config.mode);
+  row.pattern = method.pattern();
+  row.ablation = method.ablation;
+  row.level = method.level();
+  row.errorTarget = method.config.adaptive ? method.config.errorTarget : 0;
+  const Config& c = method.config;
+  bool library = method.peer == Peer::Library;
+  bool subdivision = c.mode == ShadingMode::Subdivision && library && !c.conventional;
+  row.dualSpace = subdivision && c.dualSpace;
+  row.cull = c.cullBackFaces;
+  row.clip = subdivision && c.clip;
+  row.hTest = subdivision && c.hTest;
+  row.recovery = subdivision && c.recovery;
+  row.batching = c.mode == ShadingMode::Subdivision && library && c.batchTriangleBudget == 0;
+  return row;
+}
+
+void recordTiming(const Timing& t, Row& row) {
+  row.frames = int(t.wall.size());
+  row.frameMs = median(t.wall);
+  row.frameMsMin = *std::min_element(t.wall.begin(), t.wall.end());
+  row.frameMsMax = *std::max_element(t.wall.begin(), t.wall.end());
+  row.warmupMs = t.warmupMs;
+  row.gpuMs = median(t.gpu);
+  row.cpuGenerateMs = median(t.generate);
+  row.cpuSubmitMs = median(t.submit);
+  row.stats = t.stats;
+}
+
+// One sweep: the renderer, the CPU peer and the scenes on the GPU serve every view.
+class Sweep {
+ public:
+  Sweep(const Context& context, const Plan& plan, const std::vector<io::Scene>& scenes, const RunOptions& o,
+        RunResults& results)
+      : context_(context), plan_(plan), scenes_(scenes), o_(o), results_(results) {}
+
+  Status prepare();
+  /// Every method of view `vi`, each after `beforeRun(viewId, method)`.
+  template <class BeforeRun>
+  Status runView(std::size_t vi, BeforeRun beforeRun);
+
+ private:
+  // What the methods of one view share.
+  struct ViewRun {
+    const View* view = nullptr;
+    std::string id, imageDir;
+    const io::Scene* scene = nullptr;
+    const tools::GpuScene* gpu = nullptr;
+    std::optional<OffscreenTarget> target;
+    Camera camera;
+    std::vector<Light> lights;
+    Image reference;  // per-pixel Phong, the view's first method
+    std::string referencePath;
+  };
+
+  Status setUpView(std::size_t vi, ViewRun& v);
+  std::string skipReason(const ViewRun& v, const Method& method) const;
+  Status runMethod(ViewRun& v, const Method& method);
+  Status time(ViewRun& v, const Method& method, Timing& t);
+  Status compareAndSave(ViewRun& v, const Image& image, Row& row);
+
+  const Context& context_;
+  const Plan& plan_;
+  const std::vector<io::Scene>& scenes_;
+  const RunOptions& o_;
+  RunResults& results_;
+  std::optional<Renderer> renderer_;
+  std::unique_ptr<CpuRecursivePeer> cpuPeer_;
+  std::string cpuPeerError_;  // why there is no CPU peer
+  std::map<int, tools::GpuScene> uploaded_;
+};
+
+Status Sweep::prepare() {
+  Result<Renderer> renderer = Renderer::create(context_, Config{});
+  if (!renderer) return Error{renderer.error()};
+  renderer_.emplace(std::move(renderer).value());
+  if (o_.backend != HeadlessBackend::Egl) {
+    cpuPeerError_ = "the CPU recursive peer draws through libepoxy, which needs EGL (use --backend egl)";
+    return Status::success();
+  }
+  for (int level : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32})
+    if (std::string e = checkAgainstReference(level); !e.empty()) return Error{"CPU recursive peer: " + e};
+  Result<std::unique_ptr<CpuRecursivePeer>> peer = CpuRecursivePeer::create();
+  if (peer) cpuPeer_ = std::move(peer).value();
+  else cpuPeerError_ = peer.error();
+  return Status::success();
+}
+
+Status Sweep::setUpView(std::size_t vi, ViewRun& v) {
+  v.view = &plan_.views[vi];
+  const View& view = *v.view;
+  v.id = view.id(plan_.scenes);
+  v.scene = &scenes_[std::size_t(view.scene)];
+  auto found = uploaded_.find(view.scene);
+  if (found == uploaded_.end()) {
+    Result<tools::GpuScene> gpu = tools::upload(context_, *v.scene);
+    if (!gpu) return Error{v.id + ": " + gpu.error()};
+    found = uploaded_.emplace(view.scene, std::move(gpu).value()).first;
+  }
+  v.gpu = &found->second;
+  Result<OffscreenTarget> target = OffscreenTarget::create(context_, view.width, view.height);
+  if (!target) return Error{v.id + ": " + target.error()};
+  v.target.emplace(std::move(target).value());
+  v.camera = tools::orbitCamera(*v.scene, kAzimuth, kElevation, 0, view.width, view.height);
+  v.lights = tools::defaultLights(*v.scene, view.lights);
+  renderer_->setCamera(v.camera);
+  if (Status s = renderer_->setLights(v.lights); !s) return Error{v.id + ": " + s.error()};
+  v.imageDir = "images/" + v.id;
+  if (o_.images) std::filesystem::create_directories(std::filesystem::path(o_.outDir) / v.imageDir);
+  return Status::success();
+}
+
+// Caps: runs that would take minutes on llvmpipe are listed as skipped, with the reason ("" = run).
+std::string Sweep::skipReason(const ViewRun& v, const Method& method) const {
+  if (method.peer == Peer::CpuRecursive) {
+    if (!cpuPeer_) return cpuPeerError_;
+    if (method.estimatedTriangles > o_.maxCpuTriangles)
+      return "estimated " + estimate(method.estimatedTriangles) + " CPU triangles > --max-cpu-triangles";
+  } else if (method.estimatedTriangles > o_.maxGpuTriangles) {
+    return "estimated " + estimate(method.estimatedTriangles) + " generated triangles > --max-gpu-triangles";
+  }
+  if (method.singleDrawOf.empty()) return {};
+  const Row* on = findRow(results_.rows, v.id, method.singleDrawOf);
+  if (!on) return "its batched companion \"" + method.singleDrawOf + "\" did not run";
+  double largest = double(on->stats.primitivesGenerated);  // all objects: a bound on one mesh's draw
+  if (largest > o_.maxSingleDraw) return "one draw of " + estimate(largest) + " triangles > --max-single-draw";
+  return {};
+}
+
+Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
+  const Config& c = method.config;
+  const float shininess = v.view->shininess;
+  if (method.peer == Peer::Library) {
+    if (Status s = renderer_->setConfig(c); !s) return s;
+    return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes&) {
+      return tools::drawScene(*renderer_, *v.gpu, stats, shininess);
+    }, t);
+  }
+  return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes& cpu) {
+    return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats, cpu);
+  }, t);
+}
+
+Status Sweep::compareAndSave(ViewRun& v, const Image& image, Row& row) {
+  if (v.reference.empty()) {  // the first method of a view is per-pixel Phong
+    v.reference = image;
+    v.referencePath = o_.images ? v.imageDir + "/" + slug(row.method) + ".png" : "";
+  }
+  row.error = compareImages(v.reference, image);
+  row.reference = v.referencePath;
+  if (!o_.images) return Status::success();
+  row.image = v.imageDir + "/" + slug(row.method) + ".png";
+  // RGBA: alpha marks coverage, so bench/report scores FLIP over covered pixels as PSNR is.
+  return writePng((std::filesystem::path(o_.outDir) / row.image).string(), image, true);
+}
+
+Status Sweep::runMethod(ViewRun& v, const Method& method) {
+  if (std::string why = skipReason(v, method); !why.empty()) {
+    results_.skipped.push_back({v.id, method.label(), why});
+    return Status::success();
+  }
+  Row row = describeRun(plan_, *v.view, v.id, method);
+  row.baseTriangles = v.gpu->triangles;
+  row.warmup = o_.warmup;
+  resetPeakMemory();
+  Timing t;
+  if (Status s = time(v, method, t); !s) return Error{v.id + " " + row.method + ": " + s.error()};
+  Image image = v.target->read();
+  row.peakRssMiB = peakMemoryMiB();
+  recordTiming(t, row);
+  if (Status s = compareAndSave(v, image, row); !s) return s;
+  results_.rows.push_back(row);
+  return Status::success();
+}
+
+template <class BeforeRun>
+Status Sweep::runView(std::size_t vi, BeforeRun beforeRun) {
+  ViewRun v;
+  if (Status s = setUpView(vi, v); !s) return s;
+  for (const Method& method : plan_.methods[vi]) {
+    beforeRun(v.id, method);
+    if (Status s = runMethod(v, method); !s) return s;
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 Status runPlan(const Context& context, const Plan& plan, const std::vector<io::Scene>& scenes, const RunOptions& o,
                const std::function<void(const Progress&)>& onProgress,
                const std::function<void(const RunResults&)>& onView, RunResults& results) {
   Clock::time_point begin = Clock::now();
-  std::map<int, tools::GpuScene> uploaded;
-  Result<Renderer> renderer = Renderer::create(context, Config{});
-  if (!renderer) return Error{renderer.error()};
-  std::unique_ptr<CpuRecursivePeer> cpuPeer;
-  std::string cpuPeerError;
-  if (o.backend != HeadlessBackend::Egl) {
-    cpuPeerError = "the CPU recursive peer draws through libepoxy, which needs EGL (use --backend egl)";
-  } else {
-    for (int level : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32})
-      if (std::string e = checkAgainstReference(level); !e.empty()) return Error{"CPU recursive peer: " + e};
-    Result<std::unique_ptr<CpuRecursivePeer>> peer = CpuRecursivePeer::create();
-    if (peer) cpuPeer = std::move(peer).value();
-    else cpuPeerError = peer.error();
-  }
-
+  Sweep sweep(context, plan, scenes, o, results);
+  if (Status s = sweep.prepare(); !s) return s;
   Progress progress;
   for (const auto& m : plan.methods) progress.total += int(m.size());
+  auto report = [&] {
+    progress.elapsedSeconds = msBetween(begin, Clock::now()) / 1000;
+    if (onProgress) onProgress(progress);
+  };
   for (std::size_t vi = 0; vi < plan.views.size(); ++vi) {
-    const View& view = plan.views[vi];
-    const io::Scene& scene = scenes[std::size_t(view.scene)];
-    const std::string viewId = view.id(plan.scenes);
-    auto found = uploaded.find(view.scene);
-    if (found == uploaded.end()) {
-      Result<tools::GpuScene> gpu = tools::upload(context, scene);
-      if (!gpu) return Error{viewId + ": " + gpu.error()};
-      found = uploaded.emplace(view.scene, std::move(gpu).value()).first;
-    }
-    const tools::GpuScene& gpu = found->second;
-    Result<OffscreenTarget> target = OffscreenTarget::create(context, view.width, view.height);
-    if (!target) return Error{viewId + ": " + target.error()};
-    Camera camera = tools::orbitCamera(scene, kAzimuth, kElevation, 0, view.width, view.height);
-    std::vector<Light> lights = tools::defaultLights(scene, view.lights);
-    renderer->setCamera(camera);
-    if (Status s = renderer->setLights(lights); !s) return Error{viewId + ": " + s.error()};
-    std::string imageDir = "images/" + viewId;
-    if (o.images) std::filesystem::create_directories(std::filesystem::path(o.outDir) / imageDir);
-
-    Image reference;
-    std::string referencePath;
-    for (const Method& method : plan.methods[vi]) {
+    Status s = sweep.runView(vi, [&](const std::string& viewId, const Method& method) {
       progress.view = viewId;
       progress.method = method.label();
-      progress.elapsedSeconds = msBetween(begin, Clock::now()) / 1000;
-      if (onProgress) onProgress(progress);
+      report();
       ++progress.done;
-
-      // Caps: runs that would take minutes on llvmpipe are listed as skipped, with the reason.
-      auto skip = [&](const std::string& why) { results.skipped.push_back({viewId, method.label(), why}); };
-      char estimate[64];
-      std::snprintf(estimate, sizeof estimate, "%.3g", method.estimatedTriangles);
-      if (method.peer == Peer::CpuRecursive) {
-        if (!cpuPeer) { skip(cpuPeerError); continue; }
-        if (method.estimatedTriangles > o.maxCpuTriangles) { skip(std::string("estimated ") + estimate + " CPU triangles > --max-cpu-triangles"); continue; }
-      } else if (method.estimatedTriangles > o.maxGpuTriangles) {
-        skip(std::string("estimated ") + estimate + " generated triangles > --max-gpu-triangles");
-        continue;
-      }
-      if (!method.singleDrawOf.empty()) {
-        const Row* on = findRow(results.rows, viewId, method.singleDrawOf);
-        if (!on) { skip("its batched companion \"" + method.singleDrawOf + "\" did not run"); continue; }
-        double largest = double(on->stats.primitivesGenerated);  // all objects: a bound on one mesh's draw
-        if (largest > o.maxSingleDraw) {
-          char n[64];
-          std::snprintf(n, sizeof n, "%.3g", largest);
-          skip(std::string("one draw of ") + n + " triangles > --max-single-draw");
-          continue;
-        }
-      }
-
-      Row row;
-      row.view = viewId;
-      row.axis = view.axis;
-      row.scene = plan.scenes[std::size_t(view.scene)].label;
-      row.width = view.width;
-      row.height = view.height;
-      row.lights = view.lights;
-      row.shininess = view.shininess;
-      row.method = method.label();
-      row.family = method.family;
-      row.peer = method.peer == Peer::CpuRecursive ? "cpu" : "fdphong";
-      row.mode = method.peer == Peer::CpuRecursive ? "cpu-recursive" : modeName(method.config.mode);
-      row.pattern = method.pattern();
-      row.ablation = method.ablation;
-      row.level = method.level();
-      row.errorTarget = method.config.adaptive ? method.config.errorTarget : 0;
-      const Config& c = method.config;
-      bool subdivision = c.mode == ShadingMode::Subdivision && method.peer == Peer::Library && !c.conventional;
-      row.dualSpace = subdivision && c.dualSpace;
-      row.cull = c.cullBackFaces;
-      row.clip = subdivision && c.clip;
-      row.hTest = subdivision && c.hTest;
-      row.recovery = subdivision && c.recovery;
-      row.batching = c.mode == ShadingMode::Subdivision && method.peer == Peer::Library && c.batchTriangleBudget == 0;
-      row.baseTriangles = gpu.triangles;
-      row.warmup = o.warmup;
-
-      resetPeakMemory();
-      Timing t;
-      Status ran = Status::success();
-      if (method.peer == Peer::Library) {
-        if (Status s = renderer->setConfig(c); !s) return Error{viewId + " " + row.method + ": " + s.error()};
-        ran = timeFrames(context, *target, o, [&](Stats& stats, CpuFrameTimes&) {
-          return tools::drawScene(*renderer, gpu, stats, view.shininess);
-        }, t);
-      } else {
-        ran = timeFrames(context, *target, o, [&](Stats& stats, CpuFrameTimes& cpu) {
-          return cpuPeer->draw(scene, camera, lights, view.shininess, c.level, stats, cpu);
-        }, t);
-      }
-      if (!ran) return Error{viewId + " " + row.method + ": " + ran.error()};
-      Image image = target->read();
-      row.peakRssMiB = peakMemoryMiB();
-      row.frames = int(t.wall.size());
-      row.frameMs = median(t.wall);
-      row.frameMsMin = *std::min_element(t.wall.begin(), t.wall.end());
-      row.frameMsMax = *std::max_element(t.wall.begin(), t.wall.end());
-      row.warmupMs = t.warmupMs;
-      row.gpuMs = median(t.gpu);
-      row.cpuGenerateMs = median(t.generate);
-      row.cpuSubmitMs = median(t.submit);
-      row.stats = t.stats;
-      if (reference.empty()) {  // the first method of a view is per-pixel Phong
-        reference = image;
-        referencePath = o.images ? imageDir + "/" + slug(row.method) + ".png" : "";
-      }
-      row.error = compareImages(reference, image);
-      row.reference = referencePath;
-      if (o.images) {
-        row.image = imageDir + "/" + slug(row.method) + ".png";
-        // RGBA: alpha marks coverage, so bench/report scores FLIP over covered pixels as PSNR is.
-        if (Status s = writePng((std::filesystem::path(o.outDir) / row.image).string(), image, true); !s) return s;
-      }
-      results.rows.push_back(row);
-    }
+    });
+    if (!s) return s;
     if (onView) onView(results);
   }
   progress.view.clear();
   progress.method = "done";
-  progress.elapsedSeconds = msBetween(begin, Clock::now()) / 1000;
-  if (onProgress) onProgress(progress);
+  report();
   return Status::success();
 }
 

@@ -126,69 +126,91 @@ std::vector<SceneSpec> planScenes(const PlanOptions& options) {
   return out;
 }
 
+namespace {
+
+std::vector<Method> phongAndGouraud() {
+  return {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+}
+
+// A small sweep for ./scripts/test: every family once, small frame.
+void addQuickViews(Plan& plan, std::size_t patches) {
+  View base{"base", 0, 640, 360, 8, 64};
+  std::vector<Method> m = phongAndGouraud();
+  for (int l : {1, 2, 4, 8}) m.push_back(uniform(l, TessellationPattern::Native, patches));
+  m.push_back(uniform(4, TessellationPattern::Lattice, patches));
+  for (float t : {1.0f, 4.0f}) m.push_back(adaptive(t));
+  m.push_back(conventional(4, patches));
+  for (Method& a : ablations(uniform(4, TessellationPattern::Native, patches))) m.push_back(a);
+  for (int l : {2, 4}) m.push_back(cpuRecursive(l, patches));
+  plan.views.push_back(base);
+  plan.methods.push_back(m);
+  View oneLight{"lights", 0, 640, 360, 1, 64};
+  plan.views.push_back(oneLight);
+  std::vector<Method> few = phongAndGouraud();
+  few.push_back(uniform(4, TessellationPattern::Native, patches));
+  few.push_back(adaptive(2));
+  plan.methods.push_back(few);
+}
+
+// The base view of a scene: every family.
+std::vector<Method> sceneMethods(std::size_t patches) {
+  std::vector<Method> m = phongAndGouraud();
+  for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches));
+  for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Lattice, patches));
+  for (float t : kErrorTargets) m.push_back(adaptive(t));
+  for (int l : kLevels) m.push_back(conventional(l, patches));
+  // Ablation around uniform level 8 (or the largest level whose single draw stays under the
+  // cap on the dense scenes) and around adaptive at the default target.
+  int ablationLevel = 8;
+  while (ablationLevel > 1 && double(patches) * nativeTriangles(ablationLevel) > kMaxSingleDraw) ablationLevel /= 2;
+  for (Method& a : ablations(uniform(ablationLevel, TessellationPattern::Native, patches))) m.push_back(a);
+  for (Method& a : ablations(adaptive(2))) m.push_back(a);
+  for (int l : kLevels) m.push_back(cpuRecursive(l, patches));
+  return m;
+}
+
+// One axis at a time around the base, on `scene`.
+std::vector<View> axisViews(const PlanOptions& options, int scene) {
+  std::vector<View> views;
+  if (wanted(options.axes, "size"))
+    for (auto [w, h] : {std::pair{1280, 720}, std::pair{3840, 2160}}) views.push_back({"size", scene, w, h, 8, 64});
+  if (wanted(options.axes, "lights"))
+    for (int n : {1, 4, 16}) views.push_back({"lights", scene, 1920, 1080, n, 64});
+  if (wanted(options.axes, "shininess"))
+    for (float sh : {16.0f, 256.0f}) views.push_back({"shininess", scene, 1920, 1080, 8, sh});
+  return views;
+}
+
+std::vector<Method> axisMethods(std::size_t patches) {
+  std::vector<Method> m = phongAndGouraud();
+  for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches));
+  for (float t : kErrorTargets) m.push_back(adaptive(t));
+  for (int l : {2, 4, 8, 16}) m.push_back(conventional(l, patches));
+  for (int l : {2, 4, 8}) m.push_back(cpuRecursive(l, patches));
+  return m;
+}
+
+}  // namespace
+
 Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTriangles) {
   Plan plan;
   plan.scenes = planScenes(options);
   auto patches = [&](int scene) { return baseTriangles[std::size_t(scene)]; };
-
   if (options.quick) {
-    // A small sweep for ./scripts/test: every family once, small frame.
-    View base{"base", 0, 640, 360, 8, 64};
-    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
-    for (int l : {1, 2, 4, 8}) m.push_back(uniform(l, TessellationPattern::Native, patches(0)));
-    m.push_back(uniform(4, TessellationPattern::Lattice, patches(0)));
-    for (float t : {1.0f, 4.0f}) m.push_back(adaptive(t));
-    m.push_back(conventional(4, patches(0)));
-    for (Method& a : ablations(uniform(4, TessellationPattern::Native, patches(0)))) m.push_back(a);
-    for (int l : {2, 4}) m.push_back(cpuRecursive(l, patches(0)));
-    plan.views.push_back(base);
-    plan.methods.push_back(m);
-    View oneLight{"lights", 0, 640, 360, 1, 64};
-    plan.views.push_back(oneLight);
-    plan.methods.push_back({libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
-                            uniform(4, TessellationPattern::Native, patches(0)), adaptive(2)});
+    addQuickViews(plan, patches(0));
     return plan;
   }
-
-  // Base view of every scene: every family.
   for (int s = 0; s < int(plan.scenes.size()); ++s) {
     if (!wanted(options.axes, "scene")) break;
-    View v{"scene", s, 1920, 1080, 8, 64};
-    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
-    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches(s)));
-    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Lattice, patches(s)));
-    for (float t : kErrorTargets) m.push_back(adaptive(t));
-    for (int l : kLevels) m.push_back(conventional(l, patches(s)));
-    // Ablation around uniform level 8 (or the largest level whose single draw stays under the
-    // cap on the dense scenes) and around adaptive at the default target.
-    int ablationLevel = 8;
-    while (ablationLevel > 1 && double(patches(s)) * nativeTriangles(ablationLevel) > kMaxSingleDraw) ablationLevel /= 2;
-    for (Method& a : ablations(uniform(ablationLevel, TessellationPattern::Native, patches(s)))) m.push_back(a);
-    for (Method& a : ablations(adaptive(2))) m.push_back(a);
-    for (int l : kLevels) m.push_back(cpuRecursive(l, patches(s)));
-    plan.views.push_back(v);
-    plan.methods.push_back(m);
+    plan.views.push_back({"scene", s, 1920, 1080, 8, 64});
+    plan.methods.push_back(sceneMethods(patches(s)));
   }
-
-  // One axis at a time around the base, on the multi-object scene.
-  int axisScene = 0;
+  int axisScene = 0;  // the multi-object scene
   for (int s = 0; s < int(plan.scenes.size()); ++s)
     if (plan.scenes[std::size_t(s)].label == "spheres") axisScene = s;
-  std::vector<View> axisViews;
-  if (wanted(options.axes, "size"))
-    for (auto [w, h] : {std::pair{1280, 720}, std::pair{3840, 2160}}) axisViews.push_back({"size", axisScene, w, h, 8, 64});
-  if (wanted(options.axes, "lights"))
-    for (int n : {1, 4, 16}) axisViews.push_back({"lights", axisScene, 1920, 1080, n, 64});
-  if (wanted(options.axes, "shininess"))
-    for (float sh : {16.0f, 256.0f}) axisViews.push_back({"shininess", axisScene, 1920, 1080, 8, sh});
-  for (const View& v : axisViews) {
-    std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
-    for (int l : kLevels) m.push_back(uniform(l, TessellationPattern::Native, patches(v.scene)));
-    for (float t : kErrorTargets) m.push_back(adaptive(t));
-    for (int l : {2, 4, 8, 16}) m.push_back(conventional(l, patches(v.scene)));
-    for (int l : {2, 4, 8}) m.push_back(cpuRecursive(l, patches(v.scene)));
+  for (const View& v : axisViews(options, axisScene)) {
     plan.views.push_back(v);
-    plan.methods.push_back(m);
+    plan.methods.push_back(axisMethods(patches(v.scene)));
   }
   return plan;
 }

@@ -1,7 +1,9 @@
 // fdphong-render: the headless main job. Renders a model or builtin scene in one mode to PNG,
 // optionally compares it with per-pixel Phong of the same frame, and writes statistics as JSON.
 // Exit codes: 0 ok, 1 render or input error, 2 usage.
+#include "command_line.hpp"
 #include "scene_view.hpp"
+#include "stats_json.hpp"
 
 #include <fdphong/headless.hpp>
 #include <fdphong/image_io.hpp>
@@ -12,33 +14,211 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 using namespace fdphong;
 
 namespace {
 
-template <class T>
-bool parseList(const std::string& text, char separator, std::vector<T>& out) {
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, separator)) {
-    std::stringstream value(item);
-    T v;
-    if (!(value >> v) || !value.eof()) return false;
-    out.push_back(v);
+constexpr const char* kTool = "fdphong-render";
+
+// The command line. The Config fields that a flag sets as they are are bound to it directly.
+struct Options {
+  Config config;
+  std::string model = io::defaultSceneName();
+  std::string mode = "subdiv", pattern = "native", size = "800x600", backendName, background = "0.1,0.1,0.12";
+  std::string camera, out, stats, compareTo;
+  int lights = 3, frames = 5;
+  float shininess = 0;
+  bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, noHTest = false, blinn = false;
+  // Parsed from the strings above by checkOptions.
+  int width = 0, height = 0;
+  Vec3 backgroundColour;
+  std::vector<float> orbit = {30, 20, 0};  // azimuth, elevation (degrees), distance (0 frames the scene)
+};
+
+std::string builtinNames() {
+  std::string s;
+  for (auto& n : io::builtinSceneNames()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+void addOptions(CLI::App& app, Options& o) {
+  Config& c = o.config;
+  app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + builtinNames() + ")")
+      ->capture_default_str();
+  app.add_option("--mode", o.mode, "phong | gouraud | subdiv")->capture_default_str();
+  app.add_option("--level", c.level, "uniform subdivision level, 1..64")->capture_default_str();
+  app.add_option("--pattern", o.pattern, "native (GL triangle domain) | lattice (the paper's pattern)")->capture_default_str();
+  app.add_option("--size", o.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
+  app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))->capture_default_str();
+  app.add_option("--shininess", o.shininess, "override every material's shininess (1..1024)");
+  app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl)");
+  app.add_option("--background", o.background, "R,G,B in 0..1")->capture_default_str();
+  app.add_option("--camera", o.camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; distance 0 frames the scene)");
+  app.add_option("--out", o.out, "write the image to FILE.png");
+  app.add_option("--stats", o.stats, "write statistics to FILE.json");
+  app.add_option("--compare-to", o.compareTo, "phong: also render per-pixel Phong and add error metrics");
+  app.add_option("--frames", o.frames, "timed frames after one warm-up frame (frame_ms is their median)")->capture_default_str();
+  app.add_option("--batch-budget", c.batchTriangleBudget, "generated triangles per draw call (0 = automatic)")->capture_default_str();
+  app.add_flag("--no-cull", o.noCull, "no back-face culling (pre-culling per patch in subdiv mode)");
+  app.add_flag("--no-clip", o.noClip, "no pre-clipping of patches outside the frustum");
+  app.add_flag("--adaptive", c.adaptive, "per-edge levels from screen size and specular need instead of --level");
+  app.add_option("--error-target", c.errorTarget, "adaptive: tolerated RMS colour error over covered pixels, in 1/255 units")
+      ->capture_default_str();
+  app.add_option("--pixels-per-edge", c.pixelsPerEdge, "adaptive: shortest generated edge worth making, in pixels")
+      ->capture_default_str();
+  app.add_option("--max-level", c.maxLevel, "adaptive: cap on any edge's level (1..64)")->capture_default_str();
+  app.add_flag("--no-htest", o.noHTest, "subdivide patches that cannot hold a highlight too (no H-test)");
+  app.add_flag("--no-recovery", o.noRecovery, "naive forward differences on shared edges (shows the paper's Fig. 3 anomaly)");
+  app.add_flag("--no-dual-space", o.noDualSpace, "project every generated vertex instead of the corners only");
+  app.add_flag("--conventional", c.conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
+  app.add_flag("--blinn", o.blinn, "Blinn-Phong instead of Phong reflection");
+  app.add_flag("--srgb", c.srgbOutput, "sRGB-encode the output (default: linear)");
+}
+
+// The flags that only make sense together, or not at all together.
+Status checkCombinations(const CLI::App& app, const Options& o) {
+  if (app.count("--level") && o.config.adaptive) return Error{"--level and --adaptive exclude each other"};
+  if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !o.config.adaptive)
+    return Error{"--error-target, --pixels-per-edge and --max-level need --adaptive"};
+  if (!o.compareTo.empty() && o.compareTo != "phong") return Error{"--compare-to " + o.compareTo + ": only phong is supported"};
+  return Status::success();
+}
+
+// --size, --background and --camera into numbers.
+Status parseGeometry(Options& o) {
+  if (!tools::parseSize(o.size, 1, 16384, o.width, o.height))
+    return Error{"--size " + o.size + ": expected WIDTHxHEIGHT, each 1..16384"};
+  std::vector<float> bg;
+  if (!tools::parseList(o.background, ',', bg) || bg.size() != 3) return Error{"--background " + o.background + ": expected R,G,B"};
+  for (float c : bg)
+    if (!(c >= 0.0f && c <= 1.0f)) return Error{"--background " + o.background + ": each of R,G,B must be in 0..1"};
+  o.backgroundColour = {bg[0], bg[1], bg[2]};
+  if (!o.camera.empty()) {
+    o.orbit.clear();
+    if (!tools::parseList(o.camera, ',', o.orbit) || o.orbit.size() != 3)
+      return Error{"--camera " + o.camera + ": expected AZIMUTH,ELEVATION,DISTANCE"};
   }
-  return true;
+  return Status::success();
 }
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "fdphong-render: %s\n", message.c_str());
-  return 1;
+// Everything a usage error can be, after CLI11 has parsed: the first problem, named by its flag.
+Status checkOptions(const CLI::App& app, Options& o) {
+  Config& c = o.config;
+  if (Status s = tools::parseShadingFlags(o.mode, o.pattern, c); !s) return s;
+  c.cullBackFaces = !o.noCull;
+  c.clip = !o.noClip;
+  c.recovery = !o.noRecovery;
+  c.dualSpace = !o.noDualSpace;
+  c.hTest = !o.noHTest;
+  c.reflection = o.blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
+  if (Status s = tools::validateConfigFlags(c); !s) return s;
+  if (Status s = tools::checkLightCount(o.lights); !s) return s;
+  if (app.count("--shininess") && !(o.shininess >= 1 && o.shininess <= 1024))
+    return Error{"--shininess " + std::to_string(o.shininess) + " is out of range (1..1024)"};
+  if (o.frames < 1 || o.frames > 1000) return Error{"--frames " + std::to_string(o.frames) + " is out of range (1..1000)"};
+  if (Status s = checkCombinations(app, o); !s) return s;
+  return parseGeometry(o);
 }
 
-int usage(const std::string& message) {
-  std::fprintf(stderr, "fdphong-render: %s\nRun with --help for usage.\n", message.c_str());
-  return 2;
+nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBackend backend,
+                           const tools::GpuScene& gpu, const tools::FrameTiming& timing) {
+  const Config& config = o.config;
+  const bool subdivision = config.mode == ShadingMode::Subdivision;
+  nlohmann::json j;
+  j["renderer"] = context.info().renderer;
+  j["gl_version"] = context.info().version;
+  j["backend"] = fdphong::backendName(backend);
+  j["model"] = o.model;
+  j["mode"] = modeName(config.mode);
+  j["level"] = !subdivision ? 0 : config.adaptive ? -1 : config.level;  // -1: adaptive
+  j["pattern"] = subdivision ? patternName(config.pattern) : "none";
+  j["conventional"] = config.conventional;
+  j["recovery"] = config.recovery;
+  j["dual_space"] = config.dualSpace;
+  j["cull"] = config.cullBackFaces;
+  j["clip"] = config.clip;
+  j["htest"] = config.hTest;
+  j["adaptive"] = config.adaptive;
+  if (config.adaptive) j["error_target"] = config.errorTarget;
+  j["width"] = o.width;
+  j["height"] = o.height;
+  j["lights"] = o.lights;
+  j["triangles"] = gpu.triangles;
+  const Stats& st = timing.stats;
+  tools::putPatchCounts(j, st);
+  j["patch_counts_measured"] = st.patchCountsMeasured;
+  j["primitives_generated"] = st.primitivesGenerated;
+  j["evaluation_invocations"] = st.evaluationInvocations;
+  j["draw_calls"] = st.drawCalls;
+  j["frame_ms"] = timing.medianMs;
+  j["gpu_ms"] = timing.gpuMs;
+  j["frames"] = o.frames;
+  return j;
+}
+
+// --compare-to phong: the same frame in per-pixel Phong, and the error metrics of `image` against it.
+Status compareWithPhong(Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target, const Options& o,
+                        const Image& image, nlohmann::json& j) {
+  Config reference = o.config;
+  reference.mode = ShadingMode::Phong;
+  if (Status s = renderer.setConfig(reference); !s) return s;
+  target.clear(o.backgroundColour, 0.0f);
+  Stats ignored;
+  if (Status s = tools::drawScene(renderer, gpu, ignored, o.shininess); !s) return s;
+  j["compare_to"] = "phong";
+  tools::putComparison(j, compareImages(target.read(), image));
+  return Status::success();
+}
+
+Status writeOutputs(const Options& o, const Image& image, const nlohmann::json& j) {
+  if (!o.out.empty())
+    if (Status s = writePng(o.out, image); !s) return s;
+  if (o.stats.empty()) {
+    std::printf("%s\n", j.dump(2).c_str());
+    return Status::success();
+  }
+  std::ofstream file(o.stats);
+  if (!(file << j.dump(2) << "\n")) return Error{o.stats + ": cannot write statistics"};
+  return Status::success();
+}
+
+// Uploads, renders the timed frames, compares, writes: the run once a context exists.
+Status renderScene(const Context& context, HeadlessBackend backend, const io::Scene& scene, const Options& o) {
+  Result<tools::GpuScene> gpu = tools::upload(context, scene);
+  if (!gpu) return Error{o.model + ": " + gpu.error()};
+  Result<OffscreenTarget> target = OffscreenTarget::create(context, o.width, o.height);
+  if (!target) return Error{target.error()};
+  Result<Renderer> renderer = Renderer::create(context, o.config);
+  if (!renderer) return Error{renderer.error()};
+  const std::vector<float>& v = o.orbit;
+  renderer->setCamera(tools::orbitCamera(scene, v[0], v[1], v[2], o.width, o.height));
+  if (Status s = renderer->setLights(tools::defaultLights(scene, o.lights)); !s) return s;
+  Result<tools::FrameTiming> timing =
+      tools::timeFrames(context, *renderer, *gpu, *target, o.backgroundColour, 1, o.frames, o.shininess);
+  if (!timing) return Error{timing.error()};
+  Image image = target->read();
+  nlohmann::json j = describeRun(context, o, backend, *gpu, *timing);
+  if (o.compareTo == "phong")
+    if (Status s = compareWithPhong(*renderer, *gpu, *target, o, image, j); !s) return s;
+  return writeOutputs(o, image, j);
+}
+
+int run(const Options& o) {
+  Result<HeadlessBackend> backend = o.backendName.empty() ? defaultBackend() : parseBackend(o.backendName);
+  if (!backend) return tools::usageError(kTool, backend.error());
+  Result<io::Scene> scene = io::loadScene(o.model);
+  if (!scene) return tools::toolError(kTool, scene.error());
+  if (scene->objects.empty()) return tools::toolError(kTool, o.model + ": the scene has no triangles to draw");
+  for (auto& w : scene->warnings) tools::printMessage(kTool, "warning: " + w);
+  Result<HeadlessContext> headless = HeadlessContext::create(*backend);
+  if (!headless) return tools::toolError(kTool, headless.error());
+  ContextOptions options;
+  options.log = tools::warningsTo(std::string(kTool) + ": ");
+  Result<Context> context = Context::create(headless->getProcAddress(), options);
+  if (!context) return tools::toolError(kTool, context.error());
+  if (Status s = renderScene(*context, *backend, *scene, o); !s) return tools::toolError(kTool, s.error());
+  return 0;
 }
 
 }  // namespace
@@ -46,199 +226,9 @@ int usage(const std::string& message) {
 int main(int argc, char** argv) {
   CLI::App app{"fdphong-render: render a scene headless with per-pixel Phong, Gouraud or the paper's\n"
                "forward-difference subdivision, and measure it against per-pixel Phong."};
-  std::string model = io::defaultSceneName();
-  std::string mode = "subdiv", pattern = "native", size = "800x600", backendName, background = "0.1,0.1,0.12";
-  std::string camera, out, stats, compareTo;
-  int level = 4, lights = 3, frames = 5, batchBudget = 0;
-  float shininess = 0;
-  bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, conventional = false;
-  bool blinn = false, srgb = false, noHTest = false, adaptive = false;
-  float errorTarget = 2.0f, pixelsPerEdge = 1.0f;
-  int maxLevel = 64;
-  app.add_option("model", model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + [] {
-    std::string s;
-    for (auto& n : io::builtinSceneNames()) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  }() + ")")->capture_default_str();
-  app.add_option("--mode", mode, "phong | gouraud | subdiv")->capture_default_str();
-  app.add_option("--level", level, "uniform subdivision level, 1..64")->capture_default_str();
-  app.add_option("--pattern", pattern, "native (GL triangle domain) | lattice (the paper's pattern)")->capture_default_str();
-  app.add_option("--size", size, "WIDTHxHEIGHT in pixels")->capture_default_str();
-  app.add_option("--lights", lights, "number of point lights, 0..16")->capture_default_str();
-  app.add_option("--shininess", shininess, "override every material's shininess (1..1024)");
-  app.add_option("--backend", backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl)");
-  app.add_option("--background", background, "R,G,B in 0..1")->capture_default_str();
-  app.add_option("--camera", camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; distance 0 frames the scene)");
-  app.add_option("--out", out, "write the image to FILE.png");
-  app.add_option("--stats", stats, "write statistics to FILE.json");
-  app.add_option("--compare-to", compareTo, "phong: also render per-pixel Phong and add error metrics");
-  app.add_option("--frames", frames, "timed frames after one warm-up frame (frame_ms is their median)")->capture_default_str();
-  app.add_option("--batch-budget", batchBudget, "generated triangles per draw call (0 = automatic)")->capture_default_str();
-  app.add_flag("--no-cull", noCull, "no back-face culling (pre-culling per patch in subdiv mode)");
-  app.add_flag("--no-clip", noClip, "no pre-clipping of patches outside the frustum");
-  app.add_flag("--adaptive", adaptive, "per-edge levels from screen size and specular need instead of --level");
-  app.add_option("--error-target", errorTarget, "adaptive: tolerated RMS colour error over covered pixels, in 1/255 units")
-      ->capture_default_str();
-  app.add_option("--pixels-per-edge", pixelsPerEdge, "adaptive: shortest generated edge worth making, in pixels")
-      ->capture_default_str();
-  app.add_option("--max-level", maxLevel, "adaptive: cap on any edge's level (1..64)")->capture_default_str();
-  app.add_flag("--no-htest", noHTest, "subdivide patches that cannot hold a highlight too (no H-test)");
-  app.add_flag("--no-recovery", noRecovery, "naive forward differences on shared edges (shows the paper's Fig. 3 anomaly)");
-  app.add_flag("--no-dual-space", noDualSpace, "project every generated vertex instead of the corners only");
-  app.add_flag("--conventional", conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
-  app.add_flag("--blinn", blinn, "Blinn-Phong instead of Phong reflection");
-  app.add_flag("--srgb", srgb, "sRGB-encode the output (default: linear)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
-
-  Config config;
-  Result<ShadingMode> parsedMode = parseMode(mode);
-  if (!parsedMode) return usage("--" + parsedMode.error());
-  config.mode = *parsedMode;
-  Result<TessellationPattern> parsedPattern = parsePattern(pattern);
-  if (!parsedPattern) return usage("--" + parsedPattern.error());
-  if (level < 1 || level > 64) return usage("--level " + std::to_string(level) + " is out of range (1..64)");
-  if (lights < 0 || lights > kMaxLights) return usage("--lights " + std::to_string(lights) + " is out of range (0..16)");
-  if (app.count("--shininess") && !(shininess >= 1 && shininess <= 1024))
-    return usage("--shininess " + std::to_string(shininess) + " is out of range (1..1024)");
-  if (frames < 1 || frames > 1000) return usage("--frames " + std::to_string(frames) + " is out of range (1..1000)");
-  if (batchBudget < 0) return usage("--batch-budget must be >= 0");
-  if (app.count("--level") && adaptive) return usage("--level and --adaptive exclude each other");
-  if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !adaptive)
-    return usage("--error-target, --pixels-per-edge and --max-level need --adaptive");
-  if (!(errorTarget > 0 && errorTarget <= 255)) return usage("--error-target " + std::to_string(errorTarget) + " is out of range (0..255]");
-  if (!(pixelsPerEdge >= 0.5f && pixelsPerEdge <= 4096)) return usage("--pixels-per-edge is out of range (0.5..4096)");
-  if (maxLevel < 1 || maxLevel > 64) return usage("--max-level " + std::to_string(maxLevel) + " is out of range (1..64)");
-  if (adaptive && *parsedPattern == TessellationPattern::Lattice) return usage("--adaptive needs --pattern native (the lattice takes one level for all edges)");
-  if (!compareTo.empty() && compareTo != "phong") return usage("--compare-to " + compareTo + ": only phong is supported");
-  std::vector<int> wh;
-  std::string sizeText = size;
-  for (char& c : sizeText) c = c == 'x' ? ',' : c;
-  if (!parseList(sizeText, ',', wh) || wh.size() != 2 || wh[0] < 1 || wh[1] < 1 || wh[0] > 16384 || wh[1] > 16384)
-    return usage("--size " + size + ": expected WIDTHxHEIGHT, each 1..16384");
-  std::vector<float> bg;
-  if (!parseList(background, ',', bg) || bg.size() != 3) return usage("--background " + background + ": expected R,G,B");
-  for (float c : bg)
-    if (!(c >= 0.0f && c <= 1.0f)) return usage("--background " + background + ": each of R,G,B must be in 0..1");
-  std::vector<float> cam = {30, 20, 0};
-  if (!camera.empty()) {
-    cam.clear();
-    if (!parseList(camera, ',', cam) || cam.size() != 3)
-      return usage("--camera " + camera + ": expected AZIMUTH,ELEVATION,DISTANCE");
-  }
-  for (float v : cam)
-    if (!std::isfinite(v)) return usage("--camera " + camera + ": values must be finite");
-  config.level = level;
-  config.pattern = *parsedPattern;
-  config.cullBackFaces = !noCull;
-  config.clip = !noClip;
-  config.recovery = !noRecovery;
-  config.dualSpace = !noDualSpace;
-  config.conventional = conventional;
-  config.reflection = blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
-  config.srgbOutput = srgb;
-  config.batchTriangleBudget = batchBudget;
-  config.hTest = !noHTest;
-  config.adaptive = adaptive;
-  config.errorTarget = errorTarget;
-  config.pixelsPerEdge = pixelsPerEdge;
-  config.maxLevel = maxLevel;
-
-  Result<HeadlessBackend> backend = backendName.empty() ? defaultBackend() : parseBackend(backendName);
-  if (!backend) return usage(backend.error());
-  Result<io::Scene> scene = io::loadScene(model);
-  if (!scene) return fail(scene.error());
-  if (scene->objects.empty()) return fail(model + ": the scene has no triangles to draw");
-  for (auto& w : scene->warnings) std::fprintf(stderr, "fdphong-render: warning: %s\n", w.c_str());
-
-  Result<HeadlessContext> headless = HeadlessContext::create(*backend);
-  if (!headless) return fail(headless.error());
-  ContextOptions options;
-  options.log = [](LogLevel severity, std::string_view message) {
-    if (severity >= LogLevel::Warning) std::fprintf(stderr, "fdphong-render: %.*s\n", int(message.size()), message.data());
-  };
-  Result<Context> context = Context::create(headless->getProcAddress(), options);
-  if (!context) return fail(context.error());
-  Result<tools::GpuScene> gpu = tools::upload(*context, *scene);
-  if (!gpu) return fail(model + ": " + gpu.error());
-  Result<OffscreenTarget> target = OffscreenTarget::create(*context, wh[0], wh[1]);
-  if (!target) return fail(target.error());
-  Result<Renderer> renderer = Renderer::create(*context, config);
-  if (!renderer) return fail(renderer.error());
-  renderer->setCamera(tools::orbitCamera(*scene, cam[0], cam[1], cam[2], wh[0], wh[1]));
-  if (Status s = renderer->setLights(tools::defaultLights(*scene, lights)); !s) return fail(s.error());
-  Vec3 backgroundColour{bg[0], bg[1], bg[2]};
-
-  Result<tools::FrameTiming> timing = tools::timeFrames(*context, *renderer, *gpu, *target, backgroundColour, 1, frames, shininess);
-  if (!timing) return fail(timing.error());
-  Image image = target->read();
-
-  nlohmann::json j;
-  j["renderer"] = context->info().renderer;
-  j["gl_version"] = context->info().version;
-  j["backend"] = fdphong::backendName(*backend);
-  j["model"] = model;
-  j["mode"] = modeName(config.mode);
-  j["level"] = config.mode != ShadingMode::Subdivision ? 0 : adaptive ? -1 : level;  // -1: adaptive
-  j["pattern"] = config.mode == ShadingMode::Subdivision ? patternName(config.pattern) : "none";
-  j["conventional"] = conventional;
-  j["recovery"] = config.recovery;
-  j["dual_space"] = config.dualSpace;
-  j["cull"] = config.cullBackFaces;
-  j["clip"] = config.clip;
-  j["htest"] = config.hTest;
-  j["adaptive"] = config.adaptive;
-  if (adaptive) j["error_target"] = errorTarget;
-  j["width"] = wh[0];
-  j["height"] = wh[1];
-  j["lights"] = lights;
-  j["triangles"] = gpu->triangles;
-  const Stats& st = timing->stats;
-  j["patches"] = st.patches;
-  j["patches_culled"] = st.patchesCulledBackFace + st.patchesCulledFrustum;
-  j["patches_culled_backface"] = st.patchesCulledBackFace;
-  j["patches_culled_frustum"] = st.patchesCulledFrustum;
-  j["patches_whole"] = st.patchesWhole;
-  j["patches_subdivided"] = st.patchesSubdivided;
-  j["patch_counts_measured"] = st.patchCountsMeasured;
-  j["primitives_generated"] = st.primitivesGenerated;
-  j["evaluation_invocations"] = st.evaluationInvocations;
-  j["draw_calls"] = st.drawCalls;
-  j["frame_ms"] = timing->medianMs;
-  j["gpu_ms"] = timing->gpuMs;
-  j["frames"] = frames;
-
-  if (compareTo == "phong") {
-    Config reference = config;
-    reference.mode = ShadingMode::Phong;
-    if (Status s = renderer->setConfig(reference); !s) return fail(s.error());
-    target->clear(backgroundColour, 0.0f);
-    Stats ignored;
-    if (Status s = tools::drawScene(*renderer, *gpu, ignored, shininess); !s) return fail(s.error());
-    Image phong = target->read();
-    ImageComparison c = compareImages(phong, image);
-    j["compare_to"] = "phong";
-    j["psnr"] = c.psnr;
-    j["rmse"] = c.rmse;
-    j["max_error"] = c.maxError;
-    j["pixels_over_2"] = c.pixelsOver2;
-    j["pixels_over_8"] = c.pixelsOver8;
-    j["covered_pixels"] = c.coveredPixels;
-    j["crack_pixels"] = c.crackPixels;
-  }
-  if (!out.empty())
-    if (Status s = writePng(out, image); !s) return fail(s.error());
-  if (!stats.empty()) {
-    std::ofstream file(stats);
-    if (!(file << j.dump(2) << "\n")) return fail(stats + ": cannot write statistics");
-  } else {
-    std::printf("%s\n", j.dump(2).c_str());
-  }
-  return 0;
+  Options options;
+  addOptions(app, options);
+  if (auto code = tools::parseCommandLine(app, argc, argv)) return *code;
+  if (Status s = checkOptions(app, options); !s) return tools::usageError(kTool, s.error());
+  return run(options);
 }

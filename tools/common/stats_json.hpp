@@ -1,0 +1,36 @@
+// What fdphong-render's JSON and fdphong-bench's CSV and JSON write under the same keys (bench/report
+// and the tests read them by these names): the patch counts of a Stats and the error metrics of an
+// image against per-pixel Phong.
+#pragma once
+
+#include <fdphong/metrics.hpp>
+#include <fdphong/renderer.hpp>
+
+namespace fdphong::tools {
+
+/// Sets patches, patches_culled (back face + frustum), patches_culled_backface,
+/// patches_culled_frustum, patches_whole and patches_subdivided, in that order (the CSV's columns).
+template <class Json>
+void putPatchCounts(Json& j, const Stats& s) {
+  j["patches"] = s.patches;
+  j["patches_culled"] = s.patchesCulledBackFace + s.patchesCulledFrustum;
+  j["patches_culled_backface"] = s.patchesCulledBackFace;
+  j["patches_culled_frustum"] = s.patchesCulledFrustum;
+  j["patches_whole"] = s.patchesWhole;
+  j["patches_subdivided"] = s.patchesSubdivided;
+}
+
+/// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in
+/// that order.
+template <class Json>
+void putComparison(Json& j, const ImageComparison& c) {
+  j["psnr"] = c.psnr;
+  j["rmse"] = c.rmse;
+  j["max_error"] = c.maxError;
+  j["pixels_over_2"] = c.pixelsOver2;
+  j["pixels_over_8"] = c.pixelsOver8;
+  j["covered_pixels"] = c.coveredPixels;
+  j["crack_pixels"] = c.crackPixels;
+}
+
+}  // namespace fdphong::tools
