@@ -8,13 +8,17 @@ set(FDPHONG_SHADER_FILES
   include/forward_difference.glsl
   include/patch_filter.glsl
   include/levels.glsl
+  include/emit_vertex.glsl
   phong.vert
   phong.frag
   gouraud.vert
   colour.frag
   subdivision.vert
   subdivision.tesc
-  subdivision.tese)
+  subdivision.tese
+  conventional.vert
+  conventional.tesc
+  conventional.tese)
 set(FDPHONG_SHADER_FILES ${FDPHONG_SHADER_FILES} PARENT_SCOPE)
 set(_shader_paths "")
 foreach(f IN LISTS FDPHONG_SHADER_FILES)
@@ -36,8 +40,14 @@ add_library(fdphong
   gl/shader_program.cpp
   gl/state_guard.cpp
   gl/offscreen.cpp
+  shading/batching.cpp
+  shading/capture.cpp
+  shading/config.cpp
+  shading/frame_block.cpp
   shading/mesh.cpp
+  shading/program_cache.cpp
   shading/renderer.cpp
+  shading/statistics_queries.cpp
   ${_embedded})
 add_library(fdphong::fdphong ALIAS fdphong)
 set_target_properties(fdphong PROPERTIES EXPORT_NAME fdphong)

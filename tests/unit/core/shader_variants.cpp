@@ -2,6 +2,7 @@
 // expanded #includes) into a directory, so glslangValidator can check each stage offline, with no
 // GL context. Usage: fdphong_shader_variants OUTDIR
 #include "gl/program.hpp"
+#include "shading/shader_interface.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -41,12 +42,17 @@ int main(int argc, char** argv) {
                                                     {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
                                                     {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
                                                     {GL_FRAGMENT_SHADER, "colour.frag"}};
+  const std::vector<gl::StageSource> conventional = {{GL_VERTEX_SHADER, "conventional.vert"},
+                                                     {GL_TESS_CONTROL_SHADER, "conventional.tesc"},
+                                                     {GL_TESS_EVALUATION_SHADER, "conventional.tese"},
+                                                     {GL_FRAGMENT_SHADER, "colour.frag"}};
   std::vector<Variant> variants = {
       {"phong", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {}, 400},
       {"gouraud", {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}}, {}, 400},
       {"phong-marked", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {"FDPHONG_MARK_NONFINITE"}, 400},
-      {"conventional", subdivision, {"FDPHONG_CONVENTIONAL"}, 400},
-      {"conventional-capture", subdivision, {"FDPHONG_CONVENTIONAL", "FDPHONG_CAPTURE"}, 400},
+      {"conventional", conventional, {}, 400},
+      {"conventional-capture", conventional, {"FDPHONG_CAPTURE"}, 400},
+      {"conventional-test-build", conventional, {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"}, 400},
   };
   // Every combination of the subdivision switches (the control and evaluation stages are the
   // ones the switches change; the vertex and fragment stages are validated with the first 64).
@@ -80,7 +86,8 @@ int main(int argc, char** argv) {
     gl::ProgramDescription description;
     description.name = v.name;
     description.stages = v.stages;
-    description.defines = v.defines;
+    description.defines = shading::interfaceDefines();  // as the renderer's program assembly emits them
+    description.defines.insert(description.defines.end(), v.defines.begin(), v.defines.end());
     description.glslVersion = v.version;
     for (const gl::StageSource& stage : v.stages) {
       auto assembled = gl::assembleStage(sources, description, stage);
