@@ -37,9 +37,11 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FdphongWarnings)
+include(FdphongLibrary)
 
 find_package(PkgConfig REQUIRED)
 
+add_subdirectory(src/types)
 add_subdirectory(src/image)
 add_subdirectory(src/reference)
 add_subdirectory(src)
@@ -58,7 +60,8 @@ if(FDPHONG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Install + package config so an outside project can find_package(fdphong CONFIG).
+# Install + package config so an outside project can find_package(fdphong CONFIG); each library
+# also installs a pkg-config file (lib/pkgconfig/fdphong*.pc, cmake/FdphongLibrary.cmake).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/fdphong DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT fdphongTargets NAMESPACE fdphong:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fdphong)

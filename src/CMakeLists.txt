@@ -28,8 +28,10 @@ add_custom_command(OUTPUT ${_embedded}
   COMMENT "Embedding shaders/ into fdphong"
   VERBATIM)
 
-add_library(fdphong
-  math.cpp
+fdphong_add_library(fdphong EXPORT_NAME fdphong
+  DESCRIPTION "fdphong: Phong shading approximated by forward-difference subdivision in GL tessellation shaders"
+  LINK_PUBLIC fdphong_types fdphong_image
+  SOURCES
   gl/functions.cpp
   gl/context.cpp
   gl/program.cpp
@@ -38,12 +40,4 @@ add_library(fdphong
   shading/mesh.cpp
   shading/renderer.cpp
   ${_embedded})
-add_library(fdphong::fdphong ALIAS fdphong)
-set_target_properties(fdphong PROPERTIES EXPORT_NAME fdphong)
-target_include_directories(fdphong
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fdphong PUBLIC fdphong_image)
-fdphong_warnings(fdphong)
-install(TARGETS fdphong EXPORT fdphongTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+target_include_directories(fdphong PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -75,6 +75,8 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
 std::string encodeObj(const MeshData& mesh, const std::string& mtlFile = {}, const std::string& materialName = "material");
 /// MTL text with one material (Ka, Kd, Ks, Ns).
 std::string encodeMtl(const std::string& materialName, const Material& material);
+/// A `data:` URI holding `bytes` in base64 (RFC 4648), the way a .gltf embeds a buffer or an image.
+std::string dataUri(const std::vector<unsigned char>& bytes, const std::string& mediaType = "application/octet-stream");
 
 // Generators (object space, unit size), used by the builtin scenes and the tests.
 MeshData makeUvSphere(int segments, int rings, float radius = 1.0f);

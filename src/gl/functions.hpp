@@ -12,13 +12,13 @@
 
 namespace fdphong::gl {
 
-// X(TYPE, name): entry points GL 4.0 core guarantees; a missing one fails Context::create.
+// X(TYPE, name): entry points GL 4.0 core guarantees; a missing one fails Context::create, so the
+// list holds only what fdphong calls (an entry nobody calls would refuse a driver for nothing).
 #define FDPHONG_GL_REQUIRED(X)                                                   \
   X(PFNGLGETSTRINGPROC, GetString)                                               \
   X(PFNGLGETSTRINGIPROC, GetStringi)                                             \
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                                           \
   X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)                                       \
-  X(PFNGLGETFLOATVPROC, GetFloatv)                                               \
   X(PFNGLGETBOOLEANVPROC, GetBooleanv)                                           \
   X(PFNGLGETERRORPROC, GetError)                                                 \
   X(PFNGLENABLEPROC, Enable)                                                     \
@@ -30,14 +30,10 @@ namespace fdphong::gl {
   X(PFNGLCLEARPROC, Clear)                                                       \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                               \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                               \
-  X(PFNGLCOLORMASKPROC, ColorMask)                                               \
   X(PFNGLPOLYGONMODEPROC, PolygonMode)                                           \
-  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                       \
-  X(PFNGLBLENDFUNCPROC, BlendFunc)                                               \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                             \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                           \
   X(PFNGLFINISHPROC, Finish)                                                     \
-  X(PFNGLFLUSHPROC, Flush)                                                       \
   X(PFNGLCREATESHADERPROC, CreateShader)                                         \
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                                         \
   X(PFNGLCOMPILESHADERPROC, CompileShader)                                       \
@@ -53,15 +49,10 @@ namespace fdphong::gl {
   X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                       \
   X(PFNGLUSEPROGRAMPROC, UseProgram)                                             \
   X(PFNGLBINDATTRIBLOCATIONPROC, BindAttribLocation)                             \
-  X(PFNGLBINDFRAGDATALOCATIONPROC, BindFragDataLocation)                         \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                             \
   X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)                         \
   X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                           \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                               \
-  X(PFNGLUNIFORM1FPROC, Uniform1f)                                               \
-  X(PFNGLUNIFORM2FPROC, Uniform2f)                                               \
-  X(PFNGLUNIFORM4FPROC, Uniform4f)                                               \
-  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                                 \
   X(PFNGLTRANSFORMFEEDBACKVARYINGSPROC, TransformFeedbackVaryings)               \
   X(PFNGLBEGINTRANSFORMFEEDBACKPROC, BeginTransformFeedback)                     \
   X(PFNGLENDTRANSFORMFEEDBACKPROC, EndTransformFeedback)                         \
@@ -69,7 +60,6 @@ namespace fdphong::gl {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                       \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                             \
   X(PFNGLBUFFERDATAPROC, BufferData)                                             \
-  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                       \
   X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)                                 \
   X(PFNGLGETBUFFERPARAMETERIVPROC, GetBufferParameteriv)                         \
   X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                     \
@@ -79,10 +69,7 @@ namespace fdphong::gl {
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                   \
   X(PFNGLISVERTEXARRAYPROC, IsVertexArray)                                       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                   \
-  X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray)                 \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                           \
-  X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f)                                     \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                             \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                         \
   X(PFNGLPATCHPARAMETERIPROC, PatchParameteri)                                   \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                   \
@@ -95,7 +82,6 @@ namespace fdphong::gl {
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                           \
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                                 \
   X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)                           \
-  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                                   \
   X(PFNGLGENTEXTURESPROC, GenTextures)                                           \
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                     \
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                           \
@@ -107,13 +93,11 @@ namespace fdphong::gl {
   X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                       \
   X(PFNGLBEGINQUERYPROC, BeginQuery)                                             \
   X(PFNGLENDQUERYPROC, EndQuery)                                                 \
-  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)                           \
-  X(PFNGLQUERYCOUNTERPROC, QueryCounter)
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
 
 // Entry points of later versions or extensions; null when absent, checked before use.
 #define FDPHONG_GL_OPTIONAL(X)                                                   \
   X(PFNGLDEBUGMESSAGECALLBACKPROC, DebugMessageCallback)                         \
-  X(PFNGLDEBUGMESSAGECONTROLPROC, DebugMessageControl)                           \
   X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)
 
 struct Functions {

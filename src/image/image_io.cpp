@@ -22,13 +22,14 @@
 #endif
 
 namespace fdphong {
+namespace {
 
-Result<Image> readPng(const std::string& path) {
-  int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+// stb's RGBA8 pixels as an Image (stb's copy freed), or stb's reason after `failure` when the
+// decode failed.
+Result<Image> takeStbPixels(unsigned char* data, int w, int h, const std::string& failure) {
   if (!data) {
     const char* why = stbi_failure_reason();
-    return Error{path + ": cannot read image: " + (why ? why : "unknown error")};
+    return Error{failure + (why ? why : "unknown error")};
   }
   Image image(w, h);
   std::memcpy(image.pixels.data(), data, image.pixels.size());
@@ -36,26 +37,27 @@ Result<Image> readPng(const std::string& path) {
   return image;
 }
 
+}  // namespace
+
+Result<Image> readPng(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  return takeStbPixels(data, w, h, path + ": cannot read image: ");
+}
+
 Result<Image> decodeImage(const unsigned char* bytes, std::size_t size, const std::string& name) {
-  if (!bytes || size == 0) return Error{name + ": cannot decode image: no data"};
-  if (size > std::size_t(0x7fffffff)) return Error{name + ": cannot decode image: more than 2 GiB of data"};
+  const std::string failure = name + ": cannot decode image: ";
+  if (!bytes || size == 0) return Error{failure + "no data"};
+  if (size > std::size_t(0x7fffffff)) return Error{failure + "more than 2 GiB of data"};
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels)) {
     const char* why = stbi_failure_reason();
-    return Error{name + ": cannot decode image: " + (why ? why : "unknown format")};
+    return Error{failure + (why ? why : "unknown format")};
   }
   if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
-    return Error{name + ": cannot decode image: size " + std::to_string(w) + "x" + std::to_string(h) +
-                 " is outside 1..16384"};
+    return Error{failure + "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1..16384"};
   unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
-  if (!data) {
-    const char* why = stbi_failure_reason();
-    return Error{name + ": cannot decode image: " + (why ? why : "unknown error")};
-  }
-  Image image(w, h);
-  std::memcpy(image.pixels.data(), data, image.pixels.size());
-  stbi_image_free(data);
-  return image;
+  return takeStbPixels(data, w, h, failure);
 }
 
 Status writePng(const std::string& path, const Image& image, bool keepAlpha) {

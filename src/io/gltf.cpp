@@ -426,27 +426,14 @@ Result<Scene> loadBytes(const unsigned char* bytes, std::size_t size, const std:
 }  // namespace
 
 Result<Scene> loadGltf(const std::string& path) {
-  try {
-    std::vector<unsigned char> bytes;
-    std::string why;
-    if (!detail::readWholeFile(path, bytes, kMaxGltfBytes, why)) return Error{why};
-    std::string base = std::filesystem::path(path).parent_path().string();
-    return loadBytes(bytes.data(), bytes.size(), path, base, true);
-  } catch (const std::bad_alloc&) {
-    return Error{path + ": out of memory while loading"};
-  } catch (const std::exception& e) {
-    return Error{path + ": " + e.what()};
-  }
+  return detail::loadModelFile(path, kMaxGltfBytes, [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
+    return loadBytes(bytes.data(), bytes.size(), path, folder, true);
+  });
 }
 
 Result<Scene> loadGltfFromMemory(const void* bytes, std::size_t size, const std::string& name) {
-  try {
-    return loadBytes(static_cast<const unsigned char*>(bytes), size, name, "", false);
-  } catch (const std::bad_alloc&) {
-    return Error{name + ": out of memory while loading"};
-  } catch (const std::exception& e) {
-    return Error{name + ": " + e.what()};
-  }
+  return detail::catchLoadErrors(
+      name, [&] { return loadBytes(static_cast<const unsigned char*>(bytes), size, name, "", false); });
 }
 
 }  // namespace fdphong::io

@@ -1,9 +1,13 @@
 // src/io/load_util.hpp: helpers the glTF and OBJ loaders share (private to src/io).
 #pragma once
 
+#include <fdphong/io.hpp>
 #include <fdphong/mesh.hpp>
 
 #include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -23,5 +27,30 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& indi
 /// normalises them and replaces zero-length ones with the computed normal. Returns a warning
 /// text when normals were replaced, else empty. Never leaves a NaN.
 std::string finishNormals(MeshData& mesh, bool hadNormals);
+
+/// Runs `load` (a loader's whole work); an exception it lets out (out of memory, a parser's
+/// throw) becomes an Error naming `name`, so no loader throws into the host.
+template <class Load>
+Result<Scene> catchLoadErrors(const std::string& name, Load&& load) {
+  try {
+    return load();
+  } catch (const std::bad_alloc&) {
+    return Error{name + ": out of memory while loading"};
+  } catch (const std::exception& e) {
+    return Error{name + ": " + e.what()};
+  }
+}
+
+/// Reads the model file `path` (at most maxBytes) and calls load(bytes, folder), folder being
+/// the path's parent ("" for a bare file name), all inside catchLoadErrors.
+template <class Load>
+Result<Scene> loadModelFile(const std::string& path, std::uint64_t maxBytes, Load&& load) {
+  return catchLoadErrors(path, [&]() -> Result<Scene> {
+    std::vector<unsigned char> bytes;
+    std::string why;
+    if (!readWholeFile(path, bytes, maxBytes, why)) return Error{why};
+    return load(bytes, std::filesystem::path(path).parent_path().string());
+  });
+}
 
 }  // namespace fdphong::io::detail

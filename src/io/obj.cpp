@@ -9,15 +9,7 @@
 #include "load_util.hpp"
 #include "obj_numbers.hpp"
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#endif
 #include <tiny_obj_loader.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <algorithm>
 #include <cfloat>
@@ -204,182 +196,261 @@ std::string recentre(ObjectBuilder& b, const std::vector<double>& filePositions,
   return {};
 }
 
-Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
-  auto fail = [&](const std::string& why) { return Error{file + ": " + why}; };
-  // A UTF-8 byte order mark (Windows tools write one) would hide the first line from
-  // tinyobjloader: a first `v` line would be lost and every index after it shifted.
-  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
-  if (text.empty()) return fail("the file is empty");
-  if (text.find('\0') != std::string::npos) return fail("contains NUL bytes; not an OBJ text file");
+// Each warning once, at most 100 of them (a broken file must not flood the host's log).
+class WarnOnce {
+ public:
+  explicit WarnOnce(std::vector<std::string>& out) : out_(out) {}
+  void operator()(const std::string& warning) {
+    if (seen_.insert(warning).second && out_.size() < 100) out_.push_back(warning);
+  }
+
+ private:
+  std::vector<std::string>& out_;
+  std::set<std::string> seen_;
+};
+
+// What tinyobjloader read, beside fdphong's own reading of the numbers.
+struct ObjFile {
   detail::ObjNumbers numbers;
-  if (std::string e = detail::readObjNumbers(text, file, numbers); !e.empty()) return Error{e};
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
-  std::string warn, err;
-  std::istringstream in(text);
-  bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false);
-  if (!ok) {
-    auto lines = splitLines(err);
-    return fail(lines.empty() ? "tinyobjloader could not parse the file" : lines.front());
-  }
-  Scene scene;
-  std::set<std::string> seen;
-  auto warnOnce = [&](const std::string& w) {
-    if (seen.insert(w).second && scene.warnings.size() < 100) scene.warnings.push_back(w);
-  };
-  for (auto& m : mtl.missing) warnOnce(m);
-  for (auto& l : splitLines(warn))
-    if (l.find("not found in a path") == std::string::npos) warnOnce(l);  // MtlReader said it better
+  std::string warnings;   // tinyobjloader's, one a line
+  std::size_t vertexCount = 0, normalCount = 0, texCoordCount = 0;
+};
 
-  // Vertex data, validated once.
-  if (attrib.vertices.size() % 3 != 0 || attrib.normals.size() % 3 != 0 || attrib.texcoords.size() % 2 != 0)
-    return fail("vertex arrays have an odd length");
-  const std::size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3, nt = attrib.texcoords.size() / 2;
+// Reads `text` twice: fdphong's number check first, then tinyobjloader. Returns an error text
+// naming the file, empty on success.
+std::string parseObj(std::string& text, const std::string& file, MtlReader& mtl, ObjFile& out) {
+  // A UTF-8 byte order mark (Windows tools write one) would hide the first line from
+  // tinyobjloader: a first `v` line would be lost and every index after it shifted.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  if (text.empty()) return file + ": the file is empty";
+  if (text.find('\0') != std::string::npos) return file + ": contains NUL bytes; not an OBJ text file";
+  if (std::string e = detail::readObjNumbers(text, file, out.numbers); !e.empty()) return e;
+  std::string err;
+  std::istringstream in(text);
+  if (!tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &out.warnings, &err, &in, &mtl, /*triangulate=*/false)) {
+    auto lines = splitLines(err);
+    return file + ": " + (lines.empty() ? "tinyobjloader could not parse the file" : lines.front());
+  }
+  out.vertexCount = out.attrib.vertices.size() / 3;
+  out.normalCount = out.attrib.normals.size() / 3;
+  out.texCoordCount = out.attrib.texcoords.size() / 2;
+  return {};
+}
+
+// The vertex data, validated once. Returns an error text, empty when it is usable.
+std::string checkVertexData(const ObjFile& f) {
+  const tinyobj::attrib_t& a = f.attrib;
+  if (a.vertices.size() % 3 != 0 || a.normals.size() % 3 != 0 || a.texcoords.size() % 2 != 0)
+    return "vertex arrays have an odd length";
   // Positions come from fdphong's own reading (double, exact); tinyobjloader's vertex i must be
   // the same i-th `v` line.
-  if (numbers.positions.size() != attrib.vertices.size() || numbers.normalLines != nn || numbers.texCoordLines != nt)
-    return fail("tinyobjloader read " + std::to_string(nv) + " vertices, " + std::to_string(nn) + " normals and " +
-                std::to_string(nt) + " texture coordinates, fdphong " + std::to_string(numbers.positions.size() / 3) +
-                ", " + std::to_string(numbers.normalLines) + " and " + std::to_string(numbers.texCoordLines));
-  for (std::size_t i = 0; i < attrib.normals.size(); ++i)
-    if (!std::isfinite(attrib.normals[i])) return fail("normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)");
-  for (std::size_t i = 0; i < attrib.texcoords.size(); ++i)
-    if (!std::isfinite(attrib.texcoords[i]))
-      return fail("texture coordinate " + std::to_string(i / 2 + 1) + " is not finite (NaN or Inf)");
+  if (f.numbers.positions.size() != a.vertices.size() || f.numbers.normalLines != f.normalCount ||
+      f.numbers.texCoordLines != f.texCoordCount)
+    return "tinyobjloader read " + std::to_string(f.vertexCount) + " vertices, " + std::to_string(f.normalCount) +
+           " normals and " + std::to_string(f.texCoordCount) + " texture coordinates, fdphong " +
+           std::to_string(f.numbers.positions.size() / 3) + ", " + std::to_string(f.numbers.normalLines) + " and " +
+           std::to_string(f.numbers.texCoordLines);
+  for (std::size_t i = 0; i < a.normals.size(); ++i)
+    if (!std::isfinite(a.normals[i])) return "normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or Inf)";
+  for (std::size_t i = 0; i < a.texcoords.size(); ++i)
+    if (!std::isfinite(a.texcoords[i]))
+      return "texture coordinate " + std::to_string(i / 2 + 1) + " is not finite (NaN or Inf)";
+  return {};
+}
 
-  // Textures from map_Kd, loaded once per material.
-  std::vector<int> materialTexture(materials.size(), -2);
-  auto textureFor = [&](int materialId) -> int {
-    if (materialId < 0 || std::size_t(materialId) >= materials.size()) return -1;
-    int& slot = materialTexture[std::size_t(materialId)];
-    if (slot != -2) return slot;
-    slot = -1;
-    std::string tex = materials[std::size_t(materialId)].diffuse_texname;
+// Textures from map_Kd, loaded once per material, the first time an object needs one.
+class MaterialTextures {
+ public:
+  MaterialTextures(const std::vector<tinyobj::material_t>& materials, const std::string& baseDir, Scene& scene,
+                   WarnOnce& warn)
+      : materials_(materials), baseDir_(baseDir), scene_(scene), warn_(warn), slots_(materials.size(), kNotLoaded) {}
+
+  /// Index into Scene::textures, -1 when the material has none or it could not be loaded.
+  int textureFor(int materialId) {
+    if (materialId < 0 || std::size_t(materialId) >= materials_.size()) return -1;
+    int& slot = slots_[std::size_t(materialId)];
+    if (slot == kNotLoaded) slot = load(materials_[std::size_t(materialId)].diffuse_texname);
+    return slot;
+  }
+
+ private:
+  static constexpr int kNotLoaded = -2;
+
+  int load(std::string tex) {
     std::replace(tex.begin(), tex.end(), '\\', '/');  // files written on Windows say .\\tex.jpg
-    if (tex.empty()) return slot;
-    if (baseDir.empty()) {  // loading from memory: no files are read
-      warnOnce("texture " + tex + " is not available when loading from memory; ignored");
-      return slot;
+    if (tex.empty()) return -1;
+    if (baseDir_.empty()) {  // loading from memory: no files are read
+      warn_("texture " + tex + " is not available when loading from memory; ignored");
+      return -1;
     }
     std::filesystem::path p(tex);
-    if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    if (p.is_relative()) p = std::filesystem::path(baseDir_) / p;
     std::vector<unsigned char> bytes;
     std::string why;
     if (!detail::readWholeFile(p.string(), bytes, kMaxMtlBytes, why)) {
-      warnOnce("texture " + tex + " not loaded (" + why + "); ignored");
-      return slot;
+      warn_("texture " + tex + " not loaded (" + why + "); ignored");
+      return -1;
     }
     auto image = decodeImage(bytes.data(), bytes.size(), p.string());
     if (!image) {
-      warnOnce(image.error() + "; texture ignored");
-      return slot;
+      warn_(image.error() + "; texture ignored");
+      return -1;
     }
-    scene.textures.push_back(std::move(image.value()));
-    slot = int(scene.textures.size() - 1);
-    return slot;
-  };
-
-  std::size_t lineShapes = 0, pointShapes = 0;
-  for (std::size_t s = 0; s < shapes.size(); ++s) {
-    const auto& shape = shapes[s];
-    if (!shape.lines.indices.empty()) ++lineShapes;
-    if (!shape.points.indices.empty()) ++pointShapes;
-    const auto& m = shape.mesh;
-    std::size_t total = 0;
-    for (unsigned char k : m.num_face_vertices) total += k;
-    if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size())
-      return fail("shape " + shape.name + ": a face has more than 255 vertices");
-    std::map<int, ObjectBuilder> byMaterial;
-    std::size_t corner = 0;
-    for (std::size_t f = 0; f < m.num_face_vertices.size(); ++f) {
-      const std::size_t k = m.num_face_vertices[f];
-      for (std::size_t c = corner; c < corner + k; ++c) {
-        const tinyobj::index_t& ix = m.indices[c];
-        if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= nv)
-          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses vertex " +
-                      std::to_string(ix.vertex_index + 1) + ", out of range (the file has " + std::to_string(nv) + ")");
-        if (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= nn)
-          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses normal " +
-                      std::to_string(ix.normal_index + 1) + ", out of range (the file has " + std::to_string(nn) + ")");
-        if (ix.texcoord_index >= 0 && std::size_t(ix.texcoord_index) >= nt)
-          return fail("face " + std::to_string(f + 1) + " of shape '" + shape.name + "' uses texture coordinate " +
-                      std::to_string(ix.texcoord_index + 1) + ", out of range (the file has " + std::to_string(nt) + ")");
-        if (ix.normal_index < -1 || ix.texcoord_index < -1)
-          return fail("face " + std::to_string(f + 1) + " has an invalid relative index");
-      }
-      if (k < 3) {
-        warnOnce("faces with fewer than 3 vertices are skipped");
-        corner += k;
-        continue;
-      }
-      int materialId = m.material_ids[f];
-      if (materialId < -1 || materialId >= int(materials.size())) materialId = -1;
-      ObjectBuilder& b = byMaterial[materialId];
-      for (std::size_t c = 0; c < k; ++c, ++corner) {
-        const tinyobj::index_t& ix = m.indices[corner];
-        std::uint64_t key = (std::uint64_t(std::uint32_t(ix.vertex_index)) << 40) ^
-                            (std::uint64_t(std::uint32_t(ix.texcoord_index + 1)) << 20) ^
-                            std::uint64_t(std::uint32_t(ix.normal_index + 1));
-        // The packing is exact below 2^20 normals/texcoords and 2^24 vertices; beyond that a
-        // full comparison would be needed, so fall back to never merging.
-        bool exact = ix.texcoord_index + 1 < (1 << 20) && ix.normal_index + 1 < (1 << 20) && ix.vertex_index < (1 << 24);
-        auto it = exact ? b.remap.find(key) : b.remap.end();
-        std::uint32_t vi;
-        if (it != b.remap.end()) {
-          vi = it->second;
-        } else {
-          vi = std::uint32_t(b.source.size());
-          b.source.push_back(std::uint32_t(ix.vertex_index));
-          if (ix.normal_index >= 0) {
-            std::size_t n = std::size_t(ix.normal_index);
-            b.mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
-          } else {
-            b.mesh.normals.push_back({0, 0, 0});
-            b.allNormals = false;
-          }
-          if (ix.texcoord_index >= 0) {
-            std::size_t t = std::size_t(ix.texcoord_index);
-            // OBJ puts v = 0 at the bottom of the image; fdphong (like glTF) at the top row.
-            b.mesh.texCoords.push_back({attrib.texcoords[2 * t], 1.0f - attrib.texcoords[2 * t + 1]});
-            b.anyTexCoords = true;
-          } else {
-            b.mesh.texCoords.push_back({0, 0});
-          }
-          if (exact) b.remap.emplace(key, vi);
-        }
-        b.corners.push_back(vi);
-      }
-      b.sizes.push_back(std::uint32_t(k));
-    }
-    for (auto& [materialId, b] : byMaterial) {
-      SceneObject obj;
-      if (std::string e = recentre(b, numbers.positions, obj.transform); !e.empty()) return fail("shape '" + shape.name + "': " + e);
-      // Triangulated relative to the centre, where float resolves the polygon's own size.
-      std::vector<std::uint32_t> poly;
-      for (std::size_t i = 0, at = 0; i < b.sizes.size(); at += b.sizes[i], ++i) {
-        poly.assign(b.corners.begin() + std::ptrdiff_t(at), b.corners.begin() + std::ptrdiff_t(at + b.sizes[i]));
-        triangulate(b.mesh.positions, poly, b.mesh.indices);
-      }
-      if (b.mesh.indices.empty()) continue;
-      if (!b.anyTexCoords) b.mesh.texCoords.clear();
-      std::string fixed = detail::finishNormals(b.mesh, b.allNormals);
-      if (!fixed.empty()) warnOnce("shape '" + shape.name + "': " + fixed);
-      Status valid = b.mesh.validate();
-      if (!valid) return fail(valid.error());
-      obj.name = shape.name.empty() ? "shape " + std::to_string(s) : shape.name;
-      if (materialId >= 0) {
-        obj.material = phongFromMtl(materials[std::size_t(materialId)]);
-        obj.name += " (" + materials[std::size_t(materialId)].name + ")";
-        if (!b.mesh.texCoords.empty()) obj.textureIndex = textureFor(materialId);
-      }
-      obj.mesh = std::move(b.mesh);
-      scene.objects.push_back(std::move(obj));
-    }
+    scene_.textures.push_back(std::move(image.value()));
+    return int(scene_.textures.size() - 1);
   }
-  if (lineShapes) warnOnce("lines are skipped (fdphong draws triangles)");
-  if (pointShapes) warnOnce("points are skipped (fdphong draws triangles)");
-  if (scene.objects.empty()) return fail("contains no faces to show");
+
+  const std::vector<tinyobj::material_t>& materials_;
+  std::string baseDir_;
+  Scene& scene_;
+  WarnOnce& warn_;
+  std::vector<int> slots_;
+};
+
+// Every corner of face `face` (corners [first, first + count)) indexes existing data. Returns an
+// error text, empty when they all do.
+std::string checkFace(const ObjFile& f, const tinyobj::shape_t& shape, std::size_t face, std::size_t first,
+                      std::size_t count) {
+  auto outOfRange = [&](const char* what, int index, std::size_t available) {
+    return "face " + std::to_string(face + 1) + " of shape '" + shape.name + "' uses " + what + " " +
+           std::to_string(index + 1) + ", out of range (the file has " + std::to_string(available) + ")";
+  };
+  for (std::size_t c = first; c < first + count; ++c) {
+    const tinyobj::index_t& ix = shape.mesh.indices[c];
+    if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= f.vertexCount)
+      return outOfRange("vertex", ix.vertex_index, f.vertexCount);
+    if (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= f.normalCount)
+      return outOfRange("normal", ix.normal_index, f.normalCount);
+    if (ix.texcoord_index >= 0 && std::size_t(ix.texcoord_index) >= f.texCoordCount)
+      return outOfRange("texture coordinate", ix.texcoord_index, f.texCoordCount);
+    if (ix.normal_index < -1 || ix.texcoord_index < -1)
+      return "face " + std::to_string(face + 1) + " has an invalid relative index";
+  }
+  return {};
+}
+
+// The object's vertex for one (v, vt, vn) corner: an existing one when the same triple was seen,
+// else a new vertex with the file's normal and texture coordinate.
+std::uint32_t addCorner(ObjectBuilder& b, const tinyobj::index_t& ix, const tinyobj::attrib_t& attrib) {
+  std::uint64_t key = (std::uint64_t(std::uint32_t(ix.vertex_index)) << 40) ^
+                      (std::uint64_t(std::uint32_t(ix.texcoord_index + 1)) << 20) ^
+                      std::uint64_t(std::uint32_t(ix.normal_index + 1));
+  // The packing is exact below 2^20 normals/texcoords and 2^24 vertices; beyond that a full
+  // comparison would be needed, so fall back to never merging.
+  bool exact = ix.texcoord_index + 1 < (1 << 20) && ix.normal_index + 1 < (1 << 20) && ix.vertex_index < (1 << 24);
+  if (auto it = exact ? b.remap.find(key) : b.remap.end(); it != b.remap.end()) return it->second;
+  const std::uint32_t vi = std::uint32_t(b.source.size());
+  b.source.push_back(std::uint32_t(ix.vertex_index));
+  if (ix.normal_index >= 0) {
+    std::size_t n = std::size_t(ix.normal_index);
+    b.mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
+  } else {
+    b.mesh.normals.push_back({0, 0, 0});
+    b.allNormals = false;
+  }
+  if (ix.texcoord_index >= 0) {
+    std::size_t t = std::size_t(ix.texcoord_index);
+    // OBJ puts v = 0 at the bottom of the image; fdphong (like glTF) at the top row.
+    b.mesh.texCoords.push_back({attrib.texcoords[2 * t], 1.0f - attrib.texcoords[2 * t + 1]});
+    b.anyTexCoords = true;
+  } else {
+    b.mesh.texCoords.push_back({0, 0});
+  }
+  if (exact) b.remap.emplace(key, vi);
+  return vi;
+}
+
+// Sorts the faces of one shape into one builder per material. Returns an error text naming the
+// shape, empty on success.
+std::string groupFaces(const ObjFile& f, const tinyobj::shape_t& shape, std::map<int, ObjectBuilder>& byMaterial,
+                       WarnOnce& warn) {
+  const tinyobj::mesh_t& m = shape.mesh;
+  std::size_t total = 0;
+  for (unsigned char k : m.num_face_vertices) total += k;
+  if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size())
+    return "shape " + shape.name + ": a face has more than 255 vertices";
+  std::size_t corner = 0;
+  for (std::size_t face = 0; face < m.num_face_vertices.size(); ++face) {
+    const std::size_t k = m.num_face_vertices[face];
+    if (std::string e = checkFace(f, shape, face, corner, k); !e.empty()) return e;
+    if (k < 3) {
+      warn("faces with fewer than 3 vertices are skipped");
+      corner += k;
+      continue;
+    }
+    int materialId = m.material_ids[face];
+    if (materialId < -1 || materialId >= int(f.materials.size())) materialId = -1;
+    ObjectBuilder& b = byMaterial[materialId];
+    for (std::size_t c = 0; c < k; ++c, ++corner) b.corners.push_back(addCorner(b, m.indices[corner], f.attrib));
+    b.sizes.push_back(std::uint32_t(k));
+  }
+  return {};
+}
+
+// Turns one builder into a SceneObject: re-centred, triangulated, normals finished, validated.
+// Returns an error text; `obj.mesh` is left without indices when the object has no triangles.
+std::string buildObject(ObjectBuilder& b, const ObjFile& f, const std::string& shapeName, SceneObject& obj,
+                        WarnOnce& warn) {
+  if (std::string e = recentre(b, f.numbers.positions, obj.transform); !e.empty())
+    return "shape '" + shapeName + "': " + e;
+  // Triangulated relative to the centre, where float resolves the polygon's own size.
+  std::vector<std::uint32_t> poly;
+  for (std::size_t i = 0, at = 0; i < b.sizes.size(); at += b.sizes[i], ++i) {
+    poly.assign(b.corners.begin() + std::ptrdiff_t(at), b.corners.begin() + std::ptrdiff_t(at + b.sizes[i]));
+    triangulate(b.mesh.positions, poly, b.mesh.indices);
+  }
+  if (b.mesh.indices.empty()) return {};
+  if (!b.anyTexCoords) b.mesh.texCoords.clear();
+  std::string fixed = detail::finishNormals(b.mesh, b.allNormals);
+  if (!fixed.empty()) warn("shape '" + shapeName + "': " + fixed);
+  if (Status valid = b.mesh.validate(); !valid) return valid.error();
+  obj.mesh = std::move(b.mesh);
+  return {};
+}
+
+// The objects of one shape (one per material its faces use), appended to the scene.
+std::string addShape(const ObjFile& f, std::size_t s, Scene& scene, MaterialTextures& textures, WarnOnce& warn) {
+  const tinyobj::shape_t& shape = f.shapes[s];
+  std::map<int, ObjectBuilder> byMaterial;
+  if (std::string e = groupFaces(f, shape, byMaterial, warn); !e.empty()) return e;
+  for (auto& [materialId, b] : byMaterial) {
+    SceneObject obj;
+    if (std::string e = buildObject(b, f, shape.name, obj, warn); !e.empty()) return e;
+    if (obj.mesh.indices.empty()) continue;
+    obj.name = shape.name.empty() ? "shape " + std::to_string(s) : shape.name;
+    if (materialId >= 0) {
+      const tinyobj::material_t& material = f.materials[std::size_t(materialId)];
+      obj.material = phongFromMtl(material);
+      obj.name += " (" + material.name + ")";
+      if (!obj.mesh.texCoords.empty()) obj.textureIndex = textures.textureFor(materialId);
+    }
+    scene.objects.push_back(std::move(obj));
+  }
+  return {};
+}
+
+Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl, const std::string& baseDir) {
+  ObjFile f;
+  if (std::string e = parseObj(text, file, mtl, f); !e.empty()) return Error{e};
+  Scene scene;
+  WarnOnce warn(scene.warnings);
+  for (auto& m : mtl.missing) warn(m);
+  for (auto& l : splitLines(f.warnings))
+    if (l.find("not found in a path") == std::string::npos) warn(l);  // MtlReader said it better
+  if (std::string e = checkVertexData(f); !e.empty()) return Error{file + ": " + e};
+  MaterialTextures textures(f.materials, baseDir, scene, warn);
+  std::size_t lineShapes = 0, pointShapes = 0;
+  for (std::size_t s = 0; s < f.shapes.size(); ++s) {
+    if (!f.shapes[s].lines.indices.empty()) ++lineShapes;
+    if (!f.shapes[s].points.indices.empty()) ++pointShapes;
+    if (std::string e = addShape(f, s, scene, textures, warn); !e.empty()) return Error{file + ": " + e};
+  }
+  if (lineShapes) warn("lines are skipped (fdphong draws triangles)");
+  if (pointShapes) warn("points are skipped (fdphong draws triangles)");
+  if (scene.objects.empty()) return Error{file + ": contains no faces to show"};
   scene.computeBounds();
   return scene;
 }
@@ -387,30 +458,19 @@ Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl
 }  // namespace
 
 Result<Scene> loadObj(const std::string& path) {
-  try {
-    std::vector<unsigned char> bytes;
-    std::string why;
-    if (!detail::readWholeFile(path, bytes, kMaxObjBytes, why)) return Error{why};
-    std::string base = std::filesystem::path(path).parent_path().string();
-    MtlReader mtl(base.empty() ? "." : base, false, {});
-    return loadText(std::string(bytes.begin(), bytes.end()), path, mtl, base.empty() ? "." : base);
-  } catch (const std::bad_alloc&) {
-    return Error{path + ": out of memory while loading"};
-  } catch (const std::exception& e) {
-    return Error{path + ": " + e.what()};
-  }
+  return detail::loadModelFile(path, kMaxObjBytes, [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
+    const std::string base = folder.empty() ? "." : folder;
+    MtlReader mtl(base, false, {});
+    return loadText(std::string(bytes.begin(), bytes.end()), path, mtl, base);
+  });
 }
 
 Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::string& name, const std::string& mtlText) {
-  try {
+  return detail::catchLoadErrors(name, [&]() -> Result<Scene> {
     if (!bytes && size) return Error{name + ": no data"};
     MtlReader mtl({}, true, mtlText);
     return loadText(std::string(static_cast<const char*>(bytes), size), name, mtl, {});
-  } catch (const std::bad_alloc&) {
-    return Error{name + ": out of memory while loading"};
-  } catch (const std::exception& e) {
-    return Error{name + ": " + e.what()};
-  }
+  });
 }
 
 }  // namespace fdphong::io

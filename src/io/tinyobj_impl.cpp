@@ -1,17 +1,5 @@
 // The one translation unit that compiles tinyobjloader's implementation, inside fdphong::io so
-// that sanitizer and fuzzer builds instrument the parser too.
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wextra"
-#endif
+// that sanitizer and fuzzer builds instrument the parser too. Like tiny_gltf.h, the header comes
+// from a SYSTEM include directory, so its warnings are not fdphong's.
 #define TINYOBJLOADER_IMPLEMENTATION
 #include <tiny_obj_loader.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 namespace fdphong::io {
 namespace {
@@ -36,7 +37,28 @@ void put32(std::vector<unsigned char>& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(std::uint8_t(v >> (8 * i)));
 }
 
+// The GLB container: header, the JSON chunk (space-padded to 4 bytes), the BIN chunk.
+std::vector<unsigned char> glbContainer(std::string json, const std::vector<unsigned char>& bin) {
+  while (json.size() % 4) json += ' ';
+  std::vector<unsigned char> out;
+  const std::uint32_t total = std::uint32_t(12 + 8 + json.size() + 8 + bin.size());
+  out.insert(out.end(), {'g', 'l', 'T', 'F'});
+  put32(out, 2);
+  put32(out, total);
+  put32(out, std::uint32_t(json.size()));
+  put32(out, 0x4E4F534Au);
+  out.insert(out.end(), json.begin(), json.end());
+  put32(out, std::uint32_t(bin.size()));
+  put32(out, 0x004E4942u);
+  out.insert(out.end(), bin.begin(), bin.end());
+  return out;
+}
+
 }  // namespace
+
+std::string dataUri(const std::vector<unsigned char>& bytes, const std::string& mediaType) {
+  return "data:" + mediaType + ";base64," + base64(bytes);
+}
 
 std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptions& options) {
   using nlohmann::json;
@@ -72,7 +94,7 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
   int indexAccessor = int(accessors.size() - 1);
 
   json buffer = {{"byteLength", bin.size()}};
-  if (!options.binary) buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  if (!options.binary) buffer["uri"] = dataUri(bin);
   json doc = {
       {"asset", {{"version", "2.0"}, {"generator", "fdphong-assetgen"}}},
       {"scene", 0},
@@ -90,19 +112,7 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
       {"accessors", accessors}};
   std::string text = doc.dump();
   if (!options.binary) return std::vector<unsigned char>(text.begin(), text.end());
-  while (text.size() % 4) text += ' ';
-  std::vector<unsigned char> out;
-  const std::uint32_t total = std::uint32_t(12 + 8 + text.size() + 8 + bin.size());
-  out.insert(out.end(), {'g', 'l', 'T', 'F'});
-  put32(out, 2);
-  put32(out, total);
-  put32(out, std::uint32_t(text.size()));
-  put32(out, 0x4E4F534Au);
-  out.insert(out.end(), text.begin(), text.end());
-  put32(out, std::uint32_t(bin.size()));
-  put32(out, 0x004E4942u);
-  out.insert(out.end(), bin.begin(), bin.end());
-  return out;
+  return glbContainer(std::move(text), bin);
 }
 
 std::string encodeObj(const MeshData& mesh, const std::string& mtlFile, const std::string& materialName) {

@@ -8,25 +8,6 @@
 
 namespace fdphong::reference {
 
-OperationCounters& OperationCounters::operator+=(const OperationCounters& o) {
-  memoryReads += o.memoryReads;
-  memoryWrites += o.memoryWrites;
-  stackPushes += o.stackPushes;
-  stackPops += o.stackPops;
-  maxStackDepth = std::max(maxStackDepth, o.maxStackDepth);
-  verticesGenerated += o.verticesGenerated;
-  vectorAdditions += o.vectorAdditions;
-  attributeInterpolations += o.attributeInterpolations;
-  projectiveTransforms += o.projectiveTransforms;
-  perspectiveDivisions += o.perspectiveDivisions;
-  clipCullTests += o.clipCullTests;
-  hTests += o.hTests;
-  matrixInversions3x3 += o.matrixInversions3x3;
-  matrixMultiplications3x3 += o.matrixMultiplications3x3;
-  matrixMultiplications1x3 += o.matrixMultiplications1x3;
-  return *this;
-}
-
 int latticeIndex(LatticeCoord coord) { return coord.i * (coord.i + 1) / 2 + coord.j; }
 
 int latticeVertexCount(int level) { return (level + 1) * (level + 2) / 2; }

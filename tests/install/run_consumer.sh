@@ -19,7 +19,10 @@ open(sys.argv[2] + "/CMakeLists.txt", "w").write(cmake[0])
 open(sys.argv[2] + "/host.cpp", "w").write(cpp[0])
 print(f"example: {lines} lines of C++")
 PY
-cmake -S "$scratch/app" -B "$scratch/app/build" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+# The package must not look for the loaders' parsers (they are compiled into fdphong::io): with
+# them made unfindable, find_package(fdphong) still succeeds.
+cmake -S "$scratch/app" -B "$scratch/app/build" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=ON -DCMAKE_DISABLE_FIND_PACKAGE_tinyobjloader=ON >/dev/null
 cmake --build "$scratch/app/build" >/dev/null
 "$scratch/app/build/host"
 # A host with its own buffers at binding 0 that gives fdphong other binding points.

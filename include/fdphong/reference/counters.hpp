@@ -46,8 +46,6 @@ struct OperationCounters {
   double setupCost3x3Equivalent() const {
     return double(matrixMultiplications3x3) + double(matrixMultiplications1x3) / 3.0;
   }
-
-  OperationCounters& operator+=(const OperationCounters& other);
 };
 
 }  // namespace fdphong::reference

@@ -65,19 +65,10 @@ std::vector<unsigned char> boxBuffer(bool withNormals, bool withTexCoords) {
   return std::vector<unsigned char>(glb.begin() + 20 + jsonLength + 8, glb.end());
 }
 
-std::string base64(const std::vector<unsigned char>& data) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < data.size(); i += 3) {
-    std::uint32_t v = std::uint32_t(data[i]) << 16;
-    if (i + 1 < data.size()) v |= std::uint32_t(data[i + 1]) << 8;
-    if (i + 2 < data.size()) v |= data[i + 2];
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += i + 1 < data.size() ? t[(v >> 6) & 63] : '=';
-    out += i + 2 < data.size() ? t[v & 63] : '=';
-  }
-  return out;
+fdphong::Result<fdphong::io::Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
+  std::string path = tempPath(name);
+  writeFile(path, doc.dump());
+  return fdphong::io::loadGltf(path);
 }
 
 bool mentions(const std::string& message, const std::string& text) { return message.find(text) != std::string::npos; }

@@ -15,11 +15,12 @@ std::string assimpModel(const std::string& relative);
 std::string tempPath(const std::string& name);
 void writeFile(const std::string& path, const std::string& text);
 void writeFile(const std::string& path, const std::vector<unsigned char>& bytes);
+/// Writes `doc` to the file `name` in the temporary folder and loads that file with loadGltf.
+fdphong::Result<fdphong::io::Scene> loadJson(const nlohmann::json& doc, const std::string& name);
 /// A small valid .gltf (JSON, embedded buffer) for a mesh, parsed so a test can break it.
 nlohmann::json boxJson(bool withNormals = true, bool withTexCoords = true);
 /// The box's binary buffer (positions, [normals], [texcoords], u32 indices), as encodeGltf lays it out.
 std::vector<unsigned char> boxBuffer(bool withNormals = true, bool withTexCoords = true);
-std::string base64(const std::vector<unsigned char>& data);
 /// Checks that `message` names `file` and contains `problem`; returns a gtest-friendly text.
 bool mentions(const std::string& message, const std::string& text);
 /// Asserts what every loaded scene must satisfy: valid meshes with unit normals, triangles,

@@ -9,15 +9,10 @@
 using namespace fdphong;
 using namespace fdphong::io;
 using iotest::expectUsable;
+using iotest::loadJson;
 using iotest::mentions;
 
 namespace {
-
-Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
-  std::string path = iotest::tempPath(name);
-  iotest::writeFile(path, doc.dump());
-  return loadGltf(path);
-}
 
 // Replaces the box's index accessor data with `indices` of the given component type.
 nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int componentType, int mode = 4) {
@@ -27,7 +22,7 @@ nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int compon
     int size = componentType == 5121 ? 1 : componentType == 5123 ? 2 : 4;
     for (int b = 0; b < size; ++b) bytes.push_back(std::uint8_t(i >> (8 * b)));
   }
-  doc["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + iotest::base64(bytes)}});
+  doc["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", fdphong::io::dataUri(bytes)}});
   doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", bytes.size()}});
   int view = int(doc["bufferViews"].size()) - 1;
   doc["accessors"].push_back({{"bufferView", view}, {"componentType", componentType}, {"count", indices.size()}, {"type", "SCALAR"}});
@@ -110,6 +105,23 @@ TEST(Gltf, GeneratedJsonAndGlbRoundTrip) {
     EXPECT_FLOAT_EQ(m.specular.y, 0.5f);
     EXPECT_FLOAT_EQ(m.shininess, 1024.0f);
   }
+}
+
+// The tests embed their buffers with dataUri, so its encoding is checked against RFC 4648's own
+// vectors (every padding case) and a byte of every bit pattern at the ends of the alphabet.
+TEST(Gltf, DataUriIsRfc4648Base64) {
+  auto uri = [](const std::string& text, const std::string& type = "text/plain") {
+    return dataUri(std::vector<unsigned char>(text.begin(), text.end()), type);
+  };
+  EXPECT_EQ(uri(""), "data:text/plain;base64,");
+  EXPECT_EQ(uri("f"), "data:text/plain;base64,Zg==");
+  EXPECT_EQ(uri("fo"), "data:text/plain;base64,Zm8=");
+  EXPECT_EQ(uri("foo"), "data:text/plain;base64,Zm9v");
+  EXPECT_EQ(uri("foob"), "data:text/plain;base64,Zm9vYg==");
+  EXPECT_EQ(uri("fooba"), "data:text/plain;base64,Zm9vYmE=");
+  EXPECT_EQ(uri("foobar"), "data:text/plain;base64,Zm9vYmFy");
+  EXPECT_EQ(dataUri({0x00, 0x00, 0x00, 0xff, 0xff, 0xff}), "data:application/octet-stream;base64,AAAA////");
+  EXPECT_EQ(dataUri({0xfb, 0xef, 0xbe}, "image/png"), "data:image/png;base64,++++");
 }
 
 TEST(Gltf, MaterialMappingDielectric) {
@@ -196,7 +208,7 @@ TEST(Gltf, ZeroNormalsAndDegenerateTrianglesGiveNoNaN) {
                              0, 0, 0, 0, 0, 0, 0, 0, 0,  0, 0, 0, 0, 0, 1, 0, 0, 0};  // normals, mostly zero
   std::vector<unsigned char> bytes(data.size() * 4);
   std::memcpy(bytes.data(), data.data(), bytes.size());
-  doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + iotest::base64(bytes)}}};
+  doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", fdphong::io::dataUri(bytes)}}};
   doc["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 72}}, {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 72}}};
   doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}}};

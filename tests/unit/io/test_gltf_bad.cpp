@@ -211,7 +211,7 @@ TEST(GltfBad, OutOfRangeIndices) {
   std::uint32_t bad = 1000;
   std::size_t indexOffset = doc["bufferViews"][3]["byteOffset"].get<std::size_t>();
   std::memcpy(bin.data() + indexOffset + 4 * 7, &bad, 4);
-  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + iotest::base64(bin);
+  doc["buffers"][0]["uri"] = fdphong::io::dataUri(bin);
   std::string e = loadError(doc, "badindex.gltf");
   EXPECT_TRUE(mentions(e, "index 1000 at position 7 is out of range (the primitive has 24 vertices)")) << e;
 }
@@ -221,13 +221,13 @@ TEST(GltfBad, NaNCoordinates) {
   auto bin = iotest::boxBuffer();
   float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(bin.data() + 12 * 5 + 4, &nan, 4);  // vertex 5, y
-  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + iotest::base64(bin);
+  doc["buffers"][0]["uri"] = fdphong::io::dataUri(bin);
   std::string e = loadError(doc, "nan.gltf");
   EXPECT_TRUE(mentions(e, "POSITION accessor 0: element 5 is not finite")) << e;
   float inf = std::numeric_limits<float>::infinity();
   bin = iotest::boxBuffer();
   std::memcpy(bin.data() + 288 + 12 * 2, &inf, 4);  // normal 2, x
-  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + iotest::base64(bin);
+  doc["buffers"][0]["uri"] = fdphong::io::dataUri(bin);
   e = loadError(doc, "inf.gltf");
   EXPECT_TRUE(mentions(e, "NORMAL accessor 1: element 2 is not finite")) << e;
 }

@@ -13,15 +13,10 @@
 
 using namespace fdphong;
 using namespace fdphong::io;
+using iotest::loadJson;
 using iotest::mentions;
 
 namespace {
-
-Result<Scene> loadJson(const nlohmann::json& doc, const std::string& name) {
-  std::string path = iotest::tempPath(name);
-  iotest::writeFile(path, doc.dump());
-  return loadGltf(path);
-}
 
 std::string allWarnings(const Scene& s) {
   std::string all;
@@ -38,7 +33,7 @@ nlohmann::json texturedBox() {
   EXPECT_TRUE(writePng(png, image));
   std::ifstream in(png, std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  doc["images"] = {{{"uri", "data:image/png;base64," + iotest::base64(bytes)}}};
+  doc["images"] = {{{"uri", fdphong::io::dataUri(bytes, "image/png")}}};
   doc["textures"] = {{{"source", 0}}};
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
   return doc;
