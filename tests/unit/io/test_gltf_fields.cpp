@@ -30,7 +30,7 @@ nlohmann::json texturedBox() {
   EXPECT_TRUE(writePng(png, image));
   std::ifstream in(png, std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  doc["images"] = {{{"uri", "data:image/png;base64," + iotest::base64(bytes)}}};
+  doc["images"] = {{{"uri", fdphong::io::dataUri(bytes, "image/png")}}};
   doc["textures"] = {{{"source", 0}}};
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
   return doc;
