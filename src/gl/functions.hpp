@@ -70,6 +70,7 @@ namespace fdphong::gl {
   X(PFNGLISVERTEXARRAYPROC, IsVertexArray)                                       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                   \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                           \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                             \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                         \
   X(PFNGLPATCHPARAMETERIPROC, PatchParameteri)                                   \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                   \
