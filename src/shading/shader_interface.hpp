@@ -34,11 +34,15 @@ constexpr LightCode lightCode(LightType type) {
   X(FDPHONG_FLAG_BLINN, ::fdphong::shading::kFlagBlinn)
 
 /// "FDPHONG_MAX_LIGHTS 16", "FDPHONG_LIGHT_DIRECTIONAL 0", ...: the defines every program gets.
-inline std::vector<std::string> interfaceDefines() {
-  std::vector<std::string> defines;
-#define FDPHONG_EMIT_DEFINE(name, value) defines.push_back(std::string(#name " ") + std::to_string(int(value)));
-  FDPHONG_SHADER_CONSTANTS(FDPHONG_EMIT_DEFINE)
+/// Built once: describeVariant() runs on every draw.
+inline const std::vector<std::string>& interfaceDefines() {
+  static const std::vector<std::string> defines = [] {
+    std::vector<std::string> d;
+#define FDPHONG_EMIT_DEFINE(name, value) d.push_back(std::string(#name " ") + std::to_string(int(value)));
+    FDPHONG_SHADER_CONSTANTS(FDPHONG_EMIT_DEFINE)
 #undef FDPHONG_EMIT_DEFINE
+    return d;
+  }();
   return defines;
 }
 
