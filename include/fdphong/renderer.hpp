@@ -42,6 +42,12 @@ struct Config {
   ShadingMode mode = ShadingMode::Subdivision;
   ReflectionModel reflection = ReflectionModel::Phong;
   bool srgbOutput = false;   ///< false: linear RGB written as is; true: sRGB-encoded in the shader
+  /// Programs specialised for what a draw fixes: the light count and each light's type and
+  /// attenuation, the reflection model, two-sidedness, texture, sRGB output are compiled in (one
+  /// program per shape of the light set, built on first use and kept; moving or recolouring lights
+  /// compiles nothing). false: one general program for any lights, deciding all of it per pixel
+  /// or vertex, as a host using shaders/ without these #defines gets (same images within rounding).
+  bool specialise = true;
 
   // Subdivision: the paper's schemes, each a switch so it can be measured alone.
   int level = 4;                            ///< uniform level, 1 .. GL_MAX_TESS_GEN_LEVEL
@@ -95,6 +101,11 @@ struct Stats {
   bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
   bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query
   double gpuMilliseconds = -1;               ///< GL_TIME_ELAPSED; -1 when not measured
+  /// Programs compiled and linked since the previous draw (by this draw, or by setLights,
+  /// setMaterial or setConfig before it: a light set or material of a new shape), and their
+  /// wall time in milliseconds. 0 while every variant the scene needs is cached.
+  std::uint64_t programsBuilt = 0;
+  double programBuildMilliseconds = 0;
 
   /// Adds another draw's counters (a frame of several objects): counts add up, GPU times add
   /// while both are measured, the "measured" flags are those of the last draw.
@@ -132,6 +143,10 @@ class Renderer {
   /// Config::locations. `indexCount` must be a multiple of 3.
   Status drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize = 4,
                          const Mat4& model = Mat4::identity());
+
+  /// Programs compiled and kept (each configuration, material kind and light-set shape drawn so
+  /// far is one; at most 64, the least recently used dropped first).
+  std::size_t programCount() const;
 
   /// Counters of the last draw. The query results are read here (or before the next draw), so
   /// this call waits for the GPU to finish that draw; a host that never calls it never waits.

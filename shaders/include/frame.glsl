@@ -9,6 +9,22 @@
 #error "FDPHONG_MAX_LIGHTS / FDPHONG_FLAG_*: build this stage through fdphong's program assembly"
 #endif
 
+// What a draw fixes, as constants when the program is specialised for it (FDPHONG_FLAGS and
+// FDPHONG_LIGHT_COUNT emitted by the program assembly, see shaders/README.md), else read from the
+// block: FDPHONG_HAS(FDPHONG_FLAG_BLINN), FDPHONG_LIGHTS_USED.
+#ifndef FDPHONG_HAS
+#ifdef FDPHONG_FLAGS
+#define FDPHONG_HAS(flag) ((FDPHONG_FLAGS & (flag)) != 0)
+#else
+#define FDPHONG_HAS(flag) ((fdphongCounts.z & (flag)) != 0)
+#endif
+#ifdef FDPHONG_LIGHT_COUNT
+#define FDPHONG_LIGHTS_USED FDPHONG_LIGHT_COUNT
+#else
+#define FDPHONG_LIGHTS_USED min(fdphongCounts.x, FDPHONG_MAX_LIGHTS)
+#endif
+#endif
+
 // The CPU mirror (tests/unit/core/levels_mirror_test.cpp) compiles the control-stage snippets as
 // C++ with glm and supplies these declarations itself.
 #ifndef FDPHONG_CPU_MIRROR

@@ -78,7 +78,7 @@ FdphongSpecularBound fdphongBoundSpecular(int i, FdphongCone n, FdphongCone l, F
   float cosine = 1.0;
   if (n.radius < 1.5 && l.radius < 1.5 && v.radius < 1.5) {
     float angle;
-    if ((fdphongCounts.z & FDPHONG_FLAG_BLINN) != 0) {
+    if (FDPHONG_HAS(FDPHONG_FLAG_BLINN)) {
       // N.H: H is the bisector of L and V, which moves by no more than rL + rV while L and V stay
       // within 120 degrees of each other.
       vec3 h = l.axis + v.axis;
@@ -186,7 +186,7 @@ FdphongNeed fdphongRegionNeed(FdphongRegion r, bool highlightOnly) {
   FdphongNeed need;
   need.highlight = false;
   need.segments = 1.0;
-  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  int count = FDPHONG_LIGHTS_USED;
   for (int i = 0; i < count; ++i) {
     FdphongCone l = fdphongLightCone(r, i);
     float factor = fdphongFactorBound(i, r.centre, r.radius);

@@ -4,6 +4,12 @@
 // Lighting is in eye space, linear RGB. The result is split in two so that a base-colour texture,
 // which must be sampled per pixel, is applied the same way in every mode (fdphongCombine in
 // output.glsl): colour = texture * lit.diffuse + lit.specular.
+//
+// Specialisation (shaders/README.md): fdphong's program assembly emits FDPHONG_LIGHT_SET(X), one
+// X(index, type code, attenuates) per light, and FDPHONG_FLAGS. Then every light is its own
+// straight-line code with constant type and attenuation, and the flag tests are constants: the
+// compiler keeps only what this light set needs. Without them (a host using the GLSL alone, the
+// CPU mirror) the same function runs on the block's light count, types and flags.
 
 #include "frame.glsl"
 
@@ -12,25 +18,45 @@ struct FdphongLit {
   vec3 specular;  // sum of specular terms
 };
 
-// Attenuation and cone factor of light `i` at eye-space point `p`; `l` is the unit vector to the light.
-float fdphongLightFactor(int i, vec3 p, out vec3 l) {
-  FdphongLight light = fdphongLights[i];
-  int type = int(light.position.w + 0.5);
+// Adds light i's terms at eye-space point p with unit normal n and unit direction to the eye v.
+// With `type` and `attenuates` constant (a specialised program), only this light's kind of code
+// is left: a point light without attenuation has no divide by its attenuation polynomial and no
+// type test. The arithmetic is the same, in the same order, in every variant, so a specialised
+// program's image is bit-identical to the general one's.
+FdphongLit fdphongAddLight(FdphongLit lit, int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v) {
+  vec3 l;
+  float factor = 1.0;
   if (type == FDPHONG_LIGHT_DIRECTIONAL) {
-    l = -light.direction.xyz;
-    return 1.0;
+    l = -fdphongLights[i].direction.xyz;
+  } else {
+    vec3 toLight = fdphongLights[i].position.xyz - p;
+    float d = length(toLight);
+    l = d > 0.0 ? toLight / d : vec3(0.0, 0.0, 1.0);
+    if (attenuates) {
+      float k = fdphongLights[i].attenuation.x + d * (fdphongLights[i].attenuation.y + d * fdphongLights[i].attenuation.z);
+      factor = k > 0.0 ? 1.0 / k : 1.0;
+    }
+    if (type == FDPHONG_LIGHT_SPOT) {
+      // smooth falloff from the inner cone (colour.w) to the outer cone (direction.w)
+      float outer = fdphongLights[i].direction.w;
+      factor *= smoothstep(outer, max(fdphongLights[i].colour.w, outer + 1e-4), dot(-l, fdphongLights[i].direction.xyz));
+    }
   }
-  vec3 toLight = light.position.xyz - p;
-  float d = length(toLight);
-  l = d > 0.0 ? toLight / d : vec3(0.0, 0.0, 1.0);
-  float k = light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z);
-  float factor = k > 0.0 ? 1.0 / k : 1.0;
-  if (type == FDPHONG_LIGHT_SPOT) {
-    float c = dot(-l, light.direction.xyz);
-    // smooth falloff from the inner cone (colour.w) to the outer cone (direction.w)
-    factor *= smoothstep(light.direction.w, max(light.colour.w, light.direction.w + 1e-4), c);
+  float ndotl = dot(n, l);
+  if (ndotl > 0.0 && factor > 0.0) {  // a light behind the surface (or outside its cone) gives nothing
+    vec3 colour = fdphongLights[i].colour.rgb * factor;
+    lit.diffuse += colour * fdphongDiffuse.rgb * ndotl;
+    float s;
+    if (FDPHONG_HAS(FDPHONG_FLAG_BLINN)) {
+      vec3 h = normalize(l + v);
+      s = max(dot(n, h), 0.0);
+    } else {
+      vec3 r = reflect(-l, n);  // Phong reflection, as in the paper
+      s = max(dot(r, v), 0.0);
+    }
+    lit.specular += colour * fdphongSpecular.rgb * pow(s, fdphongSpecular.a);
   }
-  return factor;
+  return lit;
 }
 
 // Lights eye-space point `p` with normal `n` (need not be unit; a zero normal gets ambient only).
@@ -43,26 +69,19 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
   n *= inversesqrt(nn);
   float pp = dot(p, p);
   vec3 v = pp > 0.0 ? -p * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);  // to the eye
-  if ((fdphongCounts.z & FDPHONG_FLAG_TWO_SIDED) != 0 && dot(n, v) < 0.0) n = -n;
-  float shininess = fdphongSpecular.a;
-  bool blinn = (fdphongCounts.z & FDPHONG_FLAG_BLINN) != 0;
-  int count = min(fdphongCounts.x, FDPHONG_MAX_LIGHTS);
+  if (FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && dot(n, v) < 0.0) n = -n;
+#ifdef FDPHONG_LIGHT_SET
+#define FDPHONG_ADD_LIGHT(i, type, attenuates) lit = fdphongAddLight(lit, i, type, attenuates, p, n, v);
+  FDPHONG_LIGHT_SET(FDPHONG_ADD_LIGHT)
+#undef FDPHONG_ADD_LIGHT
+#else
+  int count = FDPHONG_LIGHTS_USED;
   for (int i = 0; i < count; ++i) {
-    vec3 l;
-    float factor = fdphongLightFactor(i, p, l);
-    float ndotl = dot(n, l);
-    if (ndotl <= 0.0 || factor <= 0.0) continue;
-    vec3 colour = fdphongLights[i].colour.rgb * factor;
-    lit.diffuse += colour * fdphongDiffuse.rgb * ndotl;
-    float s;
-    if (blinn) {
-      vec3 h = normalize(l + v);
-      s = max(dot(n, h), 0.0);
-    } else {
-      vec3 r = reflect(-l, n);  // Phong reflection, as in the paper
-      s = max(dot(r, v), 0.0);
-    }
-    lit.specular += colour * fdphongSpecular.rgb * pow(s, shininess);
+    int type = int(fdphongLights[i].position.w + 0.5);
+    // fdphong packs a light without attenuation as (1, 0, 0) (its constant folded into the colour)
+    bool attenuates = fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0);
+    lit = fdphongAddLight(lit, i, type, attenuates, p, n, v);
   }
+#endif
   return lit;
 }

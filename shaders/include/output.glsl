@@ -9,14 +9,14 @@ uniform sampler2D fdphongBaseColour;
 
 vec3 fdphongEncode(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  if ((fdphongCounts.z & FDPHONG_FLAG_SRGB) != 0)
+  if (FDPHONG_HAS(FDPHONG_FLAG_SRGB))
     c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
   return c;
 }
 
 vec4 fdphongCombine(vec3 diffuse, vec3 specular, vec2 uv) {
   vec3 base = vec3(1.0);
-  if ((fdphongCounts.z & FDPHONG_FLAG_TEXTURE) != 0) base = texture(fdphongBaseColour, uv).rgb;
+  if (FDPHONG_HAS(FDPHONG_FLAG_TEXTURE)) base = texture(fdphongBaseColour, uv).rgb;
   vec3 c = base * diffuse + specular;
 #ifdef FDPHONG_MARK_NONFINITE
   // Test builds: a NaN or Inf anywhere shows as magenta instead of whatever the driver makes of it.

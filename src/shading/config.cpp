@@ -87,8 +87,10 @@ Stats& Stats::operator+=(const Stats& s) {
   static constexpr Count kCounts[] = {&Stats::patches,           &Stats::patchesCulledBackFace,
                                       &Stats::patchesCulledFrustum, &Stats::patchesWhole,
                                       &Stats::patchesSubdivided,    &Stats::primitivesGenerated,
-                                      &Stats::evaluationInvocations, &Stats::drawCalls};
+                                      &Stats::evaluationInvocations, &Stats::drawCalls,
+                                      &Stats::programsBuilt};
   for (Count c : kCounts) this->*c += s.*c;
+  programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;
   invocationsMeasured = s.invocationsMeasured;
   gpuMilliseconds = s.gpuMilliseconds >= 0 && gpuMilliseconds >= 0 ? gpuMilliseconds + s.gpuMilliseconds : -1;

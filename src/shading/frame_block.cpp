@@ -18,7 +18,9 @@ void put(float* out, const Mat4& m) {
   for (int i = 0; i < 16; ++i) out[i] = float(m.m[i]);
 }
 
-std::int32_t flagsOf(const Config& config, const Material& material) {
+}  // namespace
+
+std::int32_t frameFlags(const Config& config, const Material& material) {
   std::int32_t flags = 0;
   if (config.srgbOutput) flags |= kFlagSrgb;
   if (material.twoSided) flags |= kFlagTwoSided;
@@ -27,7 +29,22 @@ std::int32_t flagsOf(const Config& config, const Material& material) {
   return flags;
 }
 
-}  // namespace
+bool attenuates(const Light& l) {
+  return l.type != LightType::Directional && (l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f);
+}
+
+LightShape lightShape(const Light& l) { return {lightCode(l.type), attenuates(l)}; }
+
+std::vector<std::size_t> packingOrder(const std::vector<Light>& lights) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxLights); ++i) order.push_back(i);
+  auto rank = [&](std::size_t i) {
+    LightShape s = lightShape(lights[i]);
+    return int(s.code) * 2 + int(s.attenuates);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
+  return order;
+}
 
 FrameLight packLight(const Light& l, const Mat4& view) {
   const float degrees = 3.14159265358979f / 180.0f;
@@ -36,8 +53,15 @@ FrameLight packLight(const Light& l, const Mat4& view) {
   FrameLight out;
   put(out.position, Vec3{p.x, p.y, p.z}, float(lightCode(l.type)));
   put(out.direction, normalize(Vec3{d.x, d.y, d.z}), std::cos(l.spotOuterDegrees * degrees));
-  put(out.colour, l.colour * l.intensity, std::cos(l.spotInnerDegrees * degrees));
-  put(out.attenuation, Vec3{l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation}, 0);
+  Vec3 colour = l.colour * l.intensity;
+  Vec3 attenuation{l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation};
+  if (l.type != LightType::Directional && !attenuates(l)) {
+    // 1 / constant for every point: folded into the colour, so the shader divides nothing
+    if (l.constantAttenuation > 0.0f) colour = colour * (1.0f / l.constantAttenuation);
+    attenuation = Vec3{1, 0, 0};
+  }
+  put(out.colour, colour, std::cos(l.spotInnerDegrees * degrees));
+  put(out.attenuation, attenuation, 0);
   return out;
 }
 
@@ -58,12 +82,13 @@ void packFrame(FrameBlock& f, const FrameInputs& in, const Mat4& model) {
   put(f.specular, in.material.specular, in.material.shininess);
   f.counts[0] = std::int32_t(std::min<std::size_t>(in.lights.size(), kMaxLights));
   f.counts[1] = in.config.level;
-  f.counts[2] = flagsOf(in.config, in.material);
+  f.counts[2] = frameFlags(in.config, in.material);
   f.counts[3] = std::min(in.config.maxLevel, in.maxTessGenLevel);
   f.tessParams[0] = in.config.pixelsPerEdge;
   f.tessParams[1] = in.config.errorTarget;
   f.tessParams[2] = in.config.hTestThreshold;
-  for (int i = 0; i < f.counts[0]; ++i) f.lights[i] = packLight(in.lights[std::size_t(i)], in.camera.view);
+  std::vector<std::size_t> order = packingOrder(in.lights);
+  for (std::size_t i = 0; i < order.size(); ++i) f.lights[i] = packLight(in.lights[order[i]], in.camera.view);
 }
 
 }  // namespace fdphong::shading

@@ -1,7 +1,10 @@
 #include "shading/program_cache.hpp"
 
 #include "gl/state_guard.hpp"
+#include "shading/frame_block.hpp"
 #include "shading/shader_interface.hpp"
+
+#include <chrono>
 
 namespace fdphong::shading {
 namespace {
@@ -30,7 +33,7 @@ void addSubdivisionDefines(gl::ProgramDescription& d, const VariantRequest& r, c
   if (c.pattern == TessellationPattern::Lattice) d.defines.push_back("FDPHONG_PATTERN_LATTICE");
   if (c.recovery) d.defines.push_back("FDPHONG_RECOVERY");
   if (c.dualSpace) d.defines.push_back("FDPHONG_DUAL_SPACE");
-  if (c.cullBackFaces && !r.twoSided) d.defines.push_back("FDPHONG_CULL");
+  if (c.cullBackFaces && !r.material.twoSided) d.defines.push_back("FDPHONG_CULL");
   if (c.clip) d.defines.push_back("FDPHONG_CLIP");
   // The lattice takes one level for every edge of every patch: an H-test that left some patches
   // (or edges) at level 1 would open T-junctions against their neighbours. At uniform level 1
@@ -49,6 +52,19 @@ void addSubdivisionDefines(gl::ProgramDescription& d, const VariantRequest& r, c
 
 }  // namespace
 
+std::vector<std::string> specialisationDefines(const Config& config, const Material& material,
+                                               const std::vector<Light>& lights) {
+  std::vector<std::size_t> order = packingOrder(lights);
+  std::string set = "FDPHONG_LIGHT_SET(X)";
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    LightShape shape = lightShape(lights[order[i]]);
+    set += " X(" + std::to_string(i) + ", " + std::to_string(int(shape.code)) + ", " +
+           (shape.attenuates ? "true" : "false") + ")";
+  }
+  return {"FDPHONG_FLAGS " + std::to_string(frameFlags(config, material)),
+          "FDPHONG_LIGHT_COUNT " + std::to_string(order.size()), set};
+}
+
 bool usesPatchCounters(const VariantRequest& r, const ContextInfo& info) {
   return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Subdivision && !r.config.conventional;
 }
@@ -60,6 +76,10 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
                           {"fdphongNormal", c.locations.normal},
                           {"fdphongTexCoord", c.locations.texCoord}};
   d.defines = interfaceDefines();
+  if (c.specialise) {
+    std::vector<std::string> special = specialisationDefines(c, r.material, r.lights);
+    d.defines.insert(d.defines.end(), special.begin(), special.end());
+  }
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
   d.stages = stagesOf(c);
   d.name = c.mode == ShadingMode::Phong ? "phong" : "gouraud";
@@ -94,16 +114,28 @@ Result<GLuint> ProgramCache::get(const gl::ProgramDescription& d, GLuint uniform
   std::string key = d.name + "|" + std::to_string(d.glslVersion) + (d.feedbackVaryings.empty() ? "" : "|capture");
   for (auto& s : d.defines) key += "|" + s;
   key += "|ubo " + std::to_string(uniformBinding) + "|unit " + std::to_string(textureUnit);
-  if (auto found = programs_.find(key); found != programs_.end()) return found->second.id();
+  if (auto found = programs_.find(key); found != programs_.end()) {
+    found->second.lastUse = ++uses_;
+    return found->second.program.id();
+  }
   if (auto failed = failed_.find(key); failed != failed_.end()) return Error{failed->second};
+  auto start = std::chrono::steady_clock::now();
   Result<gl::Program> built = build(d, uniformBinding, textureUnit);
+  buildMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ++built_;
   if (!built) {
     context_->log(LogLevel::Error, built.error());  // once: later draws return the same error quietly
     failed_.emplace(key, built.error());
     return Error{built.error()};
   }
   GLuint id = built->id();
-  programs_.emplace(key, std::move(built).value());
+  if (programs_.size() >= kCapacity) {
+    auto oldest = programs_.begin();
+    for (auto it = programs_.begin(); it != programs_.end(); ++it)
+      if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+    programs_.erase(oldest);
+  }
+  programs_.emplace(key, Entry{std::move(built).value(), ++uses_});
   return id;
 }
 

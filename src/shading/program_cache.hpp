@@ -1,25 +1,37 @@
 // Which program a draw runs, and the programs built so far. describeVariant() turns what is fixed
-// for a draw (the configuration, the material's sidedness, a capture) into the stage files and
-// #defines of one variant; ProgramCache builds each variant once and keeps it under a key made of
-// everything that went into it.
+// for a draw (the configuration, the material's flags, the shape of the light set, a capture) into
+// the stage files and #defines of one variant; ProgramCache builds each variant once and keeps it
+// under a key made of everything that went into it.
+//
+// Specialisation (Config::specialise): the light count, each light's type and attenuation, the
+// reflection model, two-sidedness, texture and sRGB output become constants of the program. Only
+// the shape of the light set selects a variant; positions, directions, colours and the material's
+// colours stay in the uniform block, so moving or recolouring lights never compiles anything.
 #pragma once
 
 #include "gl/program.hpp"
 
 #include <fdphong/renderer.hpp>
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace fdphong::shading {
 
 /// What one draw asks of the program.
 struct VariantRequest {
   const Config& config;
-  bool twoSided = false;  ///< the material's: no culling in the control stage
-  bool capture = false;   ///< the transform-feedback variant of Renderer::capture
+  const Material& material;          ///< two-sided (no culling in the control stage), texture
+  const std::vector<Light>& lights;  ///< their shapes, in the packing order (frame_block.hpp)
+  bool capture = false;              ///< the transform-feedback variant of Renderer::capture
   bool collectStats = false;
 };
+
+/// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).
+std::vector<std::string> specialisationDefines(const Config& config, const Material& material,
+                                               const std::vector<Light>& lights);
 
 /// Whether the variant counts its patch decisions in atomic counters.
 bool usesPatchCounters(const VariantRequest& request, const ContextInfo& info);
@@ -36,6 +48,12 @@ class ProgramCache {
   /// returned again, logged once) until clear().
   Result<GLuint> get(const gl::ProgramDescription& description, GLuint uniformBinding, GLuint textureUnit);
   void clear();
+  std::size_t size() const { return programs_.size(); }
+  /// Programs built so far and the wall time their compile and link took (ms), over the cache's life.
+  std::uint64_t built() const { return built_; }
+  double buildMilliseconds() const { return buildMs_; }
+  /// Most programs kept; the least recently used goes first.
+  static constexpr std::size_t kCapacity = 64;
   /// New sources (another shader directory): clears.
   void setShaderDirectory(const std::string& directory);
 
@@ -44,8 +62,14 @@ class ProgramCache {
 
   const Context::Impl* context_ = nullptr;
   gl::ShaderSources sources_;
-  std::map<std::string, gl::Program> programs_;
+  struct Entry {
+    gl::Program program;
+    std::uint64_t lastUse = 0;
+  };
+  std::map<std::string, Entry> programs_;
   std::map<std::string, std::string> failed_;
+  std::uint64_t uses_ = 0, built_ = 0;
+  double buildMs_ = 0;
 };
 
 }  // namespace fdphong::shading

@@ -61,6 +61,8 @@ Status Renderer::reloadShaders() {
   if (!program) return Error{program.error()};
   return Status::success();
 }
+std::size_t Renderer::programCount() const { return impl_->programs.size(); }
+
 const Stats& Renderer::stats() const {
   impl_->resolve();
   return impl_->stats;
@@ -85,6 +87,9 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
       return Error{"light " + std::to_string(i) + " has a zero direction"};
   }
   impl_->lights = lights;
+  // A light set of a new shape: its variant compiles now (errors surface here), then is kept.
+  Result<GLuint> program = impl_->program(impl_->hostDraw());
+  if (!program) return Error{program.error()};
   return Status::success();
 }
 
@@ -98,6 +103,8 @@ Status Renderer::setMaterial(const Material& material) {
   for (auto& [name, v] : values)
     if (!std::isfinite(v)) return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
   impl_->material = material;
+  Result<GLuint> program = impl_->program(impl_->hostDraw());
+  if (!program) return Error{program.error()};
   return Status::success();
 }
 
@@ -190,6 +197,10 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   stats = Stats{};
   if (indexCount == 0) return Status::success();
   Result<GLuint> prog = program(request);
+  stats.programsBuilt = programs.built() - programsBuiltSeen;
+  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
+  programsBuiltSeen = programs.built();
+  buildMsSeen = programs.buildMilliseconds();
   if (!prog) return Error{prog.error()};
 
   gl::ErrorScope errors(*context, "draw");

@@ -31,6 +31,8 @@ struct Renderer::Impl {
   shading::ProgramCache programs;
   shading::BatchSizer batches;
   shading::StatisticsQueries queries;
+  std::uint64_t programsBuiltSeen = 0;  ///< programs.built() when the last draw took its count
+  double buildMsSeen = 0;
   gl::Buffer frameBuffer;
   gl::Buffer captureBuffer;
 
@@ -39,7 +41,7 @@ struct Renderer::Impl {
   /// A draw of the host's: statistics as configured, no capture.
   DrawRequest hostDraw() const { return {config.collectStats, false}; }
   shading::VariantRequest variant(const DrawRequest& request) const {
-    return {config, material.twoSided, request.capture, request.collectStats};
+    return {config, material, lights, request.capture, request.collectStats};
   }
   Result<GLuint> program(const DrawRequest& request);
   /// Reads the last draw's results into `stats` (and the batch sizer); wait false drops what the
