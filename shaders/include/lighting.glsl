@@ -77,10 +77,8 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
 #else
   int count = FDPHONG_LIGHTS_USED;
   for (int i = 0; i < count; ++i) {
-    int type = int(fdphongLights[i].position.w + 0.5);
-    // fdphong packs a light without attenuation as (1, 0, 0) (its constant folded into the colour)
-    bool attenuates = fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0);
-    lit = fdphongAddLight(lit, i, type, attenuates, p, n, v);
+    // every light attenuates here: (1, 0, 0), a light without, gives a factor of exactly 1
+    lit = fdphongAddLight(lit, i, int(fdphongLights[i].position.w + 0.5), true, p, n, v);
   }
 #endif
   return lit;

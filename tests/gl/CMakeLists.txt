@@ -15,3 +15,4 @@ fdphong_add_gl_test(fdphong_gl_detector_controls SOURCES detector_controls_test.
 fdphong_add_gl_test(fdphong_gl_hot_reload SOURCES hot_reload_test.cpp)
 fdphong_add_gl_test(fdphong_gl_error_policy SOURCES error_policy_test.cpp)
 fdphong_add_gl_test(fdphong_gl_shader_program SOURCES shader_program_test.cpp)
+fdphong_add_gl_test(fdphong_gl_specialisation SOURCES specialisation_test.cpp LABELS golden)

@@ -3,6 +3,7 @@
 // line, and refuses what it cannot draw with a clear error.
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
+#include "light_sets.hpp"
 #include "host_vertex_arrays.hpp"
 
 #include "gl/context_impl.hpp"
@@ -112,34 +113,41 @@ TEST(Embedding, EveryModeRestoresTheHostsState) {
   ASSERT_EQ(context().drainErrors(), "");
   const Snapshot before = snapshot();
 
-  Material material = scene->objects[0].material;
-  material.baseColourTexture = texture->id();
-  for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision}) {
-    for (bool conventional : {false, true}) {
-      if (m != ShadingMode::Subdivision && conventional) continue;
-      Config c;
-      c.mode = m;
-      c.conventional = conventional;
-      auto r = Renderer::create(context(), c);
-      ASSERT_TRUE(r) << r.error();
-      r->setCamera(orbitCamera(0, 0, 3, 64, 64));
-      ASSERT_TRUE(r->setLights(testLights(3)));
-      ASSERT_TRUE(r->setMaterial(material));
-      ASSERT_TRUE(r->draw(*mesh)) << modeName(m);
-      EXPECT_TRUE(snapshot() == before) << "state changed by " << modeName(m) << (conventional ? " (conventional)" : "");
-      if (m == ShadingMode::Subdivision) {
-        auto captured = r->capture(*mesh);
-        ASSERT_TRUE(captured) << captured.error();
-        EXPECT_TRUE(snapshot() == before) << "state changed by capture()";
-      }
-      // The host's VAOs through drawVertexArray, every index size, every index.
-      for (int indexSize : {1, 2, 4}) {
-        Status drawn = r->drawVertexArray(host.vertexArray(indexSize), host.indexCount, indexSize);
-        ASSERT_TRUE(drawn) << drawn.error();
-        EXPECT_TRUE(snapshot() == before) << "state changed by drawVertexArray with " << indexSize << "-byte indices";
+  // Every specialised variant: each light set's shape (light_sets.hpp), textured and not.
+  for (const NamedLights& set : testLightSets())
+    for (bool textured : {true, false}) {
+      Material material = scene->objects[0].material;
+      material.baseColourTexture = textured ? texture->id() : 0;
+      for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision}) {
+        for (bool conventional : {false, true}) {
+          if (m != ShadingMode::Subdivision && conventional) continue;
+          Config c;
+          c.mode = m;
+          c.conventional = conventional;
+          auto r = Renderer::create(context(), c);
+          ASSERT_TRUE(r) << r.error();
+          r->setCamera(orbitCamera(0, 0, 3, 64, 64));
+          ASSERT_TRUE(r->setLights(set.lights));
+          ASSERT_TRUE(r->setMaterial(material));
+          ASSERT_TRUE(r->draw(*mesh)) << modeName(m);
+          const std::string variant = std::string(modeName(m)) + (conventional ? " (conventional)" : "") + ", " +
+                                      set.name + " lights" + (textured ? ", textured" : "");
+          EXPECT_TRUE(snapshot() == before) << "state changed by " << variant;
+          if (m == ShadingMode::Subdivision) {
+            auto captured = r->capture(*mesh);
+            ASSERT_TRUE(captured) << captured.error();
+            EXPECT_TRUE(snapshot() == before) << "state changed by capture(), " << variant;
+          }
+          // The host's VAOs through drawVertexArray, every index size, every index.
+          for (int indexSize : {1, 2, 4}) {
+            Status drawn = r->drawVertexArray(host.vertexArray(indexSize), host.indexCount, indexSize);
+            ASSERT_TRUE(drawn) << drawn.error();
+            EXPECT_TRUE(snapshot() == before)
+                << "state changed by drawVertexArray with " << indexSize << "-byte indices, " << variant;
+          }
+        }
       }
     }
-  }
   EXPECT_EQ(context().drainErrors(), "");
   EXPECT_EQ(context().debugErrorCount(), 0);
   g.UseProgram(0);

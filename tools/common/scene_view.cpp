@@ -96,6 +96,8 @@ Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const
     if (Status s = drawScene(renderer, scene, t.stats, shininessOverride); !s) return Error{s.error()};
     context.finish();
     auto end = std::chrono::steady_clock::now();
+    (f < warmup ? t.programsBuiltWarmup : t.programsBuiltTimed) += t.stats.programsBuilt;
+    t.programBuildMs += t.stats.programBuildMilliseconds;
     if (f < warmup) continue;
     wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
     if (t.stats.gpuMilliseconds >= 0) gpu.push_back(t.stats.gpuMilliseconds);

@@ -38,6 +38,10 @@ struct FrameTiming {
   double medianMs = 0;
   double gpuMs = -1;   ///< median GL_TIME_ELAPSED summed over the frame's draws, -1 if unmeasured
   Stats stats;         ///< of the last frame
+  /// Programs built during the warm-up frames and during the timed ones (0 once every variant
+  /// the scene needs is cached), and the build time of all of them.
+  std::uint64_t programsBuiltWarmup = 0, programsBuiltTimed = 0;
+  double programBuildMs = 0;
 };
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
                                OffscreenTarget& target, Vec3 background, int warmup, int frames,

@@ -29,7 +29,8 @@ struct Options {
   std::string camera, out, stats, compareTo;
   int lights = 3, frames = 5;
   float shininess = 0;
-  bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, noHTest = false, blinn = false;
+  bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, noHTest = false, blinn = false,
+       noSpecialise = false;
   // Parsed from the strings above by checkOptions.
   int width = 0, height = 0;
   Vec3 backgroundColour;
@@ -74,6 +75,8 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--conventional", c.conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
   app.add_flag("--blinn", o.blinn, "Blinn-Phong instead of Phong reflection");
   app.add_flag("--srgb", c.srgbOutput, "sRGB-encode the output (default: linear)");
+  app.add_flag("--no-specialise", o.noSpecialise,
+               "one general program for any lights (light count, types and flags decided per pixel/vertex)");
 }
 
 // The flags that only make sense together, or not at all together.
@@ -111,6 +114,7 @@ Status checkOptions(const CLI::App& app, Options& o) {
   c.recovery = !o.noRecovery;
   c.dualSpace = !o.noDualSpace;
   c.hTest = !o.noHTest;
+  c.specialise = !o.noSpecialise;
   c.reflection = o.blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
   if (Status s = tools::validateConfigFlags(c); !s) return s;
   if (Status s = tools::checkLightCount(o.lights); !s) return s;
@@ -152,6 +156,12 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
   j["evaluation_invocations"] = st.evaluationInvocations;
   j["draw_calls"] = st.drawCalls;
   j["frame_ms"] = timing.medianMs;
+  j["specialise"] = config.specialise;
+  // Programs compiled by the warm-up frame (the scene's variants, after the one of the
+  // configuration) and during the timed frames (0: nothing recompiles from frame to frame).
+  j["programs_built"] = timing.programsBuiltWarmup;
+  j["programs_built_timed"] = timing.programsBuiltTimed;
+  j["program_build_ms"] = timing.programBuildMs;
   j["gpu_ms"] = timing.gpuMs;
   j["frames"] = o.frames;
   return j;

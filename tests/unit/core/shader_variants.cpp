@@ -2,6 +2,7 @@
 // expanded #includes) into a directory, so glslangValidator can check each stage offline, with no
 // GL context. Usage: fdphong_shader_variants OUTDIR
 #include "gl/program.hpp"
+#include "shading/program_cache.hpp"
 #include "shading/shader_interface.hpp"
 
 #include <cstdio>
@@ -81,6 +82,33 @@ int main(int argc, char** argv) {
                       {"FDPHONG_RECOVERY", "FDPHONG_DUAL_SPACE", "FDPHONG_CULL", "FDPHONG_CLIP", "FDPHONG_CAPTURE",
                        "FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"},
                       400});
+  // Specialised programs (Config::specialise): each mode with light sets of every shape and the
+  // flags at both values, as describeVariant emits them.
+  std::vector<Light> shapes(5);
+  shapes[0].type = LightType::Directional;
+  shapes[2].linearAttenuation = 0.1f;
+  shapes[3].type = shapes[4].type = LightType::Spot;
+  shapes[4].quadraticAttenuation = 0.1f;
+  std::vector<Light> sixteen;
+  for (int i = 0; i < kMaxLights; ++i) sixteen.push_back(shapes[std::size_t(i % 5)]);
+  const std::vector<std::pair<std::string, std::vector<Light>>> lightSets = {
+      {"0", {}}, {"1", {shapes[1]}}, {"5", shapes}, {"16", sixteen}};
+  const std::vector<std::pair<std::string, std::vector<gl::StageSource>>> programs = {
+      {"phong", variants[0].stages}, {"gouraud", variants[1].stages}, {"subdivision", subdivision},
+      {"conventional", conventional}};
+  for (const auto& [setName, lights] : lightSets)
+    for (int flags = 0; flags < 2; ++flags)
+      for (const auto& [programName, stages] : programs) {
+        Config config;
+        config.reflection = flags ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
+        config.srgbOutput = flags != 0;
+        Material material;
+        material.twoSided = flags != 0;
+        material.baseColourTexture = flags ? 1u : 0u;
+        std::vector<std::string> d = shading::specialisationDefines(config, material, lights);
+        if (programName == "subdivision") d.insert(d.end(), {"FDPHONG_RECOVERY", "FDPHONG_CULL", "FDPHONG_HTEST"});
+        variants.push_back({programName + "-lights-" + setName + (flags ? "-flags" : ""), stages, d, 400});
+      }
   int files = 0;
   for (const Variant& v : variants) {
     gl::ProgramDescription description;
