@@ -28,9 +28,11 @@ NUMERIC = {
     "patches_culled", "patches_culled_backface", "patches_culled_frustum", "patches_whole", "patches_subdivided",
     "triangles_generated", "evaluation_invocations", "draw_calls", "peak_rss_mib", "psnr", "rmse", "max_error",
     "pixels_over_2", "pixels_over_8", "covered_pixels", "crack_pixels", "flip_mean", "flip_p99", "flip_mean_image",
+    "counterpart_psnr", "counterpart_max_error", "counterpart_max_difference", "counterpart_pixels_differing",
 }
 FAMILY_STYLE = {
-    "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "uniform": ("tab:blue", "o"),
+    "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "phong-lean": ("tab:olive", "P"),
+    "gouraud-lean": ("tab:brown", "x"), "uniform": ("tab:blue", "o"),
     "adaptive": ("tab:red", "D"), "conventional": ("tab:green", "s"), "ablation": ("tab:purple", "v"),
     "cpu-recursive": ("tab:orange", "^"),
 }
@@ -156,6 +158,17 @@ def find(rows, method):
     return None
 
 
+def fastest_phong(vr):
+    """The faster of fdphong's per-pixel Phong and the lean peer's (phong-lean), or fdphong's alone."""
+    runs = [r for r in (find(vr, "phong"), find(vr, "phong-lean")) if r]
+    return min(runs, key=lambda r: r["frame_ms"]) if runs else None
+
+
+def fastest_gouraud(vr):
+    runs = [r for r in (find(vr, "gouraud"), find(vr, "gouraud-lean")) if r]
+    return min(runs, key=lambda r: r["frame_ms"]) if runs else None
+
+
 def pareto(points):
     """Points (time, psnr) not dominated by a faster run with at least the same PSNR."""
     best = []
@@ -187,6 +200,10 @@ def plot_time_vs_error(rows, path, scene_views, metric="psnr"):
         phong = find(in_view(rows, view), "phong")
         if phong:
             ax.axvline(phong["frame_ms"], color="black", ls="--", lw=1, label=f"per-pixel Phong {phong['frame_ms']:.1f} ms")
+        lean = find(in_view(rows, view), "phong-lean")
+        if lean:
+            ax.axvline(lean["frame_ms"], color="tab:olive", ls="--", lw=1,
+                       label=f"phong-lean {lean['frame_ms']:.1f} ms")
         if metric == "psnr":
             ax.axhline(PSNR_TARGET, color="tab:red", ls=":", lw=1, label="45 dB")
             front = pareto([(r["frame_ms"], psnr_for_plot(r), r) for r in vr])
@@ -224,7 +241,8 @@ def plot_cost_vs_level(rows, path, scene_views):
             pts = sorted([r for r in vr if pick(r)], key=lambda r: r["level"])
             if pts:
                 ax.plot([r["level"] for r in pts], [r["frame_ms"] for r in pts], marker=marker, color=colour, label=label)
-        for name, colour in (("phong", "black"), ("gouraud", "tab:gray")):
+        for name, colour in (("phong", "black"), ("gouraud", "tab:gray"), ("phong-lean", "tab:olive"),
+                             ("gouraud-lean", "tab:brown")):
             r = find(vr, name)
             if r:
                 ax.axhline(r["frame_ms"], color=colour, ls="--", lw=1, label=f"{name} {r['frame_ms']:.1f} ms")
@@ -298,15 +316,19 @@ def plot_axes(rows, path):
     for ax, (axis, key, label) in zip(axes, [("size", "height", "frame height (px)"), ("lights", "lights", "lights"),
                                              ("shininess", "shininess", "shininess")]):
         vs = base + [v for v in axis_views if in_view(rows, v)[0]["axis"] == axis]
-        xs, ph, go, ad = [], [], [], []
+        xs, ph, pl, go, ad = [], [], [], [], []
         for v in sorted(vs, key=lambda v: in_view(rows, v)[0][key]):
             vr = in_view(rows, v)
             xs.append(vr[0][key])
             ph.append(find(vr, "phong")["frame_ms"])
+            lean = find(vr, "phong-lean")
+            pl.append(lean["frame_ms"] if lean else float("nan"))
             go.append(find(vr, "gouraud")["frame_ms"])
             b = best_at_parity(vr)
             ad.append(b["frame_ms"] if b else float("nan"))
         ax.plot(xs, ph, "k*-", label="per-pixel Phong")
+        if not all(math.isnan(t) for t in pl):
+            ax.plot(xs, pl, "P--", color="tab:olive", label="phong-lean")
         ax.plot(xs, go, "X-", color="tab:gray", label="Gouraud")
         ax.plot(xs, ad, "D-", color="tab:red", label="fastest adaptive >= 45 dB")
         ax.set_xlabel(label)
@@ -367,13 +389,18 @@ def targets(rows):
             lines.append([v, "none >= 45 dB", f"best adaptive {best_psnr:.1f} dB", "-", "-", "missed"])
             continue
         rp, rg = b["frame_ms"] / phong["frame_ms"], b["frame_ms"] / gouraud["frame_ms"]
+        fp, fg = fastest_phong(vr), fastest_gouraud(vr)
         verdict = "met" if rp <= 0.5 and rg <= 2 else "missed"
         lines.append([v, b["method"], f"{db(b['psnr'])} dB, {ms(b['frame_ms'])} ms",
                       f"{rp:.2f}x (Phong {ms(phong['frame_ms'])} ms)", f"{rg:.2f}x (Gouraud {ms(gouraud['frame_ms'])} ms)",
-                      verdict])
+                      verdict, f"{b['frame_ms'] / fp['frame_ms']:.2f}x ({fp['method']} {ms(fp['frame_ms'])} ms)",
+                      f"{b['frame_ms'] / fg['frame_ms']:.2f}x ({fg['method']} {ms(fg['frame_ms'])} ms)"])
     text.append("### Adaptive subdivision at PSNR >= 45 dB against per-pixel Phong and Gouraud "
-                "(target: <= 0.5x Phong and <= 2x Gouraud)\n")
-    text.append(md_table(["view", "fastest adaptive >= 45 dB", "its PSNR, time", "/ Phong", "/ Gouraud", "target"], lines))
+                "(target: <= 0.5x Phong and <= 2x Gouraud)\n\nThe target is judged against fdphong's own Phong and "
+                "Gouraud modes; the last two columns give the same ratios against the faster of fdphong's mode and "
+                "its lean peer (a hand-written shader for the view's light set).\n")
+    text.append(md_table(["view", "fastest adaptive >= 45 dB", "its PSNR, time", "/ Phong", "/ Gouraud", "target",
+                          "/ faster Phong", "/ faster Gouraud"], lines))
     # 2. TES vs CPU recursive, 3. FD TES vs conventional TES, per level
     for title, peer, want in (("Tessellation stages against the CPU recursive peer at the same level "
                                "(target: CPU / TES >= 5)", "cpu-recursive", 5.0),
@@ -394,6 +421,30 @@ def targets(rows):
                     f"`*` marks a level where the target is missed.\n")
         text.append(md_table(["view", "per level"], lines))
     return "\n".join(text)
+
+
+def lean_table(rows):
+    """Per view: fdphong's Phong and Gouraud modes against the lean peers (frame-time ratio, and the
+    lean image against the library's: max channel difference over the whole frame, 0..255)."""
+    lines = []
+    for v in views(rows):
+        vr = in_view(rows, v)
+        cells = [v]
+        for mode in ("phong", "gouraud"):
+            lib, lean = find(vr, mode), find(vr, mode + "-lean")
+            if not lib or not lean:
+                cells += [ms(lib["frame_ms"]) if lib else "-", "-", "-", "-"]
+                continue
+            diff = lean.get("counterpart_max_difference", "")
+            cells += [ms(lib["frame_ms"]), ms(lean["frame_ms"]), f"{lib['frame_ms'] / lean['frame_ms']:.2f}x",
+                      str(int(diff)) if isinstance(diff, float) and diff >= 0 else "-"]
+        lines.append(cells)
+    if all(c == "-" for line in lines for c in line[2:4]):
+        return "No lean peer ran (they need `--backend egl`).\n"
+    return ("fdphong's mode / its lean peer, the same lighting in a shader generated for the view's light set; "
+            "`max diff`: the largest RGBA channel difference between the two images over the whole frame (0..255).\n\n"
+            + md_table(["view", "fdphong Phong ms", "phong-lean ms", "fdphong / lean Phong", "max diff",
+                        "fdphong Gouraud ms", "gouraud-lean ms", "fdphong / lean Gouraud", "max diff"], lines))
 
 
 def main():
@@ -432,7 +483,8 @@ def main():
 
     md = [f"Renderer: `{rows[0]['renderer']}`, backend `{rows[0]['backend']}`, CPU `{rows[0]['cpu']}` "
           f"({int(rows[0]['cores'])} cores), commit `{rows[0]['commit'][:12]}`, {len(rows)} runs.\n",
-          "## Targets\n", targets(rows), "\n## Ablation: frame time with one scheme off / all on\n"]
+          "## Targets\n", targets(rows), "\n## Lean peers\n", lean_table(rows),
+          "\n## Ablation: frame time with one scheme off / all on\n"]
     ab = []
     for v in scene_views:
         for where, b, runs in ablation_rows(in_view(rows, v)):

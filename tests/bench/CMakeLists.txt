@@ -6,3 +6,14 @@ if(TARGET fdphong-bench)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.cmake)
   set_tests_properties(bench.quick PROPERTIES LABELS "bench;gl" TIMEOUT 600)
 endif()
+
+# bench.lean_peer: the lean peers against fdphong's Phong and Gouraud with every light kind, a
+# texture and a two-sided material (lean_peer_test.cpp). EGL only, as the peers themselves.
+if(TARGET fdphong_bench_lean)
+  add_executable(fdphong_bench_lean_test lean_peer_test.cpp)
+  target_link_libraries(fdphong_bench_lean_test PRIVATE fdphong_bench_lean fdphong_test_support)
+  fdphong_warnings(fdphong_bench_lean_test)
+  add_test(NAME bench.lean_peer COMMAND fdphong_bench_lean_test --backend=egl)
+  set_tests_properties(bench.lean_peer PROPERTIES LABELS "bench;gl;egl"
+    ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/bench.lean_peer")
+endif()

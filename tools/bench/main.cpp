@@ -85,7 +85,7 @@ int fail(const std::string& message) {
 }
 
 struct BenchOptions {
-  std::string out = "out/bench", backendName, scenes, axes;
+  std::string out = "out/bench", backendName, scenes, axes, families;
   PlanOptions plan;
   RunOptions run;
   bool list = false, noImages = false;
@@ -98,6 +98,9 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl; the CPU peer needs egl)");
   app.add_option("--scenes", o.scenes, "only these scenes: sphere,spheres,engine,dense");
   app.add_option("--axes", o.axes, "only these axes: scene,size,lights,shininess");
+  app.add_option("--families", o.families,
+                 "only these families (per-pixel Phong, the reference, always runs): phong,gouraud,phong-lean,\n"
+                 "gouraud-lean,uniform,adaptive,conventional,ablation,cpu-recursive");
   app.add_option("--engine", o.plan.enginePath, "the glTF of the 'engine' scene")->capture_default_str();
   app.add_option("--warmup", run.warmup, "untimed frames before timing")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--frames", run.frames, "timed frames per run at most (frame_ms is their median)")
@@ -118,6 +121,7 @@ void addOptions(CLI::App& app, BenchOptions& o) {
 void finishOptions(const CLI::App& app, BenchOptions& o) {
   o.plan.scenes = splitList(o.scenes);
   o.plan.axes = splitList(o.axes);
+  o.plan.families = splitList(o.families);
   if (o.plan.quick && (app.count("--frames") == 0)) o.run.frames = 3;
   if (o.plan.quick && (app.count("--max-run-seconds") == 0)) o.run.maxRunSeconds = 0.5;
   o.run.images = !o.noImages;
@@ -183,8 +187,9 @@ int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Pl
 
 int main(int argc, char** argv) {
   CLI::App app{"fdphong-bench: run time against error of per-pixel Phong, Gouraud, forward-difference subdivision\n"
-               "(uniform, adaptive, each paper scheme switched off), the conventional TES and the CPU recursive\n"
-               "subdivision of the paper. Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
+               "(uniform, adaptive, each paper scheme switched off), the conventional TES, the CPU recursive\n"
+               "subdivision of the paper and lean hand-written Phong and Gouraud shaders.\n"
+               "Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
   BenchOptions o;
   addOptions(app, o);
   if (auto code = tools::parseCommandLine(app, argc, argv)) return *code;

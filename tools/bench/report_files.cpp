@@ -60,6 +60,13 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["cpu"] = meta.machine.cpuModel;
   j["cores"] = meta.machine.usableCores;
   j["commit"] = meta.machine.runCommit.empty() ? meta.machine.buildCommit : meta.machine.runCommit;
+  // Added after the columns above (which stay where they are): the lean peers against the library.
+  const bool compared = !r.counterpart.empty();
+  j["counterpart"] = r.counterpart;
+  j["counterpart_psnr"] = compared ? r.counterpartError.psnr : -1.0;
+  j["counterpart_max_error"] = compared ? r.counterpartError.maxError : -1;
+  j["counterpart_max_difference"] = r.counterpartMaxDifference;
+  j["counterpart_pixels_differing"] = r.counterpartPixelsDiffering;
   return j;
 }
 

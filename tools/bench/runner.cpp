@@ -1,6 +1,7 @@
 #include "runner.hpp"
 
 #include "cpu_recursive.hpp"
+#include "lean_peer.hpp"
 #include "machine.hpp"
 #include "scene_view.hpp"
 
@@ -97,7 +98,8 @@ Row describeRun(const Plan& plan, const View& view, const std::string& viewId, c
   row.shininess = view.shininess;
   row.method = method.label();
   row.family = method.family;
-  row.peer = method.peer == Peer::CpuRecursive ? "cpu" : "fdphong";
+  const bool leanPeer = method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud;
+  row.peer = method.peer == Peer::CpuRecursive ? "cpu" : leanPeer ? "lean" : "fdphong";
   row.mode = method.peer == Peer::CpuRecursive ? "cpu-recursive" : modeName(method.config.mode);
   row.pattern = method.pattern();
   row.ablation = method.ablation;
@@ -151,13 +153,14 @@ class Sweep {
     std::vector<Light> lights;
     Image reference;  // per-pixel Phong, the view's first method
     std::string referencePath;
+    std::map<std::string, Image> library;  // the library's phong and gouraud images, for the lean peers
   };
 
   Status setUpView(std::size_t vi, ViewRun& v);
   std::string skipReason(const ViewRun& v, const Method& method) const;
   Status runMethod(ViewRun& v, const Method& method);
   Status time(ViewRun& v, const Method& method, Timing& t);
-  Status compareAndSave(ViewRun& v, const Image& image, Row& row);
+  Status compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row);
 
   const Context& context_;
   const Plan& plan_;
@@ -167,6 +170,8 @@ class Sweep {
   std::optional<Renderer> renderer_;
   std::unique_ptr<CpuRecursivePeer> cpuPeer_;
   std::string cpuPeerError_;  // why there is no CPU peer
+  std::unique_ptr<LeanPeer> leanPeer_;
+  std::string leanPeerError_;  // why there are no lean peers
   std::map<int, tools::GpuScene> uploaded_;
 };
 
@@ -176,8 +181,12 @@ Status Sweep::prepare() {
   renderer_.emplace(std::move(renderer).value());
   if (o_.backend != HeadlessBackend::Egl) {
     cpuPeerError_ = "the CPU recursive peer draws through libepoxy, which needs EGL (use --backend egl)";
+    leanPeerError_ = "the lean peers draw through libepoxy, which needs EGL (use --backend egl)";
     return Status::success();
   }
+  Result<std::unique_ptr<LeanPeer>> lean = LeanPeer::create();
+  if (lean) leanPeer_ = std::move(lean).value();
+  else leanPeerError_ = lean.error();
   for (int level : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32})
     if (std::string e = checkAgainstReference(level); !e.empty()) return Error{"CPU recursive peer: " + e};
   Result<std::unique_ptr<CpuRecursivePeer>> peer = CpuRecursivePeer::create();
@@ -212,7 +221,9 @@ Status Sweep::setUpView(std::size_t vi, ViewRun& v) {
 
 // Caps: runs that would take minutes on llvmpipe are listed as skipped, with the reason ("" = run).
 std::string Sweep::skipReason(const ViewRun& v, const Method& method) const {
-  if (method.peer == Peer::CpuRecursive) {
+  if (method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud) {
+    if (!leanPeer_) return leanPeerError_;
+  } else if (method.peer == Peer::CpuRecursive) {
     if (!cpuPeer_) return cpuPeerError_;
     if (method.estimatedTriangles > o_.maxCpuTriangles)
       return "estimated " + estimate(method.estimatedTriangles) + " CPU triangles > --max-cpu-triangles";
@@ -236,18 +247,31 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
       return tools::drawScene(*renderer_, *v.gpu, stats, shininess);
     }, t);
   }
+  if (method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud) {
+    const bool perPixel = method.peer == Peer::LeanPhong;
+    return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes&) {
+      return leanPeer_->draw(*v.gpu, v.camera, v.lights, shininess, perPixel, stats);
+    }, t);
+  }
   return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes& cpu) {
     return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats, cpu);
   }, t);
 }
 
-Status Sweep::compareAndSave(ViewRun& v, const Image& image, Row& row) {
+Status Sweep::compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row) {
   if (v.reference.empty()) {  // the first method of a view is per-pixel Phong
     v.reference = image;
     v.referencePath = o_.images ? v.imageDir + "/" + slug(row.method) + ".png" : "";
   }
   row.error = compareImages(v.reference, image);
   row.reference = v.referencePath;
+  if (method.peer == Peer::Library && (row.method == "phong" || row.method == "gouraud")) v.library[row.method] = image;
+  if (auto counterpart = v.library.find(method.counterpart); counterpart != v.library.end()) {
+    row.counterpart = method.counterpart;
+    row.counterpartError = compareImages(counterpart->second, image);
+    row.counterpartMaxDifference = maxChannelDifference(counterpart->second, image);
+    row.counterpartPixelsDiffering = pixelsOverTolerance(counterpart->second, image, 0);
+  }
   if (!o_.images) return Status::success();
   row.image = v.imageDir + "/" + slug(row.method) + ".png";
   // RGBA: alpha marks coverage, so bench/report scores FLIP over covered pixels as PSNR is.
@@ -268,7 +292,7 @@ Status Sweep::runMethod(ViewRun& v, const Method& method) {
   Image image = v.target->read();
   row.peakRssMiB = peakMemoryMiB();
   recordTiming(t, row);
-  if (Status s = compareAndSave(v, image, row); !s) return s;
+  if (Status s = compareAndSave(v, method, image, row); !s) return s;
   results_.rows.push_back(row);
   return Status::success();
 }

@@ -48,6 +48,11 @@ struct Row {
   // error against per-pixel Phong of the same frame
   ImageComparison error;
   std::string image, reference;  ///< PNG paths relative to outDir ("" without images)
+  // lean peers: the image against the library's run of the same mode (Method::counterpart)
+  std::string counterpart;                  ///< its method label; "" for none
+  ImageComparison counterpartError;         ///< over the pixels the counterpart covers
+  int counterpartMaxDifference = -1;        ///< largest RGBA channel difference over the whole frame (coverage too)
+  long counterpartPixelsDiffering = -1;     ///< pixels with any RGBA channel different
 };
 
 struct Skipped {

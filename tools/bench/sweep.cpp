@@ -97,7 +97,7 @@ std::string Method::pattern() const {
 }
 
 std::string Method::label() const {
-  if (family == "phong" || family == "gouraud") return family;
+  if (family == "phong" || family == "gouraud" || family == "phong-lean" || family == "gouraud-lean") return family;
   char target[32];
   std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
   std::string where = config.adaptive ? std::string("e") + target : "L" + std::to_string(config.level);
@@ -128,8 +128,25 @@ std::vector<SceneSpec> planScenes(const PlanOptions& options) {
 
 namespace {
 
+Method lean(Peer peer, const std::string& family, ShadingMode mode, const std::string& counterpart) {
+  Method m = libraryMethod(family, mode);
+  m.peer = peer;
+  m.counterpart = counterpart;
+  return m;
+}
+
+// Every view starts with these: per-pixel Phong (the reference), Gouraud, and the lean peers of both.
 std::vector<Method> phongAndGouraud() {
-  return {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+  return {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
+          lean(Peer::LeanPhong, "phong-lean", ShadingMode::Phong, "phong"),
+          lean(Peer::LeanGouraud, "gouraud-lean", ShadingMode::Gouraud, "gouraud")};
+}
+
+// --families: the reference (per-pixel Phong, first) stays, every row is compared with it.
+void keepFamilies(const std::vector<std::string>& families, std::vector<Method>& methods) {
+  methods.erase(std::remove_if(methods.begin(), methods.end(),
+                               [&](const Method& m) { return m.family != "phong" && !wanted(families, m.family); }),
+                methods.end());
 }
 
 // A small sweep for ./scripts/test: every family once, small frame.
@@ -198,6 +215,7 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
   auto patches = [&](int scene) { return baseTriangles[std::size_t(scene)]; };
   if (options.quick) {
     addQuickViews(plan, patches(0));
+    for (auto& m : plan.methods) keepFamilies(options.families, m);
     return plan;
   }
   for (int s = 0; s < int(plan.scenes.size()); ++s) {
@@ -212,6 +230,7 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
     plan.views.push_back(v);
     plan.methods.push_back(axisMethods(patches(v.scene)));
   }
+  for (auto& m : plan.methods) keepFamilies(options.families, m);
   return plan;
 }
 

@@ -25,18 +25,24 @@ struct View {
   std::string id(const std::vector<SceneSpec>& scenes) const;  ///< e.g. sphere-1920x1080-l8-s64
 };
 
-enum class Peer { Library, CpuRecursive };
+/// Library: fdphong's renderer. CpuRecursive: the paper's CPU subdivision (cpu_recursive.hpp).
+/// LeanPhong, LeanGouraud: hand-written single-purpose shaders for the view's light set (lean_peer.hpp).
+enum class Peer { Library, CpuRecursive, LeanPhong, LeanGouraud };
 
 struct Method {
   Peer peer = Peer::Library;
-  std::string family;      ///< phong, gouraud, uniform, adaptive, conventional, ablation, cpu-recursive
-  Config config;           ///< the library's configuration (CpuRecursive: only `level` matters)
+  /// phong, gouraud, phong-lean, gouraud-lean, uniform, adaptive, conventional, ablation, cpu-recursive
+  std::string family;
+  Config config;           ///< the library's configuration (CpuRecursive: only `level`; lean: only `mode`)
   std::string ablation = "none";  ///< ablation: the scheme switched off (dual_space, culling, htest, recovery, batching)
   /// Estimated generated triangles before any filtering (for the skip caps); <= 0 unknown.
   double estimatedTriangles = 0;
   /// batching off: the label of the run with batching on whose measured triangles this draw gets
   /// in one call (the skip cap for one huge draw applies to them).
   std::string singleDrawOf;
+  /// The library run of the view whose image this run's is also compared with (lean peers: the
+  /// same shading mode in fdphong, "phong" or "gouraud"); "" for none.
+  std::string counterpart;
 
   int level() const;                 ///< 0 phong/gouraud, -1 adaptive, else the uniform level
   std::string pattern() const;       ///< native, lattice or none
@@ -48,6 +54,8 @@ struct PlanOptions {
   std::string enginePath = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   std::vector<std::string> scenes;  ///< restrict to these labels (empty: all)
   std::vector<std::string> axes;    ///< restrict to these axes (empty: all)
+  /// restrict to these families (empty: all); per-pixel Phong, every view's reference, always runs
+  std::vector<std::string> families;
 };
 
 struct Plan {

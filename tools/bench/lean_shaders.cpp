@@ -1,0 +1,216 @@
+#include "lean_shaders.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdphong::bench::lean {
+namespace {
+
+struct KindNames {
+  const char* prefix;    // uniform prefix: uPoint -> uPointPosition, uPointColour, ...
+  const char* constant;  // the compile-time count: N_POINT
+  bool spot, attenuated, directional;
+};
+
+constexpr KindNames kKinds[kLightKinds] = {
+    {"uDir", "N_DIRECTIONAL", false, false, true},
+    {"uPoint", "N_POINT", false, false, false},
+    {"uPointAtt", "N_POINT_ATTENUATED", false, true, false},
+    {"uSpot", "N_SPOT", true, false, false},
+    {"uSpotAtt", "N_SPOT_ATTENUATED", true, true, false},
+};
+
+void push(std::vector<float>& out, Vec3 v) { out.insert(out.end(), {v.x, v.y, v.z}); }
+
+// The uniforms of one group and its loop in shade() (light i of the group, eye-space point p).
+void declareGroup(int kind, int count, std::string& out) {
+  const KindNames& k = kKinds[kind];
+  const std::string n = std::to_string(count), p = k.prefix, c = k.constant;
+  out += "const int " + c + " = " + n + ";\n";
+  out += "uniform vec3 " + p + "Position[" + c + "];\n";
+  out += "uniform vec3 " + p + "Colour[" + c + "];\n";
+  if (k.spot) out += "uniform vec3 " + p + "Direction[" + c + "];\n";
+  if (k.spot) out += "uniform vec2 " + p + "Cone[" + c + "];\n";
+  if (k.attenuated) out += "uniform vec3 " + p + "Attenuation[" + c + "];\n";
+}
+
+void loopGroup(int kind, bool guard, std::string& out) {
+  const KindNames& k = kKinds[kind];
+  const std::string p = k.prefix;
+  out += "  for (int i = 0; i < " + std::string(k.constant) + "; ++i) {\n";
+  if (k.directional) {
+    out += "    addLight(" + p + "Position[i], " + p + "Colour[i], n, v, nv, d, s);\n  }\n";
+    return;
+  }
+  out += "    vec3 t = " + p + "Position[i] - p;\n";
+  std::string colour = p + "Colour[i]";
+  if (k.attenuated) {
+    out += "    float tt = dot(t, t), inv = inversesqrt(tt), dist = tt * inv;\n";
+    out += "    vec3 a = " + p + "Attenuation[i];\n";
+    out += "    float k = a.x + dist * (a.y + dist * a.z);\n";
+    out += "    vec3 l = t * inv;\n";
+    colour += guard ? " * (k > 0.0 ? 1.0 / k : 1.0)" : " * (1.0 / k)";
+  } else {
+    out += "    vec3 l = t * inversesqrt(dot(t, t));\n";
+  }
+  if (k.spot) {
+    out += "    vec2 e = " + p + "Cone[i];\n";
+    colour += " * smoothstep(e.x, e.y, -dot(l, " + p + "Direction[i]))";
+  }
+  out += "    addLight(l, " + colour + ", n, v, nv, d, s);\n  }\n";
+}
+
+// The lighting of lighting.glsl for this light set: ambient + sum of colour * factor *
+// (kd max(N.L, 0) + ks max(R.V, 0)^shininess), R = reflect(-L, N), nothing from lights with
+// N.L <= 0. R.V is expanded to 2 (N.L)(N.V) - L.V, so each light costs one dot more than N.L.
+std::string lightingCode(const LightSet& lights, bool twoSided) {
+  std::string out;
+  for (int kind = 0; kind < kLightKinds; ++kind)
+    if (lights.groups[std::size_t(kind)].count > 0) declareGroup(kind, lights.groups[std::size_t(kind)].count, out);
+  out += "uniform vec3 uAmbient;\nuniform vec3 uDiffuse;\nuniform vec3 uSpecular;\nuniform float uShininess;\n\n";
+  out += "void addLight(vec3 l, vec3 c, vec3 n, vec3 v, float nv, inout vec3 d, inout vec3 s) {\n"
+         "  float nl = dot(n, l);\n"
+         "  if (nl > 0.0) {\n"
+         "    d += c * nl;\n"
+         "    s += c * pow(max(2.0 * nl * nv - dot(l, v), 0.0), uShininess);\n"
+         "  }\n"
+         "}\n\n";
+  out += "// p: eye-space position, n: unit normal.\n"
+         "void shade(vec3 p, vec3 n, out vec3 diffuse, out vec3 specular) {\n"
+         "  vec3 v = -p * inversesqrt(dot(p, p));\n"
+         "  float nv = dot(n, v);\n";
+  if (twoSided) out += "  n = nv < 0.0 ? -n : n;\n  nv = abs(nv);\n";
+  out += "  vec3 d = vec3(0.0), s = vec3(0.0);\n";
+  for (int kind = 0; kind < kLightKinds; ++kind) {
+    const LightGroup& g = lights.groups[std::size_t(kind)];
+    if (g.count > 0) loopGroup(kind, g.guardAttenuation, out);
+  }
+  out += "  diffuse = uAmbient + uDiffuse * d;\n"
+         "  specular = uSpecular * s;\n"
+         "}\n";
+  return out;
+}
+
+// Both vertex stages place the vertex with the library's two-step expression (frame.glsl), so
+// the peers cover exactly the library's pixels.
+const char* kVertexInputs = R"(layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+uniform mat4 uModelView;
+uniform mat4 uProjection;
+uniform mat3 uNormalMatrix;
+)";
+
+const char* kPlaceVertex = R"(  precise vec4 eye = uModelView * vec4(aPosition, 1.0);
+  precise vec4 clip = uProjection * vec4(eye.xyz, 1.0);
+)";
+
+std::string header(const LightSet& lights, const Variant& v, const char* stage) {
+  int count = 0;
+  for (const LightGroup& g : lights.groups) count += g.count;
+  return std::string("#version 410 core\n// ") + (v.perPixel ? "phong-lean" : "gouraud-lean") + " " + stage + ", " +
+         std::to_string(count) + " lights" + (v.textured ? ", textured" : "") + (v.twoSided ? ", two-sided" : "") +
+         " (generated by fdphong-bench for this light set)\n";
+}
+
+Sources phongSources(const LightSet& lights, const Variant& v) {
+  Sources s;
+  s.vertex = header(lights, v, "vertex") + kVertexInputs + "out vec3 vEye;\nout vec3 vNormal;\n" +
+             (v.textured ? "out vec2 vUv;\n" : "") + "\nvoid main() {\n" + kPlaceVertex +
+             "  vEye = eye.xyz;\n  vNormal = uNormalMatrix * aNormal;\n" + (v.textured ? "  vUv = aUv;\n" : "") +
+             "  gl_Position = clip;\n}\n";
+  s.fragment = header(lights, v, "fragment") + "in vec3 vEye;\nin vec3 vNormal;\n" +
+               (v.textured ? "in vec2 vUv;\nuniform sampler2D uBaseColour;\n" : "") + "out vec4 fragColour;\n" +
+               lightingCode(lights, v.twoSided) +
+               "\nvoid main() {\n"
+               "  vec3 diffuse, specular;\n"
+               "  shade(vEye, vNormal * inversesqrt(dot(vNormal, vNormal)), diffuse, specular);\n" +
+               (v.textured ? "  diffuse *= texture(uBaseColour, vUv).rgb;\n" : "") +
+               "  fragColour = vec4(clamp(diffuse + specular, 0.0, 1.0), 1.0);\n}\n";
+  return s;
+}
+
+// Untextured: one interpolated colour. Textured: diffuse and specular apart, since the texture
+// (sampled per fragment) multiplies only the diffuse part.
+Sources gouraudSources(const LightSet& lights, const Variant& v) {
+  Sources s;
+  const char* outputs = v.textured ? "out vec3 vDiffuse;\nout vec3 vSpecular;\nout vec2 vUv;\n" : "out vec3 vColour;\n";
+  s.vertex = header(lights, v, "vertex") + kVertexInputs + outputs + lightingCode(lights, v.twoSided) +
+             "\nvoid main() {\n" + kPlaceVertex +
+             "  vec3 n = uNormalMatrix * aNormal;\n"
+             "  vec3 diffuse, specular;\n"
+             "  shade(eye.xyz, n * inversesqrt(dot(n, n)), diffuse, specular);\n" +
+             (v.textured ? "  vDiffuse = diffuse;\n  vSpecular = specular;\n  vUv = aUv;\n"
+                         : "  vColour = diffuse + specular;\n") +
+             "  gl_Position = clip;\n}\n";
+  if (v.textured)
+    s.fragment = header(lights, v, "fragment") +
+                 "in vec3 vDiffuse;\nin vec3 vSpecular;\nin vec2 vUv;\nuniform sampler2D uBaseColour;\n"
+                 "out vec4 fragColour;\n\nvoid main() {\n"
+                 "  vec3 c = texture(uBaseColour, vUv).rgb * vDiffuse + vSpecular;\n"
+                 "  fragColour = vec4(clamp(c, 0.0, 1.0), 1.0);\n}\n";
+  else
+    s.fragment = header(lights, v, "fragment") +
+                 "in vec3 vColour;\nout vec4 fragColour;\n\n"
+                 "void main() { fragColour = vec4(clamp(vColour, 0.0, 1.0), 1.0); }\n";
+  return s;
+}
+
+}  // namespace
+
+LightSet packLights(const std::vector<Light>& lights, const Mat4& view) {
+  const float degrees = 3.14159265358979f / 180.0f;
+  LightSet set;
+  const std::size_t used = std::min<std::size_t>(lights.size(), std::size_t(kMaxLights));
+  for (std::size_t i = 0; i < used; ++i) {
+    const Light& l = lights[i];
+    Vec4 p = view * Vec4{l.position.x, l.position.y, l.position.z, 1};
+    Vec4 d = view * Vec4{l.direction.x, l.direction.y, l.direction.z, 0};
+    const Vec3 direction = normalize(Vec3{d.x, d.y, d.z});
+    Vec3 colour = l.colour * l.intensity;
+    if (l.type == LightType::Directional) {
+      LightGroup& g = set.groups[std::size_t(LightKind::Directional)];
+      ++g.count;
+      push(g.position, direction * -1.0f);  // towards the light
+      push(g.colour, colour);
+      continue;
+    }
+    const bool attenuated = l.linearAttenuation != 0 || l.quadraticAttenuation != 0;
+    if (!attenuated) {  // 1 / k with k = the constant term (the library's k > 0 guard included)
+      const float k = l.constantAttenuation;
+      colour = colour * (k > 0 ? 1.0f / k : 1.0f);
+    }
+    const bool spot = l.type == LightType::Spot;
+    LightKind kind = spot ? (attenuated ? LightKind::SpotAttenuated : LightKind::Spot)
+                          : (attenuated ? LightKind::PointAttenuated : LightKind::Point);
+    LightGroup& g = set.groups[std::size_t(kind)];
+    ++g.count;
+    push(g.position, Vec3{p.x, p.y, p.z});
+    push(g.colour, colour);
+    if (attenuated) {
+      push(g.attenuation, Vec3{l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation});
+      g.guardAttenuation = g.guardAttenuation || l.constantAttenuation < 0 || l.linearAttenuation < 0 ||
+                           l.quadraticAttenuation < 0;
+    }
+    if (spot) {
+      push(g.direction, direction);
+      const float outer = std::cos(l.spotOuterDegrees * degrees), inner = std::cos(l.spotInnerDegrees * degrees);
+      g.cone.insert(g.cone.end(), {outer, std::max(inner, outer + 1e-4f)});
+    }
+  }
+  return set;
+}
+
+Sources generateSources(const LightSet& lights, const Variant& variant) {
+  return variant.perPixel ? phongSources(lights, variant) : gouraudSources(lights, variant);
+}
+
+std::string uniformName(int kind, const char* field) {
+  const KindNames& k = kKinds[kind];
+  const std::string f = field;
+  if ((f == "Direction" || f == "Cone") && !k.spot) return {};
+  if (f == "Attenuation" && !k.attenuated) return {};
+  return std::string(k.prefix) + f;
+}
+
+}  // namespace fdphong::bench::lean
