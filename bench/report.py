@@ -386,7 +386,7 @@ def targets(rows):
         b = best_at_parity(vr)
         if b is None:
             best_psnr = max((r["psnr"] for r in vr if r["family"] == "adaptive"), default=float("nan"))
-            lines.append([v, "none >= 45 dB", f"best adaptive {best_psnr:.1f} dB", "-", "-", "missed"])
+            lines.append([v, "none >= 45 dB", f"best adaptive {best_psnr:.1f} dB", "-", "-", "missed", "-", "-"])
             continue
         rp, rg = b["frame_ms"] / phong["frame_ms"], b["frame_ms"] / gouraud["frame_ms"]
         fp, fg = fastest_phong(vr), fastest_gouraud(vr)
