@@ -279,7 +279,7 @@ def ablation_rows(vr):
 
 
 def plot_ablation(rows, path, scene_views):
-    schemes = ["dual_space", "culling", "htest", "recovery", "batching"]
+    schemes = ["dual_space", "culling", "htest", "recovery", "batching", "specialisation"]
     n = len(scene_views)
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 4.2), squeeze=False)
     for ax, view in zip(axes.ravel(), scene_views):

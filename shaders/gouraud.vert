@@ -11,7 +11,7 @@ out vec2 vTexCoord;
 
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);
-  FdphongLit lit = fdphongLight(p, mat3(fdphongNormalMatrix) * fdphongNormal);
+  FdphongLit lit = fdphongVertexColour(fdphongLight(p, mat3(fdphongNormalMatrix) * fdphongNormal));
   vDiffuse = lit.diffuse;
   vSpecular = lit.specular;
   vTexCoord = fdphongTexCoord;

@@ -27,7 +27,7 @@ void fdphongEmitVertex(vec4 clipPosition, vec3 eyePosition, vec3 normal, vec2 te
   // Attribute sharing (paper Sec. III.C): the texture coordinate is affine over the triangle, so it
   // is only carried to the rasteriser, never lit or renormalised.
   vTexCoord = texCoord;
-  FdphongLit lit = fdphongLight(eyePosition, normal);
+  FdphongLit lit = fdphongVertexColour(fdphongLight(eyePosition, normal));
   vDiffuse = lit.diffuse;
   vSpecular = lit.specular;
 #ifdef FDPHONG_CAPTURE

@@ -8,7 +8,8 @@
 // Specialisation (shaders/README.md): fdphong's program assembly emits FDPHONG_LIGHT_SET(X), one
 // X(index, type code, attenuates) per light, and FDPHONG_FLAGS. Then every light is its own
 // straight-line code with constant type and attenuation, and the flag tests are constants: the
-// compiler keeps only what this light set needs. Without them (a host using the GLSL alone, the
+// compiler keeps only what this light set needs. The arithmetic is the same in every variant, in
+// the same order, so a specialised program renders the general one's image bit for bit. Without them (a host using the GLSL alone, the
 // CPU mirror) the same function runs on the block's light count, types and flags.
 
 #include "frame.glsl"
@@ -18,45 +19,47 @@ struct FdphongLit {
   vec3 specular;  // sum of specular terms
 };
 
-// Adds light i's terms at eye-space point p with unit normal n and unit direction to the eye v.
-// With `type` and `attenuates` constant (a specialised program), only this light's kind of code
-// is left: a point light without attenuation has no divide by its attenuation polynomial and no
-// type test. The arithmetic is the same, in the same order, in every variant, so a specialised
-// program's image is bit-identical to the general one's.
-FdphongLit fdphongAddLight(FdphongLit lit, int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v) {
+// Adds light i's intensities at eye-space point p with unit normal n, unit direction to the eye v
+// and nv = N.V: the sums of colour x factor x N.L and of colour x factor x (R.V)^shininess, to
+// which the material's diffuse and specular colours are applied once, after the last light. With
+// `type` and `attenuates` constant (a specialised program) only this light's kind of code is left:
+// a point light without attenuation costs one inversesqrt, no square root, no divide.
+FdphongLit fdphongAddLight(FdphongLit sum, int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v, float nv) {
   vec3 l;
   float factor = 1.0;
   if (type == FDPHONG_LIGHT_DIRECTIONAL) {
     l = -fdphongLights[i].direction.xyz;
   } else {
     vec3 toLight = fdphongLights[i].position.xyz - p;
-    float d = length(toLight);
-    l = d > 0.0 ? toLight / d : vec3(0.0, 0.0, 1.0);
+    float dd = dot(toLight, toLight);
+    float inverse = inversesqrt(dd);
+    l = dd > 0.0 ? toLight * inverse : vec3(0.0, 0.0, 1.0);
     if (attenuates) {
-      float k = fdphongLights[i].attenuation.x + d * (fdphongLights[i].attenuation.y + d * fdphongLights[i].attenuation.z);
+      float d = dd > 0.0 ? dd * inverse : 0.0;
+      vec3 a = fdphongLights[i].attenuation.xyz;
+      float k = a.x + d * (a.y + d * a.z);
       factor = k > 0.0 ? 1.0 / k : 1.0;
     }
     if (type == FDPHONG_LIGHT_SPOT) {
       // smooth falloff from the inner cone (colour.w) to the outer cone (direction.w)
       float outer = fdphongLights[i].direction.w;
-      factor *= smoothstep(outer, max(fdphongLights[i].colour.w, outer + 1e-4), dot(-l, fdphongLights[i].direction.xyz));
+      factor *= smoothstep(outer, max(fdphongLights[i].colour.w, outer + 1e-4), -dot(l, fdphongLights[i].direction.xyz));
     }
   }
-  float ndotl = dot(n, l);
-  if (ndotl > 0.0 && factor > 0.0) {  // a light behind the surface (or outside its cone) gives nothing
-    vec3 colour = fdphongLights[i].colour.rgb * factor;
-    lit.diffuse += colour * fdphongDiffuse.rgb * ndotl;
+  float nl = dot(n, l);
+  if (nl > 0.0) {  // a light behind the surface gives nothing
     float s;
     if (FDPHONG_HAS(FDPHONG_FLAG_BLINN)) {
-      vec3 h = normalize(l + v);
-      s = max(dot(n, h), 0.0);
+      vec3 h = l + v;  // N.H, H = normalize(L + V): the normalisation is one scalar
+      s = (nl + nv) * inversesqrt(max(dot(h, h), 1e-30));
     } else {
-      vec3 r = reflect(-l, n);  // Phong reflection, as in the paper
-      s = max(dot(r, v), 0.0);
+      s = 2.0 * nl * nv - dot(l, v);  // R.V, R = reflect(-L, N): the paper's Phong term
     }
-    lit.specular += colour * fdphongSpecular.rgb * pow(s, fdphongSpecular.a);
+    vec3 colour = fdphongLights[i].colour.rgb * factor;
+    sum.diffuse += colour * nl;
+    sum.specular += colour * pow(max(s, 0.0), fdphongSpecular.a);
   }
-  return lit;
+  return sum;
 }
 
 // Lights eye-space point `p` with normal `n` (need not be unit; a zero normal gets ambient only).
@@ -64,21 +67,45 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
   FdphongLit lit;
   lit.diffuse = fdphongAmbient.rgb;
   lit.specular = vec3(0.0);
-  float nn = dot(n, n);
-  if (!(nn > 1e-30)) return lit;  // zero or NaN normal: ambient only, never NaN
-  n *= inversesqrt(nn);
+  // A zero or NaN normal makes every N.L zero or NaN, which adds no light: ambient only, never
+  // NaN, and no early return (a branch around the whole light loop).
+  n *= inversesqrt(max(dot(n, n), 1e-30));
   float pp = dot(p, p);
   vec3 v = pp > 0.0 ? -p * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);  // to the eye
-  if (FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && dot(n, v) < 0.0) n = -n;
+  float nv = dot(n, v);
+  if (FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && nv < 0.0) {
+    n = -n;
+    nv = -nv;
+  }
+  FdphongLit sum;
+  sum.diffuse = vec3(0.0);
+  sum.specular = vec3(0.0);
 #ifdef FDPHONG_LIGHT_SET
-#define FDPHONG_ADD_LIGHT(i, type, attenuates) lit = fdphongAddLight(lit, i, type, attenuates, p, n, v);
+#define FDPHONG_ADD_LIGHT(i, type, attenuates) sum = fdphongAddLight(sum, i, type, attenuates, p, n, v, nv);
   FDPHONG_LIGHT_SET(FDPHONG_ADD_LIGHT)
 #undef FDPHONG_ADD_LIGHT
 #else
   int count = FDPHONG_LIGHTS_USED;
   for (int i = 0; i < count; ++i) {
-    // every light attenuates here: (1, 0, 0), a light without, gives a factor of exactly 1
-    lit = fdphongAddLight(lit, i, int(fdphongLights[i].position.w + 0.5), true, p, n, v);
+    // fdphong packs a light without attenuation as (1, 0, 0) (its constant folded into the colour)
+    bool attenuates = fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0);
+    sum = fdphongAddLight(sum, i, int(fdphongLights[i].position.w + 0.5), attenuates, p, n, v, nv);
+  }
+#endif
+  lit.diffuse += sum.diffuse * fdphongDiffuse.rgb;
+  lit.specular = sum.specular * fdphongSpecular.rgb;
+  return lit;
+}
+
+// What a vertex stage hands the rasteriser (Gouraud, and subdivision's generated vertices). Without
+// a base-colour texture nothing multiplies the diffuse term alone, so the two terms are added here
+// and interpolated as one colour: in a specialised program the specular output is the constant 0,
+// which the linker removes, leaving one varying instead of two. (Capture keeps them apart.)
+FdphongLit fdphongVertexColour(FdphongLit lit) {
+#ifndef FDPHONG_CAPTURE
+  if (!FDPHONG_HAS(FDPHONG_FLAG_TEXTURE)) {
+    lit.diffuse += lit.specular;
+    lit.specular = vec3(0.0);
   }
 #endif
   return lit;

@@ -3,9 +3,11 @@
 // reached through the public API, on this backend, and to stay silent without the fault.
 //
 // (a) The NaN marker: with FDPHONG_MARK_NONFINITE a non-finite colour comes out magenta (output.glsl).
-//     Faults: finite inputs that overflow on the GPU. A material diffuse of 3e38 lit by a light of
-//     intensity 4 overflows to +Inf in the diffuse sum; a specular of 3e38 makes colour x specular
-//     +Inf, and +Inf x pow(s, shininess) = +Inf x 0 = NaN wherever the highlight is out of reach.
+//     Faults: finite inputs that overflow. A material diffuse of 3e38 lit by a light of intensity 4
+//     overflows to +Inf in the diffuse sum; a light colour of 3e38 at intensity 4 is +Inf once
+//     packed (colour x intensity), and +Inf x pow(s, shininess) = +Inf x 0 = NaN wherever the
+//     highlight is out of reach. (The material's specular colour multiplies the specular sum only
+//     after the light loop, so a huge material specular alone makes Inf at highlights, no NaN.)
 //     capture() shows that the injected values really are Inf and NaN at the generated vertices.
 // (b) The GL error check: Context::drainErrors() (glGetError, which Renderer::draw reports) and
 //     Context::debugErrorCount() (KHR_debug errors, asserted zero by the adversarial and embedding
@@ -49,6 +51,7 @@ struct Injection {
   const char* name;
   Material material;
   float intensity;
+  float lightColour;  // every channel of the light's colour
   // At the generated vertices (capture): +1 some vertex must have one, -1 none may, 0 either.
   int inf, nan;
 };
@@ -57,13 +60,11 @@ std::vector<Injection> injections() {
   Material plain;
   Material hugeDiffuse;
   hugeDiffuse.diffuse = {3e38f, 3e38f, 3e38f};
-  Material hugeSpecular;
-  hugeSpecular.specular = {3e38f, 3e38f, 3e38f};
   return {
-      {"none (finite)", plain, 4.0f, -1, -1},
-      {"diffuse overflow to Inf", hugeDiffuse, 4.0f, +1, -1},
-      // Inf too, at the highlight, where pow(s, shininess) > 0
-      {"specular Inf x 0 = NaN", hugeSpecular, 4.0f, 0, +1},
+      {"none (finite)", plain, 4.0f, 1.0f, -1, -1},
+      {"diffuse overflow to Inf", hugeDiffuse, 4.0f, 1.0f, +1, -1},
+      // Inf too: in the diffuse sum, and at the highlight, where pow(s, shininess) > 0
+      {"specular Inf x 0 = NaN", plain, 4.0f, 3e38f, 0, +1},
   };
 }
 
@@ -78,6 +79,7 @@ TEST(DetectorControls, NanMarkerFiresOnInjectedNonFiniteColours) {
   for (const Injection& inj : injections()) {
     std::vector<Light> lights = testLights(1);
     lights[0].intensity = inj.intensity;
+    lights[0].colour = {inj.lightColour, inj.lightColour, inj.lightColour};
     for (const NamedConfig& m : modes()) {
       SCOPED_TRACE(std::string(inj.name) + ", " + m.name);
       Image images[2];

@@ -58,7 +58,7 @@ Method cpuRecursive(int level, std::size_t patches) {
 // Each scheme of the paper switched off alone, around `on` (uniform or adaptive, all schemes on).
 std::vector<Method> ablations(const Method& on) {
   std::vector<Method> out;
-  for (const char* scheme : {"dual_space", "culling", "htest", "recovery", "batching"}) {
+  for (const char* scheme : {"dual_space", "culling", "htest", "recovery", "batching", "specialisation"}) {
     Method m = on;
     m.family = "ablation";
     m.ablation = scheme;
@@ -67,6 +67,7 @@ std::vector<Method> ablations(const Method& on) {
     if (s == "culling") m.config.cullBackFaces = m.config.clip = false;
     if (s == "htest") m.config.hTest = false;
     if (s == "recovery") m.config.recovery = false;
+    if (s == "specialisation") m.config.specialise = false;  // the general program: lights decided per vertex
     if (s == "batching") {
       m.config.batchTriangleBudget = INT_MAX;  // one draw call per mesh
       m.singleDrawOf = on.label();
@@ -102,6 +103,8 @@ std::string Method::label() const {
   std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
   std::string where = config.adaptive ? std::string("e") + target : "L" + std::to_string(config.level);
   if (family == "uniform") return "uniform " + pattern() + " " + where;
+  if (family == "ablation" && config.mode != ShadingMode::Subdivision)
+    return "ablation " + ablation + " " + modeName(config.mode);
   if (family == "ablation" && config.adaptive) return "ablation " + ablation + " adaptive " + where;
   if (family == "ablation") return "ablation " + ablation + " " + where;
   return family + " " + where;  // adaptive eT, conventional LN, cpu-recursive LN
@@ -140,6 +143,19 @@ std::vector<Method> phongAndGouraud() {
   return {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
           lean(Peer::LeanPhong, "phong-lean", ShadingMode::Phong, "phong"),
           lean(Peer::LeanGouraud, "gouraud-lean", ShadingMode::Gouraud, "gouraud")};
+}
+
+// Phong and Gouraud with the general program (Config::specialise off): what specialisation saves
+// per pixel and per base vertex (the subdivision ablations above show it per generated vertex).
+std::vector<Method> generalPrograms() {
+  std::vector<Method> out;
+  for (Method m : {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)}) {
+    m.family = "ablation";
+    m.ablation = "specialisation";
+    m.config.specialise = false;
+    out.push_back(m);
+  }
+  return out;
 }
 
 // --families: the reference (per-pixel Phong, first) stays, every row is compared with it.
@@ -182,6 +198,7 @@ std::vector<Method> sceneMethods(std::size_t patches) {
   while (ablationLevel > 1 && double(patches) * nativeTriangles(ablationLevel) > kMaxSingleDraw) ablationLevel /= 2;
   for (Method& a : ablations(uniform(ablationLevel, TessellationPattern::Native, patches))) m.push_back(a);
   for (Method& a : ablations(adaptive(2))) m.push_back(a);
+  for (Method& a : generalPrograms()) m.push_back(a);
   for (int l : kLevels) m.push_back(cpuRecursive(l, patches));
   return m;
 }
