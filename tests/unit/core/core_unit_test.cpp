@@ -1,5 +1,7 @@
 // No-context tests of the core: shader assembly and log mapping, metrics, math.
 #include "gl/program.hpp"
+#include "shading/frame_block.hpp"
+#include "shading/program_cache.hpp"
 
 #include <fdphong/math.hpp>
 #include <fdphong/metrics.hpp>
@@ -117,6 +119,42 @@ TEST(Math, InverseAndProjection) {
   Vec4 nearPoint = p * Vec4{0, 0, -1, 1}, farPoint = p * Vec4{0, 0, -10, 1};
   EXPECT_NEAR(nearPoint.z / nearPoint.w, -1.0f, 1e-6f);
   EXPECT_NEAR(farPoint.z / farPoint.w, 1.0f, 1e-5f);
+}
+
+// The specialisation defines: the flags of the draw, the count, and one X(index, type, attenuates)
+// per light in the order the lights are packed (grouped by shape, stable), so the block and the
+// program agree light for light, and light sets of the same shapes in another order share a program.
+TEST(Specialisation, LightSetDefinesFollowThePackingOrder) {
+  Light directional, point, attenuated, spot;
+  directional.type = LightType::Directional;
+  attenuated.quadraticAttenuation = 0.2f;
+  spot.type = LightType::Spot;
+  point.constantAttenuation = 2.0f;  // a constant only: folded into the colour, not "attenuates"
+  Config config;
+  config.reflection = ReflectionModel::BlinnPhong;
+  Material material;
+  material.baseColourTexture = 7;
+  const std::vector<Light> lights = {spot, attenuated, directional, point};
+  const std::vector<std::string> d = shading::specialisationDefines(config, material, lights);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0], "FDPHONG_FLAGS 12");  // texture 4 + Blinn 8
+  EXPECT_EQ(d[1], "FDPHONG_LIGHT_COUNT 4");
+  EXPECT_EQ(d[2], "FDPHONG_LIGHT_SET(X) X(0, 0, false) X(1, 1, false) X(2, 1, true) X(3, 2, false)");
+  EXPECT_EQ(shading::packingOrder(lights), (std::vector<std::size_t>{2, 3, 1, 0}));
+  EXPECT_EQ(shading::specialisationDefines(config, material, {point, directional, spot, attenuated}), d);
+  // The block holds the lights in that order, the constant attenuation folded into the colour.
+  Camera camera;
+  shading::FrameBlock block;
+  shading::packFrame(block, {camera, material, lights, config, 64}, Mat4::identity());
+  EXPECT_EQ(block.lights[0].position[3], float(shading::kLightDirectional));
+  EXPECT_EQ(block.lights[1].colour[0], 0.5f);
+  EXPECT_EQ(block.lights[1].attenuation[0], 1.0f);
+  EXPECT_EQ(block.lights[2].attenuation[2], 0.2f);
+  EXPECT_EQ(block.lights[3].position[3], float(shading::kLightSpot));
+  EXPECT_EQ(block.counts[2], 12);
+  // More than kMaxLights: the defines and the block both stop at kMaxLights.
+  const std::vector<Light> many(20, point);
+  EXPECT_EQ(shading::specialisationDefines(config, material, many)[1], "FDPHONG_LIGHT_COUNT 16");
 }
 
 }  // namespace
