@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fdphong {
 
@@ -17,9 +18,15 @@ Result<GLuint> Renderer::Impl::program(const DrawRequest& request) {
                       config.textureUnit);
 }
 
-void Renderer::Impl::resolve(bool wait) {
-  shading::Measurements read = queries.resolve(stats, wait);
-  if (read.queries && config.mode == ShadingMode::Subdivision) batches.observe(stats, read.counters);
+void Renderer::Impl::learn(const shading::MeasuredDraw& draw) {
+  if (draw.read.queries && config.mode == ShadingMode::Subdivision) batches.observe(draw.stats, draw.read.counters);
+}
+
+void Renderer::Impl::resolve() {
+  if (std::optional<shading::MeasuredDraw> last = queries.resolveLast()) {
+    stats = last->stats;
+    learn(*last);
+  }
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -193,7 +200,9 @@ void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize) {
 
 Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
                                    const DrawRequest& request) {
-  resolve(false);  // the previous draw's results if they are in, before its queries are reused
+  // A slot of its own for this draw's measurements; an old draw's results the host never read
+  // still teach the batch sizer, if the GPU has them.
+  if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
   stats = Stats{};
   if (indexCount == 0) return Status::success();
   Result<GLuint> prog = program(request);
@@ -219,11 +228,11 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   if (request.capture) gl().BeginTransformFeedback(GL_TRIANGLES);
   submit(indexCount, indexSize);
   if (request.capture) gl().EndTransformFeedback();
-  queries.end();
   if (!measure.counters && config.mode == ShadingMode::Subdivision) {
     stats.patchesSubdivided = stats.patches;  // no per-patch filtering in this variant
     stats.patchCountsMeasured = config.conventional;
   }
+  queries.end(stats);
   if (std::string raised = errors.raised(); !raised.empty())
     return Error{std::string("draw (") + modeName(config.mode) + ") raised " + raised};
   return Status::success();

@@ -44,9 +44,10 @@ struct Renderer::Impl {
     return {config, material, lights, request.capture, request.collectStats};
   }
   Result<GLuint> program(const DrawRequest& request);
-  /// Reads the last draw's results into `stats` (and the batch sizer); wait false drops what the
-  /// GPU has not produced yet.
-  void resolve(bool wait = true);
+  /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
+  void resolve();
+  /// The batch sizer learns from a draw's measured triangles.
+  void learn(const shading::MeasuredDraw& draw);
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
                      const DrawRequest& request);
 

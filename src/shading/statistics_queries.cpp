@@ -7,62 +7,88 @@ namespace fdphong::shading {
 StatisticsQueries StatisticsQueries::create(const gl::Functions& gl) {
   StatisticsQueries q;
   q.gl_ = &gl;
-  q.counterBuffer_ = gl::Buffer::create(gl);
-  q.primitives_ = gl::Query::create(gl);
-  q.invocations_ = gl::Query::create(gl);
-  q.time_ = gl::Query::create(gl);
+  for (Slot& s : q.slots_) {
+    s.counterBuffer = gl::Buffer::create(gl);
+    s.primitives = gl::Query::create(gl);
+    s.invocations = gl::Query::create(gl);
+    s.time = gl::Query::create(gl);
+  }
   return q;
+}
+
+std::optional<MeasuredDraw> StatisticsQueries::advance() {
+  current_ = (current_ + 1) % kSlots;
+  Slot& slot = slots_[current_];
+  Measurements pending = slot.pending;
+  slot.pending = Measurements{};
+  if (!pending.any()) return std::nullopt;
+  if (pending.queries) {
+    GLuint64 available = 0;
+    gl_->GetQueryObjectui64v(slot.primitives.id(), GL_QUERY_RESULT_AVAILABLE, &available);
+    if (!available) return std::nullopt;
+  }
+  slot.pending = pending;
+  MeasuredDraw out{slot.stats, pending};
+  read(slot, out.stats);
+  return out;
 }
 
 void StatisticsQueries::bindCounters(GLuint binding) {
   const GLuint zero[4] = {0, 0, 0, 0};
-  gl_->BindBuffer(GL_ATOMIC_COUNTER_BUFFER, counterBuffer_.id());
+  GLuint buffer = slots_[current_].counterBuffer.id();
+  gl_->BindBuffer(GL_ATOMIC_COUNTER_BUFFER, buffer);
   gl_->BufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof zero, zero, GL_STREAM_READ);
-  gl_->BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, binding, counterBuffer_.id());
+  gl_->BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, binding, buffer);
 }
 
 void StatisticsQueries::begin(const Measurements& what) {
-  pending_ = what;
+  Slot& slot = slots_[current_];
+  slot.pending = what;
   if (what.queries) {
-    gl_->BeginQuery(GL_PRIMITIVES_GENERATED, primitives_.id());
-    gl_->BeginQuery(GL_TIME_ELAPSED, time_.id());
+    gl_->BeginQuery(GL_PRIMITIVES_GENERATED, slot.primitives.id());
+    gl_->BeginQuery(GL_TIME_ELAPSED, slot.time.id());
   }
-  if (what.invocations) gl_->BeginQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB, invocations_.id());
+  if (what.invocations) gl_->BeginQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB, slot.invocations.id());
 }
 
-void StatisticsQueries::end() {
-  if (pending_.invocations) gl_->EndQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
-  if (pending_.queries) {
+void StatisticsQueries::end(const Stats& stats) {
+  Slot& slot = slots_[current_];
+  if (slot.pending.invocations) gl_->EndQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
+  if (slot.pending.queries) {
     gl_->EndQuery(GL_TIME_ELAPSED);
     gl_->EndQuery(GL_PRIMITIVES_GENERATED);
   }
+  slot.stats = stats;
 }
 
-Measurements StatisticsQueries::resolve(Stats& stats, bool wait) {
-  Measurements read = pending_;
-  pending_ = Measurements{};
-  if (!read.queries && !read.invocations && !read.counters) return read;
+std::optional<MeasuredDraw> StatisticsQueries::resolveLast() {
+  Slot& slot = slots_[current_];
+  if (!slot.pending.any()) return std::nullopt;
+  MeasuredDraw out{slot.stats, slot.pending};
+  read(slot, out.stats);
+  return out;
+}
+
+// Reads (waiting) what `slot` measured into `stats`, and marks it read.
+void StatisticsQueries::read(Slot& slot, Stats& stats) const {
+  const Measurements what = slot.pending;
+  slot.pending = Measurements{};
   const gl::Functions& g = *gl_;
-  if (!wait && read.queries) {
-    GLuint64 available = 0;
-    g.GetQueryObjectui64v(primitives_.id(), GL_QUERY_RESULT_AVAILABLE, &available);
-    if (!available) return Measurements{};
-  }
   GLuint64 value = 0;
-  if (read.queries) {
-    g.GetQueryObjectui64v(primitives_.id(), GL_QUERY_RESULT, &value);
+  if (what.queries) {
+    g.GetQueryObjectui64v(slot.primitives.id(), GL_QUERY_RESULT, &value);
     stats.primitivesGenerated = value;
-    g.GetQueryObjectui64v(time_.id(), GL_QUERY_RESULT, &value);
+    g.GetQueryObjectui64v(slot.time.id(), GL_QUERY_RESULT, &value);
     stats.gpuMilliseconds = double(value) * 1e-6;
   }
-  if (read.invocations) {
-    g.GetQueryObjectui64v(invocations_.id(), GL_QUERY_RESULT, &value);
+  if (what.invocations) {
+    g.GetQueryObjectui64v(slot.invocations.id(), GL_QUERY_RESULT, &value);
     stats.evaluationInvocations = value;
     stats.invocationsMeasured = true;
   }
-  if (read.counters) {
+  if (what.counters) {
     auto kept = gl::keepBuffer(g, GL_ATOMIC_COUNTER_BUFFER);
-    g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, counterBuffer_.id());
+    g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, slot.counterBuffer.id());
     GLuint values[4] = {};
     if (g.MemoryBarrier) g.MemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
     g.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof values, values);
@@ -72,7 +98,6 @@ Measurements StatisticsQueries::resolve(Stats& stats, bool wait) {
     stats.patchesSubdivided = values[3];
     stats.patchCountsMeasured = true;
   }
-  return read;
 }
 
 }  // namespace fdphong::shading

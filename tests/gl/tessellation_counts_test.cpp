@@ -73,6 +73,28 @@ TEST_F(TessellationCounts, NativeTriangleDomainEveryLevel) {
   }
 }
 
+// Each draw measures into its own slot (statistics_queries.hpp) and nothing is read until stats():
+// after many unread draws - more than the ring's slots, of different levels - stats() is the last
+// draw's, not an older slot's, and reading it twice gives the same.
+TEST_F(TessellationCounts, StatsAreTheLastDrawsAfterManyUnreadDraws) {
+  Renderer renderer = makeRenderer(subdivision(1, TessellationPattern::Native));
+  target->clear({0, 0, 0});
+  for (int draws : {1, 3, 63, 64, 65, 150}) {
+    int lastLevel = 0;
+    for (int d = 0; d < draws; ++d) {
+      lastLevel = 1 + (d * 7 + draws) % 16;
+      ASSERT_TRUE(renderer.setConfig(subdivision(lastLevel, TessellationPattern::Native)));
+      Status drawn = renderer.draw(*mesh);
+      ASSERT_TRUE(drawn) << drawn.error() << " (draw " << d << " of " << draws << ")";
+    }
+    const Stats first = renderer.stats();
+    EXPECT_EQ(first.primitivesGenerated, nativePrimitives(lastLevel)) << draws << " draws, last at level " << lastLevel;
+    EXPECT_EQ(first.evaluationInvocations, nativeInvocations(lastLevel)) << draws << " draws";
+    EXPECT_EQ(first.patchesSubdivided + first.patchesWhole, 1u);
+    EXPECT_EQ(renderer.stats().primitivesGenerated, first.primitivesGenerated);
+  }
+}
+
 TEST_F(TessellationCounts, KnownValuesOfTheTriangleDomain) {
   // The table of docs/paper-mapping.md, measured once by hand: guards the formulas above.
   const std::uint64_t primitives[] = {1, 6, 13, 24, 37, 54, 73, 96};

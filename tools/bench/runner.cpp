@@ -45,8 +45,10 @@ struct Timing {
   Stats stats;
 };
 
-// Warm-up frames, then timed frames until `frames` or the run's time budget is spent.
-// Each frame: finish, clear + draw, finish: the wall time of the GPU's (llvmpipe's) work.
+// Warm-up frames, then timed frames until `frames` or the run's time budget is spent, then one
+// untimed frame for the counts. Each frame: finish, clear + draw, finish: the wall time of the
+// GPU's (llvmpipe's) work. `draw(stats, cpu)` gets nullptr in the timed frames: reading the
+// library's Stats waits for each draw (tools::drawScene), which a timed frame must not do.
 template <class DrawFrame>
 Status timeFrames(const Context& context, OffscreenTarget& target, const RunOptions& o, DrawFrame draw, Timing& t) {
   int frames = o.frames;
@@ -56,21 +58,26 @@ Status timeFrames(const Context& context, OffscreenTarget& target, const RunOpti
     Clock::time_point start = Clock::now();
     target.clear(kBackground, 0.0f);
     CpuFrameTimes cpu{-1, -1};
-    if (Status s = draw(t.stats, cpu); !s) return s;
+    const bool warmup = f < o.warmup;
+    if (Status s = draw(warmup ? &t.stats : nullptr, cpu); !s) return s;
     context.finish();
     double ms = msBetween(start, Clock::now());
-    if (f < o.warmup) {
+    if (warmup) {
       t.warmupMs = std::max(t.warmupMs, ms);
       if (ms > o.maxRunSeconds * 1000) frames = 1;  // an expensive run: one timed frame is enough
       continue;
     }
     t.wall.push_back(ms);
-    if (t.stats.gpuMilliseconds >= 0) t.gpu.push_back(t.stats.gpuMilliseconds);
     if (cpu.generateMs >= 0) t.generate.push_back(cpu.generateMs);
     if (cpu.submitMs >= 0) t.submit.push_back(cpu.submitMs);
     spent += ms;
     if (spent > o.maxRunSeconds * 1000) break;
   }
+  target.clear(kBackground, 0.0f);
+  CpuFrameTimes ignored{-1, -1};
+  if (Status s = draw(&t.stats, ignored); !s) return s;
+  context.finish();
+  if (t.stats.gpuMilliseconds >= 0) t.gpu.push_back(t.stats.gpuMilliseconds);
   return Status::success();
 }
 
@@ -243,18 +250,21 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
   const float shininess = v.view->shininess;
   if (method.peer == Peer::Library) {
     if (Status s = renderer_->setConfig(c); !s) return s;
-    return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes&) {
+    return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
       return tools::drawScene(*renderer_, *v.gpu, stats, shininess);
     }, t);
   }
   if (method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud) {
     const bool perPixel = method.peer == Peer::LeanPhong;
-    return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes&) {
-      return leanPeer_->draw(*v.gpu, v.camera, v.lights, shininess, perPixel, stats);
+    // The peers' own counts cost one query wait per frame, after its last draw.
+    return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
+      Stats scratch;
+      return leanPeer_->draw(*v.gpu, v.camera, v.lights, shininess, perPixel, stats ? *stats : scratch);
     }, t);
   }
-  return timeFrames(context_, *v.target, o_, [&](Stats& stats, CpuFrameTimes& cpu) {
-    return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats, cpu);
+  return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes& cpu) {
+    Stats scratch;
+    return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats ? *stats : scratch, cpu);
   }, t);
 }
 

@@ -72,35 +72,42 @@ std::vector<Light> defaultLights(const io::Scene& scene, int count) {
   return lights;
 }
 
-Status drawScene(Renderer& renderer, const GpuScene& scene, Stats& total, float shininessOverride) {
-  total = Stats{};
-  total.gpuMilliseconds = 0;
+Status drawScene(Renderer& renderer, const GpuScene& scene, Stats* total, float shininessOverride) {
+  if (total) {
+    *total = Stats{};
+    total->gpuMilliseconds = 0;
+  }
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     Material m = scene.materials[i];
     if (shininessOverride > 0) m.shininess = shininessOverride;
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(scene.meshes[i], scene.transforms[i]); !s) return s;
-    total += renderer.stats();
+    if (total) *total += renderer.stats();
   }
   return Status::success();
 }
 
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
                                OffscreenTarget& target, Vec3 background, int warmup, int frames, float shininessOverride) {
-  std::vector<double> wall, gpu;
+  std::vector<double> wall;
   FrameTiming t;
-  for (int f = 0; f < warmup + frames; ++f) {
+  std::size_t programsBefore = 0;
+  for (int f = 0; f < warmup + frames + 1; ++f) {
+    const bool timed = f >= warmup && f < warmup + frames;
+    if (f == warmup) programsBefore = renderer.programCount();
+    if (f == warmup + frames) t.programsBuiltTimed = renderer.programCount() - programsBefore;
     context.finish();
     auto start = std::chrono::steady_clock::now();
     target.clear(background, 0.0f);
-    if (Status s = drawScene(renderer, scene, t.stats, shininessOverride); !s) return Error{s.error()};
+    if (Status s = drawScene(renderer, scene, timed ? nullptr : &t.stats, shininessOverride); !s)
+      return Error{s.error()};
     context.finish();
     auto end = std::chrono::steady_clock::now();
-    (f < warmup ? t.programsBuiltWarmup : t.programsBuiltTimed) += t.stats.programsBuilt;
-    t.programBuildMs += t.stats.programBuildMilliseconds;
-    if (f < warmup) continue;
-    wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-    if (t.stats.gpuMilliseconds >= 0) gpu.push_back(t.stats.gpuMilliseconds);
+    if (f < warmup) {
+      t.programsBuiltWarmup += t.stats.programsBuilt;
+      t.programBuildMs += t.stats.programBuildMilliseconds;
+    }
+    if (timed) wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return -1.0;
@@ -108,7 +115,7 @@ Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
   };
   t.medianMs = median(wall);
-  t.gpuMs = median(gpu);
+  t.gpuMs = t.stats.gpuMilliseconds;
   return t;
 }
 

@@ -30,16 +30,21 @@ Camera orbitCamera(const io::Scene& scene, float azimuthDegrees, float elevation
 /// `count` deterministic point lights on a ring above and in front of the scene, scaled to it.
 std::vector<Light> defaultLights(const io::Scene& scene, int count);
 
-/// Draws every object; statistics summed over the objects' draws.
-Status drawScene(Renderer& renderer, const GpuScene& scene, Stats& total, float shininessOverride = 0);
+/// Draws every object. With `total`, each draw's statistics are read and summed: Renderer::stats()
+/// waits for that draw to finish, so a frame that reads them serialises the CPU and the GPU draw
+/// by draw (on llvmpipe: no overlap of the next draw's set-up with the last one's rasterisation),
+/// which no frame worth timing does. nullptr: nothing is read, nothing waits.
+Status drawScene(Renderer& renderer, const GpuScene& scene, Stats* total, float shininessOverride = 0);
 
-/// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish, in ms.
+/// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish,
+/// in ms. The timed frames read no statistics (see drawScene); the warm-up frames and one untimed
+/// frame after the timed ones do, for the counts and the GPU time.
 struct FrameTiming {
   double medianMs = 0;
-  double gpuMs = -1;   ///< median GL_TIME_ELAPSED summed over the frame's draws, -1 if unmeasured
-  Stats stats;         ///< of the last frame
-  /// Programs built during the warm-up frames and during the timed ones (0 once every variant
-  /// the scene needs is cached), and the build time of all of them.
+  double gpuMs = -1;   ///< GL_TIME_ELAPSED summed over the draws of the frame after timing, -1 if unmeasured
+  Stats stats;         ///< of the frame after timing
+  /// Programs built during the warm-up frames (and their build time), and the programs the
+  /// renderer gained during the timed ones (0: nothing recompiles from frame to frame).
   std::uint64_t programsBuiltWarmup = 0, programsBuiltTimed = 0;
   double programBuildMs = 0;
 };

@@ -175,7 +175,7 @@ Status compareWithPhong(Renderer& renderer, const tools::GpuScene& gpu, Offscree
   if (Status s = renderer.setConfig(reference); !s) return s;
   target.clear(o.backgroundColour, 0.0f);
   Stats ignored;
-  if (Status s = tools::drawScene(renderer, gpu, ignored, o.shininess); !s) return s;
+  if (Status s = tools::drawScene(renderer, gpu, &ignored, o.shininess); !s) return s;
   j["compare_to"] = "phong";
   tools::putComparison(j, compareImages(target.read(), image));
   return Status::success();
