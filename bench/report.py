@@ -489,10 +489,13 @@ def main():
     for v in scene_views:
         for where, b, runs in ablation_rows(in_view(rows, v)):
             cells = {s: f"{r['frame_ms'] / b['frame_ms']:.2f} ({int(r['triangles_generated'])} tri)" for s, r in runs}
+            # Phong and Gouraud have only the specialisation to switch off: the rest is n/a, not skipped.
+            missing = "n/a" if where in ("phong", "gouraud") else "skipped"
             ab.append([v, where, f"{ms(b['frame_ms'])} ms, {int(b['triangles_generated'])} tri"] +
-                      [cells.get(s, "skipped") for s in ["dual_space", "culling", "htest", "recovery", "batching"]])
+                      [cells.get(s, missing) for s in ["dual_space", "culling", "htest", "recovery", "batching",
+                                                       "specialisation"]])
     md.append(md_table(["view", "around", "all on", "dual space off", "culling off", "H-test off", "recovery off",
-                        "batching off"], ab))
+                        "batching off", "specialisation off"], ab))
     md.append("\n## Every run\n")
     for v in views(rows):
         md.append(f"\n### {v}\n")
