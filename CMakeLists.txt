@@ -40,6 +40,8 @@ include(FdphongWarnings)
 include(FdphongLibrary)
 
 find_package(PkgConfig REQUIRED)
+# The cluster tier's meshlets (src/shading/clusters.cpp); Debian's libmeshoptimizer-dev.
+find_package(meshoptimizer CONFIG REQUIRED)
 
 add_subdirectory(src/types)
 add_subdirectory(src/image)

@@ -74,6 +74,10 @@ function(_fdphong_write_pkg_config file_name description requires requires_priva
     endif()
   endforeach()
   set(PC_NAME ${file_name})
+  set(PC_EXTRA_LIBS "")
+  if(file_name STREQUAL "fdphong")
+    set(PC_EXTRA_LIBS " -lmeshoptimizer")  # the core's system library without a .pc of its own
+  endif()
   set(PC_DESCRIPTION "${description}")
   set(PC_REQUIRES_LINES "")
   if(requires)

@@ -15,5 +15,5 @@ void main() {
   vDiffuse = lit.diffuse;
   vSpecular = lit.specular;
   vTexCoord = fdphongTexCoord;
-  gl_Position = fdphongClipPosition(p);
+  gl_Position = fdphongTestOffset(fdphongClipPosition(p));
 }

@@ -9,6 +9,9 @@ in vec3 cPosition[];
 in vec3 cNormal[];
 in vec4 cClipPosition[];
 in vec2 cTexCoord[];
+#ifdef FDPHONG_CLUSTERS
+in float cPlain[];
+#endif
 
 out vec3 tPosition[];
 out vec3 tNormal[];
@@ -41,8 +44,13 @@ void main() {
   fdCaptureCorners = ivec3(cVertexId[0], cVertexId[1], cVertexId[2]);
 #endif
 
+#ifdef FDPHONG_CLUSTERS
+  vec3 plain = vec3(cPlain[0], cPlain[1], cPlain[2]);
+#else
+  vec3 plain = vec3(0.0);
+#endif
   FdphongPatchDecision d = fdphongDecide(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
-                                         cNormal[2], cClipPosition[0], cClipPosition[1], cClipPosition[2]);
+                                         cNormal[2], cClipPosition[0], cClipPosition[1], cClipPosition[2], plain);
   vec3 outer = d.outer;
   float inner = d.inner;
 

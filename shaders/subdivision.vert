@@ -15,6 +15,12 @@ out vec2 cTexCoord;
 #ifdef FDPHONG_CAPTURE
 flat out int cVertexId;
 #endif
+#ifdef FDPHONG_CLUSTERS
+// 1 on every vertex of a cluster the renderer draws by the plain (Gouraud) path this frame
+// (src/shading/clusters.hpp): the control stage keeps such a cluster's edges at level 1.
+in float fdphongPlain;
+out float cPlain;
+#endif
 
 void main() {
   cPosition = fdphongEyePosition(fdphongPosition);
@@ -23,5 +29,8 @@ void main() {
   cTexCoord = fdphongTexCoord;
 #ifdef FDPHONG_CAPTURE
   cVertexId = gl_VertexID;
+#endif
+#ifdef FDPHONG_CLUSTERS
+  cPlain = fdphongPlain;
 #endif
 }

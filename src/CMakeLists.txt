@@ -44,6 +44,8 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   gl/offscreen.cpp
   shading/batching.cpp
   shading/capture.cpp
+  shading/cluster_draw.cpp
+  shading/clusters.cpp
   shading/config.cpp
   shading/frame_block.cpp
   shading/mesh.cpp
@@ -52,3 +54,6 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/statistics_queries.cpp
   ${_embedded})
 target_include_directories(fdphong PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# A shared library of the system (no pkg-config file in Debian): a consumer of the static core links
+# it too (fdphongConfig.cmake finds it; fdphong.pc lists -lmeshoptimizer).
+target_link_libraries(fdphong PRIVATE meshoptimizer::meshoptimizer)

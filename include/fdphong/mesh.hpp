@@ -29,6 +29,7 @@ struct AttributeLocations {
   std::uint32_t position = 0;   ///< vec3
   std::uint32_t normal = 1;     ///< vec3
   std::uint32_t texCoord = 2;   ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
+  std::uint32_t plain = 3;      ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
 };
 
 /// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.
@@ -48,6 +49,7 @@ class Mesh {
   struct Impl;
 
  private:
+  friend class Renderer;  // the cluster tier reads the mesh's clusters
   explicit Mesh(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

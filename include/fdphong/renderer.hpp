@@ -72,6 +72,11 @@ struct Config {
   // Draw path.
   bool wireframe = false;        ///< draw the generated triangles as lines (polygon mode restored after)
   int batchTriangleBudget = 0;   ///< generated triangles per draw call; 0 = chosen from the renderer
+  /// The cluster tier (subdivision, fdphong's own meshes): per draw, on the CPU, each cluster of
+  /// ~124 triangles is culled, drawn by the Gouraud vertex path when no edge of it can need more
+  /// than level 1 ("plain"), or sent to the tessellation path. Shared edges stay watertight (the
+  /// control stage keeps plain clusters' edges at level 1). Host VAOs and capture() have no clusters.
+  bool clusters = false;
   bool collectStats = true;      ///< pipeline-statistics queries and per-patch counters
 
   AttributeLocations locations;
@@ -98,6 +103,9 @@ struct Stats {
   std::uint64_t primitivesGenerated = 0;     ///< GL_PRIMITIVES_GENERATED
   std::uint64_t evaluationInvocations = 0;   ///< GL_TESS_EVALUATION_SHADER_INVOCATIONS (0 without the query)
   std::uint64_t drawCalls = 0;               ///< after batching
+  /// The cluster tier (Config::clusters): clusters culled on the CPU, drawn by the plain (Gouraud)
+  /// path, and sent to the patch path; `patches` counts only the triangles of the last.
+  std::uint64_t clustersCulled = 0, clustersPlain = 0, clustersPatch = 0;
   bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
   bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query
   double gpuMilliseconds = -1;               ///< GL_TIME_ELAPSED; -1 when not measured

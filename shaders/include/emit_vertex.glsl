@@ -16,14 +16,7 @@ flat out ivec3 fdCaptureCornerIds;  // the patch's corner vertex ids (its elemen
 #endif
 
 void fdphongEmitVertex(vec4 clipPosition, vec3 eyePosition, vec3 normal, vec2 texCoord) {
-  gl_Position = clipPosition;
-#ifdef FDPHONG_PARITY_OFFSET
-  // Watertightness test build (Khronos dEQP common-edge method): a position whose float bits have
-  // odd parity moves FDPHONG_PARITY_OFFSET pixels to the right, so two patches that disagree by a
-  // single bit on a shared vertex open a visible crack.
-  uint bits = floatBitsToUint(gl_Position.x) ^ floatBitsToUint(gl_Position.y) ^ floatBitsToUint(gl_Position.w);
-  if ((bitCount(bits) & 1) != 0) gl_Position.x += float(FDPHONG_PARITY_OFFSET) * 2.0 / fdphongViewport.z * gl_Position.w;
-#endif
+  gl_Position = fdphongTestOffset(clipPosition);
   // Attribute sharing (paper Sec. III.C): the texture coordinate is affine over the triangle, so it
   // is only carried to the rasteriser, never lit or renormalised.
   vTexCoord = texCoord;

@@ -64,4 +64,18 @@ vec4 fdphongClipPosition(vec3 eyePosition) {
   precise vec4 clip = fdphongProjection * vec4(eyePosition, 1.0);
   return clip;
 }
+
+// The rasteriser position of a vertex that may be shared with another patch or another path
+// (evaluation stages, and Gouraud, which draws the cluster tier's plain clusters).
+// FDPHONG_PARITY_OFFSET (watertightness test build, Khronos dEQP common-edge method): a position
+// whose float bits have odd parity moves FDPHONG_PARITY_OFFSET pixels to the right, so two
+// patches (or a patch and a plain triangle) that disagree by a single bit on a shared vertex open a
+// visible crack.
+vec4 fdphongTestOffset(vec4 clip) {
+#ifdef FDPHONG_PARITY_OFFSET
+  uint bits = floatBitsToUint(clip.x) ^ floatBitsToUint(clip.y) ^ floatBitsToUint(clip.w);
+  if ((bitCount(bits) & 1) != 0) clip.x += float(FDPHONG_PARITY_OFFSET) * 2.0 / fdphongViewport.z * clip.w;
+#endif
+  return clip;
+}
 #endif  // FDPHONG_CPU_MIRROR

@@ -210,7 +210,20 @@ bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
   return fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), true).highlight;
 }
 
+float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb);
+
+// FDPHONG_TEST_MIN_EDGE_LEVEL (test build): no edge below this level, so that the cluster tier's
+// plain clusters (drawn at level 1) meet patches that would subdivide their shared edges unless the
+// control stage keeps those edges at level 1 (tests/gl/cluster_test.cpp).
 float fdphongEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
+#ifdef FDPHONG_TEST_MIN_EDGE_LEVEL
+  return max(fdphongEdgeLevelOf(pa, pb, na, nb, ca, cb), float(FDPHONG_TEST_MIN_EDGE_LEVEL));
+#else
+  return fdphongEdgeLevelOf(pa, pb, na, nb, ca, cb);
+#endif
+}
+
+float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
   if (fdphongBefore(cb, ca)) {  // canonical order: both patches compute from the same first endpoint
     vec3 t = pa; pa = pb; pb = t;
     t = na; na = nb; nb = t;

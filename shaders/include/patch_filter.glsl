@@ -46,8 +46,12 @@ bool fdphongOutsideFrustum(vec4 a, vec4 b, vec4 c) {
          (a.z > a.w && b.z > b.w && c.z > c.w) || (a.z < -a.w && b.z < -b.w && c.z < -c.w);
 }
 
+// `plain`: per corner, 1 when it belongs to a cluster drawn by the plain path this frame (0 without
+// the cluster tier). An edge with both endpoints plain may be an edge of that cluster, which is
+// drawn at level 1: it gets level 1 here too, in both patches that may share it (a function of the
+// edge's endpoints only, so watertight whatever the CPU decided).
 FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, vec4 c0, vec4 c1,
-                                   vec4 c2) {
+                                   vec4 c2, vec3 plain) {
   FdphongPatchDecision d;
   d.kind = FDPHONG_PATCH_SUBDIVIDED;
 #ifdef FDPHONG_CULL
@@ -64,6 +68,10 @@ FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, 
     // both patches sharing an edge agree and no T-junction appears.
     d.outer = vec3(fdphongEdgeLevel(p1, p2, n1, n2, c1, c2), fdphongEdgeLevel(p2, p0, n2, n0, c2, c0),
                    fdphongEdgeLevel(p0, p1, n0, n1, c0, c1));
+    bvec3 flagged = greaterThan(plain, vec3(0.5));
+    if (flagged.y && flagged.z) d.outer.x = 1.0;
+    if (flagged.z && flagged.x) d.outer.y = 1.0;
+    if (flagged.x && flagged.y) d.outer.z = 1.0;
 #ifdef FDPHONG_ADAPTIVE
     // The triangle's own need already gates its specular term by the H-test bound.
     d.inner = max(max(d.outer.x, max(d.outer.y, d.outer.z)), fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));

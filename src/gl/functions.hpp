@@ -72,6 +72,7 @@ namespace fdphong::gl {
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                           \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                             \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                         \
+  X(PFNGLMULTIDRAWELEMENTSPROC, MultiDrawElements)                               \
   X(PFNGLPATCHPARAMETERIPROC, PatchParameteri)                                   \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                   \
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                             \

@@ -79,6 +79,7 @@ Status Config::validate(const ContextInfo& info) const {
   if (Status s = range("position location", locations.position, info.maxVertexAttribs); !s) return s;
   if (Status s = range("normal location", locations.normal, info.maxVertexAttribs); !s) return s;
   if (Status s = range("texture coordinate location", locations.texCoord, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("plain-flag location", locations.plain, info.maxVertexAttribs); !s) return s;
   return Status::success();
 }
 
@@ -88,7 +89,8 @@ Stats& Stats::operator+=(const Stats& s) {
                                       &Stats::patchesCulledFrustum, &Stats::patchesWhole,
                                       &Stats::patchesSubdivided,    &Stats::primitivesGenerated,
                                       &Stats::evaluationInvocations, &Stats::drawCalls,
-                                      &Stats::programsBuilt};
+                                      &Stats::programsBuilt,        &Stats::clustersCulled,
+                                      &Stats::clustersPlain,        &Stats::clustersPatch};
   for (Count c : kCounts) this->*c += s.*c;
   programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;

@@ -3,17 +3,11 @@
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
 #include "gl/state_guard.hpp"
+#include "shading/mesh_impl.hpp"
 
 #include <string>
 
 namespace fdphong {
-
-struct Mesh::Impl {
-  gl::VertexArray vao;
-  gl::Buffer vertices;
-  gl::Buffer elements;
-  std::uint32_t indexCount = 0;
-};
 
 Mesh::Mesh(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Mesh::Mesh(Mesh&&) noexcept = default;
@@ -28,6 +22,14 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
   const gl::Functions& gl = context.impl().gl;
   auto impl = std::make_unique<Impl>();
   impl->indexCount = std::uint32_t(data.indices.size());
+  // Clusters of the cluster tier; the index buffer holds each cluster's triangles contiguously.
+  std::vector<std::uint32_t> indices;
+  impl->clusters = shading::buildClusters(data, indices);
+  if (indices.size() != data.indices.size()) {  // never seen: meshoptimizer keeps every triangle
+    indices = data.indices;
+    impl->clusters = shading::ClusterSet{};
+  }
+  impl->plainUploaded.assign(data.positions.size(), 0);
   // Interleaved: position, normal, texcoord (8 floats).
   std::vector<float> interleaved;
   interleaved.reserve(data.positions.size() * 8);
@@ -48,7 +50,7 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     gl.BindBuffer(GL_ARRAY_BUFFER, impl->vertices.id());
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->elements.id());
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
                   GL_STATIC_DRAW);
     const GLsizei stride = 8 * sizeof(float);
     gl.EnableVertexAttribArray(locations.position);
@@ -57,6 +59,11 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     gl.VertexAttribPointer(locations.normal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
     gl.EnableVertexAttribArray(locations.texCoord);
     gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+    impl->plainFlags = gl::Buffer::create(gl);
+    gl.BindBuffer(GL_ARRAY_BUFFER, impl->plainFlags.id());
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(impl->plainUploaded.size()), impl->plainUploaded.data(), GL_STREAM_DRAW);
+    gl.EnableVertexAttribArray(locations.plain);
+    gl.VertexAttribPointer(locations.plain, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
   }
   if (std::string raised = errors.raised(); !raised.empty()) return Error{"mesh upload failed: " + raised};
   return Mesh(std::move(impl));

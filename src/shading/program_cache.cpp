@@ -74,7 +74,8 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   gl::ProgramDescription d;
   d.attributeLocations = {{"fdphongPosition", c.locations.position},
                           {"fdphongNormal", c.locations.normal},
-                          {"fdphongTexCoord", c.locations.texCoord}};
+                          {"fdphongTexCoord", c.locations.texCoord},
+                          {"fdphongPlain", c.locations.plain}};
   d.defines = interfaceDefines();
   if (c.specialise) {
     std::vector<std::string> special = specialisationDefines(c, r.material, r.lights);
@@ -94,6 +95,10 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
     return d;
   }
   addSubdivisionDefines(d, r, info);
+  if (r.clusters) {
+    d.defines.push_back("FDPHONG_CLUSTERS");
+    d.name += " (clusters)";
+  }
   return d;
 }
 

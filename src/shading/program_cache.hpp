@@ -27,6 +27,7 @@ struct VariantRequest {
   const std::vector<Light>& lights;  ///< their shapes, in the packing order (frame_block.hpp)
   bool capture = false;              ///< the transform-feedback variant of Renderer::capture
   bool collectStats = false;
+  bool clusters = false;             ///< subdivision: the cluster tier's patch variant (plain flags)
 };
 
 /// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).

@@ -118,6 +118,7 @@ Status Renderer::setMaterial(const Material& material) {
 void Renderer::setCamera(const Camera& camera) { impl_->camera = camera; }
 
 Status Renderer::draw(const Mesh& mesh, const Mat4& model) {
+  if (impl_->clustered(*mesh.impl_)) return impl_->drawClustered(*mesh.impl_, model);
   return impl_->drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, impl_->hostDraw());
 }
 
@@ -180,20 +181,24 @@ void Renderer::Impl::setPipelineState(GLuint program, GLuint vao) {
 // The draw calls: one for Phong and Gouraud, patch draws cut by the batch sizer for subdivision.
 void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize) {
   const gl::Functions& g = gl();
-  GLenum type = indexSize == 4 ? GL_UNSIGNED_INT : indexSize == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
   if (config.mode != ShadingMode::Subdivision) {
-    g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), type, nullptr);
+    g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), indexType(indexSize), nullptr);
     stats.drawCalls = 1;
     return;
   }
   g.PatchParameteri(GL_PATCH_VERTICES, 3);
-  std::uint32_t patches = indexCount / 3;
+  submitPatches(0, indexCount / 3, indexSize);
+}
+
+// Patches [first, first + count) of the bound element buffer, in draws of at most the batch size.
+void Renderer::Impl::submitPatches(std::uint32_t first, std::uint32_t count, int indexSize) {
+  const gl::Functions& g = gl();
   std::uint32_t perBatch = batches.patchesPerBatch(config, context->info);
-  if (perBatch == 0) perBatch = patches;
-  for (std::uint32_t first = 0; first < patches; first += perBatch) {
-    std::uint32_t n = std::min(perBatch, patches - first);
-    g.DrawElements(GL_PATCHES, GLsizei(n * 3), type,
-                   reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * std::uintptr_t(indexSize)));
+  if (perBatch == 0) perBatch = count;
+  for (std::uint32_t done = 0; done < count; done += perBatch) {
+    std::uint32_t n = std::min(perBatch, count - done);
+    g.DrawElements(GL_PATCHES, GLsizei(n * 3), indexType(indexSize),
+                   reinterpret_cast<const void*>(std::uintptr_t(first + done) * 3 * std::uintptr_t(indexSize)));
     ++stats.drawCalls;
   }
 }

@@ -7,6 +7,8 @@
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
 #include "shading/batching.hpp"
+#include "shading/clusters.hpp"
+#include "shading/mesh_impl.hpp"
 #include "shading/program_cache.hpp"
 #include "shading/statistics_queries.hpp"
 
@@ -19,7 +21,12 @@ namespace fdphong {
 struct DrawRequest {
   bool collectStats = true;
   bool capture = false;
+  bool clusters = false;  ///< the patch variant of the cluster tier (reads the plain flags)
 };
+
+inline GLenum indexType(int indexSize) {
+  return indexSize == 4 ? GL_UNSIGNED_INT : indexSize == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
+}
 
 struct Renderer::Impl {
   const Context::Impl* context = nullptr;
@@ -41,7 +48,7 @@ struct Renderer::Impl {
   /// A draw of the host's: statistics as configured, no capture.
   DrawRequest hostDraw() const { return {config.collectStats, false}; }
   shading::VariantRequest variant(const DrawRequest& request) const {
-    return {config, material, lights, request.capture, request.collectStats};
+    return {config, material, lights, request.capture, request.collectStats, request.clusters};
   }
   Result<GLuint> program(const DrawRequest& request);
   /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
@@ -50,11 +57,17 @@ struct Renderer::Impl {
   void learn(const shading::MeasuredDraw& draw);
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
                      const DrawRequest& request);
+  /// Whether draw(mesh) goes through the cluster tier (cluster_draw.cpp).
+  bool clustered(const Mesh::Impl& mesh) const;
+  Status drawClustered(Mesh::Impl& mesh, const Mat4& model);
 
  private:
   void uploadFrame(const Mat4& model);
   void setPipelineState(GLuint program, GLuint vao);
   void submit(std::uint32_t indexCount, int indexSize);
+  void submitPatches(std::uint32_t first, std::uint32_t count, int indexSize);
+  std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of drawClustered
+  std::vector<std::uint8_t> plainFlags;
 };
 
 }  // namespace fdphong

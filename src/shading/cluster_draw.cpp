@@ -1,0 +1,123 @@
+// Renderer::draw through the cluster tier (clusters.hpp): the clusters are classified on the CPU,
+// the vertices of plain clusters flagged (uploaded only when they change), the plain clusters drawn
+// by the Gouraud program in one glMultiDrawElements and the patch clusters by the subdivision
+// program (its cluster variant, which keeps plain clusters' edges at level 1), both under one
+// StateGuard, one frame block and one set of statistics queries.
+#include "shading/renderer_impl.hpp"
+
+#include "gl/state_guard.hpp"
+#include "shading/frame_block.hpp"
+
+#include <algorithm>
+#include <optional>
+
+namespace fdphong {
+namespace {
+
+struct Ranges {
+  std::vector<GLsizei> plainCounts;
+  std::vector<const void*> plainOffsets;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> patches;  // first triangle, triangles
+};
+
+// Adjacent clusters of one kind become one range.
+Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::ClusterKind>& kinds) {
+  Ranges r;
+  for (std::size_t i = 0; i < set.clusters.size();) {
+    std::size_t end = i + 1;
+    while (end < set.clusters.size() && kinds[end] == kinds[i]) ++end;
+    const std::uint32_t first = set.clusters[i].firstIndex;
+    const std::uint32_t count = set.clusters[end - 1].firstIndex + set.clusters[end - 1].indexCount - first;
+    if (kinds[i] == shading::ClusterKind::Plain) {
+      r.plainCounts.push_back(GLsizei(count));
+      r.plainOffsets.push_back(reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
+    } else if (kinds[i] == shading::ClusterKind::Patch) {
+      r.patches.emplace_back(first / 3, count / 3);
+    }
+    i = end;
+  }
+  return r;
+}
+
+}  // namespace
+
+bool Renderer::Impl::clustered(const Mesh::Impl& mesh) const {
+  return config.clusters && config.mode == ShadingMode::Subdivision && !config.conventional &&
+         !mesh.clusters.clusters.empty();
+}
+
+Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
+  if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
+  stats = Stats{};
+  const DrawRequest request{config.collectStats, false, true};
+  Result<GLuint> patchProgram = program(request);
+  // The plain path: this configuration's Gouraud program (same lights, material, flags).
+  Config gouraud = config;
+  gouraud.mode = ShadingMode::Gouraud;
+  Result<GLuint> plainProgram = programs.get(
+      shading::describeVariant({gouraud, material, lights, false, false, false}, context->info), config.uniformBinding,
+      config.textureUnit);
+  stats.programsBuilt = programs.built() - programsBuiltSeen;
+  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
+  programsBuiltSeen = programs.built();
+  buildMsSeen = programs.buildMilliseconds();
+  if (!patchProgram) return Error{patchProgram.error()};
+  if (!plainProgram) return Error{plainProgram.error()};
+
+  const shading::ClusterSet& set = mesh.clusters;
+  shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds);
+  plainFlags.assign(set.vertexCount, 0);
+  for (std::size_t i = 0; i < set.clusters.size(); ++i) {
+    const shading::Cluster& k = set.clusters[i];
+    if (clusterKinds[i] == shading::ClusterKind::Culled) ++stats.clustersCulled;
+    else if (clusterKinds[i] == shading::ClusterKind::Patch) ++stats.clustersPatch;
+    if (clusterKinds[i] != shading::ClusterKind::Plain) continue;
+    ++stats.clustersPlain;
+    // 255: the attribute is a normalised unsigned byte, read as 1.0
+    for (std::uint32_t v = 0; v < k.vertexCount; ++v) plainFlags[set.vertices[k.firstVertex + v]] = 255;
+  }
+  const Ranges ranges = rangesOf(set, clusterKinds);
+
+  gl::ErrorScope errors(*context, "draw");
+  gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
+                       context->info.atomicCounters);
+  const gl::Functions& g = gl();
+  uploadFrame(model);
+  if (plainFlags != mesh.plainUploaded) {
+    g.BindBuffer(GL_ARRAY_BUFFER, mesh.plainFlags.id());
+    g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(plainFlags.size()), plainFlags.data(), GL_STREAM_DRAW);
+    mesh.plainUploaded = plainFlags;
+  }
+  shading::Measurements measure;
+  measure.counters = shading::usesPatchCounters(variant(request), context->info);
+  measure.queries = config.collectStats;
+  measure.invocations = measure.queries && context->info.pipelineStatistics;
+  if (measure.counters) queries.bindCounters(config.atomicCounterBinding);
+  setPipelineState(*patchProgram, mesh.vao.id());
+
+  queries.begin(measure);
+  if (!ranges.plainCounts.empty()) {
+    g.UseProgram(*plainProgram);
+    const bool rasterCull = config.cullBackFaces && !material.twoSided;
+    rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
+    g.MultiDrawElements(GL_TRIANGLES, ranges.plainCounts.data(), GL_UNSIGNED_INT, ranges.plainOffsets.data(),
+                        GLsizei(ranges.plainCounts.size()));
+    ++stats.drawCalls;
+  }
+  if (!ranges.patches.empty()) {
+    g.UseProgram(*patchProgram);
+    g.Disable(GL_CULL_FACE);  // the control stage culls per patch
+    g.PatchParameteri(GL_PATCH_VERTICES, 3);
+    for (auto [first, count] : ranges.patches) {
+      submitPatches(first, count, 4);
+      stats.patches += count;
+    }
+  }
+  if (!measure.counters) stats.patchesSubdivided = stats.patches;
+  queries.end(stats);
+  if (std::string raised = errors.raised(); !raised.empty())
+    return Error{std::string("draw (") + modeName(config.mode) + ", clusters) raised " + raised};
+  return Status::success();
+}
+
+}  // namespace fdphong

@@ -1,0 +1,313 @@
+#include "shading/clusters.hpp"
+
+#include "shading/frame_block.hpp"
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdphong::shading {
+namespace {
+
+// The control stage's constants (levels.glsl), which the CPU bounds must not undercut.
+constexpr double kConeSlack = 2e-3;
+constexpr double kSpecularCalibration = 0.25;
+constexpr double kNoBound = 4.0;  // a cone radius meaning "any direction"
+
+struct D3 {
+  double x = 0, y = 0, z = 0;
+};
+D3 d3(Vec3 v) { return {v.x, v.y, v.z}; }
+D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+D3 operator*(D3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double len(D3 a) { return std::sqrt(dot(a, a)); }
+D3 unit(D3 a) {
+  double l = len(a);
+  return l > 0 ? a * (1 / l) : D3{0, 0, 1};
+}
+double angle(D3 a, D3 b) { return std::acos(std::clamp(dot(unit(a), unit(b)), -1.0, 1.0)); }
+D3 transformPoint(const Mat4& m, D3 p) {
+  return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3), m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3),
+          m(2, 0) * p.x + m(2, 1) * p.y + m(2, 2) * p.z + m(2, 3)};
+}
+D3 transformVector(const Mat4& m, D3 v) {
+  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
+          m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
+}
+
+// The cone of the shading normals of a cluster's vertices (zero normals light nothing: left out).
+void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, Cluster& c) {
+  D3 sum;
+  for (std::size_t i = 0; i < count; ++i) {
+    D3 n = d3(data.normals[vertices[i]]);
+    if (len(n) > 0) sum = sum + unit(n);
+  }
+  if (!(len(sum) > 1e-6)) return;  // no useful cone (normalAngle stays kNoBound)
+  D3 axis = unit(sum);
+  double spread = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    D3 n = d3(data.normals[vertices[i]]);
+    if (len(n) > 0) spread = std::max(spread, angle(axis, n));
+  }
+  c.normalAxis = {float(axis.x), float(axis.y), float(axis.z)};
+  c.normalAngle = float(spread + 1e-4);  // + rounding of the float axis
+}
+
+// What a draw's model-view does to lengths and angles.
+struct Similarity {
+  double scale = 0;     // bound on how much it lengthens any vector
+  bool conformal = false;  // rotation x uniform scale: angles (and so normal cones) are kept
+  bool orientation = false;  // positive determinant: front faces stay front faces
+};
+
+Similarity similarityOf(const Mat4& mv) {
+  D3 col[3];
+  for (int c = 0; c < 3; ++c) col[c] = {mv(0, c), mv(1, c), mv(2, c)};
+  Similarity s;
+  double l[3] = {len(col[0]), len(col[1]), len(col[2])};
+  double most = std::max({l[0], l[1], l[2]}), least = std::min({l[0], l[1], l[2]});
+  double orthogonality = std::max({std::abs(dot(col[0], col[1])), std::abs(dot(col[1], col[2])),
+                                   std::abs(dot(col[0], col[2]))});
+  s.conformal = least > 0 && most - least <= 1e-6 * most && orthogonality <= 1e-6 * most * most;
+  // The Frobenius norm bounds the largest stretch of any matrix; a conformal one stretches by its scale.
+  s.scale = s.conformal ? most * (1 + 1e-6) : std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  double det = dot(col[0], D3{col[1].y * col[2].z - col[1].z * col[2].y, col[1].z * col[2].x - col[1].x * col[2].z,
+                              col[1].x * col[2].y - col[1].y * col[2].x});
+  s.orientation = det > 0;
+  return s;
+}
+
+struct Cone {
+  D3 axis;
+  double radius;
+};
+
+// The cluster's sphere in eye space and the cones the control stage's bounds take (levels.glsl),
+// here for every point of the sphere instead of one edge: normal, view and light cones.
+struct Region {
+  D3 centre;
+  double radius;
+  Cone n, v;
+  // The largest cones of any one edge or triangle of the cluster (the adaptive need is per edge and
+  // per triangle): an edge's cone is half the angle between its normals, a triangle's at most
+  // 1/sqrt(3) of its largest (the circumradius of the triangle its normals span), so 0.6 x the
+  // largest edge angle bounds both; likewise the directions to a light or the eye swing by at most
+  // 0.6 x the longest edge seen from the nearest point of the sphere.
+  double edgeNormal = kNoBound, edgeLength = 0;
+};
+
+// The half-angle, seen from `distance` or further, of a segment of length `length`.
+double edgeSwing(double length, double distance) {
+  return distance > length ? std::asin(0.6 * length / distance) * 1.0001 + kConeSlack : kNoBound;
+}
+
+Cone lightCone(const FrameLight& light, const Region& r) {
+  if (int(light.position[3] + 0.5f) == kLightDirectional)
+    return {D3{-light.direction[0], -light.direction[1], -light.direction[2]}, kConeSlack};
+  D3 toLight = D3{light.position[0], light.position[1], light.position[2]} - r.centre;
+  double d = len(toLight);
+  return {toLight, d > r.radius ? std::asin(r.radius / d) + kConeSlack : kNoBound};
+}
+
+double factorBound(const FrameLight& light, const Region& r) {
+  if (int(light.position[3] + 0.5f) == kLightDirectional) return 1;
+  D3 p{light.position[0], light.position[1], light.position[2]};
+  double d = std::max(len(p - r.centre) - r.radius, 0.0);
+  double k = light.attenuation[0] + d * (light.attenuation[1] + d * light.attenuation[2]);
+  return k > 0 ? 1 / k : 1e30;
+}
+
+struct SpecularBound {
+  double peak, variation;
+};
+
+// levels.glsl's fdphongBoundSpecular for the region.
+SpecularBound boundSpecular(const FrameLight& light, const Material& m, bool blinn, const Cone& n, const Cone& l,
+                            const Cone& v, double factor) {
+  SpecularBound b;
+  b.variation = 2 * n.radius + l.radius + v.radius;
+  double strength = std::max({light.colour[0] * m.specular.x, light.colour[1] * m.specular.y,
+                              light.colour[2] * m.specular.z}) * factor;
+  double cosine = 1;
+  if (n.radius < 1.5 && l.radius < 1.5 && v.radius < 1.5) {
+    double a;
+    if (blinn) {
+      D3 h = unit(l.axis) + unit(v.axis);
+      double between = angle(l.axis, v.axis) + l.radius + v.radius;
+      a = (between < 2.09 && len(h) > 1e-6) ? angle(n.axis, h) - n.radius - l.radius - v.radius : 0.0;
+    } else {
+      D3 nn = unit(n.axis), ll = unit(l.axis);
+      D3 r = nn * (2 * dot(nn, ll)) - ll;  // reflect(-L, N)
+      a = angle(r, v.axis) - b.variation;
+    }
+    cosine = a <= 0 ? 1 : a >= 1.5707963 ? 0 : std::cos(a);
+  }
+  b.peak = strength * std::pow(cosine, double(m.shininess));
+  return b;
+}
+
+struct Need {
+  bool highlight = false;
+  double segments = 1;
+};
+
+// levels.glsl's fdphongRegionNeed over the cluster's region.
+Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLight>& lights) {
+  const Config& c = d.config;
+  const Material& m = d.material;
+  const double errorTarget = std::max(double(c.errorTarget), 1e-3) / 255.0;
+  const bool blinn = c.reflection == ReflectionModel::BlinnPhong;
+  Need need;
+  for (const FrameLight& light : lights) {
+    Cone l = lightCone(light, r);
+    double factor = factorBound(light, r);
+    SpecularBound s = boundSpecular(light, m, blinn, r.n, l, r.v, factor);
+    if (s.peak >= c.hTestThreshold) need.highlight = true;
+    if (!c.adaptive) continue;
+    // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
+    // cones at most the swing of the longest edge seen from the nearest point of the sphere.
+    const double nEdge = std::min(r.edgeNormal, r.n.radius);
+    const double lEdge = std::min(l.radius, int(light.position[3] + 0.5f) == kLightDirectional
+                                                ? kConeSlack
+                                                : edgeSwing(r.edgeLength, len(D3{light.position[0], light.position[1],
+                                                                                 light.position[2]} - r.centre) -
+                                                                              r.radius));
+    const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius));
+    double diffuse = std::max({light.colour[0] * m.diffuse.x, light.colour[1] * m.diffuse.y,
+                               light.colour[2] * m.diffuse.z}) * std::min(factor, 1e6);
+    need.segments = std::max(need.segments, 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
+                                                std::sqrt(diffuse / (8 * errorTarget)));
+    if (c.hTest && s.peak < c.hTestThreshold) continue;
+    const double variation = 2 * nEdge + lEdge + vEdge;
+    need.segments = std::max(need.segments, kSpecularCalibration * 2 * variation *
+                                                std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget)));
+  }
+  return need;
+}
+
+// Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel).
+bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d,
+           const std::vector<FrameLight>& lights) {
+  const Config& c = d.config;
+  if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
+  if (!c.adaptive && c.level <= 1) return true;
+  if (c.adaptive) {
+    // The screen-space cap: every edge of the cluster is at most longestEdge long and at least
+    // depthMin deep; under one pixel-per-edge step its level is 1 whatever the lighting asks.
+    double depthMin = -r.centre.z - r.radius;
+    if (depthMin > longestEdge) {
+      double pixels = longestEdge * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depthMin;
+      if (pixels / std::max(double(c.pixelsPerEdge), 0.5) <= 0.999) return true;
+    }
+  }
+  if (k.normalAngle >= 1.5 || r.n.radius >= 1.5) return false;
+  Need need = regionNeed(r, d, lights);
+  if (!c.adaptive) return c.hTest && !need.highlight;
+  return need.segments <= 1.0;  // starts at 1: no light asked for more
+}
+
+// Sphere entirely outside one of the six clip planes (the control stage's pre-clipping, per cluster).
+bool outsideFrustum(const Mat4& p, D3 c, double radius) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      // inside: w - sign * x_axis >= 0, with clip = P * (eye, 1)
+      D3 n{p(3, 0) - sign * p(axis, 0), p(3, 1) - sign * p(axis, 1), p(3, 2) - sign * p(axis, 2)};
+      double w = p(3, 3) - sign * p(axis, 3);
+      if (dot(n, c) + w < -radius * len(n)) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(float), "meshoptimizer reads positions as packed float triples");
+  ClusterSet set;
+  set.vertexCount = std::uint32_t(data.positions.size());
+  indices.clear();
+  if (data.indices.empty()) return set;
+  const std::size_t bound = meshopt_buildMeshletsBound(data.indices.size(), kClusterVertices, kClusterTriangles);
+  std::vector<meshopt_Meshlet> meshlets(bound);
+  std::vector<unsigned int> meshletVertices(bound * kClusterVertices);
+  std::vector<unsigned char> meshletTriangles(bound * kClusterTriangles * 3);
+  const float* positions = &data.positions[0].x;
+  const std::size_t count = meshopt_buildMeshlets(meshlets.data(), meshletVertices.data(), meshletTriangles.data(),
+                                                  data.indices.data(), data.indices.size(), positions,
+                                                  data.positions.size(), sizeof(Vec3), kClusterVertices,
+                                                  kClusterTriangles, 0.25f);
+  indices.reserve(data.indices.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const meshopt_Meshlet& m = meshlets[i];
+    const unsigned int* local = &meshletVertices[m.vertex_offset];
+    const unsigned char* triangles = &meshletTriangles[m.triangle_offset];
+    Cluster c;
+    c.firstIndex = std::uint32_t(indices.size());
+    c.indexCount = m.triangle_count * 3;
+    double longest = 0, edgeNormals = 0;
+    for (std::size_t t = 0; t < m.triangle_count; ++t) {
+      std::uint32_t v[3];
+      for (int k = 0; k < 3; ++k) indices.push_back(v[k] = local[triangles[t * 3 + std::size_t(k)]]);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = v[k], b = v[(k + 1) % 3];
+        longest = std::max(longest, len(d3(data.positions[a]) - d3(data.positions[b])));
+        D3 na = d3(data.normals[a]), nb = d3(data.normals[b]);
+        edgeNormals = std::max(edgeNormals, len(na) > 0 && len(nb) > 0 ? angle(na, nb) : kNoBound);
+      }
+    }
+    c.longestEdge = float(longest * (1 + 1e-6));
+    c.edgeNormalAngle = float(edgeNormals + 1e-4);
+    meshopt_Bounds b = meshopt_computeMeshletBounds(local, triangles, m.triangle_count, positions,
+                                                    data.positions.size(), sizeof(Vec3));
+    c.centre = {b.center[0], b.center[1], b.center[2]};
+    c.radius = b.radius * (1 + 1e-6f);
+    c.coneApex = {b.cone_apex[0], b.cone_apex[1], b.cone_apex[2]};
+    c.coneAxis = {b.cone_axis[0], b.cone_axis[1], b.cone_axis[2]};
+    c.coneCutoff = b.cone_cutoff;
+    c.firstVertex = std::uint32_t(set.vertices.size());
+    c.vertexCount = m.vertex_count;
+    set.vertices.insert(set.vertices.end(), local, local + m.vertex_count);
+    normalCone(data, local, m.vertex_count, c);
+    set.clusters.push_back(c);
+  }
+  return set;
+}
+
+void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<ClusterKind>& kinds) {
+  kinds.assign(set.clusters.size(), ClusterKind::Patch);
+  const Config& c = d.config;
+  const Mat4 mv = d.camera.view * d.model;
+  const Similarity s = similarityOf(mv);
+  const Mat4 toObject = inverse(mv);
+  const D3 eye = transformPoint(toObject, D3{});  // the eye in object space, for the face cones
+  const bool coneCull = c.cullBackFaces && !d.material.twoSided && s.orientation;
+  std::vector<FrameLight> lights;
+  for (std::size_t i : packingOrder(d.lights)) lights.push_back(packLight(d.lights[i], d.camera.view));
+  for (std::size_t i = 0; i < set.clusters.size(); ++i) {
+    const Cluster& k = set.clusters[i];
+    Region r;
+    r.centre = transformPoint(mv, d3(k.centre));
+    r.radius = k.radius * s.scale;
+    if (c.clip && outsideFrustum(d.camera.projection, r.centre, r.radius)) {
+      kinds[i] = ClusterKind::Culled;
+      continue;
+    }
+    if (coneCull && k.coneCutoff < 1) {
+      D3 apex = d3(k.coneApex);
+      if (dot(unit(apex - eye), d3(k.coneAxis)) >= double(k.coneCutoff)) {
+        kinds[i] = ClusterKind::Culled;
+        continue;
+      }
+    }
+    const double distance = len(r.centre);
+    r.v = {r.centre * -1.0, distance > r.radius ? std::asin(r.radius / distance) + kConeSlack : kNoBound};
+    r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + kConeSlack : kNoBound};
+    r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + kConeSlack : kNoBound;
+    r.edgeLength = double(k.longestEdge) * s.scale;
+    if (plain(k, r, k.longestEdge * s.scale, d, lights)) kinds[i] = ClusterKind::Plain;
+  }
+}
+
+}  // namespace fdphong::shading

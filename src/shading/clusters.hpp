@@ -1,0 +1,63 @@
+// The cluster tier in front of the patch path. At upload a mesh is split into clusters of at most
+// kClusterTriangles triangles (meshoptimizer's meshlets), its index buffer reordered so each
+// cluster is one contiguous range. Per draw, on the CPU, each cluster is
+//   culled  outside the frustum, or back-facing by its cone of face normals;
+//   plain   no edge of it can need more than level 1: drawn by the Gouraud vertex path, never
+//           entering the tessellation stages;
+//   patch   the tessellation path, whose control stage keeps its per-patch decisions.
+// Watertightness does not rest on the CPU's bounds: every vertex of a plain cluster is flagged (a
+// per-vertex attribute), and the control stage gives level 1 to every edge whose two endpoints are
+// flagged, so a patch sharing an edge with a plain cluster agrees with it on that edge. The bounds
+// only decide quality: they are conservative (a cluster is plain only if its whole bounding sphere,
+// normal cone and light cones admit no highlight, diffuse need or screen size worth an edge level).
+#pragma once
+
+#include <fdphong/mesh.hpp>
+#include <fdphong/renderer.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace fdphong::shading {
+
+constexpr std::size_t kClusterVertices = 64;
+constexpr std::size_t kClusterTriangles = 124;
+
+struct Cluster {
+  std::uint32_t firstIndex = 0, indexCount = 0;  ///< its range of the reordered index buffer
+  std::uint32_t firstVertex = 0, vertexCount = 0;  ///< its vertices, in ClusterSet::vertices
+  Vec3 centre;        ///< bounding sphere, object space
+  float radius = 0;
+  Vec3 coneApex, coneAxis;  ///< face normals (meshoptimizer): back-facing from every eye in the cone
+  float coneCutoff = 1;     ///< cos of the cone's half-angle; >= 1: no useful cone
+  Vec3 normalAxis;          ///< the shading (vertex) normals' cone, object space
+  float normalAngle = 4;    ///< its half-angle in radians; >= 1.5: no useful bound
+  float longestEdge = 0;    ///< object space
+  float edgeNormalAngle = 4;  ///< the largest angle between the two normals of any of its edges (radians)
+};
+
+struct ClusterSet {
+  std::vector<Cluster> clusters;
+  std::vector<std::uint32_t> vertices;  ///< each cluster's vertices (mesh vertex ids), concatenated
+  std::uint32_t vertexCount = 0;        ///< of the mesh
+};
+
+/// Splits `data` into clusters; `indices` becomes the index buffer with each cluster's triangles
+/// contiguous (the same triangles, the same winding).
+ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices);
+
+enum class ClusterKind : std::uint8_t { Culled, Plain, Patch };
+
+/// What the classification of one draw needs.
+struct ClusterDraw {
+  const Config& config;
+  const Material& material;
+  const std::vector<Light>& lights;  ///< world space, as given to Renderer::setLights
+  const Camera& camera;
+  const Mat4& model;
+};
+
+/// The kind of every cluster for this draw.
+void classifyClusters(const ClusterSet& set, const ClusterDraw& draw, std::vector<ClusterKind>& kinds);
+
+}  // namespace fdphong::shading

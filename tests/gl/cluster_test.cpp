@@ -1,0 +1,162 @@
+// The cluster tier (Config::clusters, src/shading/clusters.hpp): clusters are a partition of the
+// mesh's triangles; per draw each is culled, plain (the Gouraud path) or patch (the tessellation
+// path). Checked on meshes where plain and patch clusters meet: exact cluster and patch counts,
+// 0 crack pixels under the parity detector (the plain path moves odd-parity vertices as the
+// evaluation stage does, so any disagreement on a shared vertex shows) at every level and in
+// adaptive mode, and the image of the path without the tier within 0.1 dB of PSNR.
+#include "drawing.hpp"
+#include "gl_fixture.hpp"
+
+#include "shading/clusters.hpp"
+
+#include <fdphong/image_io.hpp>
+#include <fdphong/io.hpp>
+#include <fdphong/metrics.hpp>
+
+#include <algorithm>
+#include <array>
+#include <set>
+
+namespace fdphong::testing {
+namespace {
+
+constexpr int kSize = 256;
+constexpr int kOffset = 3;  // parity offset in pixels; the crack test erodes the coverage by kOffset + 1
+
+// A triangle as the set of its rotations' smallest form (winding kept).
+std::array<std::uint32_t, 3> canonical(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  if (b < a && b < c) return {b, c, a};
+  if (c < a && c < b) return {c, a, b};
+  return {a, b, c};
+}
+
+TEST(ClusterBuild, ClustersPartitionTheTrianglesWithTheirWinding) {
+  for (const MeshData& mesh : {io::makeIcosphere(3), io::makeTorus(48, 24), io::makeUvSphere(48, 24)}) {
+    std::vector<std::uint32_t> reordered;
+    shading::ClusterSet set = shading::buildClusters(mesh, reordered);
+    ASSERT_EQ(reordered.size(), mesh.indices.size());
+    std::multiset<std::array<std::uint32_t, 3>> before, after;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+      before.insert(canonical(mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]));
+      after.insert(canonical(reordered[t], reordered[t + 1], reordered[t + 2]));
+    }
+    EXPECT_EQ(before, after) << "the same triangles, each with its winding";
+    std::uint32_t next = 0;
+    for (const shading::Cluster& c : set.clusters) {
+      EXPECT_EQ(c.firstIndex, next) << "clusters are contiguous ranges, in order";
+      next = c.firstIndex + c.indexCount;
+      EXPECT_LE(c.indexCount / 3, shading::kClusterTriangles);
+      EXPECT_LE(c.vertexCount, shading::kClusterVertices);
+      std::set<std::uint32_t> own(set.vertices.begin() + c.firstVertex, set.vertices.begin() + c.firstVertex + c.vertexCount);
+      for (std::uint32_t i = c.firstIndex; i < c.firstIndex + c.indexCount; ++i) {
+        EXPECT_TRUE(own.count(reordered[i])) << "a cluster lists every vertex of its triangles";
+        float d = length(mesh.positions[reordered[i]] - c.centre);
+        EXPECT_LE(d, c.radius * 1.0001f) << "the bounding sphere holds every vertex";
+        Vec3 n = normalize(mesh.normals[reordered[i]]);
+        EXPECT_LE(std::acos(std::clamp(dot(n, c.normalAxis), -1.0f, 1.0f)), c.normalAngle + 1e-4f)
+            << "the normal cone holds every shading normal";
+      }
+    }
+    EXPECT_EQ(next, mesh.indices.size());
+    EXPECT_GE(set.clusters.size(), mesh.indices.size() / 3 / shading::kClusterTriangles);
+  }
+}
+
+class ClusterTier : public OffscreenTest {
+ protected:
+  ClusterTier() : OffscreenTest(kSize, kSize) {}
+  void SetUp() override {
+    OffscreenTest::SetUp();
+    for (MeshData data : {io::makeIcosphere(3), io::makeUvSphere(48, 24)}) {
+      auto m = Mesh::create(context(), data);
+      ASSERT_TRUE(m) << m.error();
+      triangles.push_back(data.indices.size() / 3);
+      meshes.push_back(std::make_unique<Mesh>(std::move(m).value()));
+    }
+  }
+  // Two lights and a sharp highlight: some clusters hold a highlight, most cannot.
+  View view(float elevation = 25) const {
+    View v{orbitCamera(30, elevation, 3.2f, kSize, kSize), testLights(2), Material{}};
+    v.material.shininess = 128;
+    return v;
+  }
+  Frame draw(std::size_t mesh, Config c, bool clusters, bool parity = false) {
+    c.clusters = clusters;
+    if (parity) c.extraDefines.push_back("FDPHONG_PARITY_OFFSET " + std::to_string(kOffset));
+    return renderFrame(c, view(), *meshes[mesh], *target, {0, 0, 0});
+  }
+  static std::vector<NamedConfig> configs() {
+    std::vector<NamedConfig> out;
+    for (int level : {2, 3, 4, 8, 16}) out.push_back({"L" + std::to_string(level), subdivisionConfig(level)});
+    // (At target 1 every cluster of these meshes needs level 2 by its diffuse bound: nothing plain.)
+    for (float target : {2.0f, 4.0f, 8.0f}) out.push_back({"adaptive e" + std::to_string(int(target)), adaptiveConfig(target)});
+    return out;
+  }
+  std::vector<std::unique_ptr<Mesh>> meshes;
+  std::vector<std::size_t> triangles;
+};
+
+// The CPU's bounds and the control stage mostly agree that a plain cluster's boundary edges are at
+// level 1 anyway; the test build FDPHONG_TEST_MIN_EDGE_LEVEL 2 makes the control stage ask for level
+// 2 on every edge, so only the plain flags keep the shared edges watertight (without them: cracks,
+// scripts/mutants plain-edges-not-kept).
+TEST_F(ClusterTier, PlainAndPatchClustersMeetWithoutCracks) {
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Image coverage = draw(m, subdivisionConfig(1), false).image;
+    std::vector<NamedConfig> all = configs();
+    for (const NamedConfig& c : configs()) {
+      NamedConfig forced = c;
+      forced.name += " (every other edge at level 2 or more)";
+      forced.config.extraDefines = {"FDPHONG_TEST_MIN_EDGE_LEVEL 2"};
+      all.push_back(forced);
+    }
+    for (const NamedConfig& c : all) {
+      Frame f = draw(m, c.config, true, true);
+      ASSERT_TRUE(f.status) << f.status.error();
+      EXPECT_GT(f.stats.clustersPlain, 0u) << "mesh " << m << " " << c.name << ": the test needs plain clusters";
+      EXPECT_GT(f.stats.clustersPatch, 0u) << "mesh " << m << " " << c.name << ": and patch clusters beside them";
+      long cracks = crackPixels(coverage, f.image, kOffset + 1);
+      if (cracks) (void)writePng(outputDirectory() + "/cluster-crack-" + std::to_string(m) + "-" + c.name + ".png", f.image);
+      EXPECT_EQ(cracks, 0) << "mesh " << m << " " << c.name << ": crack pixels where plain and patch clusters meet";
+    }
+  }
+}
+
+TEST_F(ClusterTier, CountsAddUp) {
+  for (std::size_t m = 0; m < meshes.size(); ++m)
+    for (const NamedConfig& c : configs()) {
+      Frame on = draw(m, c.config, true);
+      Frame off = draw(m, c.config, false);
+      ASSERT_TRUE(on.status && off.status);
+      const Stats& s = on.stats;
+      EXPECT_GT(s.clustersCulled, 0u) << "a closed mesh turns some clusters away from the eye";
+      EXPECT_LE(s.patches, off.stats.patches);
+      EXPECT_EQ(off.stats.clustersCulled + off.stats.clustersPlain + off.stats.clustersPatch, 0u);
+      // Every patch that reaches the control stage is counted once; plain clusters never reach it.
+      EXPECT_EQ(s.patchesCulledBackFace + s.patchesCulledFrustum + s.patchesWhole + s.patchesSubdivided, s.patches);
+    }
+  // Uniform level 1: every cluster that is not culled is plain, nothing enters the patch path.
+  Frame one = draw(0, subdivisionConfig(1), true);
+  EXPECT_EQ(one.stats.clustersPatch, 0u);
+  EXPECT_EQ(one.stats.patches, 0u);
+  EXPECT_GT(one.stats.clustersPlain, 0u);
+}
+
+TEST_F(ClusterTier, NoQualityLostAgainstThePathWithoutTheTier) {
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Image reference = draw(m, phongConfig(), false).image;
+    for (const NamedConfig& c : configs()) {
+      const Frame on = draw(m, c.config, true), off = draw(m, c.config, false);
+      const ImageComparison a = compareImages(reference, on.image), b = compareImages(reference, off.image);
+      // 0.1 dB: the bound; the tier only removes work the bounds prove invisible.
+      EXPECT_GE(a.psnr, b.psnr - 0.1) << "mesh " << m << " " << c.name << ": " << a.psnr << " dB with the tier, "
+                                      << b.psnr << " dB without";
+      EXPECT_EQ(coveredPixels(on.image), coveredPixels(off.image)) << "mesh " << m << " " << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fdphong::testing
+
+int main(int argc, char** argv) { return fdphong::testing::runGlTests(argc, argv); }
