@@ -279,7 +279,7 @@ def ablation_rows(vr):
 
 
 def plot_ablation(rows, path, scene_views):
-    schemes = ["dual_space", "culling", "htest", "recovery", "batching", "specialisation"]
+    schemes = ["dual_space", "culling", "htest", "recovery", "batching", "specialisation", "clusters"]
     n = len(scene_views)
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 4.2), squeeze=False)
     for ax, view in zip(axes.ravel(), scene_views):
@@ -493,9 +493,9 @@ def main():
             missing = "n/a" if where in ("phong", "gouraud") else "skipped"
             ab.append([v, where, f"{ms(b['frame_ms'])} ms, {int(b['triangles_generated'])} tri"] +
                       [cells.get(s, missing) for s in ["dual_space", "culling", "htest", "recovery", "batching",
-                                                       "specialisation"]])
+                                                       "specialisation", "clusters"]])
     md.append(md_table(["view", "around", "all on", "dual space off", "culling off", "H-test off", "recovery off",
-                        "batching off", "specialisation off"], ab))
+                        "batching off", "specialisation off", "clusters off"], ab))
     md.append("\n## Every run\n")
     for v in views(rows):
         md.append(f"\n### {v}\n")

@@ -76,7 +76,7 @@ struct Config {
   /// ~124 triangles is culled, drawn by the Gouraud vertex path when no edge of it can need more
   /// than level 1 ("plain"), or sent to the tessellation path. Shared edges stay watertight (the
   /// control stage keeps plain clusters' edges at level 1). Host VAOs and capture() have no clusters.
-  bool clusters = false;
+  bool clusters = true;
   bool collectStats = true;      ///< pipeline-statistics queries and per-patch counters
 
   AttributeLocations locations;

@@ -42,27 +42,30 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
 }  // namespace
 
 bool Renderer::Impl::clustered(const Mesh::Impl& mesh) const {
-  return config.clusters && config.mode == ShadingMode::Subdivision && !config.conventional &&
-         !mesh.clusters.clusters.empty();
+  return clusterTier() && !mesh.clusters.clusters.empty();
+}
+
+Result<GLuint> Renderer::Impl::plainProgram() {
+  Config gouraud = config;
+  gouraud.mode = ShadingMode::Gouraud;
+  return programs.get(shading::describeVariant({gouraud, material, lights, false, false, false}, context->info),
+                      config.uniformBinding, config.textureUnit);
 }
 
 Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
   stats = Stats{};
-  const DrawRequest request{config.collectStats, false, true};
+  const DrawRequest request = clusterDraw();
+  // In prepare()'s order, stopping at the first failure: a draw after a failed build reports the
+  // same error and builds nothing more.
   Result<GLuint> patchProgram = program(request);
-  // The plain path: this configuration's Gouraud program (same lights, material, flags).
-  Config gouraud = config;
-  gouraud.mode = ShadingMode::Gouraud;
-  Result<GLuint> plainProgram = programs.get(
-      shading::describeVariant({gouraud, material, lights, false, false, false}, context->info), config.uniformBinding,
-      config.textureUnit);
+  Result<GLuint> plain = patchProgram ? plainProgram() : Result<GLuint>(Error{patchProgram.error()});
   stats.programsBuilt = programs.built() - programsBuiltSeen;
   stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
   programsBuiltSeen = programs.built();
   buildMsSeen = programs.buildMilliseconds();
   if (!patchProgram) return Error{patchProgram.error()};
-  if (!plainProgram) return Error{plainProgram.error()};
+  if (!plain) return Error{plain.error()};
 
   const shading::ClusterSet& set = mesh.clusters;
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds);
@@ -97,7 +100,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
 
   queries.begin(measure);
   if (!ranges.plainCounts.empty()) {
-    g.UseProgram(*plainProgram);
+    g.UseProgram(*plain);
     const bool rasterCull = config.cullBackFaces && !material.twoSided;
     rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
     g.MultiDrawElements(GL_TRIANGLES, ranges.plainCounts.data(), GL_UNSIGNED_INT, ranges.plainOffsets.data(),

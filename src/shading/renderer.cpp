@@ -13,6 +13,19 @@
 
 namespace fdphong {
 
+Status Renderer::Impl::prepare() {
+  if (clusterTier()) {
+    Result<GLuint> patch = program(clusterDraw());
+    if (!patch) return Error{patch.error()};
+    Result<GLuint> plain = plainProgram();
+    if (!plain) return Error{plain.error()};
+    return Status::success();
+  }
+  Result<GLuint> program = this->program(hostDraw());
+  if (!program) return Error{program.error()};
+  return Status::success();
+}
+
 Result<GLuint> Renderer::Impl::program(const DrawRequest& request) {
   return programs.get(shading::describeVariant(variant(request), context->info), config.uniformBinding,
                       config.textureUnit);
@@ -43,8 +56,7 @@ Result<Renderer> Renderer::create(const Context& context, const Config& config) 
   const gl::Functions& gl = context.impl().gl;
   impl->frameBuffer = gl::Buffer::create(gl);
   impl->queries = shading::StatisticsQueries::create(gl);
-  Result<GLuint> program = impl->program(impl->hostDraw());
-  if (!program) return Error{program.error()};
+  if (Status ready = impl->prepare(); !ready) return Error{ready.error()};
   return Renderer(std::move(impl));
 }
 
@@ -55,8 +67,7 @@ Status Renderer::setConfig(const Config& config) {
   if (shading::levelsMayDiffer(impl_->config, config)) impl_->batches.forget();
   impl_->config = config;
   if (newSources) impl_->programs.setShaderDirectory(config.shaderDirectory);
-  Result<GLuint> program = impl_->program(impl_->hostDraw());
-  if (!program) return Error{program.error()};
+  if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
 }
 
@@ -64,8 +75,7 @@ const Config& Renderer::config() const { return impl_->config; }
 
 Status Renderer::reloadShaders() {
   impl_->programs.clear();
-  Result<GLuint> program = impl_->program(impl_->hostDraw());
-  if (!program) return Error{program.error()};
+  if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
 }
 std::size_t Renderer::programCount() const { return impl_->programs.size(); }
@@ -95,8 +105,7 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
   }
   impl_->lights = lights;
   // A light set of a new shape: its variant compiles now (errors surface here), then is kept.
-  Result<GLuint> program = impl_->program(impl_->hostDraw());
-  if (!program) return Error{program.error()};
+  if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
 }
 
@@ -110,8 +119,7 @@ Status Renderer::setMaterial(const Material& material) {
   for (auto& [name, v] : values)
     if (!std::isfinite(v)) return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
   impl_->material = material;
-  Result<GLuint> program = impl_->program(impl_->hostDraw());
-  if (!program) return Error{program.error()};
+  if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
 }
 

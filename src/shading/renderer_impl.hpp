@@ -51,6 +51,16 @@ struct Renderer::Impl {
     return {config, material, lights, request.capture, request.collectStats, request.clusters};
   }
   Result<GLuint> program(const DrawRequest& request);
+  /// The cluster tier applies to this configuration (fdphong's own meshes with clusters).
+  bool clusterTier() const {
+    return config.clusters && config.mode == ShadingMode::Subdivision && !config.conventional;
+  }
+  DrawRequest clusterDraw() const { return {config.collectStats, false, true}; }
+  /// The cluster tier's plain path: this configuration's Gouraud program.
+  Result<GLuint> plainProgram();
+  /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that
+  /// create, setConfig, setLights, setMaterial and reloadShaders report its errors.
+  Status prepare();
   /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
   void resolve();
   /// The batch sizer learns from a draw's measured triangles.

@@ -36,7 +36,7 @@ foreach(family phong gouraud phong-lean gouraud-lean uniform adaptive convention
     message(FATAL_ERROR "bench.csv has no run of the family ${family}")
   endif()
 endforeach()
-foreach(scheme dual_space culling htest recovery batching specialisation)
+foreach(scheme dual_space culling htest recovery batching specialisation clusters)
   string(FIND "${csv}" "ablation ${scheme} " at)
   if(at LESS 0)
     message(FATAL_ERROR "bench.csv has no ablation of ${scheme}")

@@ -237,7 +237,9 @@ def modes_and_keys():
     images["default"] = plain_img
     check(not any(k in plain for k in compared), "no --compare-to: no error metrics " + str([k for k in compared if k in plain]))
     gouraud_img, gouraud = render_image("gouraud", "--mode", "gouraud", "--compare-to", "phong")
-    sub_img, sub = render_image("subdiv8", "--mode", "subdiv", "--level", "8", "--compare-to", "phong")
+    # --no-clusters: the patch counts below are the control stage's, every triangle a patch (the
+    # cluster tier's own counts are checked in cluster_tier()).
+    sub_img, sub = render_image("subdiv8", "--mode", "subdiv", "--level", "8", "--compare-to", "phong", "--no-clusters")
     check(sub["level"] == 8 and sub["mode"] == "subdiv", "level and mode recorded")
     # --mode: phong and gouraud draw the input triangles, no tessellation at all: zero evaluation
     # invocations and exactly the model's triangles (488), no patch counts; subdiv evaluates vertices.
@@ -269,7 +271,7 @@ def pattern_counts():
                                        ("native", native_per_patch, (1, 2, 3, 4, 6))):
         for level in levels:
             _, s = render_image(f"{pattern}{level}", "--mode", "subdiv", "--pattern", pattern, "--level", str(level),
-                                "--no-cull", "--no-clip", "--no-htest")
+                                "--no-cull", "--no-clip", "--no-htest", "--no-clusters")
             check(s["pattern"] == pattern and s["level"] == level, f"{pattern} {level} recorded")
             check(s["patches_culled"] == 0, f"{pattern} {level}: {s['patches_culled']} culled with --no-cull --no-clip")
             want = s["patches"] * per_patch(s["level"])
@@ -277,13 +279,35 @@ def pattern_counts():
                   f"{pattern} level {level}: {s['primitives_generated']} primitives, want {s['patches']} patches * {per_patch(level)}")
     # Culled patches generate nothing: with default culling, the lattice (which never leaves a patch
     # whole; measured 0 whole) makes 2L^2 per patch that is not culled (measured 243 kept * 32 = 7776).
-    _, s = render_image("lattice4", "--mode", "subdiv", "--pattern", "lattice", "--level", "4")
+    _, s = render_image("lattice4", "--mode", "subdiv", "--pattern", "lattice", "--level", "4", "--no-clusters")
     check(s["pattern"] == "lattice", "--pattern lattice recorded")
     check(s["patches_culled"] > 0 and s["primitives_generated"] == (s["patches"] - s["patches_culled"]) * lattice_per_patch(4),
           f"lattice 4 culled: {s['primitives_generated']} primitives, {s['patches'] - s['patches_culled']} patches kept")
-    _, s = render_image("native4-nohtest", "--mode", "subdiv", "--level", "4", "--no-htest")
+    _, s = render_image("native4-nohtest", "--mode", "subdiv", "--level", "4", "--no-htest", "--no-clusters")
     check(s["patches_culled"] > 0 and s["primitives_generated"] == (s["patches"] - s["patches_culled"]) * native_per_patch(4),
           f"native 4 culled: {s['primitives_generated']} primitives, {s['patches'] - s['patches_culled']} patches kept")
+
+
+@section
+def cluster_tier():
+    # The cluster tier is on by default: the default scene's clusters are culled, plain or patches
+    # (the three add up to the clusters meshoptimizer made: the same for every run of one scene),
+    # only patch clusters' triangles reach the patch path, and the image equals --no-clusters' within
+    # what the tier promises (the same covered pixels; PSNR against Phong within 0.1 dB).
+    on_img, on = render_image("clusters-on", "--mode", "subdiv", "--level", "8", "--compare-to", "phong")
+    off_img, off = render_image("clusters-off", "--mode", "subdiv", "--level", "8", "--compare-to", "phong",
+                                "--no-clusters")
+    check(on["clusters"] is True and off["clusters"] is False, "clusters recorded")
+    total = on["clusters_culled"] + on["clusters_plain"] + on["clusters_patch"]
+    check(total > 0 and off["clusters_culled"] + off["clusters_plain"] + off["clusters_patch"] == 0,
+          f"cluster counts {on['clusters_culled']}/{on['clusters_plain']}/{on['clusters_patch']} (off: all 0)")
+    check(on["patches"] <= off["patches"] == off["triangles"], f"patches {on['patches']} with the tier, {off['patches']} without")
+    check(on["patches"] == on["patches_culled"] + on["patches_whole"] + on["patches_subdivided"], "patch kinds add up")
+    check(on["covered_pixels"] == off["covered_pixels"], "the tier covers the same pixels")
+    check(on["psnr"] >= off["psnr"] - 0.1, f"PSNR {on['psnr']:.2f} dB with the tier, {off['psnr']:.2f} without")
+    _, level1 = render_image("clusters-level1", "--mode", "subdiv", "--level", "1")
+    check(level1["clusters_patch"] == 0 and level1["patches"] == 0 and level1["evaluation_invocations"] == 0,
+          "uniform level 1: every cluster plain or culled, nothing tessellated")
 
 
 @section
@@ -533,7 +557,7 @@ def conventional_and_adaptive():
     check(loose["primitives_generated"] < a["primitives_generated"] and loose["rmse"] <= 8,
           f"--error-target 8: {loose['primitives_generated']} primitives (vs {a['primitives_generated']}), RMSE {loose['rmse']}")
     # --max-level 1: every edge at level 1, one triangle per patch kept (measured 243 = 488 - 245 culled).
-    _, one = render_image("adaptive-max1", "--mode", "subdiv", "--adaptive", "--max-level", "1")
+    _, one = render_image("adaptive-max1", "--mode", "subdiv", "--adaptive", "--max-level", "1", "--no-clusters")
     check(one["primitives_generated"] == one["patches"] - one["patches_culled"],
           f"--max-level 1: {one['primitives_generated']} primitives for {one['patches'] - one['patches_culled']} kept patches")
     # --pixels-per-edge 4: longer edges are enough, fewer triangles (measured 1030 vs 5513 at 1).

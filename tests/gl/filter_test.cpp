@@ -40,10 +40,13 @@ Renderer renderer(const Config& c, const Camera& camera, const std::vector<Light
   return std::move(r).value();
 }
 
-// Every patch at `level` (no H-test).
+// Every patch at `level` (no H-test). These tests count the control stage's own per-patch
+// decisions, so every patch must reach it: no cluster tier in front (tests/gl/cluster_test.cpp
+// covers that tier, which culls or draws plain whole clusters first).
 Config uniform(int level) {
   Config c = subdivisionConfig(level);
   c.hTest = false;
+  c.clusters = false;
   return c;
 }
 

@@ -153,14 +153,17 @@ TEST_F(Specialisation, OnlyTheShapeOfTheLightSetSelectsAProgram) {
       EXPECT_EQ(f.stats.programBuildMilliseconds, 0.0);
     }
     const std::size_t programs = r->programCount();
-    // A new shape (a point light made a spot) compiles once; going back compiles nothing.
+    // A new shape (a point light made a spot) compiles the mode's programs once - one, or two for
+    // subdivision with the cluster tier (the patch program and the plain clusters' Gouraud one);
+    // going back compiles nothing.
+    const std::uint64_t perShape = mode == ShadingMode::Subdivision && c.clusters ? 2 : 1;
     std::vector<Light> other = oneOfEachShape();
     other[1].type = LightType::Spot;
     ASSERT_TRUE(r->setLights(other));
-    EXPECT_EQ(drawFrame(*r, *sphere, *target, {0, 0, 0}).stats.programsBuilt, 1u) << modeName(mode);
+    EXPECT_EQ(drawFrame(*r, *sphere, *target, {0, 0, 0}).stats.programsBuilt, perShape) << modeName(mode);
     ASSERT_TRUE(r->setLights(oneOfEachShape()));
     EXPECT_EQ(drawFrame(*r, *sphere, *target, {0, 0, 0}).stats.programsBuilt, 0u) << modeName(mode);
-    EXPECT_EQ(r->programCount(), programs + 1);
+    EXPECT_EQ(r->programCount(), programs + perShape);
   }
 }
 

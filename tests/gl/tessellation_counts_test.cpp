@@ -42,6 +42,7 @@ class TessellationCounts : public ::testing::Test {
     c.level = level;
     c.pattern = pattern;
     c.hTest = false;  // every edge at the level: this is about the tessellator, not the filter
+    c.clusters = false;  // nor the cluster tier (the one triangle would be a plain cluster at level 1)
     return c;
   }
   Renderer makeRenderer(const Config& c) {

@@ -67,6 +67,8 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["counterpart_max_error"] = compared ? r.counterpartError.maxError : -1;
   j["counterpart_max_difference"] = r.counterpartMaxDifference;
   j["counterpart_pixels_differing"] = r.counterpartPixelsDiffering;
+  tools::putClusterCounts(j, s);  // added last, like the lean peers' columns
+  j["clusters"] = int(r.clusters);
   return j;
 }
 

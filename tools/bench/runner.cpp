@@ -121,6 +121,7 @@ Row describeRun(const Plan& plan, const View& view, const std::string& viewId, c
   row.hTest = subdivision && c.hTest;
   row.recovery = subdivision && c.recovery;
   row.batching = c.mode == ShadingMode::Subdivision && library && c.batchTriangleBudget == 0;
+  row.clusters = subdivision && c.clusters;
   return row;
 }
 

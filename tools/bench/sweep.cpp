@@ -58,7 +58,7 @@ Method cpuRecursive(int level, std::size_t patches) {
 // Each scheme of the paper switched off alone, around `on` (uniform or adaptive, all schemes on).
 std::vector<Method> ablations(const Method& on) {
   std::vector<Method> out;
-  for (const char* scheme : {"dual_space", "culling", "htest", "recovery", "batching", "specialisation"}) {
+  for (const char* scheme : {"dual_space", "culling", "htest", "recovery", "batching", "specialisation", "clusters"}) {
     Method m = on;
     m.family = "ablation";
     m.ablation = scheme;
@@ -68,6 +68,7 @@ std::vector<Method> ablations(const Method& on) {
     if (s == "htest") m.config.hTest = false;
     if (s == "recovery") m.config.recovery = false;
     if (s == "specialisation") m.config.specialise = false;  // the general program: lights decided per vertex
+    if (s == "clusters") m.config.clusters = false;  // every triangle to the patch path
     if (s == "batching") {
       m.config.batchTriangleBudget = INT_MAX;  // one draw call per mesh
       m.singleDrawOf = on.label();

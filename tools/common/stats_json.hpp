@@ -20,6 +20,14 @@ void putPatchCounts(Json& j, const Stats& s) {
   j["patches_subdivided"] = s.patchesSubdivided;
 }
 
+/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it).
+template <class Json>
+void putClusterCounts(Json& j, const Stats& s) {
+  j["clusters_culled"] = s.clustersCulled;
+  j["clusters_plain"] = s.clustersPlain;
+  j["clusters_patch"] = s.clustersPatch;
+}
+
 /// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in
 /// that order.
 template <class Json>

@@ -75,6 +75,9 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--conventional", c.conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
   app.add_flag("--blinn", o.blinn, "Blinn-Phong instead of Phong reflection");
   app.add_flag("--srgb", c.srgbOutput, "sRGB-encode the output (default: linear)");
+  app.add_flag("--clusters,!--no-clusters", c.clusters,
+               "subdiv: the cluster tier, on by default (clusters culled, drawn plain by the Gouraud path, or as "
+               "patches; decided on the CPU); --no-clusters sends every triangle to the patch path");
   app.add_flag("--no-specialise", o.noSpecialise,
                "one general program for any lights (light count, types and flags decided per pixel/vertex)");
 }
@@ -151,12 +154,14 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
   j["triangles"] = gpu.triangles;
   const Stats& st = timing.stats;
   tools::putPatchCounts(j, st);
+  tools::putClusterCounts(j, st);
   j["patch_counts_measured"] = st.patchCountsMeasured;
   j["primitives_generated"] = st.primitivesGenerated;
   j["evaluation_invocations"] = st.evaluationInvocations;
   j["draw_calls"] = st.drawCalls;
   j["frame_ms"] = timing.medianMs;
   j["specialise"] = config.specialise;
+  j["clusters"] = config.clusters;
   // Programs compiled by the warm-up frame (the scene's variants, after the one of the
   // configuration) and during the timed frames (0: nothing recompiles from frame to frame).
   j["programs_built"] = timing.programsBuiltWarmup;
