@@ -170,6 +170,7 @@ void App::drawSubdivisionControls() {
   configDirty_ |= ImGui::Checkbox("dual space", &config_.dualSpace);
   ImGui::SameLine();
   configDirty_ |= ImGui::Checkbox("conventional", &config_.conventional);
+  configDirty_ |= ImGui::Checkbox("cluster tier", &config_.clusters);
 }
 
 void App::drawViewSection() {
@@ -292,6 +293,9 @@ void App::drawStats() {
   ImGui::Text("frame %.2f ms (%.0f fps)  draw %.2f ms CPU", cpuFrameMs_, cpuFrameMs_ > 0 ? 1000.0 / cpuFrameMs_ : 0.0, drawMs_);
   if (gpuMs_ >= 0) ImGui::Text("GPU %.2f ms (timer query)", gpuMs_);
   else ImGui::Text("GPU time not measured");
+  if (subdiv && config_.clusters)
+    ImGui::Text("clusters culled %s, plain %s, patch %s", thousands(s.clustersCulled).c_str(),
+                thousands(s.clustersPlain).c_str(), thousands(s.clustersPatch).c_str());
   ImGui::Text("patches %s submitted", thousands(s.patches).c_str());
   if (subdiv && s.patchCountsMeasured) {
     ImGui::Text("  culled %s (back %s, frustum %s)", thousands(s.patchesCulledBackFace + s.patchesCulledFrustum).c_str(),
