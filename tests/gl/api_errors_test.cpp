@@ -270,6 +270,9 @@ std::vector<ConfigRow> configRows() {
        {"position", std::to_string(maxAttribs)}},
       {"normal location max", [=](Config& c) { c.locations.normal = std::uint32_t(maxAttribs); },
        {"normal", std::to_string(maxAttribs)}},
+      {"texCoord at the plain flag's location", [](Config& c) { c.locations.texCoord = c.locations.plain; },
+       {"texture coordinate and plain-flag locations are both 3"}},
+      {"plain flag moved to 7", [](Config& c) { c.locations.plain = 7; }, {}, true},
   };
   return rows;
 }
