@@ -203,7 +203,10 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
       if (pixels / std::max(double(c.pixelsPerEdge), 0.5) <= 0.999) return true;
     }
   }
-  if (k.normalAngle >= 1.5 || r.n.radius >= 1.5) return false;
+  // Uniform levels: plain only without a possible highlight, which a wide normal cone cannot rule
+  // out. Adaptive levels ask per edge: a wide cluster (a part's several faces) can still have only
+  // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
+  if (!c.adaptive && (k.normalAngle >= 1.5 || r.n.radius >= 1.5)) return false;
   Need need = regionNeed(r, d, lights);
   if (!c.adaptive) return c.hTest && !need.highlight;
   return need.segments <= 1.0;  // starts at 1: no light asked for more
