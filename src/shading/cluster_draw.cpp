@@ -92,15 +92,18 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     mesh.plainUploaded = plainFlags;
   }
   shading::Measurements measure;
-  measure.counters = shading::usesPatchCounters(variant(request), context->info);
+  // The patch variant's counters only when patches are drawn (zeroing and reading them costs a
+  // buffer upload and a readback per draw).
+  measure.counters = !ranges.patches.empty() && shading::usesPatchCounters(variant(request), context->info);
   measure.queries = config.collectStats;
   measure.invocations = measure.queries && context->info.pipelineStatistics;
   if (measure.counters) queries.bindCounters(config.atomicCounterBinding);
-  setPipelineState(*patchProgram, mesh.vao.id());
+  // The first program this draw runs (binding the patch program for nothing costs llvmpipe a
+  // state validation of its tessellation stages).
+  setPipelineState(ranges.plainCounts.empty() ? *patchProgram : *plain, mesh.vao.id());
 
   queries.begin(measure);
   if (!ranges.plainCounts.empty()) {
-    g.UseProgram(*plain);
     const bool rasterCull = config.cullBackFaces && !material.twoSided;
     rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
     g.MultiDrawElements(GL_TRIANGLES, ranges.plainCounts.data(), GL_UNSIGNED_INT, ranges.plainOffsets.data(),
@@ -108,7 +111,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     ++stats.drawCalls;
   }
   if (!ranges.patches.empty()) {
-    g.UseProgram(*patchProgram);
+    if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
     g.Disable(GL_CULL_FACE);  // the control stage culls per patch
     g.PatchParameteri(GL_PATCH_VERTICES, 3);
     for (auto [first, count] : ranges.patches) {
@@ -116,7 +119,10 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
       stats.patches += count;
     }
   }
-  if (!measure.counters) stats.patchesSubdivided = stats.patches;
+  if (!measure.counters) {
+    stats.patchesSubdivided = stats.patches;  // no per-patch filtering measured in this draw
+    stats.patchCountsMeasured = ranges.patches.empty() && config.collectStats;  // no patches: all counts known (0)
+  }
   queries.end(stats);
   if (std::string raised = errors.raised(); !raised.empty())
     return Error{std::string("draw (") + modeName(config.mode) + ", clusters) raised " + raised};
