@@ -27,7 +27,7 @@ endif()
 
 # The lean peers apart, so that tests/bench can check them against the library with other light
 # kinds and materials than the sweep's.
-add_library(fdphong_bench_lean STATIC lean_peer.cpp lean_shaders.cpp)
+add_library(fdphong_bench_lean STATIC lean_peer.cpp lean_shaders.cpp epoxy_program.cpp)
 target_include_directories(fdphong_bench_lean PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdphong_bench_lean PUBLIC fdphong_toolkit PRIVATE PkgConfig::EPOXY)
 fdphong_warnings(fdphong_bench_lean)

@@ -1,5 +1,7 @@
 #include "cpu_recursive.hpp"
 
+#include "epoxy_program.hpp"
+
 #include <fdphong/reference/subdivision.hpp>
 
 #include <epoxy/gl.h>
@@ -49,22 +51,6 @@ in vec3 vSpecular;
 out vec4 colour;
 void main() { colour = vec4(clamp(vDiffuse + vSpecular, 0.0, 1.0), 1.0); }
 )";
-
-Result<GLuint> compile(GLenum stage, const char* source) {
-  GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0, length = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(std::size_t(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
-    return Error{"CPU peer: pass-through shader does not compile: " + log};
-  }
-  return shader;
-}
 
 }  // namespace
 
@@ -180,26 +166,9 @@ std::string checkAgainstReference(int level) {
 
 Result<std::unique_ptr<CpuRecursivePeer>> CpuRecursivePeer::create() {
   std::unique_ptr<CpuRecursivePeer> peer(new CpuRecursivePeer());
-  Result<GLuint> vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  if (!vs) return Error{vs.error()};
-  Result<GLuint> fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  if (!fs) {
-    glDeleteShader(*vs);
-    return Error{fs.error()};
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, *vs);
-  glAttachShader(program, *fs);
-  glLinkProgram(program);
-  glDeleteShader(*vs);
-  glDeleteShader(*fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glDeleteProgram(program);
-    return Error{"CPU peer: pass-through program does not link"};
-  }
-  peer->program_ = program;
+  Result<std::uint32_t> program = buildEpoxyProgram("CPU peer (pass-through program)", kVertexShader, kFragmentShader);
+  if (!program) return Error{program.error()};
+  peer->program_ = *program;
   glGenVertexArrays(1, &peer->vao_);
   glGenBuffers(1, &peer->vertexBuffer_);
   glGenBuffers(1, &peer->indexBuffer_);

@@ -1,5 +1,7 @@
 #include "lean_peer.hpp"
 
+#include "epoxy_program.hpp"
+
 #include <epoxy/gl.h>
 
 #include <algorithm>
@@ -7,51 +9,6 @@
 
 namespace fdphong::bench {
 namespace {
-
-std::string infoLog(GLuint object, bool program) {
-  GLint length = 0;
-  program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
-  std::string log(std::size_t(std::max(length, 1)), '\0');
-  program ? glGetProgramInfoLog(object, length, nullptr, log.data())
-          : glGetShaderInfoLog(object, length, nullptr, log.data());
-  return log;
-}
-
-Result<GLuint> compile(GLenum stage, const std::string& source) {
-  GLuint shader = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return shader;
-  std::string log = infoLog(shader, false);
-  glDeleteShader(shader);
-  return Error{std::string("lean peer: the generated ") + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-               " shader does not compile: " + log + "\n" + source};
-}
-
-Result<GLuint> link(const lean::Sources& sources) {
-  Result<GLuint> vs = compile(GL_VERTEX_SHADER, sources.vertex);
-  if (!vs) return Error{vs.error()};
-  Result<GLuint> fs = compile(GL_FRAGMENT_SHADER, sources.fragment);
-  if (!fs) {
-    glDeleteShader(*vs);
-    return Error{fs.error()};
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, *vs);
-  glAttachShader(program, *fs);
-  glLinkProgram(program);
-  glDeleteShader(*vs);
-  glDeleteShader(*fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok) return program;
-  std::string log = infoLog(program, true);
-  glDeleteProgram(program);
-  return Error{"lean peer: the generated program does not link: " + log};
-}
 
 std::array<float, 16> toFloat(const Mat4& m) {
   std::array<float, 16> out{};
@@ -90,7 +47,7 @@ Result<LeanPeer::Program*> LeanPeer::program(const lean::LightSet& lights, const
   std::string key = sources.vertex + '\0' + sources.fragment;
   auto found = programs_.find(key);
   if (found != programs_.end()) return &found->second;
-  Result<GLuint> id = link(sources);
+  Result<GLuint> id = buildEpoxyProgram("lean peer (generated shaders)", sources.vertex, sources.fragment);
   if (!id) return Error{id.error()};
   Program p;
   p.id = *id;
