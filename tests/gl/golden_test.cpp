@@ -47,17 +47,7 @@ io::Scene texturedSphere() {
   o.material.shininess = 128;
   o.textureIndex = 0;
   scene.objects.push_back(o);
-  Image checker(64, 32);
-  for (int y = 0; y < checker.height; ++y)
-    for (int x = 0; x < checker.width; ++x) {
-      bool odd = ((x / 8) + (y / 8)) % 2 != 0;
-      std::uint8_t* p = checker.at(x, y);
-      p[0] = odd ? 230 : 40;
-      p[1] = odd ? 120 : 140;
-      p[2] = odd ? 30 : 210;
-      p[3] = 255;
-    }
-  scene.textures.push_back(checker);
+  scene.textures.push_back(checkerTexture(64, 32, 8));
   scene.computeBounds();
   return scene;
 }

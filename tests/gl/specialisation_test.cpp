@@ -45,17 +45,7 @@ class Specialisation : public OffscreenTest {
     auto m = Mesh::create(context(), io::makeUvSphere(16, 8));
     ASSERT_TRUE(m) << m.error();
     sphere = std::make_unique<Mesh>(std::move(m).value());
-    Image checker(32, 16);
-    for (int y = 0; y < checker.height; ++y)
-      for (int x = 0; x < checker.width; ++x) {
-        bool odd = ((x / 4) + (y / 4)) % 2 != 0;
-        std::uint8_t* p = checker.at(x, y);
-        p[0] = odd ? 230 : 40;
-        p[1] = odd ? 120 : 140;
-        p[2] = odd ? 30 : 210;
-        p[3] = 255;
-      }
-    auto t = Texture::create(context(), checker);
+    auto t = Texture::create(context(), checkerTexture(32, 16, 4));
     ASSERT_TRUE(t) << t.error();
     texture = std::make_unique<Texture>(std::move(t).value());
   }

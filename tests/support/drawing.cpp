@@ -86,6 +86,20 @@ Result<Mesh> builtinMesh(const std::string& name) {
   return Mesh::create(context(), scene->objects[0].mesh);
 }
 
+Image checkerTexture(int width, int height, int square) {
+  Image checker(width, height);
+  for (int y = 0; y < checker.height; ++y)
+    for (int x = 0; x < checker.width; ++x) {
+      bool odd = ((x / square) + (y / square)) % 2 != 0;
+      std::uint8_t* p = checker.at(x, y);
+      p[0] = odd ? 230 : 40;
+      p[1] = odd ? 120 : 140;
+      p[2] = odd ? 30 : 210;
+      p[3] = 255;
+    }
+  return checker;
+}
+
 long coveredPixels(const Image& image) {
   long n = 0;
   for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] != 0;

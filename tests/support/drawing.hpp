@@ -59,6 +59,9 @@ Frame renderFrame(const Config& config, const View& view, const Mesh& mesh, Offs
 /// Uploads the first object of builtin scene `name` (io::builtinScene).
 Result<Mesh> builtinMesh(const std::string& name);
 
+/// A two-colour checker (orange and blue squares of `square` texels), opaque: the tests' base-colour texture.
+Image checkerTexture(int width, int height, int square);
+
 /// Pixels with non-zero alpha: what a render covers (the background has alpha 0).
 long coveredPixels(const Image& image);
 /// The same size and the same bytes.
