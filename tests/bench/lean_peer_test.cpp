@@ -2,6 +2,7 @@
 // what the sweep's point lights do not exercise: every light kind the generator knows
 // (directional, point, point with attenuation, constant-only attenuation, spot, attenuated spot),
 // a two-sided textured object seen from both sides. EGL only: the peers load GL through libepoxy.
+#include "drawing.hpp"
 #include "gl_fixture.hpp"
 #include "lean_peer.hpp"
 #include "scene_view.hpp"
@@ -51,20 +52,6 @@ std::vector<Light> mixedLights() {
   return lights;
 }
 
-Image checker() {
-  Image image(16, 16);
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) {
-      std::uint8_t* p = image.at(x, y);
-      bool dark = ((x / 4) + (y / 4)) % 2 != 0;
-      p[0] = dark ? 60 : 230;
-      p[1] = dark ? 90 : 210;
-      p[2] = dark ? 40 : 180;
-      p[3] = 255;
-    }
-  return image;
-}
-
 class LeanPeerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -75,7 +62,7 @@ class LeanPeerTest : public ::testing::Test {
     Result<tools::GpuScene> gpu = tools::upload(testing::context(), scene_);
     ASSERT_TRUE(gpu) << gpu.error();
     gpu_ = std::move(gpu).value();
-    Result<Texture> texture = Texture::create(testing::context(), checker());
+    Result<Texture> texture = Texture::create(testing::context(), testing::checkerTexture(16, 16, 4));
     ASSERT_TRUE(texture) << texture.error();
     texture_.emplace(std::move(texture).value());
     ASSERT_EQ(scene_.objects[0].name, "floor");  // open: its back face shows from below
