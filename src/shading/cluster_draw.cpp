@@ -60,10 +60,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   // same error and builds nothing more.
   Result<GLuint> patchProgram = program(request);
   Result<GLuint> plain = patchProgram ? plainProgram() : Result<GLuint>(Error{patchProgram.error()});
-  stats.programsBuilt = programs.built() - programsBuiltSeen;
-  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
-  programsBuiltSeen = programs.built();
-  buildMsSeen = programs.buildMilliseconds();
+  takeProgramBuilds();
   if (!patchProgram) return Error{patchProgram.error()};
   if (!plain) return Error{plain.error()};
 

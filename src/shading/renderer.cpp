@@ -13,6 +13,13 @@
 
 namespace fdphong {
 
+void Renderer::Impl::takeProgramBuilds() {
+  stats.programsBuilt = programs.built() - programsBuiltSeen;
+  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
+  programsBuiltSeen = programs.built();
+  buildMsSeen = programs.buildMilliseconds();
+}
+
 Status Renderer::Impl::prepare() {
   if (clusterTier()) {
     Result<GLuint> patch = program(clusterDraw());
@@ -219,10 +226,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   stats = Stats{};
   if (indexCount == 0) return Status::success();
   Result<GLuint> prog = program(request);
-  stats.programsBuilt = programs.built() - programsBuiltSeen;
-  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
-  programsBuiltSeen = programs.built();
-  buildMsSeen = programs.buildMilliseconds();
+  takeProgramBuilds();
   if (!prog) return Error{prog.error()};
 
   gl::ErrorScope errors(*context, "draw");

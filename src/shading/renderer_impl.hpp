@@ -61,6 +61,8 @@ struct Renderer::Impl {
   /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that
   /// create, setConfig, setLights, setMaterial and reloadShaders report its errors.
   Status prepare();
+  /// Puts the programs built since the previous draw into `stats`.
+  void takeProgramBuilds();
   /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
   void resolve();
   /// The batch sizer learns from a draw's measured triangles.

@@ -19,16 +19,16 @@ StatisticsQueries StatisticsQueries::create(const gl::Functions& gl) {
 std::optional<MeasuredDraw> StatisticsQueries::advance() {
   current_ = (current_ + 1) % kSlots;
   Slot& slot = slots_[current_];
-  Measurements pending = slot.pending;
-  slot.pending = Measurements{};
-  if (!pending.any()) return std::nullopt;
-  if (pending.queries) {
+  if (!slot.pending.any()) return std::nullopt;
+  if (slot.pending.queries) {
     GLuint64 available = 0;
     gl_->GetQueryObjectui64v(slot.primitives.id(), GL_QUERY_RESULT_AVAILABLE, &available);
-    if (!available) return std::nullopt;
+    if (!available) {
+      slot.pending = Measurements{};  // dropped, never waited for
+      return std::nullopt;
+    }
   }
-  slot.pending = pending;
-  MeasuredDraw out{slot.stats, pending};
+  MeasuredDraw out{slot.stats, slot.pending};
   read(slot, out.stats);
   return out;
 }
