@@ -1,6 +1,6 @@
-// Subdivision mode, control stage: once per patch (invocation 0), decide what the patch needs
-// (patch_filter.glsl: culling, clipping, H-test, per-edge levels) and set up the forward
-// differences dx, dy of every attribute (paper Sec. II). Corners pass through unchanged.
+// Subdivision mode, control stage: decide what the patch needs
+// (patch_filter.glsl: culling, clipping, H-test, per-edge levels). Corners pass through unchanged;
+// the evaluation stage forms the forward differences (paper Sec. II) from them and the inner level.
 #include "include/patch_filter.glsl"
 
 layout(vertices = 3) out;
@@ -8,7 +8,9 @@ layout(vertices = 3) out;
 in vec3 cPosition[];
 in vec3 cNormal[];
 in vec4 cClipPosition[];
+#ifdef FDPHONG_CARRIES_TEXCOORD
 in vec2 cTexCoord[];
+#endif
 #ifdef FDPHONG_CLUSTERS
 in float cPlain[];
 #endif
@@ -16,7 +18,10 @@ in float cPlain[];
 out vec3 tPosition[];
 out vec3 tNormal[];
 out vec4 tClipPosition[];
+#ifdef FDPHONG_CARRIES_TEXCOORD
 out vec2 tTexCoord[];
+#endif
+patch out float fdEdgeLevels[3];  // invocation k's edge level, for invocation 0
 
 #ifdef FDPHONG_CAPTURE
 // Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
@@ -24,59 +29,54 @@ out vec2 tTexCoord[];
 flat in int cVertexId[];
 patch out ivec3 fdCaptureCorners;
 #endif
-patch out vec3 fdPositionDx;
-patch out vec3 fdPositionDy;
-patch out vec3 fdNormalDx;
-patch out vec3 fdNormalDy;
-patch out vec4 fdClipDx;
-patch out vec4 fdClipDy;
-patch out vec2 fdTexCoordDx;
-patch out vec2 fdTexCoordDy;
-patch out float fdLevel;
 
 void main() {
+  int k = gl_InvocationID;
   tPosition[gl_InvocationID] = cPosition[gl_InvocationID];
   tNormal[gl_InvocationID] = cNormal[gl_InvocationID];
   tClipPosition[gl_InvocationID] = cClipPosition[gl_InvocationID];
+#ifdef FDPHONG_CARRIES_TEXCOORD
   tTexCoord[gl_InvocationID] = cTexCoord[gl_InvocationID];
-  if (gl_InvocationID != 0) return;
+#endif
+
+  // Spread over the three invocations (llvmpipe runs them as lanes of one SIMD call, so work left to
+  // invocation 0 alone runs with one lane of four busy): every invocation makes the same culling
+  // decision, invocation k computes the level of edge k, the one opposite corner k
+  // (gl_TessLevelOuter[k]: edge 1-2, 2-0, 0-1), and invocation 0 the rest once they are written.
+  int cullKind = fdphongCullKind(cClipPosition[0], cClipPosition[1], cClipPosition[2]);
+  int a = k == 2 ? 0 : k + 1;
+  int b = k == 0 ? 2 : k - 1;
+#ifdef FDPHONG_CLUSTERS
+  bool plain = cPlain[a] > 0.5 && cPlain[b] > 0.5;
+#else
+  bool plain = false;
+#endif
+  float edge = cullKind != FDPHONG_PATCH_SUBDIVIDED
+                   ? 0.0
+                   : fdphongPatchEdgeLevel(cPosition[a], cPosition[b], cNormal[a], cNormal[b], cClipPosition[a],
+                                           cClipPosition[b], plain);
+  fdEdgeLevels[k] = edge;
+  barrier();
+  if (k != 0) return;
 #ifdef FDPHONG_CAPTURE
   fdCaptureCorners = ivec3(cVertexId[0], cVertexId[1], cVertexId[2]);
 #endif
 
-#ifdef FDPHONG_CLUSTERS
-  vec3 plain = vec3(cPlain[0], cPlain[1], cPlain[2]);
-#else
-  vec3 plain = vec3(0.0);
-#endif
-  FdphongPatchDecision d = fdphongDecide(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
-                                         cNormal[2], cClipPosition[0], cClipPosition[1], cClipPosition[2], plain);
-  vec3 outer = d.outer;
-  float inner = d.inner;
-
+  vec3 outer = vec3(fdEdgeLevels[0], fdEdgeLevels[1], fdEdgeLevels[2]);
+  float inner = cullKind != FDPHONG_PATCH_SUBDIVIDED
+                    ? 0.0
+                    : fdphongInnerLevel(outer, cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
+                                        cNormal[2]);
+  fdphongCountPatch(cullKind, outer, inner);
 #ifdef FDPHONG_PATTERN_LATTICE
   // Quad domain folded onto the triangle: one level for every edge (the lattice needs it).
   float l = max(outer.x, max(outer.y, outer.z));
   gl_TessLevelOuter[0] = l; gl_TessLevelOuter[1] = l; gl_TessLevelOuter[2] = l; gl_TessLevelOuter[3] = l;
   gl_TessLevelInner[0] = l; gl_TessLevelInner[1] = l;
-  inner = l;
 #else
-  gl_TessLevelOuter[0] = outer.x;  // edge corner 1 - corner 2 (u = 0)
-  gl_TessLevelOuter[1] = outer.y;  // edge corner 2 - corner 0 (v = 0)
-  gl_TessLevelOuter[2] = outer.z;  // edge corner 0 - corner 1 (w = 0)
+  gl_TessLevelOuter[0] = outer.x;
+  gl_TessLevelOuter[1] = outer.y;
+  gl_TessLevelOuter[2] = outer.z;
   gl_TessLevelInner[0] = inner;
 #endif
-
-  // Forward differences: dy walks from Va to Vb, dx from Vb to Vc, in steps of 1/L.
-  float L = max(inner, 1.0);
-  float s = 1.0 / L;
-  fdLevel = L;
-  fdPositionDy = (cPosition[1] - cPosition[0]) * s;
-  fdPositionDx = (cPosition[2] - cPosition[1]) * s;
-  fdNormalDy = (cNormal[1] - cNormal[0]) * s;
-  fdNormalDx = (cNormal[2] - cNormal[1]) * s;
-  fdClipDy = (cClipPosition[1] - cClipPosition[0]) * s;
-  fdClipDx = (cClipPosition[2] - cClipPosition[1]) * s;
-  fdTexCoordDy = (cTexCoord[1] - cTexCoord[0]) * s;
-  fdTexCoordDx = (cTexCoord[2] - cTexCoord[1]) * s;
 }

@@ -15,17 +15,11 @@ layout(triangles, equal_spacing, ccw) in;
 in vec3 tPosition[];
 in vec3 tNormal[];
 in vec4 tClipPosition[];
+#ifdef FDPHONG_CARRIES_TEXCOORD
 in vec2 tTexCoord[];
-
-patch in vec3 fdPositionDx;
-patch in vec3 fdPositionDy;
-patch in vec3 fdNormalDx;
-patch in vec3 fdNormalDy;
-patch in vec4 fdClipDx;
-patch in vec4 fdClipDy;
-patch in vec2 fdTexCoordDx;
-patch in vec2 fdTexCoordDy;
-patch in float fdLevel;
+#endif
+// The lattice's level: the inner level the control stage chose (at least 1, a whole patch's).
+float fdphongLevel() { return max(gl_TessLevelInner[0], 1.0); }
 
 struct FdphongVertex {
   vec3 position;
@@ -34,12 +28,22 @@ struct FdphongVertex {
   vec2 texCoord;
 };
 
+// The forward differences dy (Va to Vb) and dx (Vb to Vc), in steps of 1/L, are formed here from
+// the corners rather than passed from the control stage: on llvmpipe every per-patch output is
+// copied per patch into and out of the tessellator, which costs more than these few operations per
+// generated vertex (docs/benchmarks.md, "A slimmer patch path").
 FdphongVertex fdphongLattice(float i, float j) {
+  float s = 1.0 / fdphongLevel();
   FdphongVertex v;
-  v.position = tPosition[0] + i * fdPositionDy + j * fdPositionDx;
-  v.normal = tNormal[0] + i * fdNormalDy + j * fdNormalDx;
-  v.clip = tClipPosition[0] + i * fdClipDy + j * fdClipDx;
-  v.texCoord = tTexCoord[0] + i * fdTexCoordDy + j * fdTexCoordDx;
+  v.position = tPosition[0] + i * ((tPosition[1] - tPosition[0]) * s) + j * ((tPosition[2] - tPosition[1]) * s);
+  v.normal = tNormal[0] + i * ((tNormal[1] - tNormal[0]) * s) + j * ((tNormal[2] - tNormal[1]) * s);
+  v.clip = tClipPosition[0] + i * ((tClipPosition[1] - tClipPosition[0]) * s) +
+           j * ((tClipPosition[2] - tClipPosition[1]) * s);
+#ifdef FDPHONG_CARRIES_TEXCOORD
+  v.texCoord = tTexCoord[0] + i * ((tTexCoord[1] - tTexCoord[0]) * s) + j * ((tTexCoord[2] - tTexCoord[1]) * s);
+#else
+  v.texCoord = vec2(0.0);
+#endif
   return v;
 }
 
@@ -53,7 +57,11 @@ FdphongVertex fdphongEdge(int c0, int c1, int k, int n) {
   v.position = fdphongEdgePoint(tPosition[c0], tPosition[c1], k, n);
   v.normal = fdphongEdgePoint(tNormal[c0], tNormal[c1], k, n);
   v.clip = fdphongEdgePoint(tClipPosition[c0], tClipPosition[c1], k, n);
+#ifdef FDPHONG_CARRIES_TEXCOORD
   v.texCoord = fdphongEdgePoint(tTexCoord[c0], tTexCoord[c1], k, n);
+#else
+  v.texCoord = vec2(0.0);
+#endif
   return v;
 }
 
@@ -61,10 +69,11 @@ void main() {
   FdphongVertex v;
 #ifdef FDPHONG_PATTERN_LATTICE
   // Quad-domain grid (a, b) folded onto the triangle lattice: row i = a, column j = min(a, b).
-  int n = int(fdLevel + 0.5);
-  int a = int(round(gl_TessCoord.x * fdLevel));
+  float level = fdphongLevel();
+  int n = int(level + 0.5);
+  int a = int(round(gl_TessCoord.x * level));
   int i = a;
-  int j = min(int(round(gl_TessCoord.y * fdLevel)), a);
+  int j = min(int(round(gl_TessCoord.y * level)), a);
   v = fdphongLattice(float(i), float(j));
 #ifdef FDPHONG_RECOVERY
   if (j == 0) v = fdphongEdge(0, 1, i, n);
@@ -74,7 +83,8 @@ void main() {
 #else
   // Native triangle domain: (u, v, w) weights corners 0, 1, 2; on the lattice i = L(v + w), j = Lw.
   vec3 c = gl_TessCoord;
-  v = fdphongLattice((c.y + c.z) * fdLevel, c.z * fdLevel);
+  float level = fdphongLevel();
+  v = fdphongLattice((c.y + c.z) * level, c.z * level);
 #ifdef FDPHONG_RECOVERY
   if (c.x == 0.0) {
     int n = int(round(gl_TessLevelOuter[0]));

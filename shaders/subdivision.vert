@@ -11,7 +11,9 @@ in vec2 fdphongTexCoord;
 out vec3 cPosition;      // eye space
 out vec3 cNormal;        // eye space
 out vec4 cClipPosition;
+#ifdef FDPHONG_CARRIES_TEXCOORD
 out vec2 cTexCoord;
+#endif
 #ifdef FDPHONG_CAPTURE
 flat out int cVertexId;
 #endif
@@ -26,7 +28,9 @@ void main() {
   cPosition = fdphongEyePosition(fdphongPosition);
   cNormal = mat3(fdphongNormalMatrix) * fdphongNormal;
   cClipPosition = fdphongClipPosition(cPosition);
+#ifdef FDPHONG_CARRIES_TEXCOORD
   cTexCoord = fdphongTexCoord;
+#endif
 #ifdef FDPHONG_CAPTURE
   cVertexId = gl_VertexID;
 #endif

@@ -2,7 +2,7 @@
 //
 // A generated vertex on the lattice of a patch with corners Va, Vb, Vc at level L is
 //     V(i, j) = Va + i * dy + j * dx,   dy = (Vb - Va) / L,  dx = (Vc - Vb) / L
-// with 0 <= j <= i <= L; the control stage computes dx and dy once per patch.
+// with 0 <= j <= i <= L (L: the patch's inner level).
 //
 // Recovery: a vertex on a patch edge is instead computed from that edge's two endpoints alone,
 // in an order both patches sharing the edge agree on (fdphongBefore), from an integer step index,

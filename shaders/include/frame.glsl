@@ -25,6 +25,13 @@
 #endif
 #endif
 
+// Whether the subdivision stages carry texture coordinates from the corners to the rasteriser: not
+// in a program specialised for an untextured material (one varying less to copy per patch and per
+// generated vertex). A preprocessor test, so the declarations go too.
+#if !defined(FDPHONG_FLAGS) || (FDPHONG_FLAGS & FDPHONG_FLAG_TEXTURE) != 0
+#define FDPHONG_CARRIES_TEXCOORD
+#endif
+
 // The CPU mirror (tests/unit/core/levels_mirror_test.cpp) compiles the control-stage snippets as
 // C++ with glm and supplies these declarations itself.
 #ifndef FDPHONG_CPU_MIRROR

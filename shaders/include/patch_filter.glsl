@@ -12,12 +12,6 @@
 #define FDPHONG_PATCH_WHOLE 2
 #define FDPHONG_PATCH_SUBDIVIDED 3
 
-struct FdphongPatchDecision {
-  vec3 outer;   // per-edge levels: edge 1-2, edge 2-0, edge 0-1 (gl_TessLevelOuter[0..2])
-  float inner;
-  int kind;     // FDPHONG_PATCH_*
-};
-
 #ifdef FDPHONG_STATS
 // The binding point is the renderer's Config::atomicCounterBinding, passed as a define (a host
 // that keeps its own counters at binding 0 must find them untouched).
@@ -46,50 +40,52 @@ bool fdphongOutsideFrustum(vec4 a, vec4 b, vec4 c) {
          (a.z > a.w && b.z > b.w && c.z > c.w) || (a.z < -a.w && b.z < -b.w && c.z < -c.w);
 }
 
-// `plain`: per corner, 1 when it belongs to a cluster drawn by the plain path this frame (0 without
-// the cluster tier). An edge with both endpoints plain may be an edge of that cluster, which is
-// drawn at level 1: it gets level 1 here too, in both patches that may share it (a function of the
-// edge's endpoints only, so watertight whatever the CPU decided).
-FdphongPatchDecision fdphongDecide(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, vec4 c0, vec4 c1,
-                                   vec4 c2, vec3 plain) {
-  FdphongPatchDecision d;
-  d.kind = FDPHONG_PATCH_SUBDIVIDED;
+// The patch's fate from its corners alone, the same in every invocation: culled (back-facing or
+// outside the frustum) or FDPHONG_PATCH_SUBDIVIDED (to be decided by its levels).
+int fdphongCullKind(vec4 c0, vec4 c1, vec4 c2) {
 #ifdef FDPHONG_CULL
-  if (fdphongBackFacing(c0, c1, c2)) d.kind = FDPHONG_PATCH_CULLED_BACK;
+  if (fdphongBackFacing(c0, c1, c2)) return FDPHONG_PATCH_CULLED_BACK;
 #endif
 #ifdef FDPHONG_CLIP
-  if (d.kind == FDPHONG_PATCH_SUBDIVIDED && fdphongOutsideFrustum(c0, c1, c2)) d.kind = FDPHONG_PATCH_CULLED_FRUSTUM;
+  if (fdphongOutsideFrustum(c0, c1, c2)) return FDPHONG_PATCH_CULLED_FRUSTUM;
 #endif
-  if (d.kind != FDPHONG_PATCH_SUBDIVIDED) {
-    d.outer = vec3(0.0);
-    d.inner = 0.0;
-  } else {
-    // Each edge's level is a function of that edge's two endpoints only, symmetric in them, so
-    // both patches sharing an edge agree and no T-junction appears.
-    d.outer = vec3(fdphongEdgeLevel(p1, p2, n1, n2, c1, c2), fdphongEdgeLevel(p2, p0, n2, n0, c2, c0),
-                   fdphongEdgeLevel(p0, p1, n0, n1, c0, c1));
-    bvec3 flagged = greaterThan(plain, vec3(0.5));
-    if (flagged.y && flagged.z) d.outer.x = 1.0;
-    if (flagged.z && flagged.x) d.outer.y = 1.0;
-    if (flagged.x && flagged.y) d.outer.z = 1.0;
+  return FDPHONG_PATCH_SUBDIVIDED;
+}
+
+// The level of the edge a-b of a patch that is not culled. Each edge's level is a function of that
+// edge's two endpoints only, symmetric in them, so both patches sharing an edge agree and no
+// T-junction appears. `plain`: both endpoints belong to clusters the cluster tier draws by the plain
+// path this frame (always false without the tier): the edge may be an edge of such a cluster, which
+// is drawn at level 1, so it gets level 1 here too, in both patches that may share it (again a
+// function of the edge's endpoints only, so watertight whatever the CPU decided).
+float fdphongPatchEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb, bool plain) {
+  return plain ? 1.0 : fdphongEdgeLevel(pa, pb, na, nb, ca, cb);
+}
+
+// The inner level of a patch with outer levels `outer` (edge 1-2, edge 2-0, edge 0-1).
+float fdphongInnerLevel(vec3 outer, vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+  float edges = max(outer.x, max(outer.y, outer.z));
 #ifdef FDPHONG_ADAPTIVE
-    // The triangle's own need already gates its specular term by the H-test bound.
-    d.inner = max(max(d.outer.x, max(d.outer.y, d.outer.z)), fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));
+  // The triangle's own need already gates its specular term by the H-test bound.
+  return max(edges, fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));
 #elif defined(FDPHONG_HTEST)
-    // Uniform level: the interior is subdivided when the triangle can hold a highlight, even one
-    // that touches none of its edges.
-    d.inner = fdphongHTest(p0, p1, p2, n0, n1, n2) ? float(min(fdphongCounts.y, fdphongCounts.w))
-                                                    : max(d.outer.x, max(d.outer.y, d.outer.z));
+  // Uniform level: the interior is subdivided when the triangle can hold a highlight, even one
+  // that touches none of its edges; when an edge is already at the level, that answer changes
+  // nothing and is not asked.
+  float level = float(min(fdphongCounts.y, fdphongCounts.w));
+  if (edges == level) return level;
+  return fdphongHTest(p0, p1, p2, n0, n1, n2) ? level : edges;
 #else
-    d.inner = max(d.outer.x, max(d.outer.y, d.outer.z));
+  return edges;
 #endif
-    if (d.outer == vec3(1.0) && d.inner <= 1.0) d.kind = FDPHONG_PATCH_WHOLE;
-  }
+}
+
+// What the patch became, for Stats (FDPHONG_STATS): one count per patch.
+void fdphongCountPatch(int cullKind, vec3 outer, float inner) {
 #ifdef FDPHONG_STATS
-  if (d.kind == FDPHONG_PATCH_CULLED_BACK) atomicCounterIncrement(fdphongStatCulledBack);
-  else if (d.kind == FDPHONG_PATCH_CULLED_FRUSTUM) atomicCounterIncrement(fdphongStatCulledFrustum);
-  else if (d.kind == FDPHONG_PATCH_WHOLE) atomicCounterIncrement(fdphongStatWhole);
+  if (cullKind == FDPHONG_PATCH_CULLED_BACK) atomicCounterIncrement(fdphongStatCulledBack);
+  else if (cullKind == FDPHONG_PATCH_CULLED_FRUSTUM) atomicCounterIncrement(fdphongStatCulledFrustum);
+  else if (outer == vec3(1.0) && inner <= 1.0) atomicCounterIncrement(fdphongStatWhole);
   else atomicCounterIncrement(fdphongStatSubdivided);
 #endif
-  return d;
 }
