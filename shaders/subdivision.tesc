@@ -21,7 +21,8 @@ out vec4 tClipPosition[];
 #ifdef FDPHONG_CARRIES_TEXCOORD
 out vec2 tTexCoord[];
 #endif
-patch out float fdEdgeLevels[3];  // invocation k's edge level, for invocation 0
+patch out float fdEdgeLevels[3];    // invocation k's edge level, for invocation 0
+patch out float fdInteriorNeed[3];  // invocation k's part of the interior's need (its lights)
 
 #ifdef FDPHONG_CAPTURE
 // Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
@@ -42,7 +43,9 @@ void main() {
   // Spread over the three invocations (llvmpipe runs them as lanes of one SIMD call, so work left to
   // invocation 0 alone runs with one lane of four busy): every invocation makes the same culling
   // decision, invocation k computes the level of edge k, the one opposite corner k
-  // (gl_TessLevelOuter[k]: edge 1-2, 2-0, 0-1), and invocation 0 the rest once they are written.
+  // (gl_TessLevelOuter[k]: edge 1-2, 2-0, 0-1) and what lights k, k + 3, ... ask of the interior,
+  // and invocation 0 combines them once they are written. (Measured on llvmpipe 22.3: exchanging
+  // them through gl_TessLevelOuter itself gave wrong levels; patch outputs of fdphong's own work.)
   int cullKind = fdphongCullKind(cClipPosition[0], cClipPosition[1], cClipPosition[2]);
   int a = k == 2 ? 0 : k + 1;
   int b = k == 0 ? 2 : k - 1;
@@ -56,6 +59,12 @@ void main() {
                    : fdphongPatchEdgeLevel(cPosition[a], cPosition[b], cNormal[a], cNormal[b], cClipPosition[a],
                                            cClipPosition[b], plain);
   fdEdgeLevels[k] = edge;
+#if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
+  fdInteriorNeed[k] = cullKind != FDPHONG_PATCH_SUBDIVIDED
+                          ? 0.0
+                          : fdphongTriangleNeed(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
+                                                cNormal[2], k, 3);
+#endif
   barrier();
   if (k != 0) return;
 #ifdef FDPHONG_CAPTURE
@@ -63,10 +72,12 @@ void main() {
 #endif
 
   vec3 outer = vec3(fdEdgeLevels[0], fdEdgeLevels[1], fdEdgeLevels[2]);
-  float inner = cullKind != FDPHONG_PATCH_SUBDIVIDED
-                    ? 0.0
-                    : fdphongInnerLevel(outer, cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
-                                        cNormal[2]);
+#if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
+  float need = max(fdInteriorNeed[0], max(fdInteriorNeed[1], fdInteriorNeed[2]));
+#else
+  float need = 0.0;
+#endif
+  float inner = cullKind != FDPHONG_PATCH_SUBDIVIDED ? 0.0 : fdphongInnerLevel(outer, need, cPosition[0], cPosition[1], cPosition[2]);
   fdphongCountPatch(cullKind, outer, inner);
 #ifdef FDPHONG_PATTERN_LATTICE
   // Quad domain folded onto the triangle: one level for every edge (the lattice needs it).

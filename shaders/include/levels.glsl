@@ -180,14 +180,15 @@ struct FdphongNeed {
 };
 
 // With `highlightOnly` the loop answers the H-test alone and stops at the first highlight (uniform
-// levels need no more); otherwise it takes the largest diffuse and specular need over all lights,
-// the specular one only where the H-test (when on) finds a highlight.
-FdphongNeed fdphongRegionNeed(FdphongRegion r, bool highlightOnly) {
+// levels need no more); otherwise it takes the largest diffuse and specular need over the lights,
+// the specular one only where the H-test (when on) finds a highlight. The lights asked are `first`,
+// `first + step`, ... (the control stage spreads one region's lights over its invocations).
+FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, int step) {
   FdphongNeed need;
   need.highlight = false;
   need.segments = 1.0;
   int count = FDPHONG_LIGHTS_USED;
-  for (int i = 0; i < count; ++i) {
+  for (int i = first; i < count; i += step) {
     FdphongCone l = fdphongLightCone(r, i);
     float factor = fdphongFactorBound(i, r.centre, r.radius);
     FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
@@ -204,6 +205,8 @@ FdphongNeed fdphongRegionNeed(FdphongRegion r, bool highlightOnly) {
   }
   return need;
 }
+
+FdphongNeed fdphongRegionNeed(FdphongRegion r, bool highlightOnly) { return fdphongRegionNeedOf(r, highlightOnly, 0, 1); }
 
 // Whether any point of the edge pa-pb (eye space) can show a specular term above the threshold.
 bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
@@ -240,12 +243,26 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 #endif
 }
 
+// What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
+// further than any edge, or hold a highlight that touches none): the segments the adaptive level
+// needs, or for the uniform level's H-test 1 (a highlight) or 0.
+float fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
 #ifdef FDPHONG_ADAPTIVE
-// Adaptive inner level: the triangle's own need (its interior may swing further than any edge).
-float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
-  float need = fdphongRegionNeed(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false).segments;
+  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).segments;
+#else
+  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step).highlight ? 1.0 : 0.0;
+#endif
+}
+
+#ifdef FDPHONG_ADAPTIVE
+// Adaptive inner level from the triangle's need over all lights, capped by its screen size.
+float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
   float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
   return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
+}
+
+float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+  return fdphongTriangleLevelOfNeed(fdphongTriangleNeed(p0, p1, p2, n0, n1, n2, 0, 1), p0, p1, p2);
 }
 #endif
 

@@ -62,19 +62,18 @@ float fdphongPatchEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb
   return plain ? 1.0 : fdphongEdgeLevel(pa, pb, na, nb, ca, cb);
 }
 
-// The inner level of a patch with outer levels `outer` (edge 1-2, edge 2-0, edge 0-1).
-float fdphongInnerLevel(vec3 outer, vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
+// The inner level of a patch with outer levels `outer` (edge 1-2, edge 2-0, edge 0-1) and the
+// interior's need over all lights `need` (fdphongTriangleNeed; unused without adaptive levels or
+// the H-test).
+float fdphongInnerLevel(vec3 outer, float need, vec3 p0, vec3 p1, vec3 p2) {
   float edges = max(outer.x, max(outer.y, outer.z));
 #ifdef FDPHONG_ADAPTIVE
   // The triangle's own need already gates its specular term by the H-test bound.
-  return max(edges, fdphongTriangleLevel(p0, p1, p2, n0, n1, n2));
+  return max(edges, fdphongTriangleLevelOfNeed(need, p0, p1, p2));
 #elif defined(FDPHONG_HTEST)
   // Uniform level: the interior is subdivided when the triangle can hold a highlight, even one
-  // that touches none of its edges; when an edge is already at the level, that answer changes
-  // nothing and is not asked.
-  float level = float(min(fdphongCounts.y, fdphongCounts.w));
-  if (edges == level) return level;
-  return fdphongHTest(p0, p1, p2, n0, n1, n2) ? level : edges;
+  // that touches none of its edges.
+  return need > 0.0 ? float(min(fdphongCounts.y, fdphongCounts.w)) : edges;
 #else
   return edges;
 #endif
