@@ -6,6 +6,7 @@
 // adaptive mode, and the image of the path without the tier within 0.1 dB of PSNR.
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
+#include "golden.hpp"
 
 #include "shading/clusters.hpp"
 
@@ -153,6 +154,46 @@ TEST_F(ClusterTier, NoQualityLostAgainstThePathWithoutTheTier) {
                                       << b.psnr << " dB without";
       EXPECT_EQ(coveredPixels(on.image), coveredPixels(off.image)) << "mesh " << m << " " << c.name;
     }
+  }
+}
+
+// One mesh drawn half plain, half patch, against goldens: a UV sphere of 96 x 48 segments (9216
+// triangles, about 80 clusters) under two lights placed so that about half of the visible clusters
+// can hold a highlight. Each of plain and patch is at least a third of the clusters drawn, the image
+// matches its golden (exact on the recording renderer; elsewhere the golden tests' tolerance), and
+// it is the image of the path without the tier within 1/255 per channel (a plain cluster is Gouraud
+// in the vertex stage, the same cluster as level-1 patches is Gouraud in the evaluation stage), and
+// under the parity detector it has 0 crack pixels.
+TEST_F(ClusterTier, HalfPlainHalfPatchMatchesItsGoldens) {
+  auto mesh = Mesh::create(context(), io::makeUvSphere(96, 48));
+  ASSERT_TRUE(mesh) << mesh.error();
+  View v = view();
+  v.lights = testLights(3);
+  v.lights[0].position = {2.5f, 3.0f, 3.0f};
+  v.lights[1].position = {-3.0f, -1.0f, 2.5f};
+  v.lights[2].position = {1.0f, -3.0f, 1.0f};
+  v.material.shininess = 24;
+  Config one = subdivisionConfig(1);
+  one.clusters = false;
+  const Image coverage = renderFrame(one, v, *mesh, *target, {0, 0, 0}).image;
+  for (const NamedConfig& c : {NamedConfig{"L4", subdivisionConfig(4)}, NamedConfig{"adaptive-e1", adaptiveConfig(1)}}) {
+    Config on = c.config, off = c.config;
+    on.clusters = true;
+    off.clusters = false;
+    const Frame a = renderFrame(on, v, *mesh, *target, {0, 0, 0});
+    const Frame b = renderFrame(off, v, *mesh, *target, {0, 0, 0});
+    ASSERT_TRUE(a.status && b.status) << c.name;
+    const std::uint32_t drawn = a.stats.clustersPlain + a.stats.clustersPatch;
+    EXPECT_GE(3 * a.stats.clustersPlain, drawn) << c.name << ": at least a third of the clusters drawn plain";
+    EXPECT_GE(3 * a.stats.clustersPatch, drawn) << c.name << ": at least a third of them patches";
+    // The golden tests' thresholds (golden_test.cpp): exact on the recording renderer.
+    EXPECT_TRUE(matchesGolden("clusters-half-plain-" + c.name, a.image, GoldenTolerance{3, 0.003, 24})) << c.name;
+    EXPECT_EQ(pixelsOverTolerance(a.image, b.image, 1), 0) << c.name << ": the tier changed the image by more than 1/255";
+    EXPECT_GT(pixelsOverTolerance(a.image, renderFrame(gouraudConfig(), v, *mesh, *target, {0, 0, 0}).image, 8), 100)
+        << c.name << ": the patch half is subdivided (not Gouraud's image)";
+    Config parity = on;
+    parity.extraDefines.push_back("FDPHONG_PARITY_OFFSET " + std::to_string(kOffset));
+    EXPECT_EQ(crackPixels(coverage, renderFrame(parity, v, *mesh, *target, {0, 0, 0}).image, kOffset + 1), 0) << c.name;
   }
 }
 
