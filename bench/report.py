@@ -376,6 +376,43 @@ def view_table(vr):
     return md_table(header, lines)
 
 
+DENSE_SCENES = ("dense", "engine")
+
+
+def skip_targets(rows):
+    """The cluster tier's targets at 1920x1080, 8 lights: dense scenes <= 0.3x the faster Phong and <= 1.2x
+    Gouraud; coarse scenes (shininess 64 and 256) <= 0.35x the faster Phong and <= 2x Gouraud."""
+    lines = []
+    for v in views(rows):
+        vr = in_view(rows, v)
+        r0 = vr[0]
+        if (int(r0["width"]), int(r0["height"]), int(r0["lights"])) != (1920, 1080, 8):
+            continue
+        dense = r0["scene"] in DENSE_SCENES
+        if not dense and int(r0["shininess"]) not in (64, 256):
+            continue
+        want_p, want_g = (0.3, 1.2) if dense else (0.35, 2.0)
+        b, fp, g = best_at_parity(vr), fastest_phong(vr), find(vr, "gouraud")
+        if b is None or fp is None or g is None:
+            lines.append([v, "dense" if dense else "coarse", "none >= 45 dB", "-", "-", "-", "missed"])
+            continue
+        rp, rg = b["frame_ms"] / fp["frame_ms"], b["frame_ms"] / g["frame_ms"]
+        fg = fastest_gouraud(vr)
+        verdict = "met" if rp <= want_p and rg <= want_g else "missed"
+        lines.append([v, f"{'dense' if dense else 'coarse'}: <= {want_p}x / <= {want_g}x",
+                      f"{b['method']}, {db(b['psnr'])} dB, {ms(b['frame_ms'])} ms",
+                      f"{rp:.2f}x ({fp['method']} {ms(fp['frame_ms'])} ms)",
+                      f"{rg:.2f}x (Gouraud {ms(g['frame_ms'])} ms)",
+                      f"{b['frame_ms'] / fg['frame_ms']:.2f}x ({fg['method']})", verdict])
+    if not lines:
+        return ""
+    return ("\n### Skipping at scale: adaptive at PSNR >= 45 dB, 1920x1080, 8 lights\n\n"
+            "Dense scenes (dense, engine): <= 0.3x the faster Phong (fdphong's or phong-lean) and <= 1.2x fdphong's "
+            "Gouraud; coarse scenes at shininess 64 and 256: <= 0.35x the faster Phong and <= 2x Gouraud.\n\n" +
+            md_table(["view", "target", "fastest adaptive >= 45 dB", "/ faster Phong", "/ Gouraud", "/ faster Gouraud",
+                      "verdict"], lines))
+
+
 def targets(rows):
     text = []
     # 1. adaptive at parity vs Phong and Gouraud
@@ -401,6 +438,7 @@ def targets(rows):
                 "its lean peer (a hand-written shader for the view's light set).\n")
     text.append(md_table(["view", "fastest adaptive >= 45 dB", "its PSNR, time", "/ Phong", "/ Gouraud", "target",
                           "/ faster Phong", "/ faster Gouraud"], lines))
+    text.append(skip_targets(rows))
     # 2. TES vs CPU recursive, 3. FD TES vs conventional TES, per level
     for title, peer, want in (("Tessellation stages against the CPU recursive peer at the same level "
                                "(target: CPU / TES >= 5)", "cpu-recursive", 5.0),

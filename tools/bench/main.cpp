@@ -85,7 +85,7 @@ int fail(const std::string& message) {
 }
 
 struct BenchOptions {
-  std::string out = "out/bench", backendName, scenes, axes, families;
+  std::string out = "out/bench", backendName, scenes, axes, axisScenes, families;
   PlanOptions plan;
   RunOptions run;
   bool list = false, noImages = false;
@@ -96,8 +96,9 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--out", o.out, "output directory")->capture_default_str();
   app.add_flag("--quick", o.plan.quick, "a small sweep (one scene, 640x360, every family once): for ./scripts/test");
   app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl; the CPU peer needs egl)");
-  app.add_option("--scenes", o.scenes, "only these scenes: sphere,spheres,engine,dense");
+  app.add_option("--scenes", o.scenes, "only these scenes: sphere,spheres,torus,engine,dense");
   app.add_option("--axes", o.axes, "only these axes: scene,size,lights,shininess");
+  app.add_option("--axis-scenes", o.axisScenes, "the scenes the size, lights and shininess axes run on (default: spheres)");
   app.add_option("--families", o.families,
                  "only these families (per-pixel Phong, the reference, always runs): phong,gouraud,phong-lean,\n"
                  "gouraud-lean,uniform,adaptive,conventional,ablation,cpu-recursive");
@@ -121,6 +122,7 @@ void addOptions(CLI::App& app, BenchOptions& o) {
 void finishOptions(const CLI::App& app, BenchOptions& o) {
   o.plan.scenes = splitList(o.scenes);
   o.plan.axes = splitList(o.axes);
+  o.plan.axisScenes = splitList(o.axisScenes);
   o.plan.families = splitList(o.families);
   if (o.plan.quick && (app.count("--frames") == 0)) o.run.frames = 3;
   if (o.plan.quick && (app.count("--max-run-seconds") == 0)) o.run.maxRunSeconds = 0.5;

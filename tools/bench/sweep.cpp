@@ -122,6 +122,7 @@ std::vector<SceneSpec> planScenes(const PlanOptions& options) {
   if (options.quick) return {{"sphere", "builtin:sphere"}};
   std::vector<SceneSpec> all = {{"sphere", "builtin:sphere"},
                                 {"spheres", "builtin:spheres"},
+                                {"torus", "builtin:torus"},
                                 {"engine", options.enginePath},
                                 {"dense", "builtin:dense"}};
   std::vector<SceneSpec> out;
@@ -241,13 +242,18 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
     plan.views.push_back({"scene", s, 1920, 1080, 8, 64});
     plan.methods.push_back(sceneMethods(patches(s)));
   }
-  int axisScene = 0;  // the multi-object scene
-  for (int s = 0; s < int(plan.scenes.size()); ++s)
-    if (plan.scenes[std::size_t(s)].label == "spheres") axisScene = s;
-  for (const View& v : axisViews(options, axisScene)) {
-    plan.views.push_back(v);
-    plan.methods.push_back(axisMethods(patches(v.scene)));
+  // The axes run on the multi-object scene unless --axis-scenes names others.
+  std::vector<int> axisScenes;
+  for (int s = 0; s < int(plan.scenes.size()); ++s) {
+    const std::string& label = plan.scenes[std::size_t(s)].label;
+    if (options.axisScenes.empty() ? label == "spheres" : wanted(options.axisScenes, label)) axisScenes.push_back(s);
   }
+  if (axisScenes.empty() && options.axisScenes.empty() && !plan.scenes.empty()) axisScenes.push_back(0);
+  for (int axisScene : axisScenes)
+    for (const View& v : axisViews(options, axisScene)) {
+      plan.views.push_back(v);
+      plan.methods.push_back(axisMethods(patches(v.scene)));
+    }
   for (auto& m : plan.methods) keepFamilies(options.families, m);
   return plan;
 }

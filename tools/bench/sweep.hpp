@@ -12,7 +12,7 @@
 namespace fdphong::bench {
 
 struct SceneSpec {
-  std::string label;   ///< short name in the tables: sphere, spheres, engine, dense
+  std::string label;   ///< short name in the tables: sphere, spheres, torus, engine, dense
   std::string source;  ///< for io::loadScene: builtin:NAME or a file
 };
 
@@ -54,6 +54,8 @@ struct PlanOptions {
   std::string enginePath = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   std::vector<std::string> scenes;  ///< restrict to these labels (empty: all)
   std::vector<std::string> axes;    ///< restrict to these axes (empty: all)
+  /// the scenes the size, lights and shininess axes run on (empty: spheres, the multi-object scene)
+  std::vector<std::string> axisScenes;
   /// restrict to these families (empty: all); per-pixel Phong, every view's reference, always runs
   std::vector<std::string> families;
 };
