@@ -103,8 +103,13 @@ vec3 fdphongToLight(int i, vec3 p) {
 }
 
 // Diffuse need: Gouraud interpolation of N.L (curvature at most 1 in the angle) over the swing
-// rN + rL errs by (h^2 / 8) x diffuse x light colour.
+// rN + rL errs by (h^2 / 8) x diffuse x light colour. None where every normal of the region faces
+// away from every direction to the light (N.L <= 0 throughout: Gouraud and Phong both add nothing),
+// unless the material is two-sided (its normals turn towards the eye).
 float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) {
+  if (!FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && n.radius < 1.5 && l.radius < 1.5 &&
+      acos(clamp(dot(n.axis, l.axis), -1.0, 1.0)) - n.radius - l.radius >= 1.5717963)
+    return 0.0;
   float strength = max(max(fdphongLights[i].colour.r * fdphongDiffuse.r, fdphongLights[i].colour.g * fdphongDiffuse.g),
                        fdphongLights[i].colour.b * fdphongDiffuse.b) * min(factor, 1e6);
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
@@ -176,13 +181,15 @@ FdphongCone fdphongLightCone(FdphongRegion r, int i) {
 // What the lights ask of a region, in the one light loop of the control stage.
 struct FdphongNeed {
   bool highlight;  // some light's specular bound reaches the H-test threshold
-  float segments;  // >= 1: segments the lighting needs (adaptive); 1 when only `highlight` was asked
+  float segments;  // >= 1: segments the lighting needs: adaptive, diffuse and specular; with
+                   // `highlightOnly`, the diffuse need alone (what a region without a highlight needs)
 };
 
-// With `highlightOnly` the loop answers the H-test alone and stops at the first highlight (uniform
-// levels need no more); otherwise it takes the largest diffuse and specular need over the lights,
-// the specular one only where the H-test (when on) finds a highlight. The lights asked are `first`,
-// `first + step`, ... (the control stage spreads one region's lights over its invocations).
+// With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse need, and
+// stops at the first highlight (the region is then at the uniform level whatever else it needs);
+// otherwise it takes the largest diffuse and specular need over the lights, the specular one only
+// where the H-test (when on) finds a highlight. The lights asked are `first`, `first + step`, ...
+// (the control stage spreads one region's lights over its invocations).
 FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, int step) {
   FdphongNeed need;
   need.highlight = false;
@@ -193,11 +200,9 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
     float factor = fdphongFactorBound(i, r.centre, r.radius);
     FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
     if (s.peak >= fdphongTessParams.z) need.highlight = true;
-    if (highlightOnly) {
-      if (need.highlight) break;
-      continue;
-    }
+    if (highlightOnly && need.highlight) break;
     need.segments = max(need.segments, fdphongDiffuseSegments(i, r.n, l, factor));
+    if (highlightOnly) continue;
 #ifdef FDPHONG_HTEST
     if (s.peak < fdphongTessParams.z) continue;  // no highlight here: no specular need
 #endif
@@ -214,6 +219,21 @@ bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
 }
 
 float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb);
+
+// Uniform levels with the H-test: the level of a region without a highlight, from its diffuse need
+// `segments` at the error target. Subdividing at level L cuts Gouraud's error by L^2, so the
+// tolerance the region is held to falls with the level too: error target x (K / L)^2, i.e. the
+// need scaled by L / K (K = FDPHONG_UNIFORM_DIFFUSE_LEVEL). A region whose diffuse term is smooth
+// stays coarse at every level; one that swings reaches L. At most L, and like the adaptive level no
+// finer than the screen cap of the edge pa-pb.
+#ifndef FDPHONG_UNIFORM_DIFFUSE_LEVEL
+#define FDPHONG_UNIFORM_DIFFUSE_LEVEL 4.0
+#endif
+float fdphongUniformDiffuseLevel(float segments, vec3 pa, vec3 pb) {
+  float level = float(fdphongCounts.y);
+  float need = min(segments * level / FDPHONG_UNIFORM_DIFFUSE_LEVEL, max(fdphongScreenSegments(pa, pb), 1.0));
+  return clamp(ceil(need), 1.0, level);
+}
 
 // FDPHONG_TEST_MIN_EDGE_LEVEL (test build): no edge below this level, so that the cluster tier's
 // plain clusters (drawn at level 1) meet patches that would subdivide their shared edges unless the
@@ -237,7 +257,15 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
   return clamp(ceil(need), 1.0, float(fdphongCounts.w));
 #else
 #ifdef FDPHONG_HTEST
-  if (!fdphongEdgeHTest(pa, pb, na, nb)) return 1.0;
+  // An edge the H-test clears still gets the level its diffuse term needs (the adaptive bound),
+  // capped by the uniform level: Gouraud's diffuse error is there with or without a highlight.
+  // (Not in the lattice pattern, whose one level per patch is 1 or the uniform level, as before.)
+  FdphongNeed need = fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), true);
+#ifdef FDPHONG_PATTERN_LATTICE
+  if (!need.highlight) return 1.0;
+#else
+  if (!need.highlight) return fdphongUniformDiffuseLevel(need.segments, pa, pb);
+#endif
 #endif
   return float(fdphongCounts.y);  // uniform level
 #endif
@@ -245,12 +273,14 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 
 // What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
 // further than any edge, or hold a highlight that touches none): the segments the adaptive level
-// needs, or for the uniform level's H-test 1 (a highlight) or 0.
+// needs; for uniform levels with the H-test, 1e30 for a highlight (the uniform level), else the
+// diffuse need.
 float fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
 #ifdef FDPHONG_ADAPTIVE
   return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).segments;
 #else
-  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step).highlight ? 1.0 : 0.0;
+  FdphongNeed need = fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step);
+  return need.highlight ? 1e30 : need.segments;
 #endif
 }
 

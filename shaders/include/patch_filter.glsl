@@ -71,9 +71,14 @@ float fdphongInnerLevel(vec3 outer, float need, vec3 p0, vec3 p1, vec3 p2) {
   // The triangle's own need already gates its specular term by the H-test bound.
   return max(edges, fdphongTriangleLevelOfNeed(need, p0, p1, p2));
 #elif defined(FDPHONG_HTEST)
-  // Uniform level: the interior is subdivided when the triangle can hold a highlight, even one
-  // that touches none of its edges.
-  return need > 0.0 ? float(min(fdphongCounts.y, fdphongCounts.w)) : edges;
+  // Uniform level: the interior is subdivided to the level when the triangle can hold a highlight,
+  // even one that touches none of its edges, and else as far as its diffuse term needs (capped by
+  // the level and the screen size of its longest edge).
+  float level = float(min(fdphongCounts.y, fdphongCounts.w));
+  if (need >= 1e30) return level;
+  float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
+  float diffuse = need * float(fdphongCounts.y) / FDPHONG_UNIFORM_DIFFUSE_LEVEL;  // levels.glsl
+  return max(edges, clamp(ceil(min(diffuse, max(screen, 1.0))), 1.0, level));
 #else
   return edges;
 #endif

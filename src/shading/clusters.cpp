@@ -14,6 +14,7 @@ namespace {
 constexpr double kConeSlack = 2e-3;
 constexpr double kSpecularCalibration = 0.25;
 constexpr double kNoBound = 4.0;  // a cone radius meaning "any direction"
+constexpr double kUniformDiffuseLevel = 4.0;  // FDPHONG_UNIFORM_DIFFUSE_LEVEL: uniform levels' diffuse need x L / K
 
 struct D3 {
   double x = 0, y = 0, z = 0;
@@ -166,7 +167,6 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
     double factor = factorBound(light, r);
     SpecularBound s = boundSpecular(light, m, blinn, r.n, l, r.v, factor);
     if (s.peak >= c.hTestThreshold) need.highlight = true;
-    if (!c.adaptive) continue;
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
     // cones at most the swing of the longest edge seen from the nearest point of the sphere.
     const double nEdge = std::min(r.edgeNormal, r.n.radius);
@@ -178,8 +178,17 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
     const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius));
     double diffuse = std::max({light.colour[0] * m.diffuse.x, light.colour[1] * m.diffuse.y,
                                light.colour[2] * m.diffuse.z}) * std::min(factor, 1e6);
-    need.segments = std::max(need.segments, 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
+    // levels.glsl: no diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's
+    // and triangle's), unless two-sided.
+    if (!m.twoSided && r.n.radius < 1.5 && l.radius < 1.5 &&
+        std::acos(std::clamp(dot(r.n.axis, l.axis) / (len(r.n.axis) * len(l.axis)), -1.0, 1.0)) - r.n.radius - l.radius >=
+            1.5717963 + 1e-6)
+      diffuse = 0;
+    // Uniform levels hold a region without a highlight to its diffuse need scaled by L / K.
+    const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / kUniformDiffuseLevel;
+    need.segments = std::max(need.segments, diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
                                                 std::sqrt(diffuse / (8 * errorTarget)));
+    if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
     if (c.hTest && s.peak < c.hTestThreshold) continue;
     const double variation = 2 * nEdge + lEdge + vEdge;
     need.segments = std::max(need.segments, kSpecularCalibration * 2 * variation *
@@ -194,13 +203,18 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   const Config& c = d.config;
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
   if (!c.adaptive && c.level <= 1) return true;
-  if (c.adaptive) {
+  bool screenCapped = false;
+  {
     // The screen-space cap: every edge of the cluster is at most longestEdge long and at least
-    // depthMin deep; under one pixel-per-edge step its level is 1 whatever the lighting asks.
+    // depthMin deep; under one pixel-per-edge step its level is 1 whatever the lighting asks
+    // (adaptive levels; uniform ones cap only the diffuse level of regions without a highlight).
     double depthMin = -r.centre.z - r.radius;
     if (depthMin > longestEdge) {
       double pixels = longestEdge * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depthMin;
-      if (pixels / std::max(double(c.pixelsPerEdge), 0.5) <= 0.999) return true;
+      if (pixels / std::max(double(c.pixelsPerEdge), 0.5) <= 0.999) {
+        if (c.adaptive) return true;
+        screenCapped = true;
+      }
     }
   }
   // Uniform levels: plain only without a possible highlight, which a wide normal cone cannot rule
@@ -208,7 +222,7 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
   if (!c.adaptive && (k.normalAngle >= 1.5 || r.n.radius >= 1.5)) return false;
   Need need = regionNeed(r, d, lights);
-  if (!c.adaptive) return c.hTest && !need.highlight;
+  if (!c.adaptive) return c.hTest && !need.highlight && (screenCapped || need.segments <= 1.0);
   return need.segments <= 1.0;  // starts at 1: no light asked for more
 }
 

@@ -570,7 +570,11 @@ def conventional_and_adaptive():
 def htest():
     _, withh = render_image("htest", "--mode", "subdiv", "--level", "6")
     _, noh = render_image("nohtest", "--mode", "subdiv", "--level", "6", "--no-htest")
-    check(withh["patches_whole"] > 0 and withh["htest"] is True, "the H-test leaves some patches whole")
+    # A patch the H-test clears keeps the level its diffuse term needs (docs/paper-mapping.md), so on
+    # this scene some patches stay below the level rather than whole.
+    kept = (withh["patches"] - withh["patches_culled"]) * native_per_patch(6)
+    check(withh["htest"] is True and withh["primitives_generated"] < kept,
+          f"the H-test keeps some patches below level 6: {withh['primitives_generated']} primitives of {kept}")
     check(noh["patches_whole"] == 0 and noh["htest"] is False, "--no-htest subdivides every patch")
     check(noh["primitives_generated"] == (noh["patches"] - noh["patches_culled"]) * native_per_patch(6),
           f"--no-htest: {noh['primitives_generated']} primitives, every kept patch at level 6")

@@ -68,23 +68,35 @@ class ClusterTier : public OffscreenTest {
   ClusterTier() : OffscreenTest(kSize, kSize) {}
   void SetUp() override {
     OffscreenTest::SetUp();
-    for (MeshData data : {io::makeIcosphere(3), io::makeUvSphere(48, 24)}) {
+    // Two closed curved meshes and a flat floor: at uniform levels 8 and 16 every visible cluster
+    // of the spheres needs more than level 1 for its diffuse term; the floor under a directional
+    // light (view(), kFloor) needs none, and only its clusters around the highlight are patches.
+    for (MeshData data : {io::makeIcosphere(3), io::makeUvSphere(48, 24), io::makePlane(48, 3.0f)}) {
       auto m = Mesh::create(context(), data);
       ASSERT_TRUE(m) << m.error();
       triangles.push_back(data.indices.size() / 3);
       meshes.push_back(std::make_unique<Mesh>(std::move(m).value()));
     }
   }
-  // Two lights and a sharp highlight: some clusters hold a highlight, most cannot.
-  View view(float elevation = 25) const {
-    View v{orbitCamera(30, elevation, 3.2f, kSize, kSize), testLights(2), Material{}};
+  static constexpr std::size_t kFloor = 2;
+  // Two lights and a sharp highlight: some clusters hold a highlight, most cannot. The floor is lit
+  // by one directional light whose mirror image the eye sees near the floor's centre.
+  View view(std::size_t mesh = 0) const {
+    View v{orbitCamera(30, 25, 3.2f, kSize, kSize), testLights(2), Material{}};
     v.material.shininess = 128;
+    if (mesh == kFloor) {
+      Light sun;
+      sun.type = LightType::Directional;
+      const float az = 30 * 3.14159265f / 180, el = 25 * 3.14159265f / 180;
+      sun.direction = {std::cos(el) * std::sin(az), -std::sin(el), std::cos(el) * std::cos(az)};
+      v.lights = {sun};
+    }
     return v;
   }
   Frame draw(std::size_t mesh, Config c, bool clusters, bool parity = false) {
     c.clusters = clusters;
     if (parity) c.extraDefines.push_back("FDPHONG_PARITY_OFFSET " + std::to_string(kOffset));
-    return renderFrame(c, view(), *meshes[mesh], *target, {0, 0, 0});
+    return renderFrame(c, view(mesh), *meshes[mesh], *target, {0, 0, 0});
   }
   static std::vector<NamedConfig> configs() {
     std::vector<NamedConfig> out;
@@ -102,24 +114,25 @@ class ClusterTier : public OffscreenTest {
 // 2 on every edge, so only the plain flags keep the shared edges watertight (without them: cracks,
 // scripts/mutants plain-edges-not-kept).
 TEST_F(ClusterTier, PlainAndPatchClustersMeetWithoutCracks) {
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const Image coverage = draw(m, subdivisionConfig(1), false).image;
-    std::vector<NamedConfig> all = configs();
-    for (const NamedConfig& c : configs()) {
-      NamedConfig forced = c;
-      forced.name += " (every other edge at level 2 or more)";
-      forced.config.extraDefines = {"FDPHONG_TEST_MIN_EDGE_LEVEL 2"};
-      all.push_back(forced);
-    }
-    for (const NamedConfig& c : all) {
+  std::vector<NamedConfig> all = configs();
+  for (const NamedConfig& c : configs()) {
+    NamedConfig forced = c;
+    forced.name += " (every other edge at level 2 or more)";
+    forced.config.extraDefines = {"FDPHONG_TEST_MIN_EDGE_LEVEL 2"};
+    all.push_back(forced);
+  }
+  for (const NamedConfig& c : all) {
+    int meeting = 0;  // meshes on which plain and patch clusters meet in this configuration
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      const Image coverage = draw(m, subdivisionConfig(1), false).image;
       Frame f = draw(m, c.config, true, true);
       ASSERT_TRUE(f.status) << f.status.error();
-      EXPECT_GT(f.stats.clustersPlain, 0u) << "mesh " << m << " " << c.name << ": the test needs plain clusters";
-      EXPECT_GT(f.stats.clustersPatch, 0u) << "mesh " << m << " " << c.name << ": and patch clusters beside them";
+      meeting += f.stats.clustersPlain > 0 && f.stats.clustersPatch > 0;
       long cracks = crackPixels(coverage, f.image, kOffset + 1);
       if (cracks) (void)writePng(outputDirectory() + "/cluster-crack-" + std::to_string(m) + "-" + c.name + ".png", f.image);
       EXPECT_EQ(cracks, 0) << "mesh " << m << " " << c.name << ": crack pixels where plain and patch clusters meet";
     }
+    EXPECT_GT(meeting, 0) << c.name << ": the test needs a mesh with plain clusters beside patch clusters";
   }
 }
 
@@ -130,7 +143,7 @@ TEST_F(ClusterTier, CountsAddUp) {
       Frame off = draw(m, c.config, false);
       ASSERT_TRUE(on.status && off.status);
       const Stats& s = on.stats;
-      EXPECT_GT(s.clustersCulled, 0u) << "a closed mesh turns some clusters away from the eye";
+      if (m != kFloor) EXPECT_GT(s.clustersCulled, 0u) << "a closed mesh turns some clusters away from the eye";
       EXPECT_LE(s.patches, off.stats.patches);
       EXPECT_EQ(off.stats.clustersCulled + off.stats.clustersPlain + off.stats.clustersPatch, 0u);
       // Every patch that reaches the control stage is counted once; plain clusters never reach it.

@@ -14,6 +14,7 @@
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
 #include "golden.hpp"
+#include "scene_on_gpu.hpp"
 
 #include <fdphong/metrics.hpp>
 
@@ -27,16 +28,6 @@ constexpr int kWidth = 160, kHeight = 120;
 const GoldenTolerance kTolerance{3, 0.003, 24};
 const char* const kTexturedSphere = "procedural:textured-sphere";
 
-struct SceneOnGpu {
-  io::Scene scene;
-  std::vector<Mesh> meshes;
-  std::vector<Texture> textures;
-  Camera camera;
-};
-
-// A curved, textured, sharply lit model: a UV sphere with a checker texture (8 x 4 squares of two
-// colours) and shininess 128, so every mode differs from every other in the highlight and the
-// texture is sampled across curved, lit triangles.
 io::Scene texturedSphere() {
   io::Scene scene;
   io::SceneObject o;
@@ -53,64 +44,12 @@ io::Scene texturedSphere() {
 }
 
 std::unique_ptr<SceneOnGpu> load(const std::string& source) {
-  auto scene = source == kTexturedSphere ? Result<io::Scene>(texturedSphere()) : io::loadScene(source);
-  EXPECT_TRUE(scene) << scene.error();
-  if (!scene) return nullptr;
-  auto s = std::make_unique<SceneOnGpu>();
-  s->scene = std::move(scene).value();
-  for (auto& image : s->scene.textures) {
-    auto t = Texture::create(context(), image);
-    EXPECT_TRUE(t) << t.error();
-    s->textures.push_back(std::move(t).value());
-  }
-  for (auto& o : s->scene.objects) {
-    auto m = Mesh::create(context(), o.mesh);
-    EXPECT_TRUE(m) << m.error();
-    s->meshes.push_back(std::move(m).value());
-  }
-  // Frame the bounds: look at the centre from azimuth 30, elevation 25.
-  Vec3 lo = s->scene.boundsMin, hi = s->scene.boundsMax;
-  Vec3 centre = (lo + hi) * 0.5f;
-  float radius = std::max(length(hi - lo) * 0.5f, 1e-3f);
-  float distance = radius / std::sin(0.5f * 40.0f * 3.14159265f / 180.0f) * 0.85f;
-  const float az = 30 * 3.14159265f / 180, el = 25 * 3.14159265f / 180;
-  Vec3 eye = centre + Vec3{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)} * distance;
-  s->camera.view = lookAt(eye, centre, {0, 1, 0});
-  s->camera.projection = perspective(40.0f * 3.14159265f / 180.0f, float(kWidth) / kHeight, distance * 0.05f, distance * 3);
-  s->camera.viewportWidth = kWidth;
-  s->camera.viewportHeight = kHeight;
-  return s;
+  if (source == kTexturedSphere) return uploadScene(texturedSphere(), kWidth, kHeight);
+  return loadSceneOnGpu(source, kWidth, kHeight);
 }
 
-std::vector<Light> lightsFor(const SceneOnGpu& s) {
-  std::vector<Light> lights = testLights(3);
-  Vec3 centre = (s.scene.boundsMin + s.scene.boundsMax) * 0.5f;
-  float radius = std::max(length(s.scene.boundsMax - s.scene.boundsMin) * 0.5f, 1e-3f);
-  for (auto& l : lights) l.position = centre + l.position * radius;
-  return lights;
-}
-
-// Every object of the scene, each with its material and texture: the image and the summed Stats.
 Frame renderScene(SceneOnGpu& s, const Config& config, OffscreenTarget& target) {
-  auto r = Renderer::create(context(), config);
-  EXPECT_TRUE(r) << r.error();
-  if (!r) return {Status(Error{r.error()}), Image(), Stats()};
-  r->setCamera(s.camera);
-  EXPECT_TRUE(r->setLights(lightsFor(s)));
-  target.clear({0.1f, 0.1f, 0.12f});
-  Frame frame;
-  for (std::size_t i = 0; i < s.meshes.size(); ++i) {
-    Material m = s.scene.objects[i].material;
-    int t = s.scene.objects[i].textureIndex;
-    if (t >= 0) m.baseColourTexture = s.textures[std::size_t(t)].id();
-    EXPECT_TRUE(r->setMaterial(m));
-    Status drawn = r->draw(s.meshes[i], s.scene.objects[i].transform);
-    EXPECT_TRUE(drawn) << drawn.error();
-    if (!drawn) frame.status = drawn;
-    frame.stats += r->stats();
-  }
-  frame.image = target.read();
-  return frame;
+  return renderScene(s, config, target, lightsFor(s));
 }
 
 // Every patch at `level`, back-face culling only (no H-test, no clipping).

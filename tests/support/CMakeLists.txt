@@ -1,4 +1,5 @@
-add_library(fdphong_test_support STATIC gl_fixture.cpp golden.cpp drawing.cpp host_vertex_arrays.cpp light_sets.cpp)
+add_library(fdphong_test_support STATIC gl_fixture.cpp golden.cpp drawing.cpp host_vertex_arrays.cpp light_sets.cpp
+            scene_on_gpu.cpp)
 target_include_directories(fdphong_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # host_vertex_arrays uses the library's private GL wrappers, as the GL tests may (src/).
 target_include_directories(fdphong_test_support PRIVATE ${PROJECT_SOURCE_DIR}/src)
