@@ -18,6 +18,11 @@ struct ImageComparison {
   long pixelsOver2 = 0;     ///< covered pixels whose largest channel difference exceeds 2
   long pixelsOver8 = 0;     ///< covered pixels whose largest channel difference exceeds 8
   long coveredPixels = 0;   ///< pixels covered in the reference
+  /// RMSE (0..255 units) over the pixels covered in both images: the shading error alone, without
+  /// the pixels a silhouette moved to or from (a single background pixel inside a small frame's
+  /// coverage outweighs all the shading error there)
+  double shadingRmse = 0;
+  long coverageDifferences = 0;  ///< pixels covered in exactly one of the two images
   long crackPixels = 0;     ///< see crackPixels()
 };
 

@@ -20,6 +20,9 @@
 #ifndef FDPHONG_SPECULAR_CALIBRATION
 #define FDPHONG_SPECULAR_CALIBRATION 0.25
 #endif
+#ifndef FDPHONG_DIFFUSE_CALIBRATION
+#define FDPHONG_DIFFUSE_CALIBRATION 0.5
+#endif
 
 struct FdphongCone {
   vec3 axis;
@@ -114,7 +117,9 @@ float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) 
                        fdphongLights[i].colour.b * fdphongDiffuse.b) * min(factor, 1e6);
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
   // cone radii are half-spreads: the angle itself swings over twice their sum
-  return 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
+  // FDPHONG_DIFFUSE_CALIBRATION: as for the specular need below, the bound is for the worst point;
+  // measured over the error-target sweep (docs/benchmarks.md, "The error target is a promise").
+  return FDPHONG_DIFFUSE_CALIBRATION * 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
 }
 
 float fdphongSegments(FdphongSpecularBound s) {
@@ -181,19 +186,26 @@ FdphongCone fdphongLightCone(FdphongRegion r, int i) {
 // What the lights ask of a region, in the one light loop of the control stage.
 struct FdphongNeed {
   bool highlight;  // some light's specular bound reaches the H-test threshold
-  float segments;  // >= 1: segments the lighting needs: adaptive, diffuse and specular; with
-                   // `highlightOnly`, the diffuse need alone (what a region without a highlight needs)
+  float squares;   // the sum over the lights (and their diffuse and specular terms) of the squared
+                   // segments each alone would need; with `highlightOnly`, of the diffuse needs alone
+                   // (what a region without a highlight needs)
+  float segments;  // >= 1: sqrt(squares), the segments the lighting needs
 };
 
-// With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse need, and
+// Each term's interpolation error falls with the square of the segments n: term k alone needing
+// n_k errs by (n_k / n)^2 x the error target at n, and the terms' errors add (lights overlap: 8
+// broad highlights measured 1.5x the target with the largest n_k). So n = sqrt(sum n_k^2) keeps
+// their sum under the target; one dominant term gives its own n_k as before.
+//
+// With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse needs, and
 // stops at the first highlight (the region is then at the uniform level whatever else it needs);
-// otherwise it takes the largest diffuse and specular need over the lights, the specular one only
-// where the H-test (when on) finds a highlight. The lights asked are `first`, `first + step`, ...
-// (the control stage spreads one region's lights over its invocations).
+// otherwise it takes the diffuse and specular needs of every light, the specular one only where the
+// H-test (when on) finds a highlight. The lights asked are `first`, `first + step`, ... (the control
+// stage spreads one region's lights over its invocations and adds their `squares`).
 FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, int step) {
   FdphongNeed need;
   need.highlight = false;
-  need.segments = 1.0;
+  need.squares = 0.0;
   int count = FDPHONG_LIGHTS_USED;
   for (int i = first; i < count; i += step) {
     FdphongCone l = fdphongLightCone(r, i);
@@ -201,13 +213,16 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
     FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
     if (s.peak >= fdphongTessParams.z) need.highlight = true;
     if (highlightOnly && need.highlight) break;
-    need.segments = max(need.segments, fdphongDiffuseSegments(i, r.n, l, factor));
+    float diffuse = fdphongDiffuseSegments(i, r.n, l, factor);
+    need.squares += diffuse * diffuse;
     if (highlightOnly) continue;
 #ifdef FDPHONG_HTEST
     if (s.peak < fdphongTessParams.z) continue;  // no highlight here: no specular need
 #endif
-    need.segments = max(need.segments, fdphongSegments(s));
+    float specular = fdphongSegments(s);
+    need.squares += specular * specular;
   }
+  need.segments = max(sqrt(need.squares), 1.0);
   return need;
 }
 
@@ -264,7 +279,7 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 #ifdef FDPHONG_PATTERN_LATTICE
   if (!need.highlight) return 1.0;
 #else
-  if (!need.highlight) return fdphongUniformDiffuseLevel(need.segments, pa, pb);
+  if (!need.highlight) return fdphongUniformDiffuseLevel(sqrt(need.squares), pa, pb);
 #endif
 #endif
   return float(fdphongCounts.y);  // uniform level
@@ -272,21 +287,23 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 }
 
 // What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
-// further than any edge, or hold a highlight that touches none): the segments the adaptive level
-// needs; for uniform levels with the H-test, 1e30 for a highlight (the uniform level), else the
-// diffuse need.
+// further than any edge, or hold a highlight that touches none), as FdphongNeed.squares: parts for
+// disjoint sets of lights add. For uniform levels with the H-test, 1e30 for a highlight (the
+// uniform level), else the diffuse squares.
 float fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
 #ifdef FDPHONG_ADAPTIVE
-  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).segments;
+  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).squares;
 #else
   FdphongNeed need = fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step);
-  return need.highlight ? 1e30 : need.segments;
+  return need.highlight ? 1e30 : need.squares;
 #endif
 }
 
 #ifdef FDPHONG_ADAPTIVE
-// Adaptive inner level from the triangle's need over all lights, capped by its screen size.
-float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
+// Adaptive inner level from the triangle's need over all lights (the sum of its parts' squares),
+// capped by its screen size.
+float fdphongTriangleLevelOfNeed(float squares, vec3 p0, vec3 p1, vec3 p2) {
+  float need = max(sqrt(squares), 1.0);
   float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
   return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
 }

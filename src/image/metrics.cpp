@@ -28,17 +28,25 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
     result.maxError = 255;
     return result;
   }
-  double sumSquared = 0;
+  double sumSquared = 0, bothSquared = 0;
+  long both = 0;
   for (int y = 0; y < reference.height; ++y) {
     for (int x = 0; x < reference.width; ++x) {
-      if (!covered(reference, x, y)) continue;
+      const bool inTest = covered(test, x, y);
+      if (!covered(reference, x, y)) {
+        result.coverageDifferences += inTest;
+        continue;
+      }
       const std::uint8_t* r = reference.at(x, y);
       const std::uint8_t* t = test.at(x, y);
       ++result.coveredPixels;
+      result.coverageDifferences += !inTest;
+      both += inTest;
       int worst = 0;
       for (int c = 0; c < 3; ++c) {
         int d = std::abs(int(r[c]) - int(t[c]));
         sumSquared += double(d) * double(d);
+        if (inTest) bothSquared += double(d) * double(d);
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
@@ -50,6 +58,7 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
     double mse = sumSquared / (3.0 * double(result.coveredPixels));
     result.rmse = std::sqrt(mse);
     result.psnr = mse == 0 ? 999.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+    if (both > 0) result.shadingRmse = std::sqrt(bothSquared / (3.0 * double(both)));
   } else {
     result.psnr = 999.0;
   }

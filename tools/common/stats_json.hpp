@@ -28,8 +28,8 @@ void putClusterCounts(Json& j, const Stats& s) {
   j["clusters_patch"] = s.clustersPatch;
 }
 
-/// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in
-/// that order.
+/// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels, crack_pixels,
+/// shading_rmse and coverage_differences, in that order.
 template <class Json>
 void putComparison(Json& j, const ImageComparison& c) {
   j["psnr"] = c.psnr;
@@ -39,6 +39,8 @@ void putComparison(Json& j, const ImageComparison& c) {
   j["pixels_over_8"] = c.pixelsOver8;
   j["covered_pixels"] = c.coveredPixels;
   j["crack_pixels"] = c.crackPixels;
+  j["shading_rmse"] = c.shadingRmse;
+  j["coverage_differences"] = c.coverageDifferences;
 }
 
 }  // namespace fdphong::tools
