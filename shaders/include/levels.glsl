@@ -117,9 +117,7 @@ float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) 
                        fdphongLights[i].colour.b * fdphongDiffuse.b) * min(factor, 1e6);
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
   // cone radii are half-spreads: the angle itself swings over twice their sum
-  // FDPHONG_DIFFUSE_CALIBRATION: as for the specular need below, the bound is for the worst point;
-  // measured over the error-target sweep (docs/benchmarks.md, "The error target is a promise").
-  return FDPHONG_DIFFUSE_CALIBRATION * 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
+  return 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
 }
 
 float fdphongSegments(FdphongSpecularBound s) {
@@ -213,7 +211,10 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
     FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
     if (s.peak >= fdphongTessParams.z) need.highlight = true;
     if (highlightOnly && need.highlight) break;
-    float diffuse = fdphongDiffuseSegments(i, r.n, l, factor);
+    // Adaptive levels scale the worst-point bound by FDPHONG_DIFFUSE_CALIBRATION, measured over the
+    // error-target sweep (docs/benchmarks.md, "The error target is a promise"), as the specular one
+    // is; uniform levels take it whole (their tolerance is set by the level).
+    float diffuse = fdphongDiffuseSegments(i, r.n, l, factor) * (highlightOnly ? 1.0 : FDPHONG_DIFFUSE_CALIBRATION);
     need.squares += diffuse * diffuse;
     if (highlightOnly) continue;
 #ifdef FDPHONG_HTEST

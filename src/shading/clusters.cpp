@@ -189,7 +189,7 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
     // Uniform levels hold a region without a highlight to its diffuse need scaled by L / K.
     const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / kUniformDiffuseLevel;
     const double diffuseNeed =
-        kDiffuseCalibration * diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
+        (c.adaptive ? kDiffuseCalibration : 1.0) * diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
         std::sqrt(diffuse / (8 * errorTarget));
     squares += diffuseNeed * diffuseNeed;
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so

@@ -143,7 +143,9 @@ TEST_F(ClusterTier, CountsAddUp) {
       Frame off = draw(m, c.config, false);
       ASSERT_TRUE(on.status && off.status);
       const Stats& s = on.stats;
-      if (m != kFloor) EXPECT_GT(s.clustersCulled, 0u) << "a closed mesh turns some clusters away from the eye";
+      if (m != kFloor) {
+        EXPECT_GT(s.clustersCulled, 0u) << "a closed mesh turns some clusters away from the eye";
+      }
       EXPECT_LE(s.patches, off.stats.patches);
       EXPECT_EQ(off.stats.clustersCulled + off.stats.clustersPlain + off.stats.clustersPatch, 0u);
       // Every patch that reaches the control stage is counted once; plain clusters never reach it.
@@ -196,9 +198,9 @@ TEST_F(ClusterTier, HalfPlainHalfPatchMatchesItsGoldens) {
     const Frame a = renderFrame(on, v, *mesh, *target, {0, 0, 0});
     const Frame b = renderFrame(off, v, *mesh, *target, {0, 0, 0});
     ASSERT_TRUE(a.status && b.status) << c.name;
-    const std::uint32_t drawn = a.stats.clustersPlain + a.stats.clustersPatch;
-    EXPECT_GE(3 * a.stats.clustersPlain, drawn) << c.name << ": at least a third of the clusters drawn plain";
-    EXPECT_GE(3 * a.stats.clustersPatch, drawn) << c.name << ": at least a third of them patches";
+    const std::uint64_t drawn = std::uint64_t(a.stats.clustersPlain) + a.stats.clustersPatch;
+    EXPECT_GE(3 * std::uint64_t(a.stats.clustersPlain), drawn) << c.name << ": at least a third of the clusters drawn plain";
+    EXPECT_GE(3 * std::uint64_t(a.stats.clustersPatch), drawn) << c.name << ": at least a third of them patches";
     // The golden tests' thresholds (golden_test.cpp): exact on the recording renderer.
     EXPECT_TRUE(matchesGolden("clusters-half-plain-" + c.name, a.image, GoldenTolerance{3, 0.003, 24})) << c.name;
     EXPECT_EQ(pixelsOverTolerance(a.image, b.image, 1), 0) << c.name << ": the tier changed the image by more than 1/255";
