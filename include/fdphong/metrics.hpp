@@ -23,6 +23,7 @@ struct ImageComparison {
   /// coverage outweighs all the shading error there)
   double shadingRmse = 0;
   long coverageDifferences = 0;  ///< pixels covered in exactly one of the two images
+  int p99Error = 0;  ///< 99th percentile over covered pixels of the largest channel difference, 0..255
   long crackPixels = 0;     ///< see crackPixels()
 };
 

@@ -30,6 +30,7 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
   }
   double sumSquared = 0, bothSquared = 0;
   long both = 0;
+  long histogram[256] = {};
   for (int y = 0; y < reference.height; ++y) {
     for (int x = 0; x < reference.width; ++x) {
       const bool inTest = covered(test, x, y);
@@ -50,6 +51,7 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
+      ++histogram[worst];
       if (worst > 2) ++result.pixelsOver2;
       if (worst > 8) ++result.pixelsOver8;
     }
@@ -59,6 +61,15 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
     result.rmse = std::sqrt(mse);
     result.psnr = mse == 0 ? 999.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
     if (both > 0) result.shadingRmse = std::sqrt(bothSquared / (3.0 * double(both)));
+    // the smallest error e with at least 99% of the covered pixels at e or below
+    long below = 0;
+    for (int e = 0; e < 256; ++e) {
+      below += histogram[e];
+      if (100 * below >= 99 * result.coveredPixels) {
+        result.p99Error = e;
+        break;
+      }
+    }
   } else {
     result.psnr = 999.0;
   }

@@ -29,7 +29,7 @@ void putClusterCounts(Json& j, const Stats& s) {
 }
 
 /// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels, crack_pixels,
-/// shading_rmse and coverage_differences, in that order.
+/// shading_rmse, coverage_differences and p99_error, in that order.
 template <class Json>
 void putComparison(Json& j, const ImageComparison& c) {
   j["psnr"] = c.psnr;
@@ -41,6 +41,7 @@ void putComparison(Json& j, const ImageComparison& c) {
   j["crack_pixels"] = c.crackPixels;
   j["shading_rmse"] = c.shadingRmse;
   j["coverage_differences"] = c.coverageDifferences;
+  j["p99_error"] = c.p99Error;
 }
 
 }  // namespace fdphong::tools

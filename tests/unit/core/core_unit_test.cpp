@@ -100,6 +100,33 @@ TEST(Metrics, PsnrRmseAndCountsOverCoveredPixelsOnly) {
   EXPECT_NEAR(c.psnr, 10 * std::log10(255.0 * 255.0 / mse), 1e-9);
 }
 
+TEST(Metrics, ShadingRmseLeavesOutPixelsCoveredInOneImageOnly) {
+  Image ref = solid(10, 10, 100);
+  Image test = ref;
+  test.at(2, 2)[1] = 104;                   // shading: off by 4 in one channel
+  test.at(7, 7)[3] = 0;                     // silhouette moved: background in the test
+  test.at(7, 7)[0] = test.at(7, 7)[1] = 0;  // (its colour counts in rmse, not in shadingRmse)
+  ref.at(0, 9)[3] = 0;                      // and covered in the test only
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.coveredPixels, 99);
+  EXPECT_EQ(c.coverageDifferences, 2);
+  EXPECT_NEAR(c.shadingRmse, std::sqrt(16.0 / (3 * 98)), 1e-12);
+  EXPECT_GT(c.rmse, c.shadingRmse);
+  EXPECT_EQ(c.maxError, 100);
+}
+
+TEST(Metrics, P99IsThePercentileOfThePixelsLargestChannelError) {
+  Image ref = solid(10, 10, 100);  // 100 covered pixels
+  Image test = ref;
+  test.at(0, 0)[0] = 150;  // the largest error: 1 pixel in 100, within the top percent
+  test.at(1, 0)[2] = 110;  // the second largest: the 99th percentile
+  test.at(2, 0)[1] = 105;
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.maxError, 50);
+  EXPECT_EQ(c.p99Error, 10);
+  EXPECT_EQ(compareImages(ref, ref).p99Error, 0);
+}
+
 TEST(Metrics, CracksAreHolesNotSilhouettes) {
   Image ref = solid(12, 12, 200);
   for (int y = 0; y < 12; ++y) ref.at(0, y)[3] = 0;
