@@ -47,6 +47,7 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/cluster_draw.cpp
   shading/clusters.cpp
   shading/config.cpp
+  shading/frame_budget.cpp
   shading/frame_block.cpp
   shading/mesh.cpp
   shading/program_cache.cpp

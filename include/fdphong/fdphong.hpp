@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fdphong/context.hpp>
+#include <fdphong/frame_budget.hpp>
 #include <fdphong/image.hpp>
 #include <fdphong/math.hpp>
 #include <fdphong/mesh.hpp>

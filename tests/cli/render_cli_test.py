@@ -582,6 +582,25 @@ def htest():
 
 
 @section
+def frame_budget():
+    # --budget-ms steers the error target (FrameBudget); no timing is asserted (shared machines),
+    # only what a budget no frame can miss or meet must do: a generous one ends at the finest target,
+    # an impossible one at the coarsest, and both report the keys.
+    _, loose = render_image("budget-loose", "--budget-ms", "60000", "--frames", "12", "--compare-to", "phong")
+    _, tight = render_image("budget-tight", "--budget-ms", "0.001", "--frames", "12", "--compare-to", "phong")
+    for name, s in (("loose", loose), ("tight", tight)):
+        check(s["adaptive"] is True and s["level"] == -1, f"budget {name}: runs adaptive subdivision")
+        for key in ("budget_ms", "error_target", "frame_ms", "budget_settled_frames"):
+            check(key in s, f"budget {name}: stats JSON has {key}")
+    check(loose.get("error_target") == 0.5, f"a budget every frame meets ends at the finest target 0.5: {loose.get('error_target')}")
+    check(tight.get("error_target") == 64, f"a budget no frame meets ends at the coarsest target 64: {tight.get('error_target')}")
+    check(loose.get("budget_settled_frames", 0) > 0 and tight.get("budget_settled_frames", 0) > 0,
+          "both settle at their clamp within the 12 frames")
+    check(loose["psnr"] > tight["psnr"], f"the finer target is the better picture: {loose['psnr']:.2f} vs {tight['psnr']:.2f} dB")
+    check(loose["primitives_generated"] > tight["primitives_generated"], "and generates more triangles")
+
+
+@section
 def determinism():
     # The same command gives the same file, byte for byte (deterministic lights, camera, material).
     a, b = os.path.join(out, "det-a.png"), os.path.join(out, "det-b.png")
@@ -623,7 +642,9 @@ def usage_errors():
                        (["--no-such-flag"], "--no-such-flag"), (["--adaptive", "--level", "4"], "--level"),
                        (["--error-target", "2"], "--error-target"), (["--adaptive", "--error-target", "0"], "--error-target"),
                        (["--adaptive", "--pattern", "lattice"], "--pattern"), (["--adaptive", "--max-level", "65"], "--max-level 65"),
-                       (["--adaptive", "--pixels-per-edge", "0"], "--pixels-per-edge"), (["--batch-budget", "-1"], "--batch-budget")):
+                       (["--adaptive", "--pixels-per-edge", "0"], "--pixels-per-edge"), (["--batch-budget", "-1"], "--batch-budget"),
+                       (["--budget-ms", "0"], "--budget-ms"), (["--budget-ms", "5", "--mode", "phong"], "--budget-ms"),
+                       (["--budget-ms", "5", "--level", "4"], "--budget-ms")):
         rc, o, e = run("--out", bad_png, *bad, clear=(bad_png,))
         check(rc == 2, f"{bad}: expected usage error 2, got {rc}: {e.strip()}")
         check(names in e, f"{bad}: stderr names {names!r}: {e.strip()}")

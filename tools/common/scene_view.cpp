@@ -88,14 +88,21 @@ Status drawScene(Renderer& renderer, const GpuScene& scene, Stats* total, float 
 }
 
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
-                               OffscreenTarget& target, Vec3 background, int warmup, int frames, float shininessOverride) {
+                               OffscreenTarget& target, Vec3 background, int warmup, int frames, float shininessOverride,
+                               FrameBudget* budget) {
   std::vector<double> wall;
   FrameTiming t;
+  t.budgeted = budget != nullptr;
   std::size_t programsBefore = 0;
   for (int f = 0; f < warmup + frames + 1; ++f) {
     const bool timed = f >= warmup && f < warmup + frames;
     if (f == warmup) programsBefore = renderer.programCount();
     if (f == warmup + frames) t.programsBuiltTimed = renderer.programCount() - programsBefore;
+    if (budget && renderer.config().errorTarget != budget->errorTarget()) {
+      Config c = renderer.config();
+      c.errorTarget = budget->errorTarget();
+      if (Status s = renderer.setConfig(c); !s) return Error{s.error()};
+    }
     context.finish();
     auto start = std::chrono::steady_clock::now();
     target.clear(background, 0.0f);
@@ -107,7 +114,16 @@ Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const
       t.programsBuiltWarmup += t.stats.programsBuilt;
       t.programBuildMs += t.stats.programBuildMilliseconds;
     }
-    if (timed) wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    const double ms = std::chrono::duration<double, std::milli>(end - start).count();
+    if (timed) wall.push_back(ms);
+    if (budget && timed) budget->update(ms);  // not the warm-up: it compiles
+  }
+  if (budget) {
+    t.errorTarget = renderer.config().errorTarget;
+    t.framesToSettle = budget->framesToSettle();
+    // The frames the budget is judged on: the last half, at most 10.
+    const std::size_t last = std::min<std::size_t>(10, std::max<std::size_t>(1, wall.size() / 2));
+    wall.erase(wall.begin(), wall.end() - std::ptrdiff_t(std::min(last, wall.size())));
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return -1.0;

@@ -47,9 +47,14 @@ struct FrameTiming {
   /// renderer gained during the timed ones (0: nothing recompiles from frame to frame).
   std::uint64_t programsBuiltWarmup = 0, programsBuiltTimed = 0;
   double programBuildMs = 0;
+  /// Under a FrameBudget: the error target it ended at and the frames it took to settle (0: it
+  /// did not); medianMs is then the median of the last frames (the last half, at most 10).
+  bool budgeted = false;
+  float errorTarget = 0;
+  std::size_t framesToSettle = 0;
 };
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
                                OffscreenTarget& target, Vec3 background, int warmup, int frames,
-                               float shininessOverride = 0);
+                               float shininessOverride = 0, FrameBudget* budget = nullptr);
 
 }  // namespace fdphong::tools

@@ -14,6 +14,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 using namespace fdphong;
 
@@ -29,6 +30,7 @@ struct Options {
   std::string camera, out, stats, compareTo;
   int lights = 3, frames = 5;
   float shininess = 0;
+  double budgetMs = 0;  // --budget-ms: 0 = none
   bool noCull = false, noClip = false, noRecovery = false, noDualSpace = false, noHTest = false, blinn = false,
        noSpecialise = false;
   // Parsed from the strings above by checkOptions.
@@ -78,12 +80,22 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--clusters,!--no-clusters", c.clusters,
                "subdiv: the cluster tier, on by default (clusters culled, drawn plain by the Gouraud path, or as "
                "patches; decided on the CPU); --no-clusters sends every triangle to the patch path");
+  app.add_option("--budget-ms", o.budgetMs,
+                 "adaptive subdivision under a frame-time budget: each frame's error target is steered (FrameBudget) "
+                 "so the frames meet B milliseconds; --error-target is where it starts; frame_ms is the median of the "
+                 "last frames (implies --adaptive)");
   app.add_flag("--no-specialise", o.noSpecialise,
                "one general program for any lights (light count, types and flags decided per pixel/vertex)");
 }
 
 // The flags that only make sense together, or not at all together.
 Status checkCombinations(const CLI::App& app, const Options& o) {
+  if (app.count("--budget-ms")) {
+    if (!(o.budgetMs > 0 && o.budgetMs <= 60000)) return Error{"--budget-ms must be in (0, 60000] milliseconds"};
+    if (o.config.mode != ShadingMode::Subdivision || o.config.conventional)
+      return Error{"--budget-ms steers adaptive subdivision: it needs --mode subdiv (not --conventional)"};
+    if (app.count("--level")) return Error{"--level and --budget-ms exclude each other (the budget sets the levels)"};
+  }
   if (app.count("--level") && o.config.adaptive) return Error{"--level and --adaptive exclude each other"};
   if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !o.config.adaptive)
     return Error{"--error-target, --pixels-per-edge and --max-level need --adaptive"};
@@ -118,6 +130,7 @@ Status checkOptions(const CLI::App& app, Options& o) {
   c.dualSpace = !o.noDualSpace;
   c.hTest = !o.noHTest;
   c.specialise = !o.noSpecialise;
+  if (app.count("--budget-ms")) c.adaptive = true;
   c.reflection = o.blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
   if (Status s = tools::validateConfigFlags(c); !s) return s;
   if (Status s = tools::checkLightCount(o.lights); !s) return s;
@@ -147,7 +160,11 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
   j["clip"] = config.clip;
   j["htest"] = config.hTest;
   j["adaptive"] = config.adaptive;
-  if (config.adaptive) j["error_target"] = config.errorTarget;
+  if (config.adaptive) j["error_target"] = timing.budgeted ? timing.errorTarget : config.errorTarget;
+  if (timing.budgeted) {
+    j["budget_ms"] = o.budgetMs;
+    j["budget_settled_frames"] = timing.framesToSettle;  // frames until the target settled; 0: never
+  }
   j["width"] = o.width;
   j["height"] = o.height;
   j["lights"] = o.lights;
@@ -209,8 +226,15 @@ Status renderScene(const Context& context, HeadlessBackend backend, const io::Sc
   const std::vector<float>& v = o.orbit;
   renderer->setCamera(tools::orbitCamera(scene, v[0], v[1], v[2], o.width, o.height));
   if (Status s = renderer->setLights(tools::defaultLights(scene, o.lights)); !s) return s;
-  Result<tools::FrameTiming> timing =
-      tools::timeFrames(context, *renderer, *gpu, *target, o.backgroundColour, 1, o.frames, o.shininess);
+  std::optional<FrameBudget> budget;
+  if (o.budgetMs > 0) {
+    FrameBudget::Settings settings;
+    settings.budgetMs = o.budgetMs;
+    settings.initialErrorTarget = o.config.errorTarget;
+    budget.emplace(settings);
+  }
+  Result<tools::FrameTiming> timing = tools::timeFrames(context, *renderer, *gpu, *target, o.backgroundColour, 1,
+                                                        o.frames, o.shininess, budget ? &*budget : nullptr);
   if (!timing) return Error{timing.error()};
   Image image = target->read();
   nlohmann::json j = describeRun(context, o, backend, *gpu, *timing);
