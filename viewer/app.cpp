@@ -117,6 +117,14 @@ bool App::init(std::string& error) {
   }
   std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", scene_->source.c_str());
   resetLights(options_.lights);
+  if (options_.budgetMs > 0) {
+    budgetOn_ = true;
+    budgetMs_ = options_.budgetMs;
+    FrameBudget::Settings b;
+    b.budgetMs = double(budgetMs_);
+    b.initialErrorTarget = config_.errorTarget;
+    budget_ = FrameBudget(b);
+  }
   if (!config_.shaderDirectory.empty()) {
     lastShaderCheck_ = -1;
     checkShaderFiles();  // record the current stamp
@@ -134,6 +142,7 @@ std::string cannotLoad(const std::string& source, const std::string& error) {
 }  // namespace
 
 bool App::loadModel(const std::string& source, bool resetViewAfter) {
+  budget_.reset();  // another scene: another frame time
   Result<io::Scene> scene = io::loadScene(source);
   if (!scene) {
     setError(cannotLoad(source, scene.error()) + (scene_ ? "\nThe previous scene is kept." : ""));
@@ -265,8 +274,20 @@ void App::checkShaderFiles() {
   }
 }
 
+// The frame budget: the current mode's draw time this frame sets the next frame's error target.
+void App::steerBudget() {
+  if (!budgetOn_ || !config_.adaptive || config_.mode != ShadingMode::Subdivision) return;
+  if (budget_.settings().budgetMs != double(budgetMs_)) budget_.setBudget(double(budgetMs_));
+  const float next = budget_.update(drawMs_);
+  if (next != config_.errorTarget) {
+    config_.errorTarget = next;
+    configDirty_ = true;
+  }
+}
+
 void App::ensureTargets(int width, int height) {
   if (currentTarget_ && currentTarget_->width() == width && currentTarget_->height() == height) return;
+  budget_.reset();  // a new viewport: another frame time
   currentTarget_.reset();
   referenceTarget_.reset();
   wireTarget_.reset();
@@ -326,6 +347,7 @@ void App::renderFrame(int width, int height) {
   if (Status s = drawObjects(*current_, &stats_); !s) drawErrors = s.error();
   drawMs_ = msSince(start);
   gpuMs_ = stats_.gpuMilliseconds;
+  steerBudget();
   bool needReference = view_ != View::Shaded;
   if (needReference) {
     referenceTarget_->clear(background_, 0.0f);

@@ -55,6 +55,7 @@ class App {
   void handleMouse();
   void animate(double dt);
   void renderFrame(int fbWidth, int fbHeight);
+  void steerBudget();
   Status drawObjects(Renderer& renderer, Stats* total);
   void drawUi(int fbWidth, int fbHeight);
   void drawPanel();
@@ -128,6 +129,12 @@ class App {
   bool watchShaders_ = true;
   std::filesystem::file_time_type shaderStamp_{};
   double lastShaderCheck_ = 0;
+
+  // Frame budget: steers config_.errorTarget (adaptive subdivision) from the current mode's
+  // draw time; reset when the model or the viewport changes.
+  bool budgetOn_ = false;
+  float budgetMs_ = 16.6f;
+  FrameBudget budget_;
 
   // Statistics.
   Stats stats_;

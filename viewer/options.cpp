@@ -31,6 +31,7 @@ void addShadingOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_option("--view", f.view, "shaded | split (Phong | current) | heatmap (error against Phong)")->capture_default_str();
   app.add_flag("--wireframe", o.config.wireframe, "draw the generated triangles over the image");
   app.add_option("--size", f.size, "window size WIDTHxHEIGHT (screen coordinates; default 1280x800)");
+  app.add_option("--budget-ms", o.budgetMs, "start with the frame budget on at B ms (implies --adaptive; the panel's \"frame budget\")");
   app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))->capture_default_str();
   app.add_option("--camera", f.camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; 0 frames the scene)");
   app.add_flag("--no-vsync", f.noVsync, "start with vsync off");
@@ -75,6 +76,8 @@ Status parseGeometry(const Flags& f, Options& o) {
 }
 
 Status parseAutomation(const Flags& f, Options& o) {
+  if (o.budgetMs < 0 || o.budgetMs > 60000) return Error{"--budget-ms must be in (0, 60000] milliseconds"};
+  if (o.budgetMs > 0) o.config.adaptive = true;
   if (o.frames < 0 || o.frames > 100000) return Error{"--frames must be 0..100000"};
   if (!o.screenshot.empty() && o.frames == 0) return Error{"--screenshot needs --frames N"};
   if (f.modelAfter.empty()) return Status::success();

@@ -25,6 +25,7 @@ struct Options {
   View view = View::Shaded;
   int width = 1280, height = 800;     ///< window size in screen coordinates
   int lights = 3;
+  float budgetMs = 0;                 ///< --budget-ms: start with the frame budget on (adaptive); 0 = off
   float azimuth = 30, elevation = 20, distance = 0;  ///< fdphong-render's default camera
   bool vsync = true;
   bool panel = true;

@@ -158,7 +158,21 @@ void App::drawSubdivisionControls() {
   }
   configDirty_ |= ImGui::Checkbox("adaptive (A)", &config_.adaptive);
   if (!config_.adaptive) ImGui::BeginDisabled();
+  if (budgetOn_) ImGui::BeginDisabled();  // the budget drives it
   configDirty_ |= ImGui::SliderFloat("error target", &config_.errorTarget, 0.25f, 16.0f, "%.2f /255");
+  if (budgetOn_) ImGui::EndDisabled();
+  if (ImGui::Checkbox("frame budget", &budgetOn_) && budgetOn_) {
+    FrameBudget::Settings s;
+    s.budgetMs = double(budgetMs_);
+    s.initialErrorTarget = config_.errorTarget;
+    budget_ = FrameBudget(s);
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  ImGui::SliderFloat("ms", &budgetMs_, 2.0f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+  if (budgetOn_)
+    ImGui::Text("target now %.2f /255, draw %.1f ms, %s", double(config_.errorTarget), drawMs_,
+                budget_.settled() ? "settled" : "settling");
   configDirty_ |= ImGui::SliderInt("max level", &config_.maxLevel, 1, levelLimit());
   if (!config_.adaptive) ImGui::EndDisabled();
   configDirty_ |= ImGui::Checkbox("pre-culling", &config_.cullBackFaces);
