@@ -29,7 +29,7 @@ NUMERIC = {
     "triangles_generated", "evaluation_invocations", "draw_calls", "peak_rss_mib", "psnr", "rmse", "max_error",
     "pixels_over_2", "pixels_over_8", "covered_pixels", "crack_pixels", "flip_mean", "flip_p99", "flip_mean_image",
     "counterpart_psnr", "counterpart_max_error", "counterpart_max_difference", "counterpart_pixels_differing",
-    "shading_rmse", "coverage_differences", "p99_error",
+    "shading_rmse", "coverage_differences", "p99_error", "budget_ms",
 }
 FAMILY_STYLE = {
     "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "phong-lean": ("tab:olive", "P"),
@@ -377,6 +377,28 @@ def view_table(vr):
     return md_table(header, lines)
 
 
+def budget_table(rows):
+    """Quality reached against a frame-time budget (the budget family): per view, each budget with the
+    error target FrameBudget settled at, the frame time there against the budget, and the PSNR."""
+    lines = []
+    for v in views(rows):
+        runs = sorted([r for r in in_view(rows, v) if r["family"] == "budget"], key=lambda r: r["budget_ms"])
+        best = -1.0
+        for r in runs:
+            monotone = r["psnr"] >= best - 0.5
+            best = max(best, r["psnr"])
+            lines.append([v, r["method"], ms(r["budget_ms"]), f"{r['error_target']:.2f}", ms(r["frame_ms"]),
+                          f"{r['frame_ms'] / r['budget_ms']:.2f}x", db(r["psnr"]), "yes" if monotone else "NO"])
+    if not lines:
+        return ""
+    return ("\n### Frame budget: quality reached against the budget\n\nFrameBudget steers the adaptive error "
+            "target over 30 frames towards the budget (a multiple of the view's Gouraud frame time), then the run "
+            "times the target it reached. Target: <= 1.25x the budget wherever it is at least 2x Gouraud, and a larger "
+            "budget never a PSNR lower by more than 0.5 dB (last column).\n\n" +
+            md_table(["view", "method", "budget ms", "target reached", "frame ms", "/ budget", "PSNR",
+                      "PSNR >= smaller budgets' - 0.5 dB"], lines))
+
+
 DENSE_SCENES = ("dense", "engine")
 
 
@@ -440,6 +462,7 @@ def targets(rows):
     text.append(md_table(["view", "fastest adaptive >= 45 dB", "its PSNR, time", "/ Phong", "/ Gouraud", "target",
                           "/ faster Phong", "/ faster Gouraud"], lines))
     text.append(skip_targets(rows))
+    text.append(budget_table(rows))
     # 2. TES vs CPU recursive, 3. FD TES vs conventional TES, per level
     for title, peer, want in (("Tessellation stages against the CPU recursive peer at the same level "
                                "(target: CPU / TES >= 5)", "cpu-recursive", 5.0),

@@ -101,7 +101,7 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--axis-scenes", o.axisScenes, "the scenes the size, lights and shininess axes run on (default: spheres)");
   app.add_option("--families", o.families,
                  "only these families (per-pixel Phong, the reference, always runs): phong,gouraud,phong-lean,\n"
-                 "gouraud-lean,uniform,adaptive,conventional,ablation,cpu-recursive");
+                 "gouraud-lean,uniform,adaptive,conventional,ablation,cpu-recursive,budget");
   app.add_option("--engine", o.plan.enginePath, "the glTF of the 'engine' scene")->capture_default_str();
   app.add_option("--warmup", run.warmup, "untimed frames before timing")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--frames", run.frames, "timed frames per run at most (frame_ms is their median)")

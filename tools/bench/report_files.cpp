@@ -68,6 +68,8 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["counterpart_max_difference"] = r.counterpartMaxDifference;
   j["counterpart_pixels_differing"] = r.counterpartPixelsDiffering;
   tools::putClusterCounts(j, s);  // added last, like the lean peers' columns
+  tools::putComparisonDetails(j, r.error);  // then the shading-only error, coverage, p99
+  j["budget_ms"] = r.budgetMs;               // budget family: the budget it ran under (else 0)
   j["clusters"] = int(r.clusters);
   return j;
 }

@@ -168,6 +168,7 @@ class Sweep {
   std::string skipReason(const ViewRun& v, const Method& method) const;
   Status runMethod(ViewRun& v, const Method& method);
   Status time(ViewRun& v, const Method& method, Timing& t);
+  Status steerToBudget(ViewRun& v, const Method& method);
   Status compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row);
 
   const Context& context_;
@@ -180,6 +181,7 @@ class Sweep {
   std::string cpuPeerError_;  // why there is no CPU peer
   std::unique_ptr<LeanPeer> leanPeer_;
   std::string leanPeerError_;  // why there are no lean peers
+  std::pair<double, float> budgetReached_{0, 0};  // the last budget run: its budget (ms) and the target reached
   std::map<int, tools::GpuScene> uploaded_;
 };
 
@@ -238,6 +240,8 @@ std::string Sweep::skipReason(const ViewRun& v, const Method& method) const {
   } else if (method.estimatedTriangles > o_.maxGpuTriangles) {
     return "estimated " + estimate(method.estimatedTriangles) + " generated triangles > --max-gpu-triangles";
   }
+  if (method.budgetFactor > 0 && !findRow(results_.rows, v.id, "gouraud"))
+    return "the budget runs need the view's gouraud run (--families gouraud)";
   if (method.singleDrawOf.empty()) return {};
   const Row* on = findRow(results_.rows, v.id, method.singleDrawOf);
   if (!on) return "its batched companion \"" + method.singleDrawOf + "\" did not run";
@@ -251,6 +255,8 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
   const float shininess = v.view->shininess;
   if (method.peer == Peer::Library) {
     if (Status s = renderer_->setConfig(c); !s) return s;
+    if (method.budgetFactor > 0)
+      if (Status s = steerToBudget(v, method); !s) return s;
     return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
       return tools::drawScene(*renderer_, *v.gpu, stats, shininess);
     }, t);
@@ -267,6 +273,36 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
     Stats scratch;
     return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats ? *stats : scratch, cpu);
   }, t);
+}
+
+// The budget family: FrameBudget steers the error target over kSteeringFrames frames towards
+// budgetFactor x the view's fdphong Gouraud frame time; the renderer is left at the target it
+// reached, which the run then times like any other.
+Status Sweep::steerToBudget(ViewRun& v, const Method& method) {
+  const Row* gouraud = findRow(results_.rows, v.id, "gouraud");
+  if (!gouraud || !(gouraud->frameMs > 0)) return Error{"the budget runs need the view's gouraud run"};
+  FrameBudget::Settings settings;
+  settings.budgetMs = method.budgetFactor * gouraud->frameMs;
+  settings.initialErrorTarget = method.config.errorTarget;
+  FrameBudget budget(settings);
+  constexpr int kSteeringFrames = 30;
+  for (int f = 0; f < kSteeringFrames; ++f) {
+    Config c = renderer_->config();
+    if (c.errorTarget != budget.errorTarget()) {
+      c.errorTarget = budget.errorTarget();
+      if (Status s = renderer_->setConfig(c); !s) return s;
+    }
+    context_.finish();
+    Clock::time_point start = Clock::now();
+    v.target->clear(kBackground, 0.0f);
+    if (Status s = tools::drawScene(*renderer_, *v.gpu, nullptr, v.view->shininess); !s) return s;
+    context_.finish();
+    budget.update(msBetween(start, Clock::now()));
+  }
+  Config c = renderer_->config();
+  c.errorTarget = budget.errorTarget();
+  budgetReached_ = {settings.budgetMs, c.errorTarget};
+  return renderer_->setConfig(c);
 }
 
 Status Sweep::compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row) {
@@ -303,6 +339,10 @@ Status Sweep::runMethod(ViewRun& v, const Method& method) {
   Image image = v.target->read();
   row.peakRssMiB = peakMemoryMiB();
   recordTiming(t, row);
+  if (method.budgetFactor > 0) {
+    row.budgetMs = budgetReached_.first;
+    row.errorTarget = budgetReached_.second;
+  }
   if (Status s = compareAndSave(v, method, image, row); !s) return s;
   results_.rows.push_back(row);
   return Status::success();

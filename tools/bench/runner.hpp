@@ -38,6 +38,7 @@ struct Row {
   float errorTarget = 0;  ///< adaptive only
   bool dualSpace = false, cull = false, clip = false, hTest = false, recovery = false, batching = false;
   bool clusters = false;  ///< the cluster tier (library subdivision)
+  double budgetMs = 0;    ///< budget family: the frame-time budget it steered to (errorTarget: where it ended)
   // time
   double frameMs = -1, frameMsMin = -1, frameMsMax = -1, warmupMs = -1, gpuMs = -1;
   double cpuGenerateMs = -1, cpuSubmitMs = -1;  ///< CPU recursive peer only

@@ -38,6 +38,13 @@ Method adaptive(float target) {
   return m;
 }
 
+Method budgeted(double factor) {
+  Method m = adaptive(2);
+  m.family = "budget";
+  m.budgetFactor = factor;
+  return m;
+}
+
 Method conventional(int level, std::size_t patches) {
   Method m = uniform(level, TessellationPattern::Native, patches);
   m.family = "conventional";
@@ -100,6 +107,11 @@ std::string Method::pattern() const {
 
 std::string Method::label() const {
   if (family == "phong" || family == "gouraud" || family == "phong-lean" || family == "gouraud-lean") return family;
+  if (family == "budget") {
+    char b[48];
+    std::snprintf(b, sizeof b, "budget %gx gouraud", budgetFactor);
+    return b;
+  }
   char target[32];
   std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
   std::string where = config.adaptive ? std::string("e") + target : "L" + std::to_string(config.level);
@@ -202,6 +214,8 @@ std::vector<Method> sceneMethods(std::size_t patches) {
   for (Method& a : ablations(adaptive(2))) m.push_back(a);
   for (Method& a : generalPrograms()) m.push_back(a);
   for (int l : kLevels) m.push_back(cpuRecursive(l, patches));
+  // Quality reached against a frame-time budget (after gouraud, whose time sets the budgets).
+  for (double f : {1.5, 2.0, 3.0, 5.0}) m.push_back(budgeted(f));
   return m;
 }
 

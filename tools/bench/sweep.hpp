@@ -31,7 +31,8 @@ enum class Peer { Library, CpuRecursive, LeanPhong, LeanGouraud };
 
 struct Method {
   Peer peer = Peer::Library;
-  /// phong, gouraud, phong-lean, gouraud-lean, uniform, adaptive, conventional, ablation, cpu-recursive
+  /// phong, gouraud, phong-lean, gouraud-lean, uniform, adaptive, conventional, ablation, cpu-recursive,
+  /// budget
   std::string family;
   Config config;           ///< the library's configuration (CpuRecursive: only `level`; lean: only `mode`)
   std::string ablation = "none";  ///< ablation: the scheme switched off (dual_space, culling, htest, recovery, batching)
@@ -43,6 +44,9 @@ struct Method {
   /// The library run of the view whose image this run's is also compared with (lean peers: the
   /// same shading mode in fdphong, "phong" or "gouraud"); "" for none.
   std::string counterpart;
+  /// budget family: the frame-time budget as a multiple of the view's fdphong Gouraud frame time;
+  /// the run steers the adaptive error target with FrameBudget, then times the target it reached.
+  double budgetFactor = 0;
 
   int level() const;                 ///< 0 phong/gouraud, -1 adaptive, else the uniform level
   std::string pattern() const;       ///< native, lattice or none

@@ -28,8 +28,9 @@ void putClusterCounts(Json& j, const Stats& s) {
   j["clusters_patch"] = s.clustersPatch;
 }
 
-/// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels, crack_pixels,
-/// shading_rmse, coverage_differences and p99_error, in that order.
+/// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in
+/// that order (the bench's CSV keeps its columns where they are: the later metrics are
+/// putComparisonDetails, which it writes after its other columns).
 template <class Json>
 void putComparison(Json& j, const ImageComparison& c) {
   j["psnr"] = c.psnr;
@@ -39,6 +40,11 @@ void putComparison(Json& j, const ImageComparison& c) {
   j["pixels_over_8"] = c.pixelsOver8;
   j["covered_pixels"] = c.coveredPixels;
   j["crack_pixels"] = c.crackPixels;
+}
+
+/// Sets shading_rmse, coverage_differences and p99_error, in that order.
+template <class Json>
+void putComparisonDetails(Json& j, const ImageComparison& c) {
   j["shading_rmse"] = c.shadingRmse;
   j["coverage_differences"] = c.coverageDifferences;
   j["p99_error"] = c.p99Error;

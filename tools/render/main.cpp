@@ -199,7 +199,9 @@ Status compareWithPhong(Renderer& renderer, const tools::GpuScene& gpu, Offscree
   Stats ignored;
   if (Status s = tools::drawScene(renderer, gpu, &ignored, o.shininess); !s) return s;
   j["compare_to"] = "phong";
-  tools::putComparison(j, compareImages(target.read(), image));
+  const ImageComparison c = compareImages(target.read(), image);
+  tools::putComparison(j, c);
+  tools::putComparisonDetails(j, c);
   return Status::success();
 }
 
