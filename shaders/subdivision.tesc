@@ -73,7 +73,7 @@ void main() {
 
   vec3 outer = vec3(fdEdgeLevels[0], fdEdgeLevels[1], fdEdgeLevels[2]);
 #if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
-  float need = fdInteriorNeed[0] + fdInteriorNeed[1] + fdInteriorNeed[2];  // squares add
+  float need = max(fdInteriorNeed[0], max(fdInteriorNeed[1], fdInteriorNeed[2]));
 #else
   float need = 0.0;
 #endif

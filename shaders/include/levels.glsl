@@ -20,9 +20,6 @@
 #ifndef FDPHONG_SPECULAR_CALIBRATION
 #define FDPHONG_SPECULAR_CALIBRATION 0.25
 #endif
-#ifndef FDPHONG_DIFFUSE_CALIBRATION
-#define FDPHONG_DIFFUSE_CALIBRATION 0.5
-#endif
 
 struct FdphongCone {
   vec3 axis;
@@ -184,26 +181,21 @@ FdphongCone fdphongLightCone(FdphongRegion r, int i) {
 // What the lights ask of a region, in the one light loop of the control stage.
 struct FdphongNeed {
   bool highlight;  // some light's specular bound reaches the H-test threshold
-  float squares;   // the sum over the lights (and their diffuse and specular terms) of the squared
-                   // segments each alone would need; with `highlightOnly`, of the diffuse needs alone
-                   // (what a region without a highlight needs)
-  float segments;  // >= 1: sqrt(squares), the segments the lighting needs
+  float segments;  // >= 1: segments the lighting needs: adaptive, diffuse and specular; with
+                   // `highlightOnly`, the diffuse need alone (what a region without a highlight needs)
+  float diffuse;   // the largest diffuse need of any light, not clamped to 1
 };
 
-// Each term's interpolation error falls with the square of the segments n: term k alone needing
-// n_k errs by (n_k / n)^2 x the error target at n, and the terms' errors add (lights overlap: 8
-// broad highlights measured 1.5x the target with the largest n_k). So n = sqrt(sum n_k^2) keeps
-// their sum under the target; one dominant term gives its own n_k as before.
-//
-// With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse needs, and
+// With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse need, and
 // stops at the first highlight (the region is then at the uniform level whatever else it needs);
-// otherwise it takes the diffuse and specular needs of every light, the specular one only where the
-// H-test (when on) finds a highlight. The lights asked are `first`, `first + step`, ... (the control
-// stage spreads one region's lights over its invocations and adds their `squares`).
+// otherwise it takes the largest diffuse and specular need over the lights, the specular one only
+// where the H-test (when on) finds a highlight. The lights asked are `first`, `first + step`, ...
+// (the control stage spreads one region's lights over its invocations).
 FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, int step) {
   FdphongNeed need;
   need.highlight = false;
-  need.squares = 0.0;
+  need.segments = 1.0;
+  need.diffuse = 0.0;
   int count = FDPHONG_LIGHTS_USED;
   for (int i = first; i < count; i += step) {
     FdphongCone l = fdphongLightCone(r, i);
@@ -211,19 +203,15 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
     FdphongSpecularBound s = fdphongBoundSpecular(i, r.n, l, r.v, factor);
     if (s.peak >= fdphongTessParams.z) need.highlight = true;
     if (highlightOnly && need.highlight) break;
-    // Adaptive levels scale the worst-point bound by FDPHONG_DIFFUSE_CALIBRATION, measured over the
-    // error-target sweep (docs/benchmarks.md, "The error target is a promise"), as the specular one
-    // is; uniform levels take it whole (their tolerance is set by the level).
-    float diffuse = fdphongDiffuseSegments(i, r.n, l, factor) * (highlightOnly ? 1.0 : FDPHONG_DIFFUSE_CALIBRATION);
-    need.squares += diffuse * diffuse;
+    float diffuse = fdphongDiffuseSegments(i, r.n, l, factor);
+    need.diffuse = max(need.diffuse, diffuse);
+    need.segments = max(need.segments, diffuse);
     if (highlightOnly) continue;
 #ifdef FDPHONG_HTEST
     if (s.peak < fdphongTessParams.z) continue;  // no highlight here: no specular need
 #endif
-    float specular = fdphongSegments(s);
-    need.squares += specular * specular;
+    need.segments = max(need.segments, fdphongSegments(s));
   }
-  need.segments = max(sqrt(need.squares), 1.0);
   return need;
 }
 
@@ -280,7 +268,7 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 #ifdef FDPHONG_PATTERN_LATTICE
   if (!need.highlight) return 1.0;
 #else
-  if (!need.highlight) return fdphongUniformDiffuseLevel(sqrt(need.squares), pa, pb);
+  if (!need.highlight) return fdphongUniformDiffuseLevel(need.diffuse, pa, pb);
 #endif
 #endif
   return float(fdphongCounts.y);  // uniform level
@@ -288,23 +276,21 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 }
 
 // What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
-// further than any edge, or hold a highlight that touches none), as FdphongNeed.squares: parts for
-// disjoint sets of lights add. For uniform levels with the H-test, 1e30 for a highlight (the
-// uniform level), else the diffuse squares.
+// further than any edge, or hold a highlight that touches none): the segments the adaptive level
+// needs; for uniform levels with the H-test, 1e30 for a highlight (the uniform level), else the
+// diffuse need.
 float fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
 #ifdef FDPHONG_ADAPTIVE
-  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).squares;
+  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).segments;
 #else
   FdphongNeed need = fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step);
-  return need.highlight ? 1e30 : need.squares;
+  return need.highlight ? 1e30 : need.diffuse;
 #endif
 }
 
 #ifdef FDPHONG_ADAPTIVE
-// Adaptive inner level from the triangle's need over all lights (the sum of its parts' squares),
-// capped by its screen size.
-float fdphongTriangleLevelOfNeed(float squares, vec3 p0, vec3 p1, vec3 p2) {
-  float need = max(sqrt(squares), 1.0);
+// Adaptive inner level from the triangle's need over all lights, capped by its screen size.
+float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
   float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
   return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
 }

@@ -63,8 +63,8 @@ float fdphongPatchEdgeLevel(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb
 }
 
 // The inner level of a patch with outer levels `outer` (edge 1-2, edge 2-0, edge 0-1) and the
-// interior's need over all lights `need` (the sum of the fdphongTriangleNeed parts; unused without
-// adaptive levels or the H-test).
+// interior's need over all lights `need` (fdphongTriangleNeed; unused without adaptive levels or
+// the H-test).
 float fdphongInnerLevel(vec3 outer, float need, vec3 p0, vec3 p1, vec3 p2) {
   float edges = max(outer.x, max(outer.y, outer.z));
 #ifdef FDPHONG_ADAPTIVE
@@ -77,7 +77,7 @@ float fdphongInnerLevel(vec3 outer, float need, vec3 p0, vec3 p1, vec3 p2) {
   float level = float(min(fdphongCounts.y, fdphongCounts.w));
   if (need >= 1e30) return level;
   float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
-  float diffuse = sqrt(need) * float(fdphongCounts.y) / FDPHONG_UNIFORM_DIFFUSE_LEVEL;  // levels.glsl
+  float diffuse = need * float(fdphongCounts.y) / FDPHONG_UNIFORM_DIFFUSE_LEVEL;  // levels.glsl
   return max(edges, clamp(ceil(min(diffuse, max(screen, 1.0))), 1.0, level));
 #else
   return edges;

@@ -12,8 +12,7 @@ namespace {
 
 // The control stage's constants (levels.glsl), which the CPU bounds must not undercut.
 constexpr double kConeSlack = 2e-3;
-constexpr double kSpecularCalibration = 0.25;  // FDPHONG_SPECULAR_CALIBRATION
-constexpr double kDiffuseCalibration = 0.5;    // FDPHONG_DIFFUSE_CALIBRATION
+constexpr double kSpecularCalibration = 0.25;
 constexpr double kNoBound = 4.0;  // a cone radius meaning "any direction"
 constexpr double kUniformDiffuseLevel = 4.0;  // FDPHONG_UNIFORM_DIFFUSE_LEVEL: uniform levels' diffuse need x L / K
 
@@ -153,7 +152,7 @@ SpecularBound boundSpecular(const FrameLight& light, const Material& m, bool bli
 
 struct Need {
   bool highlight = false;
-  double segments = 1;  // levels.glsl: sqrt of the sum of every term's squared need, at least 1
+  double segments = 1;
 };
 
 // levels.glsl's fdphongRegionNeed over the cluster's region.
@@ -163,7 +162,6 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
   const double errorTarget = std::max(double(c.errorTarget), 1e-3) / 255.0;
   const bool blinn = c.reflection == ReflectionModel::BlinnPhong;
   Need need;
-  double squares = 0;
   for (const FrameLight& light : lights) {
     Cone l = lightCone(light, r);
     double factor = factorBound(light, r);
@@ -188,18 +186,14 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
       diffuse = 0;
     // Uniform levels hold a region without a highlight to its diffuse need scaled by L / K.
     const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / kUniformDiffuseLevel;
-    const double diffuseNeed =
-        (c.adaptive ? kDiffuseCalibration : 1.0) * diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
-        std::sqrt(diffuse / (8 * errorTarget));
-    squares += diffuseNeed * diffuseNeed;
+    need.segments = std::max(need.segments, diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
+                                                std::sqrt(diffuse / (8 * errorTarget)));
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
     if (c.hTest && s.peak < c.hTestThreshold) continue;
     const double variation = 2 * nEdge + lEdge + vEdge;
-    const double specularNeed =
-        kSpecularCalibration * 2 * variation * std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget));
-    squares += specularNeed * specularNeed;
+    need.segments = std::max(need.segments, kSpecularCalibration * 2 * variation *
+                                                std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget)));
   }
-  need.segments = std::max(std::sqrt(squares), 1.0);
   return need;
 }
 
