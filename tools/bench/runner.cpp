@@ -285,24 +285,14 @@ Status Sweep::steerToBudget(ViewRun& v, const Method& method) {
   settings.budgetMs = method.budgetFactor * gouraud->frameMs;
   settings.initialErrorTarget = method.config.errorTarget;
   FrameBudget budget(settings);
+  // The steering frames are tools::timeFrames' own loop under the budget (no warm-up: the run's
+  // timing after this has its own); it leaves the renderer at the target it reached.
   constexpr int kSteeringFrames = 30;
-  for (int f = 0; f < kSteeringFrames; ++f) {
-    Config c = renderer_->config();
-    if (c.errorTarget != budget.errorTarget()) {
-      c.errorTarget = budget.errorTarget();
-      if (Status s = renderer_->setConfig(c); !s) return s;
-    }
-    context_.finish();
-    Clock::time_point start = Clock::now();
-    v.target->clear(kBackground, 0.0f);
-    if (Status s = tools::drawScene(*renderer_, *v.gpu, nullptr, v.view->shininess); !s) return s;
-    context_.finish();
-    budget.update(msBetween(start, Clock::now()));
-  }
-  Config c = renderer_->config();
-  c.errorTarget = budget.errorTarget();
-  budgetReached_ = {settings.budgetMs, c.errorTarget};
-  return renderer_->setConfig(c);
+  Result<tools::FrameTiming> steered = tools::timeFrames(context_, *renderer_, *v.gpu, *v.target, kBackground, 0,
+                                                         kSteeringFrames, v.view->shininess, &budget);
+  if (!steered) return Error{steered.error()};
+  budgetReached_ = {settings.budgetMs, steered->errorTarget};
+  return Status::success();
 }
 
 Status Sweep::compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row) {
