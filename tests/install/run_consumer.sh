@@ -10,9 +10,12 @@ cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
 python3 - "$source/docs/embedding.md" "$scratch/app" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
+# The example is the one cmake block and the cpp block right after it; other cpp blocks in the
+# page are fragments (a FrameBudget loop, ...) and are not built.
 cmake = re.findall(r"```cmake\n(.*?)```", text, re.S)
-cpp = re.findall(r"```cpp\n(.*?)```", text, re.S)
-assert len(cmake) == 1 and len(cpp) == 1, "docs/embedding.md must hold exactly one cmake and one cpp block"
+assert len(cmake) == 1, "docs/embedding.md must hold exactly one cmake block (the example's)"
+cpp = re.findall(r"```cpp\n(.*?)```", text[text.index("```cmake\n"):], re.S)
+assert cpp, "docs/embedding.md must hold the example's cpp block after its cmake block"
 lines = cpp[0].count("\n")
 assert lines < 60, f"the embedding example has {lines} lines; the docs promise under 60"
 open(sys.argv[2] + "/CMakeLists.txt", "w").write(cmake[0])
