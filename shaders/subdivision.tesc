@@ -22,7 +22,7 @@ out vec4 tClipPosition[];
 out vec2 tTexCoord[];
 #endif
 patch out float fdEdgeLevels[3];    // invocation k's edge level, for invocation 0
-patch out float fdInteriorNeed[3];  // invocation k's part of the interior's need (its lights)
+patch out vec2 fdInteriorNeed[3];   // invocation k's part of the interior's need (its lights)
 
 #ifdef FDPHONG_CAPTURE
 // Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
@@ -61,7 +61,7 @@ void main() {
   fdEdgeLevels[k] = edge;
 #if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
   fdInteriorNeed[k] = cullKind != FDPHONG_PATCH_SUBDIVIDED
-                          ? 0.0
+                          ? vec2(0.0)
                           : fdphongTriangleNeed(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
                                                 cNormal[2], k, 3);
 #endif
@@ -73,7 +73,7 @@ void main() {
 
   vec3 outer = vec3(fdEdgeLevels[0], fdEdgeLevels[1], fdEdgeLevels[2]);
 #if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
-  float need = max(fdInteriorNeed[0], max(fdInteriorNeed[1], fdInteriorNeed[2]));
+  float need = fdphongInteriorNeed(fdInteriorNeed[0], fdInteriorNeed[1], fdInteriorNeed[2]);
 #else
   float need = 0.0;
 #endif

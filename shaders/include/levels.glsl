@@ -181,10 +181,19 @@ FdphongCone fdphongLightCone(FdphongRegion r, int i) {
 // What the lights ask of a region, in the one light loop of the control stage.
 struct FdphongNeed {
   bool highlight;  // some light's specular bound reaches the H-test threshold
-  float segments;  // >= 1: segments the lighting needs: adaptive, diffuse and specular; with
-                   // `highlightOnly`, the diffuse need alone (what a region without a highlight needs)
+  float segments;  // >= 1: the segments the diffuse terms need (fdphongSegmentsOf adds the
+                   // specular ones); with `highlightOnly` what a region without a highlight needs
   float diffuse;   // the largest diffuse need of any light, not clamped to 1
+  float specular2; // the sum over the lights of their specular need squared (adaptive levels)
 };
+
+// Specular needs add as a sum of squares: where several broad highlights overlap, their
+// interpolation errors add, and n segments cut each by n^2, so sqrt(sum n_k^2) segments keep their
+// sum under the target (the largest n_k alone let builtin:sphere under 8 lights at shininess 16
+// reach 1.12x the target). Diffuse needs keep the largest: N.L of different lights over one region
+// err in different directions, and summing them turned the cluster tier's plain clusters of dense
+// models into patch clusters (docs/benchmarks.md, "The error target is a promise").
+float fdphongSegmentsOf(FdphongNeed need) { return max(need.segments, sqrt(need.specular2)); }
 
 // With `highlightOnly` (uniform levels) the loop answers the H-test and takes the diffuse need, and
 // stops at the first highlight (the region is then at the uniform level whatever else it needs);
@@ -196,6 +205,7 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
   need.highlight = false;
   need.segments = 1.0;
   need.diffuse = 0.0;
+  need.specular2 = 0.0;
   int count = FDPHONG_LIGHTS_USED;
   for (int i = first; i < count; i += step) {
     FdphongCone l = fdphongLightCone(r, i);
@@ -210,7 +220,8 @@ FdphongNeed fdphongRegionNeedOf(FdphongRegion r, bool highlightOnly, int first, 
 #ifdef FDPHONG_HTEST
     if (s.peak < fdphongTessParams.z) continue;  // no highlight here: no specular need
 #endif
-    need.segments = max(need.segments, fdphongSegments(s));
+    float specular = fdphongSegments(s);
+    need.specular2 += specular * specular;
   }
   return need;
 }
@@ -256,7 +267,7 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
     t = na; na = nb; nb = t;
   }
 #ifdef FDPHONG_ADAPTIVE
-  float need = fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), false).segments;
+  float need = fdphongSegmentsOf(fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), false));
   need = min(need, max(fdphongScreenSegments(pa, pb), 1.0));
   return clamp(ceil(need), 1.0, float(fdphongCounts.w));
 #else
@@ -276,17 +287,22 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 }
 
 // What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
-// further than any edge, or hold a highlight that touches none): the segments the adaptive level
-// needs; for uniform levels with the H-test, 1e30 for a highlight (the uniform level), else the
-// diffuse need.
-float fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
+// further than any edge, or hold a highlight that touches none), in two parts that the parts of
+// other lights combine with (fdphongInteriorNeed): x, a need whose largest counts; y, a sum of
+// squares. Adaptive levels: x the segments of the diffuse terms, y the specular ones'; uniform
+// levels with the H-test: x 1e30 for a highlight (the uniform level), else the diffuse need.
+vec2 fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, int first, int step) {
 #ifdef FDPHONG_ADAPTIVE
-  return fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step).segments;
+  FdphongNeed need = fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), false, first, step);
+  return vec2(need.segments, need.specular2);
 #else
   FdphongNeed need = fdphongRegionNeedOf(fdphongTriangleRegion(p0, p1, p2, n0, n1, n2), true, first, step);
-  return need.highlight ? 1e30 : need.diffuse;
+  return vec2(need.highlight ? 1e30 : need.diffuse, 0.0);
 #endif
 }
+
+// The interior's need from the parts of three sets of lights.
+float fdphongInteriorNeed(vec2 a, vec2 b, vec2 c) { return max(max(a.x, max(b.x, c.x)), sqrt(a.y + b.y + c.y)); }
 
 #ifdef FDPHONG_ADAPTIVE
 // Adaptive inner level from the triangle's need over all lights, capped by its screen size.
@@ -296,7 +312,8 @@ float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
 }
 
 float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
-  return fdphongTriangleLevelOfNeed(fdphongTriangleNeed(p0, p1, p2, n0, n1, n2, 0, 1), p0, p1, p2);
+  vec2 need = fdphongTriangleNeed(p0, p1, p2, n0, n1, n2, 0, 1);
+  return fdphongTriangleLevelOfNeed(fdphongInteriorNeed(need, vec2(0.0), vec2(0.0)), p0, p1, p2);
 }
 #endif
 

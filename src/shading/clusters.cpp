@@ -162,6 +162,7 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
   const double errorTarget = std::max(double(c.errorTarget), 1e-3) / 255.0;
   const bool blinn = c.reflection == ReflectionModel::BlinnPhong;
   Need need;
+  double specular2 = 0;
   for (const FrameLight& light : lights) {
     Cone l = lightCone(light, r);
     double factor = factorBound(light, r);
@@ -191,9 +192,13 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
     if (c.hTest && s.peak < c.hTestThreshold) continue;
     const double variation = 2 * nEdge + lEdge + vEdge;
-    need.segments = std::max(need.segments, kSpecularCalibration * 2 * variation *
-                                                std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget)));
+    // levels.glsl: the specular needs add as a sum of squares (each light's bound here holds every
+    // edge's, so their sum holds every edge's sum).
+    const double specular =
+        kSpecularCalibration * 2 * variation * std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget));
+    specular2 += specular * specular;
   }
+  need.segments = std::max(need.segments, std::sqrt(specular2));
   return need;
 }
 

@@ -1,6 +1,6 @@
 // The adaptive error target is a promise: the RMSE against per-pixel Phong over the pixels both
 // images cover (the shading error; ImageComparison::shadingRmse) stays at or under
-// Config::errorTarget (within kOverlapSlack where many broad highlights overlap) on every scene of the benchmark and on real models no one here made (assimp's
+// Config::errorTarget on every scene of the benchmark and on real models no one here made (assimp's
 // OBJ and glTF samples), at two small sizes, for 1, 8 and 16 lights and shininess 16, 64 and 256,
 // at targets 2, 4, 8 and 16. docs/benchmarks.md ("The error target is a promise") has the full
 // table, the 99th percentile and the maximum error against the target.
@@ -8,8 +8,8 @@
 // Target 1 is measured and printed but not promised: two 8-bit images rounded independently differ
 // by an RMSE of about 0.41 even where the shading agrees exactly, and two of these views have a
 // floor above 1 that does not move with the target (ClearCoatTest's coplanar layers z-fight: 1.9 at
-// 192x108 for every target; builtin:spheres under 8 lights at shininess 16: 1.3-1.7 from target 1
-// to 4), so the worst case at 1 is about 2x (docs/benchmarks.md).
+// 192x108 for every target; builtin:spheres under 8 lights at shininess 16: an RMSE of 1.3-1.8
+// from target 1 to 4), so the worst case at 1 is about 2x (docs/benchmarks.md).
 // The frame's silhouette may move by a pixel (coverage differences are counted, not shaded, and
 // bounded here by 0.5% of the covered pixels).
 #include "drawing.hpp"
@@ -36,14 +36,6 @@ const char* const kModels[] = {
     "/usr/share/assimp/models/OBJ/spider.obj",
     "/usr/share/assimp/models/OBJ/WusonOBJ.obj",
 };
-
-// The levels take the largest need of any light, so where many broad highlights overlap their
-// errors add: builtin:sphere under 8 lights at shininess 16 measures 1.01-1.12x the target (every
-// other view of the sweep is under it). Summing the needs (sqrt of the sum of squares) keeps that
-// view under the target too, but the cluster tier's CPU bound then turns 2CylinderEngine's plain
-// clusters into patch clusters (52 -> 155 ms at e16), so it waits for a tighter cluster bound
-// (docs/benchmarks.md, "The error target is a promise").
-constexpr double kOverlapSlack = 1.15;
 
 struct Lighting {
   int lights;
@@ -79,7 +71,7 @@ TEST(ErrorTarget, TheShadingErrorStaysUnderTheTargetOverTheSweep) {
           std::snprintf(name, sizeof name, "%s %dx%d, %d lights, shininess %g, target %g", model, width, height,
                         lighting.lights, double(lighting.shininess), double(errorTarget));
           if (promised) {
-            EXPECT_LE(c.shadingRmse, errorTarget * kOverlapSlack) << name << ": shading RMSE " << c.shadingRmse;
+            EXPECT_LE(c.shadingRmse, errorTarget) << name << ": shading RMSE " << c.shadingRmse;
           }
           EXPECT_LE(c.coverageDifferences, c.coveredPixels / 200) << name << ": the silhouette moved";
           double& w = promised ? worst : worstAtOne;
