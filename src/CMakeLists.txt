@@ -18,7 +18,14 @@ set(FDPHONG_SHADER_FILES
   subdivision.tese
   conventional.vert
   conventional.tesc
-  conventional.tese)
+  conventional.tese
+  mixed.vert
+  quadratic.vert
+  include/quadratic.glsl
+  mixed.geom
+  mixed.frag
+  quadratic.geom
+  quadratic.frag)
 set(FDPHONG_SHADER_FILES ${FDPHONG_SHADER_FILES} PARENT_SCOPE)
 set(_shader_paths "")
 foreach(f IN LISTS FDPHONG_SHADER_FILES)

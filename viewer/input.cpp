@@ -59,6 +59,8 @@ void App::onKey(int key, int mods) {
     case GLFW_KEY_1: case GLFW_KEY_KP_1: setMode(ShadingMode::Phong); break;
     case GLFW_KEY_2: case GLFW_KEY_KP_2: setMode(ShadingMode::Gouraud); break;
     case GLFW_KEY_3: case GLFW_KEY_KP_3: setMode(ShadingMode::Subdivision); break;
+    case GLFW_KEY_4: case GLFW_KEY_KP_4: setMode(ShadingMode::Mixed); break;
+    case GLFW_KEY_5: case GLFW_KEY_KP_5: setMode(ShadingMode::Quadratic); break;
     case GLFW_KEY_UP: case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD:
       config_.level = std::min(config_.level + 1, levelLimit());
       configDirty_ = true;

@@ -24,7 +24,7 @@ struct Flags {
 
 void addShadingOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME; default " + io::defaultSceneName());
-  app.add_option("--mode", f.mode, "phong | gouraud | subdiv")->capture_default_str();
+  app.add_option("--mode", f.mode, "phong | gouraud | subdiv | mixed | quadratic")->capture_default_str();
   app.add_option("--level", o.config.level, "uniform subdivision level, 1..64")->capture_default_str();
   app.add_option("--pattern", f.pattern, "native | lattice")->capture_default_str();
   app.add_flag("--adaptive", o.config.adaptive, "adaptive per-edge levels instead of the uniform level");

@@ -65,7 +65,7 @@ struct KeyHelp {
   const char* what;
 };
 const KeyHelp kKeys[] = {
-    {"1 / 2 / 3", "per-pixel Phong / Gouraud / subdivision"},
+    {"1 / 2 / 3 / 4 / 5", "per-pixel Phong / Gouraud / subdivision / mixed / quadratic"},
     {"Up / Down (+ / -)", "subdivision level"},
     {"A", "adaptive levels on / off"},
     {"W", "wireframe of the generated triangles"},
@@ -84,6 +84,18 @@ const KeyHelp kKeys[] = {
     {"Esc, Q", "quit (Esc first closes the help)"},
     {"drop a file", "open a .gltf / .glb / .obj model"},
 };
+
+// What the overlay and the split view call a mode other than subdivision.
+const char* modeLabel(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::Phong: return "per-pixel Phong";
+    case ShadingMode::Gouraud: return "Gouraud";
+    case ShadingMode::Mixed: return "mixed (Phong where a highlight may be)";
+    case ShadingMode::Quadratic: return "quadratic interpolation";
+    case ShadingMode::Subdivision: break;
+  }
+  return "subdivision";
+}
 
 }  // namespace
 
@@ -126,6 +138,9 @@ void App::drawShadingSection() {
   ImGui::RadioButton("Gouraud (2)", &mode, int(ShadingMode::Gouraud));
   ImGui::SameLine();
   ImGui::RadioButton("Subdiv (3)", &mode, int(ShadingMode::Subdivision));
+  ImGui::RadioButton("Mixed (4)", &mode, int(ShadingMode::Mixed));
+  ImGui::SameLine();
+  ImGui::RadioButton("Quadratic (5)", &mode, int(ShadingMode::Quadratic));
   if (mode != int(config_.mode)) setMode(ShadingMode(mode));
   bool subdiv = config_.mode == ShadingMode::Subdivision;
   if (!subdiv) ImGui::BeginDisabled();
@@ -303,13 +318,20 @@ void App::drawStats() {
     ImGui::Text("%s, %s%s", config_.adaptive ? "subdiv adaptive" : ("subdiv level " + std::to_string(config_.level)).c_str(),
                 patternName(config_.pattern), config_.conventional ? ", conventional" : "");
   else
-    ImGui::Text("%s", config_.mode == ShadingMode::Phong ? "per-pixel Phong" : "Gouraud");
+    ImGui::Text("%s", modeLabel(config_.mode));
   ImGui::Text("frame %.2f ms (%.0f fps)  draw %.2f ms CPU", cpuFrameMs_, cpuFrameMs_ > 0 ? 1000.0 / cpuFrameMs_ : 0.0, drawMs_);
   if (gpuMs_ >= 0) ImGui::Text("GPU %.2f ms (timer query)", gpuMs_);
   else ImGui::Text("GPU time not measured");
   if (subdiv && config_.clusters)
     ImGui::Text("clusters culled %s, plain %s, patch %s", thousands(s.clustersCulled).c_str(),
                 thousands(s.clustersPlain).c_str(), thousands(s.clustersPatch).c_str());
+  if (config_.mode == ShadingMode::Mixed) {
+    if (config_.clusters)
+      ImGui::Text("clusters culled %s, Gouraud %s, tested %s", thousands(s.clustersCulled).c_str(),
+                  thousands(s.clustersPlain).c_str(), thousands(s.clustersPatch).c_str());
+    ImGui::Text("triangles per pixel %s, per vertex %s", thousands(s.trianglesPerPixel).c_str(),
+                thousands(s.trianglesPerVertex).c_str());
+  }
   ImGui::Text("patches %s submitted", thousands(s.patches).c_str());
   if (subdiv && s.patchCountsMeasured) {
     ImGui::Text("  culled %s (back %s, frustum %s)", thousands(s.patchesCulledBackFace + s.patchesCulledFrustum).c_str(),
@@ -370,8 +392,7 @@ void App::drawSplitLabels(int fbWidth, int) {
   float x = std::round(split_ * float(fbWidth)) / ratio + vp->WorkPos.x;
   float y = vp->WorkPos.y + vp->WorkSize.y - ImGui::GetFontSize() * 2.0f;
   const char* left = "per-pixel Phong";
-  std::string right = config_.mode == ShadingMode::Phong ? "per-pixel Phong"
-                      : config_.mode == ShadingMode::Gouraud ? "Gouraud"
+  std::string right = config_.mode != ShadingMode::Subdivision ? modeLabel(config_.mode)
                       : config_.adaptive ? "subdivision, adaptive"
                                          : "subdivision, level " + std::to_string(config_.level);
   float lw = ImGui::CalcTextSize(left).x;

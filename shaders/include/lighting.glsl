@@ -19,14 +19,20 @@ struct FdphongLit {
   vec3 specular;  // sum of specular terms
 };
 
-// Adds light i's intensities at eye-space point p with unit normal n, unit direction to the eye v
-// and nv = N.V: the sums of colour x factor x N.L and of colour x factor x (R.V)^shininess, to
-// which the material's diffuse and specular colours are applied once, after the last light. With
-// `type` and `attenuates` constant (a specialised program) only this light's kind of code is left:
-// a point light without attenuation costs one inversesqrt, no square root, no divide.
-FdphongLit fdphongAddLight(FdphongLit sum, int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v, float nv) {
+// Light i at eye-space point p with unit normal n, unit direction to the eye v and nv = N.V: its
+// attenuation and cone factor, N.L, and (where N.L > 0) the cosine the shininess raises, R.V or
+// N.H. With `type` and `attenuates` constant (a specialised program) only this light's kind of code
+// is left: a point light without attenuation costs one inversesqrt, no square root, no divide.
+struct FdphongTerm {
+  float factor;  // attenuation x spot cone
+  float nl;      // N.L; <= 0: the light is behind the surface and gives nothing
+  float s;       // R.V (Phong) or N.H (Blinn-Phong), where nl > 0; else 0
+};
+
+FdphongTerm fdphongLightTerm(int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v, float nv) {
+  FdphongTerm t;
   vec3 l;
-  float factor = 1.0;
+  t.factor = 1.0;
   if (type == FDPHONG_LIGHT_DIRECTIONAL) {
     l = -fdphongLights[i].direction.xyz;
   } else {
@@ -38,28 +44,60 @@ FdphongLit fdphongAddLight(FdphongLit sum, int i, int type, bool attenuates, vec
       float d = dd > 0.0 ? dd * inverse : 0.0;
       vec3 a = fdphongLights[i].attenuation.xyz;
       float k = a.x + d * (a.y + d * a.z);
-      factor = k > 0.0 ? 1.0 / k : 1.0;
+      t.factor = k > 0.0 ? 1.0 / k : 1.0;
     }
     if (type == FDPHONG_LIGHT_SPOT) {
       // smooth falloff from the inner cone (colour.w) to the outer cone (direction.w)
       float outer = fdphongLights[i].direction.w;
-      factor *= smoothstep(outer, max(fdphongLights[i].colour.w, outer + 1e-4), -dot(l, fdphongLights[i].direction.xyz));
+      t.factor *= smoothstep(outer, max(fdphongLights[i].colour.w, outer + 1e-4), -dot(l, fdphongLights[i].direction.xyz));
     }
   }
-  float nl = dot(n, l);
-  if (nl > 0.0) {  // a light behind the surface gives nothing
-    float s;
+  t.nl = dot(n, l);
+  t.s = 0.0;
+  if (t.nl > 0.0) {
     if (FDPHONG_HAS(FDPHONG_FLAG_BLINN)) {
       vec3 h = l + v;  // N.H, H = normalize(L + V): the normalisation is one scalar
-      s = (nl + nv) * inversesqrt(max(dot(h, h), 1e-30));
+      t.s = (t.nl + nv) * inversesqrt(max(dot(h, h), 1e-30));
     } else {
-      s = 2.0 * nl * nv - dot(l, v);  // R.V, R = reflect(-L, N): the paper's Phong term
+      t.s = 2.0 * t.nl * nv - dot(l, v);  // R.V, R = reflect(-L, N): the paper's Phong term
     }
-    vec3 colour = fdphongLights[i].colour.rgb * factor;
-    sum.diffuse += colour * nl;
-    sum.specular += colour * pow(max(s, 0.0), fdphongSpecular.a);
+  }
+  return t;
+}
+
+// Adds light i's intensities at p (fdphongLightTerm's arguments): the sums of colour x factor x N.L
+// and of colour x factor x (R.V)^shininess, to which the material's diffuse and specular colours
+// are applied once, after the last light.
+FdphongLit fdphongAddLight(FdphongLit sum, int i, int type, bool attenuates, vec3 p, vec3 n, vec3 v, float nv) {
+  FdphongTerm t = fdphongLightTerm(i, type, attenuates, p, n, v, nv);
+  if (t.nl > 0.0) {  // a light behind the surface gives nothing
+    vec3 colour = fdphongLights[i].colour.rgb * t.factor;
+    sum.diffuse += colour * t.nl;
+    sum.specular += colour * pow(max(t.s, 0.0), fdphongSpecular.a);
   }
   return sum;
+}
+
+// The unit normal, the unit direction to the eye and N.V at eye-space point p with normal n (need
+// not be unit), the normal turned towards the eye for a two-sided material. A zero or NaN normal
+// makes every N.L zero or NaN, which adds no light: ambient only, never NaN, and no early return
+// (a branch around the whole light loop).
+struct FdphongView {
+  vec3 n, v;
+  float nv;
+};
+
+FdphongView fdphongViewAt(vec3 p, vec3 n) {
+  FdphongView s;
+  s.n = n * inversesqrt(max(dot(n, n), 1e-30));
+  float pp = dot(p, p);
+  s.v = pp > 0.0 ? -p * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);  // to the eye
+  s.nv = dot(s.n, s.v);
+  if (FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && s.nv < 0.0) {
+    s.n = -s.n;
+    s.nv = -s.nv;
+  }
+  return s;
 }
 
 // Lights eye-space point `p` with normal `n` (need not be unit; a zero normal gets ambient only).
@@ -67,16 +105,10 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
   FdphongLit lit;
   lit.diffuse = fdphongAmbient.rgb;
   lit.specular = vec3(0.0);
-  // A zero or NaN normal makes every N.L zero or NaN, which adds no light: ambient only, never
-  // NaN, and no early return (a branch around the whole light loop).
-  n *= inversesqrt(max(dot(n, n), 1e-30));
-  float pp = dot(p, p);
-  vec3 v = pp > 0.0 ? -p * inversesqrt(pp) : vec3(0.0, 0.0, 1.0);  // to the eye
-  float nv = dot(n, v);
-  if (FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && nv < 0.0) {
-    n = -n;
-    nv = -nv;
-  }
+  FdphongView view = fdphongViewAt(p, n);
+  n = view.n;
+  vec3 v = view.v;
+  float nv = view.nv;
   FdphongLit sum;
   sum.diffuse = vec3(0.0);
   sum.specular = vec3(0.0);

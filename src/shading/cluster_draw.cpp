@@ -66,13 +66,15 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
 
   const shading::ClusterSet& set = mesh.clusters;
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds);
-  plainFlags.assign(set.vertexCount, 0);
+  const bool mixed = config.mode == ShadingMode::Mixed;
+  plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     if (clusterKinds[i] == shading::ClusterKind::Culled) ++stats.clustersCulled;
     else if (clusterKinds[i] == shading::ClusterKind::Patch) ++stats.clustersPatch;
     if (clusterKinds[i] != shading::ClusterKind::Plain) continue;
     ++stats.clustersPlain;
+    if (mixed) continue;
     // 255: the attribute is a normalised unsigned byte, read as 1.0
     for (std::uint32_t v = 0; v < k.vertexCount; ++v) plainFlags[set.vertices[k.firstVertex + v]] = 255;
   }
@@ -83,7 +85,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
                        context->info.atomicCounters);
   const gl::Functions& g = gl();
   uploadFrame(model);
-  if (plainFlags != mesh.plainUploaded) {
+  if (!mixed && plainFlags != mesh.plainUploaded) {
     g.BindBuffer(GL_ARRAY_BUFFER, mesh.plainFlags.id());
     g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(plainFlags.size()), plainFlags.data(), GL_STREAM_DRAW);
     mesh.plainUploaded = plainFlags;
@@ -92,9 +94,10 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   // The patch variant's counters only when patches are drawn (zeroing and reading them costs a
   // buffer upload and a readback per draw).
   measure.counters = !ranges.patches.empty() && shading::usesPatchCounters(variant(request), context->info);
+  measure.triangleCounters = !ranges.patches.empty() && shading::usesTriangleCounters(variant(request), context->info);
   measure.queries = config.collectStats;
-  measure.invocations = measure.queries && context->info.pipelineStatistics;
-  if (measure.counters) queries.bindCounters(config.atomicCounterBinding);
+  measure.invocations = measure.queries && context->info.pipelineStatistics && !mixed;
+  if (measure.counters || measure.triangleCounters) queries.bindCounters(config.atomicCounterBinding);
   // The first program this draw runs (binding the patch program for nothing costs llvmpipe a
   // state validation of its tessellation stages).
   setPipelineState(ranges.plainCounts.empty() ? *patchProgram : *plain, mesh.vao.id());
@@ -107,7 +110,16 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
                         GLsizei(ranges.plainCounts.size()));
     ++stats.drawCalls;
   }
-  if (!ranges.patches.empty()) {
+  if (!ranges.patches.empty() && mixed) {
+    // The clusters that may hold a highlight: mixed mode's program decides per triangle.
+    if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
+    for (auto [first, count] : ranges.patches) {
+      g.DrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * sizeof(std::uint32_t)));
+      ++stats.drawCalls;
+      stats.patches += count;
+    }
+  } else if (!ranges.patches.empty()) {
     if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
     g.Disable(GL_CULL_FACE);  // the control stage culls per patch
     g.PatchParameteri(GL_PATCH_VERTICES, 3);
@@ -116,7 +128,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
       stats.patches += count;
     }
   }
-  if (!measure.counters) {
+  if (!measure.counters && !mixed) {
     stats.patchesSubdivided = stats.patches;  // no per-patch filtering measured in this draw
     stats.patchCountsMeasured = ranges.patches.empty() && config.collectStats;  // no patches: all counts known (0)
   }

@@ -206,6 +206,12 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
 bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d,
            const std::vector<FrameLight>& lights) {
   const Config& c = d.config;
+  if (c.mode == ShadingMode::Mixed) {
+    // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
+    // per-triangle test in mixed.geom would clear every triangle of it).
+    if (k.normalAngle >= 1.5 || r.n.radius >= 1.5) return false;
+    return !regionNeed(r, d, lights).highlight;
+  }
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
   if (!c.adaptive && c.level <= 1) return true;
   bool screenCapped = false;

@@ -18,7 +18,8 @@ struct Named {
 };
 // One table per enum: the names the CLIs and logs use, and what parse accepts.
 constexpr Named<ShadingMode> kModes[] = {
-    {ShadingMode::Phong, "phong"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Subdivision, "subdiv"}};
+    {ShadingMode::Phong, "phong"},     {ShadingMode::Gouraud, "gouraud"},     {ShadingMode::Subdivision, "subdiv"},
+    {ShadingMode::Mixed, "mixed"}, {ShadingMode::Quadratic, "quadratic"}};
 constexpr Named<TessellationPattern> kPatterns[] = {{TessellationPattern::Native, "native"},
                                                     {TessellationPattern::Lattice, "lattice"}};
 
@@ -41,7 +42,7 @@ Result<E> parseIn(const Named<E> (&table)[N], const std::string& name, const cha
 const char* modeName(ShadingMode mode) { return nameIn(kModes, mode); }
 const char* patternName(TessellationPattern p) { return nameIn(kPatterns, p); }
 Result<ShadingMode> parseMode(const std::string& name) {
-  return parseIn(kModes, name, "mode", "phong, gouraud or subdiv");
+  return parseIn(kModes, name, "mode", "phong, gouraud, subdiv, mixed or quadratic");
 }
 Result<TessellationPattern> parsePattern(const std::string& name) {
   return parseIn(kPatterns, name, "pattern", "native or lattice");
@@ -100,7 +101,8 @@ Stats& Stats::operator+=(const Stats& s) {
                                       &Stats::patchesSubdivided,    &Stats::primitivesGenerated,
                                       &Stats::evaluationInvocations, &Stats::drawCalls,
                                       &Stats::programsBuilt,        &Stats::clustersCulled,
-                                      &Stats::clustersPlain,        &Stats::clustersPatch};
+                                      &Stats::clustersPlain,        &Stats::clustersPatch,
+                                      &Stats::trianglesPerPixel,    &Stats::trianglesPerVertex};
   for (Count c : kCounts) this->*c += s.*c;
   programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;

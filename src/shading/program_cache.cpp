@@ -15,6 +15,12 @@ Stages stagesOf(const Config& config) {
   switch (config.mode) {
     case ShadingMode::Phong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
     case ShadingMode::Gouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
+    case ShadingMode::Mixed:
+      return {{GL_VERTEX_SHADER, "mixed.vert"}, {GL_GEOMETRY_SHADER, "mixed.geom"}, {GL_FRAGMENT_SHADER, "mixed.frag"}};
+    case ShadingMode::Quadratic:
+      return {{GL_VERTEX_SHADER, "quadratic.vert"},
+              {GL_GEOMETRY_SHADER, "quadratic.geom"},
+              {GL_FRAGMENT_SHADER, "quadratic.frag"}};
     case ShadingMode::Subdivision: break;
   }
   // The conventional baseline has stages of its own (no forward differences, no filtering).
@@ -69,6 +75,10 @@ bool usesPatchCounters(const VariantRequest& r, const ContextInfo& info) {
   return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Subdivision && !r.config.conventional;
 }
 
+bool usesTriangleCounters(const VariantRequest& r, const ContextInfo& info) {
+  return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Mixed;
+}
+
 gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInfo& info) {
   const Config& c = r.config;
   gl::ProgramDescription d;
@@ -83,7 +93,19 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   }
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
   d.stages = stagesOf(c);
-  d.name = c.mode == ShadingMode::Phong ? "phong" : "gouraud";
+  d.name = modeName(c.mode);
+  if (c.mode == ShadingMode::Mixed || c.mode == ShadingMode::Quadratic) {
+    // Their geometry stage drops back-facing and off-screen triangles as the control stage drops
+    // patches (before mixed mode's highlight test and quadratic mode's three midpoint lightings).
+    if (c.cullBackFaces && !r.material.twoSided) d.defines.push_back("FDPHONG_CULL");
+    if (c.clip) d.defines.push_back("FDPHONG_CLIP");
+    if (usesTriangleCounters(r, info)) {
+      d.defines.push_back("FDPHONG_MIXED_STATS");
+      d.defines.push_back("FDPHONG_ATOMIC_COUNTER_BINDING " + std::to_string(c.atomicCounterBinding));
+      d.glslVersion = 420;
+      if (info.majorVersion * 10 + info.minorVersion < 42) d.extensions.push_back("GL_ARB_shader_atomic_counters");
+    }
+  }
   if (c.mode != ShadingMode::Subdivision) return d;
   if (r.capture) {
     d.defines.push_back("FDPHONG_CAPTURE");

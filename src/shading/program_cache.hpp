@@ -36,6 +36,8 @@ std::vector<std::string> specialisationDefines(const Config& config, const Mater
 
 /// Whether the variant counts its patch decisions in atomic counters.
 bool usesPatchCounters(const VariantRequest& request, const ContextInfo& info);
+/// Whether the variant counts mixed mode's per-pixel and per-vertex triangles in atomic counters.
+bool usesTriangleCounters(const VariantRequest& request, const ContextInfo& info);
 
 gl::ProgramDescription describeVariant(const VariantRequest& request, const ContextInfo& info);
 

@@ -235,9 +235,10 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   uploadFrame(model);
   shading::Measurements measure;
   measure.counters = shading::usesPatchCounters(variant(request), context->info);
+  measure.triangleCounters = shading::usesTriangleCounters(variant(request), context->info);
   measure.queries = request.collectStats;
   measure.invocations = measure.queries && context->info.pipelineStatistics && config.mode == ShadingMode::Subdivision;
-  if (measure.counters) queries.bindCounters(config.atomicCounterBinding);
+  if (measure.counters || measure.triangleCounters) queries.bindCounters(config.atomicCounterBinding);
   setPipelineState(*prog, vao);
 
   queries.begin(measure);

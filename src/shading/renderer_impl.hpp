@@ -51,9 +51,12 @@ struct Renderer::Impl {
     return {config, material, lights, request.capture, request.collectStats, request.clusters};
   }
   Result<GLuint> program(const DrawRequest& request);
-  /// The cluster tier applies to this configuration (fdphong's own meshes with clusters).
+  /// The cluster tier applies to this configuration (fdphong's own meshes with clusters): in
+  /// subdivision, plain clusters skip the patch path; in mixed mode, clusters that cannot hold a
+  /// highlight skip its per-triangle test and are drawn by the Gouraud program.
   bool clusterTier() const {
-    return config.clusters && config.mode == ShadingMode::Subdivision && !config.conventional;
+    return config.clusters &&
+           ((config.mode == ShadingMode::Subdivision && !config.conventional) || config.mode == ShadingMode::Mixed);
   }
   DrawRequest clusterDraw() const { return {config.collectStats, false, true}; }
   /// The cluster tier's plain path: this configuration's Gouraud program.

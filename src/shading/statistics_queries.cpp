@@ -86,17 +86,22 @@ void StatisticsQueries::read(Slot& slot, Stats& stats) const {
     stats.evaluationInvocations = value;
     stats.invocationsMeasured = true;
   }
-  if (what.counters) {
+  if (what.counters || what.triangleCounters) {
     auto kept = gl::keepBuffer(g, GL_ATOMIC_COUNTER_BUFFER);
     g.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, slot.counterBuffer.id());
     GLuint values[4] = {};
     if (g.MemoryBarrier) g.MemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
     g.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof values, values);
-    stats.patchesCulledBackFace = values[0];
-    stats.patchesCulledFrustum = values[1];
-    stats.patchesWhole = values[2];
-    stats.patchesSubdivided = values[3];
-    stats.patchCountsMeasured = true;
+    if (what.counters) {
+      stats.patchesCulledBackFace = values[0];
+      stats.patchesCulledFrustum = values[1];
+      stats.patchesWhole = values[2];
+      stats.patchesSubdivided = values[3];
+      stats.patchCountsMeasured = true;
+    } else {
+      stats.trianglesPerPixel = values[0];
+      stats.trianglesPerVertex = values[1];
+    }
   }
 }
 

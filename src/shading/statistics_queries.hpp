@@ -27,7 +27,8 @@ struct Measurements {
   bool queries = false;      ///< primitives generated and GPU time
   bool invocations = false;  ///< evaluation-stage invocations
   bool counters = false;     ///< the patch counters (a variant built with FDPHONG_STATS)
-  bool any() const { return queries || invocations || counters; }
+  bool triangleCounters = false;  ///< mixed mode's counters (FDPHONG_MIXED_STATS), in the same buffer
+  bool any() const { return queries || invocations || counters || triangleCounters; }
 };
 
 /// A draw's Stats completed with what its slot measured.

@@ -118,7 +118,8 @@ TEST(Embedding, EveryModeRestoresTheHostsState) {
     for (bool textured : {true, false}) {
       Material material = scene->objects[0].material;
       material.baseColourTexture = textured ? texture->id() : 0;
-      for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision}) {
+      for (ShadingMode m : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision, ShadingMode::Mixed,
+                            ShadingMode::Quadratic}) {
         for (bool conventional : {false, true}) {
           if (m != ShadingMode::Subdivision && conventional) continue;
           Config c;

@@ -67,7 +67,9 @@ std::vector<NamedConfig> modes() {
           {"subdiv-4-filtered", subdivisionConfig(4)},  // H-test, culling, clipping
           {"subdiv-4-lattice", subdivisionConfig(4, TessellationPattern::Lattice)},
           {"subdiv-adaptive-2", adaptiveConfig(2)},
-          {"subdiv-4-conventional", conventionalConfig(4)}};
+          {"subdiv-4-conventional", conventionalConfig(4)},
+          {"mixed", mixedConfig()},
+          {"quadratic", quadraticConfig()}};
 }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
@@ -99,8 +101,12 @@ TEST_P(Golden, EveryMode) {
   // One pair is exempt: forward differences and the conventional TES at the same level compute
   // the same vertices up to float rounding (within 1/255, shading_test.cpp), and on some scenes
   // (builtin:spheres) the rounding happens to agree in every pixel.
+  // And on BoxTextured every visible face may hold a highlight (flat faces under point lights), so
+  // mixed mode shades all of them per pixel: Phong's image, as it must be (rivals_test.cpp checks
+  // mixed against Phong and Gouraud exactly).
   auto exempt = [&](std::size_t a, std::size_t b) {
-    return all[a].name == "subdiv-4-unfiltered" && all[b].name == "subdiv-4-conventional";
+    return (all[a].name == "subdiv-4-unfiltered" && all[b].name == "subdiv-4-conventional") ||
+           (name == "boxtextured" && all[a].name == "phong" && all[b].name == "mixed");
   };
   for (std::size_t a = 0; a < images.size(); ++a)
     for (std::size_t b = a + 1; b < images.size(); ++b) {

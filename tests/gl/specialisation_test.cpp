@@ -34,7 +34,8 @@ std::vector<NamedConfig> modes() {
   Config lattice = subdivisionConfig(4, TessellationPattern::Lattice);
   return {{"phong", phongConfig()},        {"gouraud", gouraudConfig()},
           {"subdiv-4", subdivisionConfig(4)}, {"subdiv-adaptive-2", adaptiveConfig(2)},
-          {"subdiv-4-lattice", lattice},      {"subdiv-4-conventional", conventionalConfig(4)}};
+          {"subdiv-4-lattice", lattice},      {"subdiv-4-conventional", conventionalConfig(4)},
+          {"mixed", mixedConfig()},           {"quadratic", quadraticConfig()}};
 }
 
 class Specialisation : public OffscreenTest {
@@ -110,7 +111,8 @@ TEST_F(Specialisation, GoldensOfEveryLightSet) {
 }
 
 TEST_F(Specialisation, OnlyTheShapeOfTheLightSetSelectsAProgram) {
-  for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision}) {
+  for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Subdivision, ShadingMode::Mixed,
+                           ShadingMode::Quadratic}) {
     Config c;
     c.mode = mode;
     auto r = Renderer::create(context(), c);
@@ -144,9 +146,10 @@ TEST_F(Specialisation, OnlyTheShapeOfTheLightSetSelectsAProgram) {
     }
     const std::size_t programs = r->programCount();
     // A new shape (a point light made a spot) compiles the mode's programs once - one, or two for
-    // subdivision with the cluster tier (the patch program and the plain clusters' Gouraud one);
-    // going back compiles nothing.
-    const std::uint64_t perShape = mode == ShadingMode::Subdivision && c.clusters ? 2 : 1;
+    // subdivision and mixed mode with the cluster tier (the patch or per-triangle program and the
+    // plain clusters' Gouraud one); going back compiles nothing.
+    const bool tiered = (mode == ShadingMode::Subdivision || mode == ShadingMode::Mixed) && c.clusters;
+    const std::uint64_t perShape = tiered ? 2 : 1;
     std::vector<Light> other = oneOfEachShape();
     other[1].type = LightType::Spot;
     ASSERT_TRUE(r->setLights(other));

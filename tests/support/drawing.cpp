@@ -18,6 +18,10 @@ Config phongConfig() { return withMode(ShadingMode::Phong); }
 
 Config gouraudConfig() { return withMode(ShadingMode::Gouraud); }
 
+Config mixedConfig() { return withMode(ShadingMode::Mixed); }
+
+Config quadraticConfig() { return withMode(ShadingMode::Quadratic); }
+
 Config subdivisionConfig(int level, TessellationPattern pattern) {
   Config c = withMode(ShadingMode::Subdivision);
   c.level = level;

@@ -22,6 +22,10 @@ struct NamedConfig {
 // The configurations the tests' tables are built from; every field not named is the default.
 Config phongConfig();
 Config gouraudConfig();
+/// The paper's rivals: mixed shading (Phong where a highlight may be, else Gouraud) and quadratic
+/// interpolation of six samples per triangle.
+Config mixedConfig();
+Config quadraticConfig();
 /// Uniform subdivision at `level` (the default filters: H-test, culling, clipping).
 Config subdivisionConfig(int level, TessellationPattern pattern = TessellationPattern::Native);
 /// Subdivision with adaptive per-edge levels.

@@ -20,12 +20,16 @@ void putPatchCounts(Json& j, const Stats& s) {
   j["patches_subdivided"] = s.patchesSubdivided;
 }
 
-/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it).
+/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it), and
+/// triangles_per_pixel, triangles_per_vertex: mixed mode's.
 template <class Json>
 void putClusterCounts(Json& j, const Stats& s) {
   j["clusters_culled"] = s.clustersCulled;
   j["clusters_plain"] = s.clustersPlain;
   j["clusters_patch"] = s.clustersPatch;
+  // Mixed mode: triangles its geometry stage shaded per pixel / per vertex (0 in other modes).
+  j["triangles_per_pixel"] = s.trianglesPerPixel;
+  j["triangles_per_vertex"] = s.trianglesPerVertex;
 }
 
 /// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in

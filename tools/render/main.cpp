@@ -49,7 +49,7 @@ void addOptions(CLI::App& app, Options& o) {
   Config& c = o.config;
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + builtinNames() + ")")
       ->capture_default_str();
-  app.add_option("--mode", o.mode, "phong | gouraud | subdiv")->capture_default_str();
+  app.add_option("--mode", o.mode, "phong | gouraud | subdiv | mixed | quadratic")->capture_default_str();
   app.add_option("--level", c.level, "uniform subdivision level, 1..64")->capture_default_str();
   app.add_option("--pattern", o.pattern, "native (GL triangle domain) | lattice (the paper's pattern)")->capture_default_str();
   app.add_option("--size", o.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
