@@ -33,7 +33,8 @@ NUMERIC = {
 }
 FAMILY_STYLE = {
     "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "phong-lean": ("tab:olive", "P"),
-    "gouraud-lean": ("tab:brown", "x"), "uniform": ("tab:blue", "o"),
+    "gouraud-lean": ("tab:brown", "x"), "mixed": ("tab:purple", "D"), "quadratic": ("tab:pink", "v"),
+    "uniform": ("tab:blue", "o"),
     "adaptive": ("tab:red", "D"), "conventional": ("tab:green", "s"), "ablation": ("tab:purple", "v"),
     "cpu-recursive": ("tab:orange", "^"),
 }
@@ -243,7 +244,7 @@ def plot_cost_vs_level(rows, path, scene_views):
             if pts:
                 ax.plot([r["level"] for r in pts], [r["frame_ms"] for r in pts], marker=marker, color=colour, label=label)
         for name, colour in (("phong", "black"), ("gouraud", "tab:gray"), ("phong-lean", "tab:olive"),
-                             ("gouraud-lean", "tab:brown")):
+                             ("gouraud-lean", "tab:brown"), ("mixed", "tab:purple"), ("quadratic", "tab:pink")):
             r = find(vr, name)
             if r:
                 ax.axhline(r["frame_ms"], color=colour, ls="--", lw=1, label=f"{name} {r['frame_ms']:.1f} ms")
@@ -436,6 +437,41 @@ def skip_targets(rows):
                       "verdict"], lines))
 
 
+# The methods a user could pick for a view (no ablations, no budget runs: those are experiments).
+CHOICES = ("phong", "phong-lean", "gouraud", "gouraud-lean", "mixed", "quadratic", "uniform", "adaptive",
+           "conventional", "cpu-recursive")
+SUBDIVISION = ("uniform", "adaptive")
+
+
+def fastest_at(vr, psnr, families=CHOICES):
+    runs = [r for r in vr if r["family"] in families and r["psnr"] >= psnr]
+    return min(runs, key=lambda r: r["frame_ms"]) if runs else None
+
+
+def fastest_methods(rows):
+    """Per view: the fastest method at PSNR >= 45 dB and at >= 40 dB, fdphong's subdivision against it,
+    and where the two rivals (mixed, quadratic) stand."""
+    lines = []
+    for v in views(rows):
+        vr = in_view(rows, v)
+        cells = [v]
+        for psnr in (45.0, 40.0):
+            best, sub = fastest_at(vr, psnr), fastest_at(vr, psnr, SUBDIVISION)
+            cells.append(f"{best['method']} ({ms(best['frame_ms'])} ms, {db(best['psnr'])} dB)" if best else "none")
+            cells.append(f"{sub['method']}: {sub['frame_ms'] / best['frame_ms']:.2f}x" if sub and best else "none")
+        for rival in ("mixed", "quadratic"):
+            r = find(vr, rival)
+            cells.append(f"{ms(r['frame_ms'])} ms, {db(r['psnr'])} dB" if r else "-")
+        lines.append(cells)
+    if not lines:
+        return ""
+    return ("\n### The fastest method per view\n\nEvery method a user could pick (no ablations, no budget runs); "
+            "\"subdivision\" is fdphong's fastest uniform or adaptive run at that quality, as a multiple of the "
+            "fastest method's time.\n\n" +
+            md_table(["view", "fastest >= 45 dB", "subdivision / it", "fastest >= 40 dB", "subdivision / it",
+                      "mixed", "quadratic"], lines))
+
+
 def targets(rows):
     text = []
     # 1. adaptive at parity vs Phong and Gouraud
@@ -462,6 +498,7 @@ def targets(rows):
     text.append(md_table(["view", "fastest adaptive >= 45 dB", "its PSNR, time", "/ Phong", "/ Gouraud", "target",
                           "/ faster Phong", "/ faster Gouraud"], lines))
     text.append(skip_targets(rows))
+    text.append(fastest_methods(rows))
     text.append(budget_table(rows))
     # 2. TES vs CPU recursive, 3. FD TES vs conventional TES, per level
     for title, peer, want in (("Tessellation stages against the CPU recursive peer at the same level "

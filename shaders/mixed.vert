@@ -1,6 +1,5 @@
-// Mixed mode, vertex stage: the vertex lit as in Gouraud mode, and what the geometry stage and
-// the per-pixel path need of it (eye-space position and normal: the highlight test, and the
-// lighting of the triangles shaded per pixel).
+// Mixed mode, vertex stage: what the geometry stage's highlight test and the per-pixel pass need
+// (eye-space position and normal), and in the per-vertex pass the vertex lit as in Gouraud mode.
 #include "include/lighting.glsl"
 
 in vec3 fdphongPosition;
@@ -17,11 +16,16 @@ out vec4 gClipPosition;
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);
   vec3 n = mat3(fdphongNormalMatrix) * fdphongNormal;
-  FdphongLit lit = fdphongVertexColour(fdphongLight(p, n));
   gEyePosition = p;
   gEyeNormal = n;
+#if FDPHONG_MIXED_PER_PIXEL
+  gDiffuse = vec3(0.0);  // the per-pixel pass lights its pixels, not its vertices
+  gSpecular = vec3(0.0);
+#else
+  FdphongLit lit = fdphongVertexColour(fdphongLight(p, n));
   gDiffuse = lit.diffuse;
   gSpecular = lit.specular;
+#endif
   gTexCoord = fdphongTexCoord;
   gClipPosition = fdphongTestOffset(fdphongClipPosition(p));
   gl_Position = gClipPosition;

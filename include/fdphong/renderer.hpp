@@ -28,9 +28,10 @@ enum class ShadingMode {
   Phong,        ///< lighting at every pixel: the reference
   Gouraud,      ///< lighting at every vertex of the base mesh
   Subdivision,  ///< the paper: forward-difference subdivision, lighting at every generated vertex
-  /// The paper's reference [11]: a triangle that may hold a highlight (the H-test's bound, decided
-  /// once per triangle, and once per cluster first for fdphong's own meshes) is shaded per pixel,
-  /// every other one per vertex. Colours can step along an edge between the two kinds.
+  /// The paper's reference [11]: a triangle that may hold a highlight (the H-test's bound) is shaded
+  /// per pixel, every other one per vertex. Decided per cluster for fdphong's own meshes with the
+  /// cluster tier (Config::clusters), else per triangle in a geometry stage. Colours can step along
+  /// an edge between the two kinds.
   Mixed,
   /// The paper's references [8][9]: lighting at each triangle's corners and edge midpoints,
   /// interpolated quadratically per pixel (continuous across shared edges).
@@ -113,8 +114,9 @@ struct Stats {
   /// The cluster tier (Config::clusters): clusters culled on the CPU, drawn by the plain (Gouraud)
   /// path, and sent to the patch path; `patches` counts only the triangles of the last.
   std::uint64_t clustersCulled = 0, clustersPlain = 0, clustersPatch = 0;
-  /// Mixed mode: the triangles its geometry stage shaded per pixel and per vertex (clusters drawn
-  /// plain are per vertex too, counted in clustersPlain, not here); 0 without atomic counters.
+  /// Mixed mode: the triangles shaded per pixel and per vertex - whole clusters' with the cluster
+  /// tier (clustersPatch / clustersPlain), else what its geometry stage decided per triangle (0
+  /// without atomic counters); triangles culled in the geometry stage count in neither.
   std::uint64_t trianglesPerPixel = 0, trianglesPerVertex = 0;
   bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
   bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query

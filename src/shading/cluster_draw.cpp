@@ -18,6 +18,7 @@ struct Ranges {
   std::vector<GLsizei> plainCounts;
   std::vector<const void*> plainOffsets;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> patches;  // first triangle, triangles
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> tested;   // mixed mode's per-triangle ones
 };
 
 // Adjacent clusters of one kind become one range.
@@ -33,10 +34,23 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
       r.plainOffsets.push_back(reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
     } else if (kinds[i] == shading::ClusterKind::Patch) {
       r.patches.emplace_back(first / 3, count / 3);
+    } else if (kinds[i] == shading::ClusterKind::Tested) {
+      r.tested.emplace_back(first / 3, count / 3);
     }
     i = end;
   }
   return r;
+}
+
+// One glMultiDrawElements over triangle ranges (first triangle, triangles) of the mesh's buffer.
+void drawTriangleRanges(const gl::Functions& g, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& ranges) {
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;
+  for (auto [first, count] : ranges) {
+    counts.push_back(GLsizei(count * 3));
+    offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * sizeof(std::uint32_t)));
+  }
+  g.MultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(), GLsizei(counts.size()));
 }
 
 }  // namespace
@@ -52,29 +66,46 @@ Result<GLuint> Renderer::Impl::plainProgram() {
                       config.uniformBinding, config.textureUnit);
 }
 
+Result<GLuint> Renderer::Impl::tierPatchProgram() {
+  if (config.mode != ShadingMode::Mixed) return program(clusterDraw());
+  Config phong = config;
+  phong.mode = ShadingMode::Phong;
+  return programs.get(shading::describeVariant({phong, material, lights, false, false, false}, context->info),
+                      config.uniformBinding, config.textureUnit);
+}
+
 Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
   stats = Stats{};
   const DrawRequest request = clusterDraw();
   // In prepare()'s order, stopping at the first failure: a draw after a failed build reports the
   // same error and builds nothing more.
-  Result<GLuint> patchProgram = program(request);
+  Result<GLuint> patchProgram = tierPatchProgram();
   Result<GLuint> plain = patchProgram ? plainProgram() : Result<GLuint>(Error{patchProgram.error()});
+  const bool mixed = config.mode == ShadingMode::Mixed;
+  // Mixed mode's two passes, for the clusters it tests per triangle.
+  Result<GLuint> perVertexPass = plain && mixed ? program(hostDraw()) : Result<GLuint>(0u);
+  Result<GLuint> perPixelPass = perVertexPass && mixed ? perPixelPassProgram(hostDraw()) : Result<GLuint>(0u);
   takeProgramBuilds();
   if (!patchProgram) return Error{patchProgram.error()};
   if (!plain) return Error{plain.error()};
+  if (!perVertexPass) return Error{perVertexPass.error()};
+  if (!perPixelPass) return Error{perPixelPass.error()};
 
   const shading::ClusterSet& set = mesh.clusters;
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds);
-  const bool mixed = config.mode == ShadingMode::Mixed;
   plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     if (clusterKinds[i] == shading::ClusterKind::Culled) ++stats.clustersCulled;
-    else if (clusterKinds[i] == shading::ClusterKind::Patch) ++stats.clustersPatch;
+    else if (clusterKinds[i] != shading::ClusterKind::Plain) ++stats.clustersPatch;  // Patch, Tested
+    if (mixed && clusterKinds[i] == shading::ClusterKind::Patch) stats.trianglesPerPixel += k.indexCount / 3;
     if (clusterKinds[i] != shading::ClusterKind::Plain) continue;
     ++stats.clustersPlain;
-    if (mixed) continue;
+    if (mixed) {
+      stats.trianglesPerVertex += k.indexCount / 3;
+      continue;
+    }
     // 255: the attribute is a normalised unsigned byte, read as 1.0
     for (std::uint32_t v = 0; v < k.vertexCount; ++v) plainFlags[set.vertices[k.firstVertex + v]] = 255;
   }
@@ -94,7 +125,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   // The patch variant's counters only when patches are drawn (zeroing and reading them costs a
   // buffer upload and a readback per draw).
   measure.counters = !ranges.patches.empty() && shading::usesPatchCounters(variant(request), context->info);
-  measure.triangleCounters = !ranges.patches.empty() && shading::usesTriangleCounters(variant(request), context->info);
+  measure.triangleCounters = !ranges.tested.empty() && shading::usesTriangleCounters(variant(request), context->info);
   measure.queries = config.collectStats;
   measure.invocations = measure.queries && context->info.pipelineStatistics && !mixed;
   if (measure.counters || measure.triangleCounters) queries.bindCounters(config.atomicCounterBinding);
@@ -110,15 +141,19 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
                         GLsizei(ranges.plainCounts.size()));
     ++stats.drawCalls;
   }
-  if (!ranges.patches.empty() && mixed) {
-    // The clusters that may hold a highlight: mixed mode's program decides per triangle.
-    if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
-    for (auto [first, count] : ranges.patches) {
-      g.DrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * sizeof(std::uint32_t)));
+  if (mixed) {
+    // The clusters that may hold a highlight: small triangles per pixel, whole; large ones by the
+    // per-triangle test, in its two passes. (Raster culling stays on, as for the plain clusters.)
+    const std::pair<GLuint, const std::vector<std::pair<std::uint32_t, std::uint32_t>>*> passes[] = {
+        {*patchProgram, &ranges.patches}, {*perVertexPass, &ranges.tested}, {*perPixelPass, &ranges.tested}};
+    for (auto [program, list] : passes) {
+      if (list->empty()) continue;
+      g.UseProgram(program);
+      drawTriangleRanges(g, *list);
       ++stats.drawCalls;
-      stats.patches += count;
     }
+    for (auto [first, count] : ranges.patches) stats.patches += count;
+    for (auto [first, count] : ranges.tested) stats.patches += count;
   } else if (!ranges.patches.empty()) {
     if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
     g.Disable(GL_CULL_FACE);  // the control stage culls per patch

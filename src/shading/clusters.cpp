@@ -208,8 +208,8 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   const Config& c = d.config;
   if (c.mode == ShadingMode::Mixed) {
     // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
-    // per-triangle test in mixed.geom would clear every triangle of it).
-    if (k.normalAngle >= 1.5 || r.n.radius >= 1.5) return false;
+    // per-triangle test in mixed.geom would clear every triangle of it). A cone too wide to bound
+    // the normals bounds the specular term by its strength alone (boundSpecular).
     return !regionNeed(r, d, lights).highlight;
   }
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
@@ -334,7 +334,15 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
     r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + kConeSlack : kNoBound};
     r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + kConeSlack : kNoBound;
     r.edgeLength = double(k.longestEdge) * s.scale;
-    if (plain(k, r, k.longestEdge * s.scale, d, lights)) kinds[i] = ClusterKind::Plain;
+    if (plain(k, r, k.longestEdge * s.scale, d, lights)) {
+      kinds[i] = ClusterKind::Plain;
+    } else if (c.mode == ShadingMode::Mixed) {
+      // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).
+      const double depth = std::max(-r.centre.z - r.radius, 1e-6 * (distance + r.radius));
+      const double pixels = r.radius * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depth;
+      const double triangles = std::max(double(k.indexCount / 3), 1.0);
+      if (3.14159265 * pixels * pixels / triangles >= kMixedTestPixels) kinds[i] = ClusterKind::Tested;
+    }
   }
 }
 

@@ -46,7 +46,15 @@ struct ClusterSet {
 /// contiguous (the same triangles, the same winding).
 ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices);
 
-enum class ClusterKind : std::uint8_t { Culled, Plain, Patch };
+/// Mixed mode: Plain is Gouraud for the whole cluster, Patch per-pixel Phong for the whole cluster,
+/// Tested the geometry stage's per-triangle choice (clusters of triangles large enough on screen
+/// for per-pixel savings to outweigh the test, kMixedTestPixels).
+enum class ClusterKind : std::uint8_t { Culled, Plain, Patch, Tested };
+
+/// Mixed mode tests a cluster per triangle when its triangles cover at least this many pixels each
+/// (estimated from its projected bounding sphere): the geometry stage's highlight test costs about
+/// what per-pixel lighting with 8 lights costs over a few hundred pixels on llvmpipe.
+constexpr double kMixedTestPixels = 256;
 
 /// What the classification of one draw needs.
 struct ClusterDraw {

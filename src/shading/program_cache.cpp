@@ -99,6 +99,10 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
     // patches (before mixed mode's highlight test and quadratic mode's three midpoint lightings).
     if (c.cullBackFaces && !r.material.twoSided) d.defines.push_back("FDPHONG_CULL");
     if (c.clip) d.defines.push_back("FDPHONG_CLIP");
+    if (c.mode == ShadingMode::Mixed) {
+      d.defines.push_back(std::string("FDPHONG_MIXED_PER_PIXEL ") + (r.perPixelPass ? "1" : "0"));
+      d.name += r.perPixelPass ? " (per-pixel pass)" : " (per-vertex pass)";
+    }
     if (usesTriangleCounters(r, info)) {
       d.defines.push_back("FDPHONG_MIXED_STATS");
       d.defines.push_back("FDPHONG_ATOMIC_COUNTER_BINDING " + std::to_string(c.atomicCounterBinding));

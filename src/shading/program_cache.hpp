@@ -28,6 +28,7 @@ struct VariantRequest {
   bool capture = false;              ///< the transform-feedback variant of Renderer::capture
   bool collectStats = false;
   bool clusters = false;             ///< subdivision: the cluster tier's patch variant (plain flags)
+  bool perPixelPass = false;         ///< mixed mode: the per-pixel pass (else the per-vertex one)
 };
 
 /// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).

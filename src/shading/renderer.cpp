@@ -22,20 +22,32 @@ void Renderer::Impl::takeProgramBuilds() {
 
 Status Renderer::Impl::prepare() {
   if (clusterTier()) {
-    Result<GLuint> patch = program(clusterDraw());
+    Result<GLuint> patch = tierPatchProgram();
     if (!patch) return Error{patch.error()};
     Result<GLuint> plain = plainProgram();
     if (!plain) return Error{plain.error()};
-    return Status::success();
+    if (config.mode != ShadingMode::Mixed) return Status::success();
+    // Mixed mode draws the host's VAOs (no clusters) and the clusters it tests per triangle with
+    // its two passes.
   }
   Result<GLuint> program = this->program(hostDraw());
   if (!program) return Error{program.error()};
+  if (config.mode == ShadingMode::Mixed) {
+    Result<GLuint> perPixel = perPixelPassProgram(hostDraw());
+    if (!perPixel) return Error{perPixel.error()};
+  }
   return Status::success();
 }
 
 Result<GLuint> Renderer::Impl::program(const DrawRequest& request) {
   return programs.get(shading::describeVariant(variant(request), context->info), config.uniformBinding,
                       config.textureUnit);
+}
+
+Result<GLuint> Renderer::Impl::perPixelPassProgram(const DrawRequest& request) {
+  shading::VariantRequest v = variant(request);
+  v.perPixelPass = true;
+  return programs.get(shading::describeVariant(v, context->info), config.uniformBinding, config.textureUnit);
 }
 
 void Renderer::Impl::learn(const shading::MeasuredDraw& draw) {
@@ -193,12 +205,18 @@ void Renderer::Impl::setPipelineState(GLuint program, GLuint vao) {
   }
 }
 
-// The draw calls: one for Phong and Gouraud, patch draws cut by the batch sizer for subdivision.
-void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize) {
+// The draw calls: one for Phong and Gouraud, two for mixed mode (its per-vertex pass, bound, then
+// `perPixelPass`), patch draws cut by the batch sizer for subdivision.
+void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass) {
   const gl::Functions& g = gl();
   if (config.mode != ShadingMode::Subdivision) {
     g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), indexType(indexSize), nullptr);
     stats.drawCalls = 1;
+    if (config.mode == ShadingMode::Mixed) {
+      g.UseProgram(perPixelPass);
+      g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), indexType(indexSize), nullptr);
+      stats.drawCalls = 2;
+    }
     return;
   }
   g.PatchParameteri(GL_PATCH_VERTICES, 3);
@@ -226,8 +244,10 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   stats = Stats{};
   if (indexCount == 0) return Status::success();
   Result<GLuint> prog = program(request);
+  Result<GLuint> perPixel = prog && config.mode == ShadingMode::Mixed ? perPixelPassProgram(request) : Result<GLuint>(0u);
   takeProgramBuilds();
   if (!prog) return Error{prog.error()};
+  if (!perPixel) return Error{perPixel.error()};
 
   gl::ErrorScope errors(*context, "draw");
   gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
@@ -244,7 +264,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   queries.begin(measure);
   stats.patches = indexCount / 3;
   if (request.capture) gl().BeginTransformFeedback(GL_TRIANGLES);
-  submit(indexCount, indexSize);
+  submit(indexCount, indexSize, *perPixel);
   if (request.capture) gl().EndTransformFeedback();
   if (!measure.counters && config.mode == ShadingMode::Subdivision) {
     stats.patchesSubdivided = stats.patches;  // no per-patch filtering in this variant

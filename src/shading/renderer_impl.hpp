@@ -51,6 +51,8 @@ struct Renderer::Impl {
     return {config, material, lights, request.capture, request.collectStats, request.clusters};
   }
   Result<GLuint> program(const DrawRequest& request);
+  /// Mixed mode's per-pixel pass (program(request) is its per-vertex pass).
+  Result<GLuint> perPixelPassProgram(const DrawRequest& request);
   /// The cluster tier applies to this configuration (fdphong's own meshes with clusters): in
   /// subdivision, plain clusters skip the patch path; in mixed mode, clusters that cannot hold a
   /// highlight skip its per-triangle test and are drawn by the Gouraud program.
@@ -61,6 +63,11 @@ struct Renderer::Impl {
   DrawRequest clusterDraw() const { return {config.collectStats, false, true}; }
   /// The cluster tier's plain path: this configuration's Gouraud program.
   Result<GLuint> plainProgram();
+  /// The cluster tier's other path: subdivision's patch program, or in mixed mode this
+  /// configuration's Phong program (a cluster that may hold a highlight is shaded per pixel whole:
+  /// on llvmpipe a branch in the fragment stage runs both of its sides, and the per-triangle
+  /// geometry stage costs more than it saves, docs/benchmarks.md).
+  Result<GLuint> tierPatchProgram();
   /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that
   /// create, setConfig, setLights, setMaterial and reloadShaders report its errors.
   Status prepare();
@@ -79,7 +86,7 @@ struct Renderer::Impl {
  private:
   void uploadFrame(const Mat4& model);
   void setPipelineState(GLuint program, GLuint vao);
-  void submit(std::uint32_t indexCount, int indexSize);
+  void submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass);
   void submitPatches(std::uint32_t first, std::uint32_t count, int indexSize);
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of drawClustered
   std::vector<std::uint8_t> plainFlags;

@@ -99,8 +99,9 @@ void StatisticsQueries::read(Slot& slot, Stats& stats) const {
       stats.patchesSubdivided = values[3];
       stats.patchCountsMeasured = true;
     } else {
-      stats.trianglesPerPixel = values[0];
-      stats.trianglesPerVertex = values[1];
+      // Added to what the CPU counted (mixed mode's whole clusters).
+      stats.trianglesPerPixel += values[0];
+      stats.trianglesPerVertex += values[1];
     }
   }
 }

@@ -60,6 +60,14 @@ Config unfiltered(int level) {
   return c;
 }
 
+// Mixed mode deciding every triangle in its geometry stage. (With the cluster tier, clusters of
+// triangles this small on screen are shaded per pixel whole: Phong's image at this size.)
+Config mixedPerTriangle() {
+  Config c = mixedConfig();
+  c.clusters = false;
+  return c;
+}
+
 std::vector<NamedConfig> modes() {
   return {{"phong", phongConfig()},
           {"gouraud", gouraudConfig()},
@@ -68,7 +76,7 @@ std::vector<NamedConfig> modes() {
           {"subdiv-4-lattice", subdivisionConfig(4, TessellationPattern::Lattice)},
           {"subdiv-adaptive-2", adaptiveConfig(2)},
           {"subdiv-4-conventional", conventionalConfig(4)},
-          {"mixed", mixedConfig()},
+          {"mixed-per-triangle", mixedPerTriangle()},
           {"quadratic", quadraticConfig()}};
 }
 
@@ -106,7 +114,7 @@ TEST_P(Golden, EveryMode) {
   // mixed against Phong and Gouraud exactly).
   auto exempt = [&](std::size_t a, std::size_t b) {
     return (all[a].name == "subdiv-4-unfiltered" && all[b].name == "subdiv-4-conventional") ||
-           (name == "boxtextured" && all[a].name == "phong" && all[b].name == "mixed");
+           (name == "boxtextured" && all[a].name == "phong" && all[b].name == "mixed-per-triangle");
   };
   for (std::size_t a = 0; a < images.size(); ++a)
     for (std::size_t b = a + 1; b < images.size(); ++b) {

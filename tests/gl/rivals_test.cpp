@@ -100,7 +100,7 @@ class MixedMode : public OffscreenTest {
   MixedMode() : OffscreenTest(kSize, kSize) {}
   void SetUp() override {
     OffscreenTest::SetUp();
-    auto m = Mesh::create(context(), io::makeUvSphere(24, 12));
+    auto m = Mesh::create(context(), io::makeUvSphere(96, 48));  // 9 216 triangles, about 75 clusters
     ASSERT_TRUE(m) << m.error();
     sphere = std::make_unique<Mesh>(std::move(m).value());
     view.camera = orbitCamera(20, 15, 3.2f, kSize, kSize);
@@ -121,10 +121,14 @@ TEST_F(MixedMode, IsPhongWherePerPixelAndGouraudElsewhere) {
     const Frame normal = render(mixed);
     ASSERT_TRUE(normal.status) << normal.status.error();
     const std::uint64_t triangles = normal.stats.trianglesPerPixel + normal.stats.trianglesPerVertex;
-    // Some triangles of the front half hold a highlight, most do not (24 x 12 sphere: 576 triangles).
+    // Some triangles of the front half may hold a highlight, most cannot.
     EXPECT_GT(normal.stats.trianglesPerPixel, 0u) << "clusters " << clusters;
-    EXPECT_GT(normal.stats.trianglesPerVertex + normal.stats.clustersPlain, normal.stats.trianglesPerPixel);
-    EXPECT_LE(triangles, 576u);
+    EXPECT_GT(normal.stats.trianglesPerVertex, normal.stats.trianglesPerPixel) << "clusters " << clusters;
+    EXPECT_LE(triangles, 9216u);
+    if (clusters) {
+      EXPECT_GT(normal.stats.clustersPlain, 0u);
+      EXPECT_GT(normal.stats.clustersPatch, 0u);
+    }
     if (!clusters) {
       EXPECT_EQ(normal.stats.clustersPlain + normal.stats.clustersPatch, 0u);
     }

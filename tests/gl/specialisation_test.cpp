@@ -145,11 +145,13 @@ TEST_F(Specialisation, OnlyTheShapeOfTheLightSetSelectsAProgram) {
       EXPECT_EQ(f.stats.programBuildMilliseconds, 0.0);
     }
     const std::size_t programs = r->programCount();
-    // A new shape (a point light made a spot) compiles the mode's programs once - one, or two for
-    // subdivision and mixed mode with the cluster tier (the patch or per-triangle program and the
-    // plain clusters' Gouraud one); going back compiles nothing.
-    const bool tiered = (mode == ShadingMode::Subdivision || mode == ShadingMode::Mixed) && c.clusters;
-    const std::uint64_t perShape = tiered ? 2 : 1;
+    // A new shape (a point light made a spot) compiles the mode's programs once - one; two for
+    // subdivision with the cluster tier (the patch program and the plain clusters' Gouraud one);
+    // for mixed mode its two passes, and with the cluster tier Phong and Gouraud for its whole
+    // clusters too. Going back compiles nothing.
+    const std::uint64_t perShape = mode == ShadingMode::Mixed         ? (c.clusters ? 4 : 2)
+                                   : mode == ShadingMode::Subdivision ? (c.clusters ? 2 : 1)
+                                                                      : 1;
     std::vector<Light> other = oneOfEachShape();
     other[1].type = LightType::Spot;
     ASSERT_TRUE(r->setLights(other));

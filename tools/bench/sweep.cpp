@@ -106,7 +106,9 @@ std::string Method::pattern() const {
 }
 
 std::string Method::label() const {
-  if (family == "phong" || family == "gouraud" || family == "phong-lean" || family == "gouraud-lean") return family;
+  if (family == "phong" || family == "gouraud" || family == "phong-lean" || family == "gouraud-lean" ||
+      family == "mixed" || family == "quadratic")
+    return family;
   if (family == "budget") {
     char b[48];
     std::snprintf(b, sizeof b, "budget %gx gouraud", budgetFactor);
@@ -152,11 +154,15 @@ Method lean(Peer peer, const std::string& family, ShadingMode mode, const std::s
   return m;
 }
 
-// Every view starts with these: per-pixel Phong (the reference), Gouraud, and the lean peers of both.
+// Every view starts with these: per-pixel Phong (the reference), Gouraud, the lean peers of both,
+// and the paper's rivals that need no level: mixed shading and quadratic interpolation.
 std::vector<Method> phongAndGouraud() {
-  return {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
+  return {libraryMethod("phong", ShadingMode::Phong),
+          libraryMethod("gouraud", ShadingMode::Gouraud),
           lean(Peer::LeanPhong, "phong-lean", ShadingMode::Phong, "phong"),
-          lean(Peer::LeanGouraud, "gouraud-lean", ShadingMode::Gouraud, "gouraud")};
+          lean(Peer::LeanGouraud, "gouraud-lean", ShadingMode::Gouraud, "gouraud"),
+          libraryMethod("mixed", ShadingMode::Mixed),
+          libraryMethod("quadratic", ShadingMode::Quadratic)};
 }
 
 // Phong and Gouraud with the general program (Config::specialise off): what specialisation saves
