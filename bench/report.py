@@ -33,7 +33,7 @@ NUMERIC = {
 }
 FAMILY_STYLE = {
     "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "phong-lean": ("tab:olive", "P"),
-    "gouraud-lean": ("tab:brown", "x"), "mixed": ("tab:purple", "D"), "quadratic": ("tab:pink", "v"),
+    "gouraud-lean": ("tab:brown", "x"), "mixed": ("black", "D"), "quadratic": ("tab:pink", "p"),
     "uniform": ("tab:blue", "o"),
     "adaptive": ("tab:red", "D"), "conventional": ("tab:green", "s"), "ablation": ("tab:purple", "v"),
     "cpu-recursive": ("tab:orange", "^"),
@@ -244,7 +244,7 @@ def plot_cost_vs_level(rows, path, scene_views):
             if pts:
                 ax.plot([r["level"] for r in pts], [r["frame_ms"] for r in pts], marker=marker, color=colour, label=label)
         for name, colour in (("phong", "black"), ("gouraud", "tab:gray"), ("phong-lean", "tab:olive"),
-                             ("gouraud-lean", "tab:brown"), ("mixed", "tab:purple"), ("quadratic", "tab:pink")):
+                             ("gouraud-lean", "tab:brown"), ("mixed", "black"), ("quadratic", "tab:pink")):
             r = find(vr, name)
             if r:
                 ax.axhline(r["frame_ms"], color=colour, ls="--", lw=1, label=f"{name} {r['frame_ms']:.1f} ms")

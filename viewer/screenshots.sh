@@ -13,6 +13,8 @@ o=$root/docs/images
 "$v" --frames 6 --size 480x300 --no-panel --no-stats --mode phong --screenshot "$o/viewer-phong.png"
 "$v" --frames 6 --size 480x300 --no-panel --no-stats --mode gouraud --screenshot "$o/viewer-gouraud.png"
 "$v" --frames 6 --size 480x300 --no-panel --no-stats --mode subdiv --level 8 --screenshot "$o/viewer-subdiv.png"
+"$v" --frames 6 --size 480x300 --no-panel --no-stats --mode mixed --screenshot "$o/viewer-mixed.png"
+"$v" --frames 6 --size 480x300 --no-panel --no-stats --mode quadratic --screenshot "$o/viewer-quadratic.png"
 "$v" --frames 6 --size 720x450 --no-panel --no-stats --screenshot-ui --mode gouraud --view heatmap \
      --screenshot "$o/viewer-heatmap-gouraud.png"
 "$v" --frames 6 --size 720x450 --no-panel --no-stats --screenshot-ui --mode subdiv --level 4 --view heatmap \

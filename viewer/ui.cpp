@@ -332,7 +332,7 @@ void App::drawStats() {
     ImGui::Text("triangles per pixel %s, per vertex %s", thousands(s.trianglesPerPixel).c_str(),
                 thousands(s.trianglesPerVertex).c_str());
   }
-  ImGui::Text("patches %s submitted", thousands(s.patches).c_str());
+  ImGui::Text(subdiv ? "patches %s submitted" : "triangles %s submitted", thousands(s.patches).c_str());
   if (subdiv && s.patchCountsMeasured) {
     ImGui::Text("  culled %s (back %s, frustum %s)", thousands(s.patchesCulledBackFace + s.patchesCulledFrustum).c_str(),
                 thousands(s.patchesCulledBackFace).c_str(), thousands(s.patchesCulledFrustum).c_str());

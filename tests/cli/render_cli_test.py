@@ -263,6 +263,31 @@ def modes_and_keys():
 
 
 @section
+def rivals():
+    # --mode mixed / quadratic: the paper's rivals on the default scene (builtin:spheres, coarse,
+    # sharp highlights). Both must beat Gouraud by 3 dB; mixed reports what it shaded per pixel
+    # (its clusters of small triangles whole, the rest tested per triangle), quadratic generates
+    # nothing (one output triangle per visible input triangle).
+    _, gouraud = render_image("rival-gouraud", "--mode", "gouraud", "--compare-to", "phong")
+    mixed_img, mixed = render_image("mixed", "--mode", "mixed", "--compare-to", "phong")
+    _, per_triangle = render_image("mixed-no-clusters", "--mode", "mixed", "--no-clusters", "--compare-to", "phong")
+    quad_img, quad = render_image("quadratic", "--mode", "quadratic", "--compare-to", "phong")
+    check(mixed["mode"] == "mixed" and quad["mode"] == "quadratic", "mode recorded")
+    for name, s in (("mixed", mixed), ("mixed --no-clusters", per_triangle), ("quadratic", quad)):
+        check(s["psnr"] >= gouraud["psnr"] + 3, f"{name}: {s['psnr']:.2f} dB, Gouraud {gouraud['psnr']:.2f}: want +3 dB")
+        check(s["evaluation_invocations"] == 0, f"{name}: no tessellation")
+    check(per_triangle["triangles_per_pixel"] > 0 and per_triangle["triangles_per_vertex"] > 0,
+          f"mixed per triangle: {per_triangle['triangles_per_pixel']} per pixel, "
+          f"{per_triangle['triangles_per_vertex']} per vertex (want both)")
+    check(per_triangle["triangles_per_pixel"] + per_triangle["triangles_per_vertex"] <= per_triangle["triangles"],
+          "mixed: no triangle counted twice")
+    check(mixed["triangles_per_pixel"] + mixed["triangles_per_vertex"] > 0, "mixed with clusters counts its triangles")
+    check(quad["triangles_per_pixel"] == 0 and quad["primitives_generated"] <= quad["triangles"],
+          f"quadratic: {quad['primitives_generated']} primitives from {quad['triangles']} triangles")
+    check(differing(mixed_img, quad_img, "mixed vs quadratic") > 0, "mixed and quadratic render different images")
+
+
+@section
 def pattern_counts():
     # --pattern and --level through the primitive counts: with nothing culled (--no-cull, --no-clip; the
     # default camera frames the whole scene, checked below) and no H-test, every patch is tessellated at
