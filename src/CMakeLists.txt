@@ -1,4 +1,4 @@
-# fdphong::fdphong: the core library (GL plumbing, the three modes, embedded shaders).
+# fdphong::fdphong: the core library (GL plumbing, the shading modes, embedded shaders).
 
 # Shader files, listed (no GLOB): embedded into the library at build time.
 set(FDPHONG_SHADER_FILES

@@ -1,4 +1,4 @@
-// fdphong/renderer.hpp: the three shading modes and the paper's subdivision, drawn into whatever
+// fdphong/renderer.hpp: the shading modes (the paper's subdivision and its rivals), drawn into whatever
 // framebuffer the host has bound.
 //
 // GL state contract: draw() restores every piece of GL state it changes: program, VAO, array,
