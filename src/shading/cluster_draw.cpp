@@ -107,7 +107,11 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
       continue;
     }
     // 255: the attribute is a normalised unsigned byte, read as 1.0
-    for (std::uint32_t v = 0; v < k.vertexCount; ++v) plainFlags[set.vertices[k.firstVertex + v]] = 255;
+    for (std::uint32_t v = 0; v < k.vertexCount; ++v) {
+      const std::uint32_t id = set.vertices[k.firstVertex + v];
+      plainFlags[id] = 255;
+      for (std::uint32_t t = set.twinStart[id]; t < set.twinStart[id + 1]; ++t) plainFlags[set.twins[t]] = 255;
+    }
   }
   const Ranges ranges = rangesOf(set, clusterKinds);
 

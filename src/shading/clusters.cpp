@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
 
 namespace fdphong::shading {
 namespace {
@@ -57,6 +59,45 @@ void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t
   c.normalAngle = float(spread + 1e-4);  // + rounding of the float axis
 }
 
+// The cones of the cluster's triangles grouped by the axis they face (Cluster::facingAxis).
+void facingCones(const MeshData& data, const std::uint32_t* local, const unsigned char* triangles, std::size_t count,
+                 Cluster& c) {
+  D3 sum[6];
+  int group[256];
+  bool any[6] = {};
+  for (std::size_t t = 0; t < count; ++t) {
+    D3 mean;
+    bool usable = true;
+    for (int k = 0; k < 3; ++k) {
+      D3 n = d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]]);
+      if (!(len(n) > 0)) usable = false;
+      else mean = mean + unit(n);
+    }
+    group[t] = -1;
+    if (!usable || !(len(mean) > 1e-6)) continue;  // no cone bounds it: the cluster keeps its one cone
+    const double ax = std::abs(mean.x), ay = std::abs(mean.y), az = std::abs(mean.z);
+    const int axis = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+    const double v = axis == 0 ? mean.x : axis == 1 ? mean.y : mean.z;
+    group[t] = axis * 2 + (v < 0 ? 1 : 0);
+    sum[group[t]] = sum[group[t]] + unit(mean);
+    any[group[t]] = true;
+  }
+  for (std::size_t t = 0; t < count; ++t)
+    if (group[t] < 0) return;  // a triangle no group holds: only the one cone is conservative
+  double spread[6] = {};
+  for (std::size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3; ++k)
+      spread[group[t]] = std::max(spread[group[t]], angle(sum[group[t]], d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]])));
+  c.facingCones = 0;
+  for (int g = 0; g < 6; ++g) {
+    if (!any[g]) continue;
+    const D3 axis = unit(sum[g]);
+    c.facingAxis[c.facingCones] = {float(axis.x), float(axis.y), float(axis.z)};
+    c.facingAngle[c.facingCones] = float(spread[g] + 1e-4);  // + rounding of the float axis
+    ++c.facingCones;
+  }
+}
+
 // What a draw's model-view does to lengths and angles.
 struct Similarity {
   double scale = 0;     // bound on how much it lengthens any vector
@@ -92,6 +133,8 @@ struct Region {
   D3 centre;
   double radius;
   Cone n, v;
+  Cone facing[6];  // Cluster::facingAxis in eye space (none unless the model-view keeps angles)
+  int facingCount = 0;
   // The largest cones of any one edge or triangle of the cluster (the adaptive need is per edge and
   // per triangle): an edge's cone is half the angle between its normals, a triangle's at most
   // 1/sqrt(3) of its largest (the circumradius of the triangle its normals span), so 0.6 x the
@@ -162,12 +205,33 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
   const double errorTarget = std::max(double(c.errorTarget), 1e-3) / 255.0;
   const bool blinn = c.reflection == ReflectionModel::BlinnPhong;
   Need need;
-  double specular2 = 0;
+  // Every edge and triangle of the cluster lies in one facing group (its normals in that group's
+  // cone), so a light's peak on a group bounds it on each of the group's edges; without facing
+  // groups the cluster's one cone is the one group.
+  //
+  // The specular need is the largest of any one light's. The control stage adds the lights'
+  // needs as a sum of squares (levels.glsl), so a cluster whose lights each need at most one
+  // segment, but more together, is drawn plain although some edge of it would get level 2 there:
+  // a deliberate exception to "plain only where every edge is at level 1". Summing here too
+  // would bound it, but these bounds hold each light's worst edge and group at once, and on
+  // 2CylinderEngine (8 lights, shininess 64) that turned 0 patch clusters at e16 into 288-385
+  // (41 -> 99-126 ms). What it costs, measured: tests/gl/error_target_test.cpp holds the target
+  // with the tier on, and the tier keeps within 0.1 dB of the path without it (cluster_test.cpp).
+  const int groups = std::max(r.facingCount, 1);
+  double specular[6] = {};
   for (const FrameLight& light : lights) {
     Cone l = lightCone(light, r);
     double factor = factorBound(light, r);
     SpecularBound s = boundSpecular(light, m, blinn, r.n, l, r.v, factor);
-    if (s.peak >= c.hTestThreshold) need.highlight = true;
+    // The peak on each group: the cluster's one cone bounds them all, so only where it admits a
+    // highlight are the groups asked.
+    double peak[6];
+    for (int g = 0; g < groups; ++g)
+      peak[g] = r.facingCount > 0 && s.peak >= c.hTestThreshold
+                    ? boundSpecular(light, m, blinn, r.facing[g], l, r.v, factor).peak
+                    : s.peak;
+    for (int g = 0; g < groups; ++g)
+      if (peak[g] >= c.hTestThreshold) need.highlight = true;
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
     // cones at most the swing of the longest edge seen from the nearest point of the sphere.
     const double nEdge = std::min(r.edgeNormal, r.n.radius);
@@ -190,15 +254,14 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
     need.segments = std::max(need.segments, diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
                                                 std::sqrt(diffuse / (8 * errorTarget)));
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
-    if (c.hTest && s.peak < c.hTestThreshold) continue;
     const double variation = 2 * nEdge + lEdge + vEdge;
-    // levels.glsl: the specular needs add as a sum of squares (each light's bound here holds every
-    // edge's, so their sum holds every edge's sum).
-    const double specular =
-        kSpecularCalibration * 2 * variation * std::sqrt(double(m.shininess) * s.peak / (8 * errorTarget));
-    specular2 += specular * specular;
+    for (int g = 0; g < groups; ++g) {
+      if (c.hTest && peak[g] < c.hTestThreshold) continue;
+      specular[g] = std::max(specular[g], kSpecularCalibration * 2 * variation *
+                                              std::sqrt(double(m.shininess) * peak[g] / (8 * errorTarget)));
+    }
   }
-  need.segments = std::max(need.segments, std::sqrt(specular2));
+  need.segments = std::max(need.segments, *std::max_element(specular, specular + groups));
   return need;
 }
 
@@ -251,6 +314,44 @@ bool outsideFrustum(const Mat4& p, D3 c, double radius) {
 
 }  // namespace
 
+namespace {
+
+// ClusterSet::twins: vertices grouped by the bits of their position and normal.
+void findTwins(const MeshData& data, ClusterSet& set) {
+  struct Key {
+    std::uint32_t bits[6];
+    bool operator==(const Key& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = 1469598103934665603ull;
+      for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+      return h;
+    }
+  };
+  const std::size_t n = data.positions.size();
+  std::unordered_map<Key, std::vector<std::uint32_t>, Hash> groups;
+  std::vector<const std::vector<std::uint32_t>*> groupOf(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    Key k;
+    const float values[6] = {data.positions[v].x, data.positions[v].y, data.positions[v].z,
+                             data.normals[v].x,   data.normals[v].y,   data.normals[v].z};
+    std::memcpy(k.bits, values, sizeof k.bits);
+    groups[k].push_back(std::uint32_t(v));
+  }
+  for (auto& [key, members] : groups)
+    for (std::uint32_t v : members) groupOf[v] = &members;
+  set.twinStart.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    set.twinStart[v] = std::uint32_t(set.twins.size());
+    for (std::uint32_t t : *groupOf[v])
+      if (t != v) set.twins.push_back(t);
+  }
+  set.twinStart[n] = std::uint32_t(set.twins.size());
+}
+
+}  // namespace
+
 ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices) {
   static_assert(sizeof(Vec3) == 3 * sizeof(float), "meshoptimizer reads positions as packed float triples");
   ClusterSet set;
@@ -298,8 +399,10 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     c.vertexCount = m.vertex_count;
     set.vertices.insert(set.vertices.end(), local, local + m.vertex_count);
     normalCone(data, local, m.vertex_count, c);
+    facingCones(data, local, triangles, m.triangle_count, c);
     set.clusters.push_back(c);
   }
+  findTwins(data, set);
   return set;
 }
 
@@ -332,6 +435,9 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
     const double distance = len(r.centre);
     r.v = {r.centre * -1.0, distance > r.radius ? std::asin(r.radius / distance) + kConeSlack : kNoBound};
     r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + kConeSlack : kNoBound};
+    if (s.conformal)
+      for (int g = 0; g < k.facingCones; ++g)
+        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])), double(k.facingAngle[g]) + kConeSlack};
     r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + kConeSlack : kNoBound;
     r.edgeLength = double(k.longestEdge) * s.scale;
     if (plain(k, r, k.longestEdge * s.scale, d, lights)) {

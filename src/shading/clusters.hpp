@@ -6,10 +6,12 @@
 //           entering the tessellation stages;
 //   patch   the tessellation path, whose control stage keeps its per-patch decisions.
 // Watertightness does not rest on the CPU's bounds: every vertex of a plain cluster is flagged (a
-// per-vertex attribute), and the control stage gives level 1 to every edge whose two endpoints are
-// flagged, so a patch sharing an edge with a plain cluster agrees with it on that edge. The bounds
-// only decide quality: they are conservative (a cluster is plain only if its whole bounding sphere,
-// normal cone and light cones admit no highlight, diffuse need or screen size worth an edge level).
+// per-vertex attribute), with its twins across texture seams, and the control stage gives level 1
+// to every edge whose two endpoints are flagged, so a patch sharing an edge with a plain cluster
+// agrees with it on that edge. The bounds only decide quality: they are conservative for each light
+// (a cluster is plain only if its bounding sphere, normal cones and light cones admit no highlight,
+// diffuse need or screen size worth an edge level), but take the largest need of any one light
+// where the control stage sums the lights' specular needs (clusters.cpp, regionNeed, says why).
 #pragma once
 
 #include <fdphong/mesh.hpp>
@@ -32,6 +34,14 @@ struct Cluster {
   float coneCutoff = 1;     ///< cos of the cone's half-angle; >= 1: no useful cone
   Vec3 normalAxis;          ///< the shading (vertex) normals' cone, object space
   float normalAngle = 4;    ///< its half-angle in radians; >= 1.5: no useful bound
+  /// The same normals split by the direction each triangle faces (its mean vertex normal's
+  /// dominant axis, +-x, +-y, +-z): one cone per non-empty group, holding the three vertex normals
+  /// of each of its triangles and so every normal interpolated over them. The highlight bound of a
+  /// cluster is the largest over these cones, far tighter than the one cone of a cluster that wraps
+  /// a corner or a cylinder.
+  std::uint8_t facingCones = 0;
+  Vec3 facingAxis[6];
+  float facingAngle[6] = {4, 4, 4, 4, 4, 4};
   float longestEdge = 0;    ///< object space
   float edgeNormalAngle = 4;  ///< the largest angle between the two normals of any of its edges (radians)
 };
@@ -40,6 +50,12 @@ struct ClusterSet {
   std::vector<Cluster> clusters;
   std::vector<std::uint32_t> vertices;  ///< each cluster's vertices (mesh vertex ids), concatenated
   std::uint32_t vertexCount = 0;        ///< of the mesh
+  /// Twins: other vertices with the same position and normal bits (a texture seam splits a vertex
+  /// that the control stage's level function, which reads only positions and normals, treats as
+  /// one): vertex v's are twins[twinStart[v] .. twinStart[v + 1]). A plain cluster's vertices are
+  /// flagged with their twins, or a patch across a seam would subdivide an edge the plain cluster
+  /// draws whole.
+  std::vector<std::uint32_t> twinStart, twins;
 };
 
 /// Splits `data` into clusters; `indices` becomes the index buffer with each cluster's triangles
