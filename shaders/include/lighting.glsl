@@ -78,6 +78,16 @@ FdphongLit fdphongAddLight(FdphongLit sum, int i, int type, bool attenuates, vec
   return sum;
 }
 
+// FDPHONG_FOR_EACH_LIGHT(APPLY): APPLY(index, type code, attenuates) once per light, each
+// expanding to one statement. In a specialised program: FDPHONG_LIGHT_SET's constants. Otherwise a
+// loop over the block's lights, reading each one's type and whether it attenuates (fdphong packs a
+// light without attenuation as (1, 0, 0), its constant folded into the colour).
+#ifdef FDPHONG_LIGHT_SET
+#define FDPHONG_FOR_EACH_LIGHT(APPLY) FDPHONG_LIGHT_SET(APPLY)
+#else
+#define FDPHONG_FOR_EACH_LIGHT(APPLY) for (int fdphongLightIndex = 0; fdphongLightIndex < FDPHONG_LIGHTS_USED; ++fdphongLightIndex) APPLY(fdphongLightIndex, int(fdphongLights[fdphongLightIndex].position.w + 0.5), fdphongLights[fdphongLightIndex].attenuation.xyz != vec3(1.0, 0.0, 0.0))
+#endif
+
 // The unit normal, the unit direction to the eye and N.V at eye-space point p with normal n (need
 // not be unit), the normal turned towards the eye for a two-sided material. A zero or NaN normal
 // makes every N.L zero or NaN, which adds no light: ambient only, never NaN, and no early return
@@ -112,18 +122,9 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
   FdphongLit sum;
   sum.diffuse = vec3(0.0);
   sum.specular = vec3(0.0);
-#ifdef FDPHONG_LIGHT_SET
 #define FDPHONG_ADD_LIGHT(i, type, attenuates) sum = fdphongAddLight(sum, i, type, attenuates, p, n, v, nv);
-  FDPHONG_LIGHT_SET(FDPHONG_ADD_LIGHT)
+  FDPHONG_FOR_EACH_LIGHT(FDPHONG_ADD_LIGHT)
 #undef FDPHONG_ADD_LIGHT
-#else
-  int count = FDPHONG_LIGHTS_USED;
-  for (int i = 0; i < count; ++i) {
-    // fdphong packs a light without attenuation as (1, 0, 0) (its constant folded into the colour)
-    bool attenuates = fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0);
-    sum = fdphongAddLight(sum, i, int(fdphongLights[i].position.w + 0.5), attenuates, p, n, v, nv);
-  }
-#endif
   lit.diffuse += sum.diffuse * fdphongDiffuse.rgb;
   lit.specular = sum.specular * fdphongSpecular.rgb;
   return lit;

@@ -39,17 +39,9 @@ FdphongSample fdphongSampleAt(vec3 p, vec3 n) {
     q.factor[i] = 0.0;
   }
   FdphongView view = fdphongViewAt(p, n);
-#ifdef FDPHONG_LIGHT_SET
 #define FDPHONG_SAMPLE_LIGHT(i, type, attenuates) q = fdphongSampleLight(q, i, type, attenuates, p, view);
-  FDPHONG_LIGHT_SET(FDPHONG_SAMPLE_LIGHT)
+  FDPHONG_FOR_EACH_LIGHT(FDPHONG_SAMPLE_LIGHT)
 #undef FDPHONG_SAMPLE_LIGHT
-#else
-  int count = FDPHONG_LIGHTS_USED;
-  for (int i = 0; i < count; ++i) {
-    bool attenuates = fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0);
-    q = fdphongSampleLight(q, i, int(fdphongLights[i].position.w + 0.5), attenuates, p, view);
-  }
-#endif
   q.diffuse = fdphongAmbient.rgb + q.diffuse * fdphongDiffuse.rgb;
   return q;
 }

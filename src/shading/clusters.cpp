@@ -62,8 +62,9 @@ void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t
 // The cones of the cluster's triangles grouped by the axis they face (Cluster::facingAxis).
 void facingCones(const MeshData& data, const std::uint32_t* local, const unsigned char* triangles, std::size_t count,
                  Cluster& c) {
+  static_assert(kClusterTriangles <= 256, "a cluster's triangles are indexed by a byte (meshoptimizer)");
   D3 sum[6];
-  int group[256];
+  int group[kClusterTriangles];
   bool any[6] = {};
   for (std::size_t t = 0; t < count; ++t) {
     D3 mean;
@@ -311,10 +312,6 @@ bool outsideFrustum(const Mat4& p, D3 c, double radius) {
     }
   return false;
 }
-
-}  // namespace
-
-namespace {
 
 // ClusterSet::twins: vertices grouped by the bits of their position and normal.
 void findTwins(const MeshData& data, ClusterSet& set) {

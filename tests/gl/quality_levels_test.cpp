@@ -28,16 +28,6 @@ struct Case {
   bool sharp;  // a coarse mesh whose highlights Gouraud misses (the +10 dB at level 8)
 };
 
-io::Scene single(const std::string& name, MeshData mesh) {
-  io::Scene scene;
-  io::SceneObject o;
-  o.name = name;
-  o.mesh = std::move(mesh);
-  scene.objects.push_back(o);
-  scene.computeBounds();
-  return scene;
-}
-
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const char* name : {"sphere", "spheres", "torus", "dense"}) {
@@ -46,9 +36,9 @@ std::vector<Case> cases() {
     if (scene) out.push_back({std::string("builtin:") + name, std::move(scene).value(), std::string(name) != "dense"});
   }
   // Coarse closed meshes the code was not tuned on.
-  out.push_back({"uv sphere 10 x 5", single("uv", io::makeUvSphere(10, 5)), true});
-  out.push_back({"torus 14 x 7", single("torus", io::makeTorus(14, 7)), true});
-  out.push_back({"icosphere 1", single("ico", io::makeIcosphere(1)), true});
+  out.push_back({"uv sphere 10 x 5", singleObjectScene("uv", io::makeUvSphere(10, 5)), true});
+  out.push_back({"torus 14 x 7", singleObjectScene("torus", io::makeTorus(14, 7)), true});
+  out.push_back({"icosphere 1", singleObjectScene("ico", io::makeIcosphere(1)), true});
   return out;
 }
 

@@ -25,16 +25,6 @@ namespace {
 
 constexpr int kSize = 256;
 
-io::Scene single(const std::string& name, MeshData mesh) {
-  io::Scene scene;
-  io::SceneObject o;
-  o.name = name;
-  o.mesh = std::move(mesh);
-  scene.objects.push_back(o);
-  scene.computeBounds();
-  return scene;
-}
-
 struct Case {
   std::string name;
   io::Scene scene;
@@ -47,9 +37,9 @@ std::vector<Case> coarseSharp() {
     EXPECT_TRUE(scene) << scene.error();
     if (scene) out.push_back({std::string("builtin:") + name, std::move(scene).value()});
   }
-  out.push_back({"uv sphere 10 x 5", single("uv", io::makeUvSphere(10, 5))});
-  out.push_back({"torus 14 x 7", single("torus", io::makeTorus(14, 7))});
-  out.push_back({"icosphere 1", single("ico", io::makeIcosphere(1))});
+  out.push_back({"uv sphere 10 x 5", singleObjectScene("uv", io::makeUvSphere(10, 5))});
+  out.push_back({"torus 14 x 7", singleObjectScene("torus", io::makeTorus(14, 7))});
+  out.push_back({"icosphere 1", singleObjectScene("ico", io::makeIcosphere(1))});
   return out;
 }
 

@@ -9,6 +9,16 @@
 
 namespace fdphong::testing {
 
+io::Scene singleObjectScene(const std::string& name, MeshData mesh) {
+  io::Scene scene;
+  io::SceneObject o;
+  o.name = name;
+  o.mesh = std::move(mesh);
+  scene.objects.push_back(o);
+  scene.computeBounds();
+  return scene;
+}
+
 std::unique_ptr<SceneOnGpu> uploadScene(io::Scene scene, int width, int height) {
   auto s = std::make_unique<SceneOnGpu>();
   s->scene = std::move(scene);

@@ -20,6 +20,9 @@ struct SceneOnGpu {
   Camera camera;
 };
 
+/// A scene of one object, `mesh` with the default material, its bounds computed.
+io::Scene singleObjectScene(const std::string& name, MeshData mesh);
+
 /// Uploads `scene` and frames its bounds from azimuth 30, elevation 25 for a width x height target.
 std::unique_ptr<SceneOnGpu> uploadScene(io::Scene scene, int width, int height);
 /// io::loadScene(source) (a file or builtin:NAME), uploaded; null (and a test failure) if it fails.
