@@ -142,7 +142,9 @@ const std::vector<NamedConfig> kModes = {{"phong", phongConfig()},
                                          {"subdiv 7", subdivisionConfig(7)},
                                          {"subdiv 64", subdivisionConfig(64)},
                                          {"lattice 9", subdivisionConfig(9, TessellationPattern::Lattice)},
-                                         {"adaptive", adaptiveConfig()}};
+                                         {"adaptive", adaptiveConfig()},
+                                         {"mixed", mixedConfig()},
+                                         {"quadratic", quadraticConfig()}};
 
 TEST(Adversarial, NoNanNoGlErrorNoCrack) {
   auto target = OffscreenTarget::create(context(), kSize, kSize);

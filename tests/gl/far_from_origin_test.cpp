@@ -35,6 +35,8 @@ double coverageIoU(const Image& a, const Image& b) {
 std::vector<NamedConfig> everyMode() {
   Config singleSpace = subdivisionConfig(4);
   singleSpace.dualSpace = false;
+  Config mixedPerTriangle = mixedConfig();
+  mixedPerTriangle.clusters = false;
   return {{"phong", phongConfig()},
           {"gouraud", gouraudConfig()},
           {"subdiv 1", subdivisionConfig(1)},
@@ -43,7 +45,10 @@ std::vector<NamedConfig> everyMode() {
           {"lattice 6", subdivisionConfig(6, TessellationPattern::Lattice)},
           {"adaptive", adaptiveConfig()},
           {"conventional 4", conventionalConfig(4)},
-          {"single space 4", singleSpace}};
+          {"single space 4", singleSpace},
+          {"mixed", mixedConfig()},
+          {"mixed per triangle", mixedPerTriangle},
+          {"quadratic", quadraticConfig()}};
 }
 
 // Camera looking at `at` from at + kEyeOffset, composed in double.
