@@ -546,6 +546,65 @@ def lean_table(rows):
                         "fdphong Gouraud ms", "gouraud-lean ms", "fdphong / lean Gouraud", "max diff"], lines))
 
 
+def corpus_report(rows, images, prefix):
+    """fdphong-bench --corpus: adaptive targets against the cheapest uniform level of equal or higher PSNR."""
+    meshes = views(rows)
+    ratios, draws, promise = [], [], []
+    fig, axes = plt.subplots(2, len(meshes), figsize=(3.2 * len(meshes), 6.4), squeeze=False)
+    for col, v in enumerate(meshes):
+        vr = in_view(rows, v)
+        uni = sorted([r for r in vr if r["family"] == "uniform" and r.get("psnr") != ""], key=lambda r: r["level"])
+        ada = sorted([r for r in vr if r["family"] == "adaptive" and r.get("psnr") != ""], key=lambda r: r["error_target"])
+        gouraud, phong = find(vr, "gouraud"), find(vr, "phong")
+        cells = []
+        for a in ada:
+            better = [u for u in uni if u["psnr"] >= a["psnr"]]
+            if not better:
+                cells.append("none")
+                continue
+            u = min(better, key=lambda r: r["triangles_generated"])
+            cells.append(f"{a['triangles_generated'] / max(u['triangles_generated'], 1):.2f} / "
+                         f"{a['frame_ms'] / u['frame_ms']:.2f} (L{int(u['level'])})")
+        label = v.split("-1920x1080")[0]
+        base = int(vr[0]["base_triangles"]) if vr and vr[0].get("base_triangles") != "" else 0
+        ratios.append([label, str(base), db(gouraud["psnr"]) if gouraud else "", ms(phong["frame_ms"]) if phong else ""]
+                      + cells)
+        l8 = next((u for u in uni if u["level"] == 8), None)
+        draws.append([label, str(int(l8["draw_calls"])) if l8 else ""] + [str(int(a["draw_calls"])) for a in ada])
+        promise.append([label] + [f"{a['shading_rmse']:.2f}" + ("" if a["shading_rmse"] <= a["error_target"] else " **over**")
+                                  for a in ada])
+        for row, key in ((0, "triangles_generated"), (1, "frame_ms")):
+            ax = axes[row][col]
+            for fam, pts, style in (("uniform", uni, "o-"), ("adaptive", ada, "D-")):
+                ax.plot([r["psnr"] for r in pts], [r[key] for r in pts], style, color=FAMILY_STYLE[fam][0], label=fam, ms=3)
+            if gouraud:
+                ax.plot([gouraud["psnr"]], [gouraud[key]], "X", color="tab:gray", label="gouraud")
+            if phong and key == "frame_ms":
+                ax.axhline(phong["frame_ms"], color="black", lw=0.8, ls=":", label="phong")
+            ax.set_yscale("log")
+            ax.set_title(label if row == 0 else "", fontsize=8)
+            ax.set_xlabel("PSNR (dB)", fontsize=7)
+            ax.set_ylabel("triangles" if row == 0 else "frame ms", fontsize=7)
+            ax.tick_params(labelsize=6)
+    axes[0][0].legend(fontsize=6)
+    fig.tight_layout()
+    plot = os.path.join(images, prefix + "corpus.png")
+    fig.savefig(plot, dpi=110)
+    plt.close(fig)
+    targets = [f"e{fmt(t)}" for t in sorted({r["error_target"] for r in rows if r["family"] == "adaptive"})]
+    md = [f"Renderer: `{rows[0]['renderer']}`, backend `{rows[0]['backend']}`, CPU `{rows[0]['cpu']}` "
+          f"({int(rows[0]['cores'])} cores), commit `{rows[0]['commit'][:12]}`, {len(rows)} runs, {len(meshes)} meshes.\n",
+          "## Adaptive triangles / time over the cheapest uniform level of equal or higher PSNR\n",
+          md_table(["mesh", "triangles", "Gouraud", "Phong"] + targets, ratios),
+          "\n## Draw calls: uniform L8 and each adaptive target\n", md_table(["mesh", "L8"] + targets, draws),
+          "\n## The error target: shading RMSE (1/255) at each target\n", md_table(["mesh"] + targets, promise),
+          "\n## Every run\n"]
+    for v in meshes:
+        md.append(f"\n### {v}\n")
+        md.append(view_table(in_view(rows, v)))
+    return md, plot
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv")
@@ -564,6 +623,13 @@ def main():
     if not args.no_flip:
         score_flip(rows, base, args.jobs)
     write_csv(rows, os.path.join(base, "bench-report.csv"))
+    if any(r["axis"] == "corpus" for r in rows):
+        md, plot = corpus_report([r for r in rows if r["axis"] == "corpus"], images, args.prefix)
+        md_path = args.markdown or os.path.join(base, "report.md")
+        with open(md_path, "w") as f:
+            f.write("\n".join(md) + "\n")
+        print(f"report: corpus, {len(rows)} runs -> {md_path}, {plot}")
+        return
 
     scene_views = [v for v in views(rows) if in_view(rows, v)[0]["axis"] in ("scene", "base")]
     plots = {}

@@ -22,7 +22,12 @@ out vec4 tClipPosition[];
 out vec2 tTexCoord[];
 #endif
 patch out float fdEdgeLevels[3];    // invocation k's edge level, for invocation 0
-patch out vec2 fdInteriorNeed[3];   // invocation k's part of the interior's need (its lights)
+#ifdef FDPHONG_ADAPTIVE
+patch out vec4 fdInteriorParts[3];     // invocation k's part of the interior's need (its lights,
+patch out vec3 fdInteriorCentroid[3];  // sampled_needs.glsl)
+#else
+patch out vec2 fdInteriorNeed[3];      // invocation k's part of the interior's need (its lights)
+#endif
 
 #ifdef FDPHONG_CAPTURE
 // Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
@@ -59,7 +64,23 @@ void main() {
                    : fdphongPatchEdgeLevel(cPosition[a], cPosition[b], cNormal[a], cNormal[b], cClipPosition[a],
                                            cClipPosition[b], plain);
   fdEdgeLevels[k] = edge;
-#if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
+#ifdef FDPHONG_ADAPTIVE
+  vec4 parts = vec4(0.0);
+  vec3 atCentroid = vec3(0.0);
+  // The interior's level is capped by its longest edge's screen size (fdphongTriangleLevelOfNeed):
+  // where that leaves at most FDPHONG_SAMPLE_ABOVE segments, sampling cannot save enough to pay for
+  // itself, and the bound decides (z = 1e30: no sample lowers it).
+  if (cullKind == FDPHONG_PATCH_SUBDIVIDED) {
+    if (fdphongTriangleScreenSegments(cPosition[0], cPosition[1], cPosition[2]) > FDPHONG_SAMPLE_ABOVE)
+      fdphongSampledTriangleNeed(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1], cNormal[2], k, 3,
+                                 parts, atCentroid);
+    else
+      parts = vec4(fdphongTriangleNeed(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1], cNormal[2], k, 3),
+                   1e30, 0.0);
+  }
+  fdInteriorParts[k] = parts;
+  fdInteriorCentroid[k] = atCentroid;
+#elif defined(FDPHONG_HTEST)
   fdInteriorNeed[k] = cullKind != FDPHONG_PATCH_SUBDIVIDED
                           ? vec2(0.0)
                           : fdphongTriangleNeed(cPosition[0], cPosition[1], cPosition[2], cNormal[0], cNormal[1],
@@ -72,7 +93,10 @@ void main() {
 #endif
 
   vec3 outer = vec3(fdEdgeLevels[0], fdEdgeLevels[1], fdEdgeLevels[2]);
-#if defined(FDPHONG_ADAPTIVE) || defined(FDPHONG_HTEST)
+#ifdef FDPHONG_ADAPTIVE
+  float need = fdphongSampledInteriorNeed(fdInteriorParts[0], fdInteriorParts[1], fdInteriorParts[2],
+                                          fdInteriorCentroid[0], fdInteriorCentroid[1], fdInteriorCentroid[2]);
+#elif defined(FDPHONG_HTEST)
   float need = fdphongInteriorNeed(fdInteriorNeed[0], fdInteriorNeed[1], fdInteriorNeed[2]);
 #else
   float need = 0.0;

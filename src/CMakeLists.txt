@@ -8,6 +8,7 @@ set(FDPHONG_SHADER_FILES
   include/forward_difference.glsl
   include/patch_filter.glsl
   include/levels.glsl
+  include/sampled_needs.glsl
   include/emit_vertex.glsl
   phong.vert
   phong.frag

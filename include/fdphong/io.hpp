@@ -11,6 +11,7 @@
 #include <fdphong/result.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -83,5 +84,19 @@ MeshData makeUvSphere(int segments, int rings, float radius = 1.0f);
 MeshData makeIcosphere(int subdivisions, float radius = 1.0f);
 MeshData makeTorus(int majorSegments, int minorSegments, float majorRadius = 1.0f, float minorRadius = 0.35f);
 MeshData makePlane(int cells, float size = 2.0f);
+
+// Seeded generators of meshes nobody tuned fdphong for (corpus.cpp): welded, normals from the
+// triangles. A blob is a closed lumpy sphere of 2 x segments x (rings - 1) jittered triangles; a
+// sliver lathe a closed vase of few rings and many segments (triangles ~50-100 times longer than
+// wide); a terrain a jittered heightfield of 2 x cells^2 triangles.
+MeshData makeBlob(int segments, int rings, std::uint32_t seed);
+MeshData makeJitteredTorus(int majorSegments, int minorSegments, std::uint32_t seed);
+MeshData makeSliverLathe(int segments, int rings, std::uint32_t seed);
+MeshData makeTerrain(int cells, std::uint32_t seed);
+/// The corpus generators, each a builtin scene "builtin:NAME" or "builtin:NAME:SEED" (seed 1 by
+/// default): blob (224 triangles), dense-blob (36 096), jittered-torus (400), slivers (2 304),
+/// terrain (1 152).
+std::vector<std::string> corpusGeneratorNames();
+Result<MeshData> corpusMesh(const std::string& name, std::uint32_t seed);
 
 }  // namespace fdphong::io

@@ -234,6 +234,9 @@ bool fdphongEdgeHTest(vec3 pa, vec3 pb, vec3 na, vec3 nb) {
 }
 
 float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb);
+#ifdef FDPHONG_SAMPLED_NEEDS
+float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap);  // sampled_needs.glsl
+#endif
 
 // Uniform levels with the H-test: the level of a region without a highlight, from its diffuse need
 // `segments` at the error target. Subdividing at level L cuts Gouraud's error by L^2, so the
@@ -267,9 +270,17 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
     t = na; na = nb; nb = t;
   }
 #ifdef FDPHONG_ADAPTIVE
+  // Under one pixel-per-edge step the level is 1 whatever the lighting asks: no need to ask it.
+  float screen = max(fdphongScreenSegments(pa, pb), 1.0);
+  if (screen <= 1.0) return 1.0;
+  // On the GPU the need comes from samples of the lighting, under this bound (sampled_needs.glsl);
+  // the CPU mirror (tests/support/levels_mirror.hpp) checks the bound alone.
+#ifdef FDPHONG_SAMPLED_NEEDS
+  float need = fdphongSampledEdgeNeed(pa, pb, na, nb, screen);
+#else
   float need = fdphongSegmentsOf(fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), false));
-  need = min(need, max(fdphongScreenSegments(pa, pb), 1.0));
-  return clamp(ceil(need), 1.0, float(fdphongCounts.w));
+#endif
+  return clamp(ceil(min(need, screen)), 1.0, float(fdphongCounts.w));
 #else
 #ifdef FDPHONG_HTEST
   // An edge the H-test clears still gets the level its diffuse term needs (the adaptive bound),
@@ -305,10 +316,14 @@ vec2 fdphongTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2, i
 float fdphongInteriorNeed(vec2 a, vec2 b, vec2 c) { return max(max(a.x, max(b.x, c.x)), sqrt(a.y + b.y + c.y)); }
 
 #ifdef FDPHONG_ADAPTIVE
+// The screen cap of a triangle's interior: that of its longest edge on screen.
+float fdphongTriangleScreenSegments(vec3 p0, vec3 p1, vec3 p2) {
+  return max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
+}
+
 // Adaptive inner level from the triangle's need over all lights, capped by its screen size.
 float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
-  float screen = max(max(fdphongScreenSegments(p0, p1), fdphongScreenSegments(p1, p2)), fdphongScreenSegments(p2, p0));
-  return clamp(ceil(min(need, max(screen, 1.0))), 1.0, float(fdphongCounts.w));
+  return clamp(ceil(min(need, max(fdphongTriangleScreenSegments(p0, p1, p2), 1.0))), 1.0, float(fdphongCounts.w));
 }
 
 float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {

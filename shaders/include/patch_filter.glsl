@@ -5,7 +5,11 @@
 //                triangles need no test from fdphong;
 //   H-test and per-edge levels: see levels.glsl.
 #include "frame.glsl"
+#ifdef FDPHONG_ADAPTIVE
+#define FDPHONG_SAMPLED_NEEDS
+#endif
 #include "levels.glsl"
+#include "sampled_needs.glsl"
 
 #define FDPHONG_PATCH_CULLED_BACK 0
 #define FDPHONG_PATCH_CULLED_FRUSTUM 1

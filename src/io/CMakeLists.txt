@@ -20,6 +20,7 @@ fdphong_add_library(fdphong_io EXPORT_NAME io
   SOURCES
     scene.cpp
     builtin.cpp
+    corpus.cpp
     gltf.cpp
     gltf_fields.cpp
     gltf_input.cpp

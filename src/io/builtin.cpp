@@ -167,8 +167,29 @@ Result<Scene> builtinScene(const std::string& name) {
   }
   if (name == "dense")  // about 70k triangles, for the benchmark
     return single(object("dense sphere", makeUvSphere(264, 134), {0.6f, 0.6f, 0.65f}, 64));
+  // The corpus generators: NAME or NAME:SEED.
+  const std::size_t colon = name.find(':');
+  const std::string generator = name.substr(0, colon);
+  for (const std::string& g : corpusGeneratorNames()) {
+    if (g != generator) continue;
+    std::uint32_t seed = 1;
+    if (colon != std::string::npos) {
+      const std::string digits = name.substr(colon + 1);
+      if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+        return Error{"builtin:" + name + ": the seed after ':' must be a number below 10^9"};
+      seed = std::uint32_t(std::stoul(digits));
+    }
+    Result<MeshData> mesh = corpusMesh(generator, seed);
+    if (!mesh) return Error{"builtin:" + name + ": " + mesh.error()};
+    // Coarse closed shapes get sharp highlights (where Gouraud fails most), the others broad ones.
+    const bool sharp = generator == "blob" || generator == "jittered-torus";
+    const float hue = float(seed % 7) / 7.0f;
+    const Vec3 colour{0.35f + 0.4f * hue, 0.3f + 0.3f * (1 - hue), 0.25f + 0.2f * float(seed % 3) / 2.0f};
+    return single(object(generator, std::move(mesh).value(), colour, sharp ? 128.0f : 64.0f));
+  }
   std::string known;
   for (auto& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
+  for (auto& n : corpusGeneratorNames()) known += ", " + n + "[:SEED]";
   return Error{"builtin:" + name + ": no such builtin scene (known: " + known + ")"};
 }
 

@@ -23,28 +23,56 @@ bool levelsMayDiffer(const Config& a, const Config& b) {
          a.maxLevel != b.maxLevel || a.conventional != b.conventional;
 }
 
-std::uint32_t BatchSizer::patchesPerBatch(const Config& config, const ContextInfo& info) const {
-  std::uint32_t limit = 0;  // 0: no limit
-  if (std::uint32_t run = info.maxTessellatedVerticesPerRun; run > 0) {
-    // Mesa's draw module (llvmpipe, softpipe) keeps the evaluation stage's output connectivity in
-    // 16-bit indices (draw_tess.c: `uint16_t *elts`, one array for all the patches of one run of
-    // the stage, each patch's vertices padded to a multiple of 4). A run whose patches generate
-    // more than 65536 vertices wraps those indices: its triangles connect the wrong vertices and
-    // whole wedges of the mesh vanish. The draw module cuts a draw into runs of at most 1024
-    // indices (341 patches) but no smaller, so every draw stays under the limit for the worst
-    // case: every patch at the highest level. Which patches are culled or left whole is only
-    // known on the GPU, so that cannot count here.
-    std::uint32_t perPatch = (verticesPerPatch(config, highestLevel(config, info)) + 3) / 4 * 4;
-    limit = std::max<std::uint32_t>(1, run / perPatch);
-  }
+std::uint32_t BatchSizer::budgetPatches(const Config& config, const ContextInfo& info) const {
   int budget = config.batchTriangleBudget;
   if (budget == 0) budget = info.softwareRenderer ? 32768 : 0;
-  if (budget == 0) return limit;  // no batching beyond the driver's limit
+  if (budget <= 0) return 0;
   double level = config.level;
   double perPatch = config.pattern == TessellationPattern::Lattice ? 2 * level * level : 1.5 * level * level;
   if (trianglesPerPatch_ > 0) perPatch = std::max(trianglesPerPatch_, 1.0);
-  auto byBudget = std::uint32_t(std::min(double(1u << 30), std::max(1.0, double(budget) / std::max(perPatch, 1.0))));
-  return limit ? std::min(limit, byBudget) : byBudget;
+  return std::uint32_t(std::min(double(1u << 30), std::max(1.0, double(budget) / std::max(perPatch, 1.0))));
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> patchDraws(const std::vector<PatchRange>& ranges,
+                                                                const Config& config, const ContextInfo& info,
+                                                                std::uint32_t budgetPatches) {
+  // Mesa's draw module (llvmpipe, softpipe) keeps the evaluation stage's output connectivity in
+  // 16-bit indices (draw_tess.c: `uint16_t *elts`, one array for all the patches of one run of the
+  // stage, each patch's vertices padded to a multiple of 4). A run whose patches generate more than
+  // 65536 vertices wraps those indices: its triangles connect the wrong vertices and whole wedges
+  // of the mesh vanish. The draw module cuts a draw into runs of at most 1024 indices (341
+  // patches) but no smaller, so every draw stays under the limit with each patch at its range's
+  // bound (the highest level, where nothing bounds it better). Which patches are culled or left
+  // whole is only known on the GPU, so that cannot count here.
+  const std::uint64_t limit = info.maxTessellatedVerticesPerRun;  // 0: none
+  const int highest = std::max(highestLevel(config, info), 1);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> draws;
+  std::uint64_t vertices = 0;  // of the last draw
+  for (const PatchRange& r : ranges) {
+    const std::uint64_t per = (verticesPerPatch(config, std::clamp(r.level, 1, highest)) + 3) / 4 * 4;
+    // How many more patches of this range the last draw takes, after `vertices` and `patches`.
+    const auto room = [&](std::uint64_t used, std::uint64_t patches) {
+      std::uint64_t n = r.count;
+      if (limit) n = std::min(n, (limit - std::min(limit, used)) / per);
+      if (budgetPatches) n = std::min(n, budgetPatches - std::min<std::uint64_t>(budgetPatches, patches));
+      return n;
+    };
+    for (std::uint32_t done = 0; done < r.count;) {
+      const std::uint32_t at = r.first + done;
+      const bool follows = !draws.empty() && draws.back().first + draws.back().second == at;
+      std::uint64_t n = follows ? room(vertices, draws.back().second) : 0;
+      if (n == 0) {  // a new draw; one patch at least, whatever its size
+        draws.emplace_back(at, 0);
+        vertices = 0;
+        n = std::max<std::uint64_t>(room(0, 0), 1);
+      }
+      n = std::min<std::uint64_t>(n, r.count - done);
+      draws.back().second += std::uint32_t(n);
+      vertices += n * per;
+      done += std::uint32_t(n);
+    }
+  }
+  return draws;
 }
 
 void BatchSizer::observe(const Stats& stats, bool counters) {

@@ -8,6 +8,8 @@
 #include <fdphong/renderer.hpp>
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace fdphong::shading {
 
@@ -20,10 +22,25 @@ std::uint32_t verticesPerPatch(const Config& config, int level);
 /// Whether two configurations can give different levels (so a measured size is stale).
 bool levelsMayDiffer(const Config& a, const Config& b);
 
+/// Patches whose levels are bounded: `count` patches from triangle `first` of the index buffer,
+/// none with any level above `level`.
+struct PatchRange {
+  std::uint32_t first = 0, count = 0;
+  int level = 1;
+};
+
+/// Draw calls (first triangle, patches) for `ranges`, in their order: ranges that follow each
+/// other in the index buffer share a draw while every patch of it at its range's bound stays under
+/// the driver's per-run vertex limit (ContextInfo::maxTessellatedVerticesPerRun, the whole draw
+/// counted as one run) and the draw holds at most `budgetPatches` patches (0: no limit).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> patchDraws(const std::vector<PatchRange>& ranges,
+                                                                const Config& config, const ContextInfo& info,
+                                                                std::uint32_t budgetPatches);
+
 class BatchSizer {
  public:
-  /// Patches per draw call; 0 = no limit (one draw).
-  std::uint32_t patchesPerBatch(const Config& config, const ContextInfo& info) const;
+  /// Patches per draw call by the triangle budget (patchDraws' `budgetPatches`); 0 = no limit.
+  std::uint32_t budgetPatches(const Config& config, const ContextInfo& info) const;
   /// Learns the triangles per patch from a draw's resolved counts. `counters`: the patch kinds
   /// were counted, so the size is per *subdivided* patch.
   void observe(const Stats& stats, bool counters);

@@ -18,12 +18,17 @@ struct Ranges {
   std::vector<GLsizei> plainCounts;
   std::vector<const void*> plainOffsets;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> patches;  // first triangle, triangles
+  std::vector<shading::PatchRange> bounded;  // the patch clusters one by one, with their level bounds
   std::vector<std::pair<std::uint32_t, std::uint32_t>> tested;   // mixed mode's per-triangle ones
 };
 
 // Adjacent clusters of one kind become one range.
-Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::ClusterKind>& kinds) {
+Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::ClusterKind>& kinds,
+                const std::vector<std::uint8_t>& levels) {
   Ranges r;
+  for (std::size_t i = 0; i < set.clusters.size(); ++i)
+    if (kinds[i] == shading::ClusterKind::Patch)
+      r.bounded.push_back({set.clusters[i].firstIndex / 3, set.clusters[i].indexCount / 3, int(levels[i])});
   for (std::size_t i = 0; i < set.clusters.size();) {
     std::size_t end = i + 1;
     while (end < set.clusters.size() && kinds[end] == kinds[i]) ++end;
@@ -93,7 +98,8 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   if (!perPixelPass) return Error{perPixelPass.error()};
 
   const shading::ClusterSet& set = mesh.clusters;
-  shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds);
+  const int highest = shading::highestLevel(config, context->info);
+  shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds, &clusterLevels, highest);
   plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
@@ -113,7 +119,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
       for (std::uint32_t t = set.twinStart[id]; t < set.twinStart[id + 1]; ++t) plainFlags[set.twins[t]] = 255;
     }
   }
-  const Ranges ranges = rangesOf(set, clusterKinds);
+  const Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
 
   gl::ErrorScope errors(*context, "draw");
   gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
@@ -162,10 +168,9 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
     g.Disable(GL_CULL_FACE);  // the control stage culls per patch
     g.PatchParameteri(GL_PATCH_VERTICES, 3);
-    for (auto [first, count] : ranges.patches) {
-      submitPatches(first, count, 4);
-      stats.patches += count;
-    }
+    // Draws sized by each cluster's level bound, not by every patch at the highest level.
+    submitPatches(ranges.bounded, 4);
+    for (const shading::PatchRange& r : ranges.bounded) stats.patches += r.count;
   }
   if (!measure.counters && !mixed) {
     stats.patchesSubdivided = stats.patches;  // no per-patch filtering measured in this draw

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 namespace fdphong::shading {
@@ -197,6 +198,9 @@ SpecularBound boundSpecular(const FrameLight& light, const Material& m, bool bli
 struct Need {
   bool highlight = false;
   double segments = 1;
+  /// As the control stage combines the lights (the largest diffuse need, the specular ones as a
+  /// sum of squares): no edge or interior of the cluster gets a higher adaptive level.
+  double summed = 1;
 };
 
 // levels.glsl's fdphongRegionNeed over the cluster's region.
@@ -220,6 +224,7 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
   // with the tier on, and the tier keeps within 0.1 dB of the path without it (cluster_test.cpp).
   const int groups = std::max(r.facingCount, 1);
   double specular[6] = {};
+  double specular2 = 0;  // the sum over the lights of their largest specular need squared
   for (const FrameLight& light : lights) {
     Cone l = lightCone(light, r);
     double factor = factorBound(light, r);
@@ -256,25 +261,46 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
                                                 std::sqrt(diffuse / (8 * errorTarget)));
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
     const double variation = 2 * nEdge + lEdge + vEdge;
+    double lightSpecular = 0;
+    for (int g = 0; g < groups; ++g) {
+      if (c.hTest && peak[g] < c.hTestThreshold) continue;
+      lightSpecular = std::max(lightSpecular, kSpecularCalibration * 2 * variation *
+                                                  std::sqrt(double(m.shininess) * peak[g] / (8 * errorTarget)));
+    }
+    specular2 += lightSpecular * lightSpecular;
     for (int g = 0; g < groups; ++g) {
       if (c.hTest && peak[g] < c.hTestThreshold) continue;
       specular[g] = std::max(specular[g], kSpecularCalibration * 2 * variation *
                                               std::sqrt(double(m.shininess) * peak[g] / (8 * errorTarget)));
     }
   }
-  need.segments = std::max(need.segments, *std::max_element(specular, specular + groups));
+  const double largest = *std::max_element(specular, specular + groups);
+  need.summed = std::max(need.segments, std::sqrt(specular2));
+  need.segments = std::max(need.segments, largest);
   return need;
 }
 
-// Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel).
+// The screen cap's segments for the cluster's longest edge at its nearest depth (levels.glsl's
+// fdphongScreenSegments bounds every edge and interior of it); < 0 where it gives no cap (the sphere
+// reaches the eye).
+double screenSegments(const Region& r, double longestEdge, const ClusterDraw& d) {
+  const double depthMin = -r.centre.z - r.radius;
+  if (!(depthMin > longestEdge)) return -1;
+  const double pixels = longestEdge * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depthMin;
+  return pixels / std::max(double(d.config.pixelsPerEdge), 0.5);
+}
+
+// Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel). The
+// region's need, where it was computed, is left in `need` (clusterLevelBound takes it).
 bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d,
-           const std::vector<FrameLight>& lights) {
+           const std::vector<FrameLight>& lights, std::optional<Need>& need) {
   const Config& c = d.config;
   if (c.mode == ShadingMode::Mixed) {
     // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
     // per-triangle test in mixed.geom would clear every triangle of it). A cone too wide to bound
     // the normals bounds the specular term by its strength alone (boundSpecular).
-    return !regionNeed(r, d, lights).highlight;
+    need = regionNeed(r, d, lights);
+    return !need->highlight;
   }
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
   if (!c.adaptive && c.level <= 1) return true;
@@ -283,22 +309,19 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
     // The screen-space cap: every edge of the cluster is at most longestEdge long and at least
     // depthMin deep; under one pixel-per-edge step its level is 1 whatever the lighting asks
     // (adaptive levels; uniform ones cap only the diffuse level of regions without a highlight).
-    double depthMin = -r.centre.z - r.radius;
-    if (depthMin > longestEdge) {
-      double pixels = longestEdge * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depthMin;
-      if (pixels / std::max(double(c.pixelsPerEdge), 0.5) <= 0.999) {
-        if (c.adaptive) return true;
-        screenCapped = true;
-      }
+    const double screen = screenSegments(r, longestEdge, d);
+    if (screen >= 0 && screen <= 0.999) {
+      if (c.adaptive) return true;
+      screenCapped = true;
     }
   }
   // Uniform levels: plain only without a possible highlight, which a wide normal cone cannot rule
   // out. Adaptive levels ask per edge: a wide cluster (a part's several faces) can still have only
   // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
   if (!c.adaptive && (k.normalAngle >= 1.5 || r.n.radius >= 1.5)) return false;
-  Need need = regionNeed(r, d, lights);
-  if (!c.adaptive) return c.hTest && !need.highlight && (screenCapped || need.segments <= 1.0);
-  return need.segments <= 1.0;  // starts at 1: no light asked for more
+  need = regionNeed(r, d, lights);
+  if (!c.adaptive) return c.hTest && !need->highlight && (screenCapped || need->segments <= 1.0);
+  return need->segments <= 1.0;  // starts at 1: no light asked for more
 }
 
 // Sphere entirely outside one of the six clip planes (the control stage's pre-clipping, per cluster).
@@ -403,8 +426,23 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
   return set;
 }
 
-void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<ClusterKind>& kinds) {
+// The highest level any edge or interior of a patch cluster can get (classifyClusters' `levels`);
+// `known`: its region's need, if plain() computed it.
+int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d, const std::vector<FrameLight>& lights,
+                      const std::optional<Need>& known, int highest) {
+  const Config& c = d.config;
+  // Test builds' defines may raise any level (FDPHONG_TEST_MIN_EDGE_LEVEL): no bound.
+  if (!c.adaptive || c.mode != ShadingMode::Subdivision || !c.extraDefines.empty()) return highest;
+  double need = known ? known->summed : regionNeed(r, d, lights).summed;
+  if (const double screen = screenSegments(r, longestEdge, d); screen >= 0) need = std::min(need, std::max(screen, 1.0));
+  // + 1: the control stage rounds in float what this bounds in double
+  return int(std::clamp(std::ceil(need * (1 + 1e-4)) + 1, 1.0, double(highest)));
+}
+
+void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<ClusterKind>& kinds,
+                      std::vector<std::uint8_t>* levels, int highestLevel) {
   kinds.assign(set.clusters.size(), ClusterKind::Patch);
+  if (levels) levels->assign(set.clusters.size(), std::uint8_t(0));
   const Config& c = d.config;
   const Mat4 mv = d.camera.view * d.model;
   const Similarity s = similarityOf(mv);
@@ -437,8 +475,12 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
         r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])), double(k.facingAngle[g]) + kConeSlack};
     r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + kConeSlack : kNoBound;
     r.edgeLength = double(k.longestEdge) * s.scale;
-    if (plain(k, r, k.longestEdge * s.scale, d, lights)) {
+    std::optional<Need> need;
+    if (plain(k, r, k.longestEdge * s.scale, d, lights, need)) {
       kinds[i] = ClusterKind::Plain;
+    } else if (levels && c.mode == ShadingMode::Subdivision) {
+      (*levels)[i] =
+          std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, lights, need, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {
       // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).
       const double depth = std::max(-r.centre.z - r.radius, 1e-6 * (distance + r.radius));

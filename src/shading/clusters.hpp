@@ -81,7 +81,11 @@ struct ClusterDraw {
   const Mat4& model;
 };
 
-/// The kind of every cluster for this draw.
-void classifyClusters(const ClusterSet& set, const ClusterDraw& draw, std::vector<ClusterKind>& kinds);
+/// The kind of every cluster for this draw, and with `levels` (subdivision) the highest level any
+/// edge or interior of each patch cluster can get this draw, at most `highestLevel` (0 for the
+/// other kinds): adaptive levels from the CPU bound of the control stage's own bound, which the
+/// sampled levels never exceed (sampled_needs.glsl); other configurations their highest level.
+void classifyClusters(const ClusterSet& set, const ClusterDraw& draw, std::vector<ClusterKind>& kinds,
+                      std::vector<std::uint8_t>* levels = nullptr, int highestLevel = 64);
 
 }  // namespace fdphong::shading

@@ -220,18 +220,16 @@ void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize, GLuint perP
     return;
   }
   g.PatchParameteri(GL_PATCH_VERTICES, 3);
-  submitPatches(0, indexCount / 3, indexSize);
+  // A host's vertex array has no clusters: every patch may reach the highest level.
+  submitPatches({{0, indexCount / 3, shading::highestLevel(config, context->info)}}, indexSize);
 }
 
-// Patches [first, first + count) of the bound element buffer, in draws of at most the batch size.
-void Renderer::Impl::submitPatches(std::uint32_t first, std::uint32_t count, int indexSize) {
+// Patches of the bound element buffer, in draws sized by their ranges' level bounds (patchDraws).
+void Renderer::Impl::submitPatches(const std::vector<shading::PatchRange>& ranges, int indexSize) {
   const gl::Functions& g = gl();
-  std::uint32_t perBatch = batches.patchesPerBatch(config, context->info);
-  if (perBatch == 0) perBatch = count;
-  for (std::uint32_t done = 0; done < count; done += perBatch) {
-    std::uint32_t n = std::min(perBatch, count - done);
-    g.DrawElements(GL_PATCHES, GLsizei(n * 3), indexType(indexSize),
-                   reinterpret_cast<const void*>(std::uintptr_t(first + done) * 3 * std::uintptr_t(indexSize)));
+  for (auto [first, count] : shading::patchDraws(ranges, config, context->info, batches.budgetPatches(config, context->info))) {
+    g.DrawElements(GL_PATCHES, GLsizei(count * 3), indexType(indexSize),
+                   reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * std::uintptr_t(indexSize)));
     ++stats.drawCalls;
   }
 }

@@ -87,8 +87,9 @@ struct Renderer::Impl {
   void uploadFrame(const Mat4& model);
   void setPipelineState(GLuint program, GLuint vao);
   void submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass);
-  void submitPatches(std::uint32_t first, std::uint32_t count, int indexSize);
+  void submitPatches(const std::vector<shading::PatchRange>& ranges, int indexSize);
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of drawClustered
+  std::vector<std::uint8_t> clusterLevels;         ///< scratch of drawClustered: patch clusters' level bounds
   std::vector<std::uint8_t> plainFlags;
 };
 

@@ -225,7 +225,9 @@ TEST(Embedding, HostVertexArraysOfEveryIndexSizeDrawAsTheMesh) {
           << maxChannelDifference(frame.image, reference.image) << " in "
           << pixelsOverTolerance(frame.image, reference.image, 0) << " pixels";
       EXPECT_EQ(patchCounts(frame.stats), patchCounts(reference.stats));
-      EXPECT_EQ(frame.stats.drawCalls, reference.stats.drawCalls);
+      // A Mesh's patch draws are sized by its clusters' level bounds; a host's vertex array has no
+      // clusters, so its draws assume every patch at the highest level: never fewer.
+      EXPECT_GE(frame.stats.drawCalls, reference.stats.drawCalls);
     }
   }
   EXPECT_EQ(context().drainErrors(), "");

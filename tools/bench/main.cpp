@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -115,6 +116,12 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--max-single-draw", run.maxSingleDraw, "skip 'batching off' where one draw would take more triangles")
       ->capture_default_str();
   app.add_flag("--no-images", o.noImages, "do not write PNGs (bench/report then has no FLIP)");
+  app.add_flag("--corpus", o.plan.corpus,
+               "the corpus instead of the sweep: fdphong's seeded generators (blob, dense-blob, jittered-torus,\n"
+               "slivers, terrain) and every model under --corpus-models that loads with at most 200k triangles,\n"
+               "each at 1920x1080, 8 lights, its own shininess: uniform levels 2..16 against adaptive targets 0.5..16");
+  app.add_option("--corpus-models", o.plan.corpusModelDir, "the corpus's folder of real models (Debian's assimp-testmodels)")
+      ->capture_default_str();
   app.add_flag("--list", o.list, "print the planned runs and exit");
 }
 
@@ -128,6 +135,38 @@ void finishOptions(const CLI::App& app, BenchOptions& o) {
   if (o.plan.quick && (app.count("--max-run-seconds") == 0)) o.run.maxRunSeconds = 0.5;
   o.run.images = !o.noImages;
   o.run.outDir = o.out;
+}
+
+// The corpus's models: those that load, with 1..kCorpusTriangles triangles, each distinct mesh once
+// (the test models repeat one box in many encodings).
+constexpr std::size_t kCorpusTriangles = 200000;
+
+std::vector<SceneSpec> loadCorpus(const std::vector<SceneSpec>& specs, std::vector<io::Scene>& loaded,
+                                  std::vector<std::size_t>& triangles) {
+  std::vector<SceneSpec> kept;
+  std::vector<std::string> fingerprints;
+  for (const SceneSpec& s : specs) {
+    Result<io::Scene> scene = io::loadScene(s.source);
+    if (!scene) {
+      std::fprintf(stderr, "fdphong-bench: corpus: %s left out: %s\n", s.source.c_str(), scene.error().c_str());
+      continue;
+    }
+    const std::size_t n = scene->triangleCount();
+    char print[160];
+    std::snprintf(print, sizeof print, "%zu %zu %.6g %.6g %.6g %.6g", n, scene->objects.size(), double(scene->boundsMin.x),
+                  double(scene->boundsMin.y), double(scene->boundsMax.x), double(scene->boundsMax.z));
+    const bool repeated = std::find(fingerprints.begin(), fingerprints.end(), print) != fingerprints.end();
+    if (n == 0 || n > kCorpusTriangles || repeated) {
+      std::fprintf(stderr, "fdphong-bench: corpus: %s left out: %s\n", s.source.c_str(),
+                   n == 0 ? "no triangles" : repeated ? "the same mesh as an earlier file" : "over 200k triangles");
+      continue;
+    }
+    fingerprints.push_back(print);
+    kept.push_back(s);
+    triangles.push_back(n);
+    loaded.push_back(std::move(scene).value());
+  }
+  return kept;
 }
 
 Status loadScenes(const std::vector<SceneSpec>& specs, std::vector<io::Scene>& loaded, std::vector<std::size_t>& triangles) {
@@ -204,7 +243,14 @@ int main(int argc, char** argv) {
   if (specs.empty()) return tools::toolError(kTool, "--scenes " + o.scenes + " matches no scene", 2);
   std::vector<io::Scene> loaded;
   std::vector<std::size_t> triangles;
-  if (Status s = loadScenes(specs, loaded, triangles); !s) return fail(s.error());
+  if (o.plan.corpus) {
+    specs = loadCorpus(specs, loaded, triangles);
+    o.plan.scenes.clear();  // the plan's scenes: those that loaded, in the same order
+    for (const SceneSpec& s : specs) o.plan.scenes.push_back(s.label);
+    if (specs.empty()) return fail("--corpus: no mesh loaded");
+  } else if (Status s = loadScenes(specs, loaded, triangles); !s) {
+    return fail(s.error());
+  }
   Plan p = makePlan(o.plan, triangles);
   if (o.list) {
     printPlan(p);

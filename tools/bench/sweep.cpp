@@ -1,7 +1,9 @@
 #include "sweep.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <climits>
+#include <filesystem>
 #include <cstdio>
 
 namespace fdphong::bench {
@@ -128,12 +130,51 @@ std::string Method::label() const {
 std::string View::id(const std::vector<SceneSpec>& scenes) const {
   char s[32];
   std::snprintf(s, sizeof s, "%g", double(shininess));
+  if (shininess <= 0) std::snprintf(s, sizeof s, "mat");
   return scenes[std::size_t(scene)].label + "-" + std::to_string(width) + "x" + std::to_string(height) + "-l" +
          std::to_string(lights) + "-s" + s;
 }
 
+std::vector<SceneSpec> corpusGenerators() {
+  return {{"blob-1", "builtin:blob:1"},           {"blob-2", "builtin:blob:2"},
+          {"blob-3", "builtin:blob:3"},           {"dense-blob-1", "builtin:dense-blob:1"},
+          {"jittered-torus-1", "builtin:jittered-torus:1"}, {"jittered-torus-2", "builtin:jittered-torus:2"},
+          {"slivers-1", "builtin:slivers:1"},     {"slivers-2", "builtin:slivers:2"},
+          {"terrain-1", "builtin:terrain:1"}};
+}
+
+std::vector<SceneSpec> corpusModels(const std::string& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (it->is_regular_file(ec) && (ext == ".obj" || ext == ".gltf" || ext == ".glb")) files.push_back(it->path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<SceneSpec> out;
+  for (const auto& f : files) {
+    std::string label = f.stem().string();
+    for (const SceneSpec& o : out)
+      if (o.label == label) label = f.parent_path().filename().string() + "-" + label;
+    out.push_back({label, f.string()});
+  }
+  return out;
+}
+
+std::vector<int> corpusLevels() { return {2, 3, 4, 5, 6, 8, 10, 12, 16}; }
+std::vector<float> corpusTargets() { return {0.5f, 1, 2, 4, 8, 16}; }
+
 std::vector<SceneSpec> planScenes(const PlanOptions& options) {
   if (options.quick) return {{"sphere", "builtin:sphere"}};
+  if (options.corpus) {
+    std::vector<SceneSpec> all = corpusGenerators(), out;
+    for (SceneSpec& m : corpusModels(options.corpusModelDir)) all.push_back(m);
+    for (auto& s : all)
+      if (wanted(options.scenes, s.label)) out.push_back(s);
+    return out;
+  }
   std::vector<SceneSpec> all = {{"sphere", "builtin:sphere"},
                                 {"spheres", "builtin:spheres"},
                                 {"torus", "builtin:torus"},
@@ -254,6 +295,17 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
   auto patches = [&](int scene) { return baseTriangles[std::size_t(scene)]; };
   if (options.quick) {
     addQuickViews(plan, patches(0));
+    for (auto& m : plan.methods) keepFamilies(options.families, m);
+    return plan;
+  }
+  if (options.corpus) {
+    for (int s = 0; s < int(plan.scenes.size()); ++s) {
+      plan.views.push_back({"corpus", s, 1920, 1080, 8, 0});
+      std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+      for (int l : corpusLevels()) m.push_back(uniform(l, TessellationPattern::Native, patches(s)));
+      for (float t : corpusTargets()) m.push_back(adaptive(t));
+      plan.methods.push_back(m);
+    }
     for (auto& m : plan.methods) keepFamilies(options.families, m);
     return plan;
   }

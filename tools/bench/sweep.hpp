@@ -21,8 +21,8 @@ struct View {
   int scene = 0;       ///< index into Plan::scenes
   int width = 1920, height = 1080;
   int lights = 8;
-  float shininess = 64;
-  std::string id(const std::vector<SceneSpec>& scenes) const;  ///< e.g. sphere-1920x1080-l8-s64
+  float shininess = 64;  ///< <= 0: every material keeps its own
+  std::string id(const std::vector<SceneSpec>& scenes) const;  ///< e.g. sphere-1920x1080-l8-s64 (smat: the mesh's own)
 };
 
 /// Library: fdphong's renderer. CpuRecursive: the paper's CPU subdivision (cpu_recursive.hpp).
@@ -62,7 +62,21 @@ struct PlanOptions {
   std::vector<std::string> axisScenes;
   /// restrict to these families (empty: all); per-pixel Phong, every view's reference, always runs
   std::vector<std::string> families;
+  /// The corpus instead of the sweep: meshes nobody tuned fdphong for (corpusGenerators() and the
+  /// models under corpusModelDir), one view each at 1920x1080 with 8 lights and the mesh's own
+  /// shininess, uniform levels against adaptive targets (docs/benchmarks.md, "The corpus").
+  bool corpus = false;
+  std::string corpusModelDir = "/usr/share/assimp/models";
 };
+
+/// The corpus's own generated meshes: builtin:NAME:SEED scenes (fdphong::io::corpusGeneratorNames).
+std::vector<SceneSpec> corpusGenerators();
+/// Every .obj, .gltf and .glb file under `dir`, sorted by path, labelled by file name (without
+/// extension; a repeated name gets its folder's too). Which of them load is decided by the caller.
+std::vector<SceneSpec> corpusModels(const std::string& dir);
+/// The uniform levels and adaptive targets of a corpus view.
+std::vector<int> corpusLevels();
+std::vector<float> corpusTargets();
 
 struct Plan {
   std::vector<SceneSpec> scenes;
