@@ -141,10 +141,21 @@ void ProgramCache::setShaderDirectory(const std::string& directory) {
   clear();
 }
 
+std::string ProgramCache::keyOf(const gl::ProgramDescription& d, GLuint uniformBinding, GLuint textureUnit) {
+  // Every field of the description goes in: whatever a description holds changes the program (a
+  // key without the attribute locations once gave a setConfig that only moved them the program
+  // linked with the old ones).
+  std::string key = d.name + "|" + std::to_string(d.glslVersion);
+  for (const gl::StageSource& s : d.stages) key += "|stage " + std::to_string(s.stage) + " " + s.path;
+  for (const std::string& s : d.defines) key += "|" + s;
+  for (const std::string& s : d.extensions) key += "|ext " + s;
+  for (const auto& [name, location] : d.attributeLocations) key += "|at " + name + " " + std::to_string(location);
+  for (const std::string& s : d.feedbackVaryings) key += "|out " + s;
+  return key + "|ubo " + std::to_string(uniformBinding) + "|unit " + std::to_string(textureUnit);
+}
+
 Result<GLuint> ProgramCache::get(const gl::ProgramDescription& d, GLuint uniformBinding, GLuint textureUnit) {
-  std::string key = d.name + "|" + std::to_string(d.glslVersion) + (d.feedbackVaryings.empty() ? "" : "|capture");
-  for (auto& s : d.defines) key += "|" + s;
-  key += "|ubo " + std::to_string(uniformBinding) + "|unit " + std::to_string(textureUnit);
+  const std::string key = keyOf(d, uniformBinding, textureUnit);
   if (auto found = programs_.find(key); found != programs_.end()) {
     found->second.lastUse = ++uses_;
     return found->second.program.id();

@@ -58,6 +58,8 @@ class ProgramCache {
   double buildMilliseconds() const { return buildMs_; }
   /// Most programs kept; the least recently used goes first.
   static constexpr std::size_t kCapacity = 64;
+  /// The cache's key of a description: every field of it, and the bindings.
+  static std::string keyOf(const gl::ProgramDescription& description, GLuint uniformBinding, GLuint textureUnit);
   /// New sources (another shader directory): clears.
   void setShaderDirectory(const std::string& directory);
 

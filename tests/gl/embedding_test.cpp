@@ -234,6 +234,52 @@ TEST(Embedding, HostVertexArraysOfEveryIndexSizeDrawAsTheMesh) {
   EXPECT_EQ(context().debugErrorCount(), debugBefore);
 }
 
+// A setConfig that only moves the attribute locations links programs with the new ones: a mesh
+// uploaded at the moved locations draws, on the same renderer, what a mesh at the default ones drew
+// before, in every mode. A program kept from before the move would read positions from a location
+// nothing feeds (a constant (0, 0, 0, 1)): no covered pixel.
+TEST(Embedding, MovedAttributeLocationsRelinkEveryMode) {
+  constexpr int kSize = 64;
+  const Vec3 background{0.1f, 0.1f, 0.12f};
+  auto scene = io::builtinScene("sphere");
+  ASSERT_TRUE(scene) << scene.error();
+  const MeshData& data = scene->objects[0].mesh;
+  AttributeLocations moved;
+  moved.position = 5;
+  moved.normal = 6;
+  moved.texCoord = 7;
+  moved.plain = 4;
+  auto atDefault = Mesh::create(context(), data);
+  auto atMoved = Mesh::create(context(), data, moved);
+  ASSERT_TRUE(atDefault) << atDefault.error();
+  ASSERT_TRUE(atMoved) << atMoved.error();
+  auto target = OffscreenTarget::create(context(), kSize, kSize);
+  ASSERT_TRUE(target);
+  View view{orbitCamera(20, 15, 3.0f, kSize, kSize), testLights(2), scene->objects[0].material};
+  const std::vector<NamedConfig> modes = {{"phong", phongConfig()},       {"gouraud", gouraudConfig()},
+                                          {"subdiv 4", subdivisionConfig(4)}, {"adaptive", adaptiveConfig()},
+                                          {"mixed", mixedConfig()},       {"quadratic", quadraticConfig()},
+                                          {"conventional 4", conventionalConfig(4)}};
+  for (const NamedConfig& m : modes) {
+    SCOPED_TRACE(m.name);
+    auto r = Renderer::create(context(), m.config);
+    ASSERT_TRUE(r) << r.error();
+    applyView(*r, view);
+    const Frame before = drawFrame(*r, *atDefault, *target, background);
+    ASSERT_TRUE(before.status) << before.status.error();
+    ASSERT_GT(coveredPixels(before.image), kSize * kSize / 8);
+    Config config = m.config;
+    config.locations = moved;
+    ASSERT_TRUE(r->setConfig(config));
+    const Frame after = drawFrame(*r, *atMoved, *target, background);
+    ASSERT_TRUE(after.status) << after.status.error();
+    EXPECT_TRUE(sameImage(after.image, before.image))
+        << "moved locations draw differently: " << coveredPixels(after.image) << " covered pixels against "
+        << coveredPixels(before.image) << ", max difference " << maxChannelDifference(after.image, before.image);
+  }
+  EXPECT_EQ(context().drainErrors(), "");
+}
+
 // The error of Renderer::create for `config` with a shader directory (under the test output) whose
 // only file is `file` with `text`; the embedded shaders fill in the rest. Fails the test when
 // create() succeeds.

@@ -1,13 +1,26 @@
-// Writes every shader variant fdphong can assemble (stage files with #version, defines and
-// expanded #includes) into a directory, so glslangValidator can check each stage offline, with no
-// GL context. Usage: fdphong_shader_variants OUTDIR
+// Writes the shader stages of every variant the renderer can build, so glslangValidator can check
+// each one offline, with no GL context. Usage: fdphong_shader_variants OUTDIR
+//
+// The variants are not listed here: every request the renderer can make (each mode, each switch
+// of its stages at both values, the specialised light-set shapes and material flags, the capture,
+// statistics, cluster-tier and mixed-pass variants, on a GL 4.6 context and on a GL 4.1 one whose
+// atomic counters are an extension) goes through shading::describeVariant, the description the
+// program cache builds from, and each of its stages through gl::assembleStage, the text the driver
+// gets. A stage is written once per distinct text that can matter: two requests whose assembled
+// stage differs only in #defines the stage never reads (directly or through another define it
+// reads) compile alike, so only the first is written. OUTDIR/variants.txt lists every request and
+// the file that validates each of its stages.
 #include "gl/program.hpp"
 #include "shading/program_cache.hpp"
-#include "shading/shader_interface.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,8 +33,165 @@ const char* extension(GLenum stage) {
     case GL_VERTEX_SHADER: return "vert";
     case GL_TESS_CONTROL_SHADER: return "tesc";
     case GL_TESS_EVALUATION_SHADER: return "tese";
-    default: return "frag";
+    case GL_GEOMETRY_SHADER: return "geom";
+    case GL_FRAGMENT_SHADER: return "frag";
+    default: return nullptr;
   }
+}
+
+std::set<std::string> identifiers(const std::string& text) {
+  std::set<std::string> out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (std::isalpha(static_cast<unsigned char>(text[i])) || text[i] == '_') {
+      std::size_t end = i;
+      while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+      out.insert(text.substr(i, end - i));
+      i = end;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string macroName(const std::string& define) {
+  std::size_t end = 0;
+  while (end < define.size() && (std::isalnum(static_cast<unsigned char>(define[end])) || define[end] == '_')) ++end;
+  return define.substr(0, end);
+}
+
+// What of `description` can change the compiled `stage` (assembled as `text`): the version, the
+// extensions, and the defines its body reads, with the defines those read, to a fixed point.
+std::string relevantKey(const gl::ProgramDescription& description, const gl::StageSource& stage,
+                        const std::string& text) {
+  std::size_t body = 0;
+  for (std::size_t line = 0; line < 1 + description.extensions.size() + description.defines.size(); ++line)
+    body = text.find('\n', body) + 1;
+  std::set<std::string> read = identifiers(text.substr(body));
+  std::set<std::string> kept;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const std::string& d : description.defines)
+      if (!kept.count(d) && read.count(macroName(d))) {
+        kept.insert(d);
+        for (const std::string& id : identifiers(d)) read.insert(id);
+        grew = true;
+      }
+  }
+  std::string key = stage.path + "|" + std::to_string(description.glslVersion);
+  for (const std::string& e : description.extensions) key += "|+" + e;
+  for (const std::string& d : kept) key += "|" + d;
+  return key;
+}
+
+std::string fileStem(const std::string& name, std::size_t number) {
+  std::string stem = std::to_string(number) + "-";
+  for (char c : name) stem += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return stem;
+}
+
+// Light sets of every shape the specialisation emits: none, one point light, one of each type and
+// attenuation, and the most a frame takes.
+std::vector<std::vector<Light>> lightSets() {
+  std::vector<Light> shapes(5);
+  shapes[0].type = LightType::Directional;
+  shapes[2].linearAttenuation = 0.1f;
+  shapes[3].type = shapes[4].type = LightType::Spot;
+  shapes[4].quadraticAttenuation = 0.1f;
+  std::vector<Light> most;
+  for (int i = 0; i < kMaxLights; ++i) most.push_back(shapes[std::size_t(i % 5)]);
+  return {{}, {shapes[1]}, shapes, most};
+}
+
+struct Request {
+  std::string name;
+  Config config;
+  Material material;
+  std::vector<Light> lights;
+  bool capture = false, collectStats = false, clusters = false, perPixelPass = false;
+};
+
+// Every request of the renderer, through `emit`. The switches of one mode are taken in every
+// combination; the specialisation (light-set shape, reflection, two-sided, texture, sRGB) in every
+// combination with each mode's default switches, and with its switches' extremes.
+void everyRequest(const std::function<void(const Request&)>& emit) {
+  const std::vector<std::vector<Light>> sets = lightSets();
+  auto specialised = [&](Request r) {
+    r.config.specialise = false;
+    emit(r);
+    r.config.specialise = true;
+    for (std::size_t s = 0; s < sets.size(); ++s)
+      for (int flags = 0; flags < 2; ++flags) {
+        Request v = r;
+        v.name += "-lights" + std::to_string(sets[s].size()) + (flags ? "-flags" : "");
+        v.lights = sets[s];
+        v.config.reflection = flags ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
+        v.config.srgbOutput = flags != 0;
+        v.material.twoSided = flags != 0;
+        v.material.baseColourTexture = flags ? 1u : 0u;
+        emit(v);
+      }
+  };
+  // Per-pixel and per-vertex modes: culling, clipping and statistics (their counters) at both values.
+  const std::pair<const char*, ShadingMode> simple[] = {{"phong", ShadingMode::Phong},
+                                                        {"gouraud", ShadingMode::Gouraud},
+                                                        {"mixed", ShadingMode::Mixed},
+                                                        {"quadratic", ShadingMode::Quadratic}};
+  for (const auto& [name, mode] : simple)
+    for (int bits = 0; bits < 16; ++bits) {
+      if (mode != ShadingMode::Mixed && (bits & 8)) continue;  // the per-pixel pass is mixed mode's
+      Request r;
+      r.name = std::string(name) + "-" + std::to_string(bits);
+      r.config.mode = mode;
+      r.config.cullBackFaces = bits & 1;
+      r.config.clip = bits & 2;
+      r.collectStats = bits & 4;
+      r.perPixelPass = bits & 8;
+      if (bits == 0 || bits == 7 || bits == 15) specialised(r);
+      else emit(r);
+    }
+  // Test builds (Config::extraDefines): the parity offset of the crack tests and the NaN marker.
+  Request marked;
+  marked.name = "phong-marked";
+  marked.config.mode = ShadingMode::Phong;
+  marked.config.extraDefines = {"FDPHONG_MARK_NONFINITE"};
+  emit(marked);
+  // The conventional baseline: its own stages, with capture and the test build.
+  for (int bits = 0; bits < 8; ++bits) {
+    Request r;
+    r.name = "conventional-" + std::to_string(bits);
+    r.config.conventional = true;
+    r.capture = bits & 1;
+    r.collectStats = bits & 2;
+    if (bits & 4) r.config.extraDefines = {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"};
+    if (bits == 0) specialised(r);
+    else emit(r);
+  }
+  // The paper's subdivision: every combination of its switches.
+  for (int bits = 0; bits < 1024; ++bits) {
+    const bool lattice = bits & 1, adaptive = bits & 128;
+    if (lattice && adaptive) continue;  // refused by Config
+    Request r;
+    r.name = "subdivision-" + std::to_string(bits);
+    r.config.pattern = lattice ? TessellationPattern::Lattice : TessellationPattern::Native;
+    r.config.recovery = bits & 2;
+    r.config.dualSpace = bits & 4;
+    r.config.cullBackFaces = bits & 8;
+    r.config.clip = bits & 16;
+    r.collectStats = bits & 32;
+    r.config.hTest = bits & 64;
+    r.config.adaptive = adaptive;
+    r.clusters = bits & 256;
+    r.capture = bits & 512;
+    r.config.level = 4;
+    if (bits == 0 || bits == (1024 - 1 - 128)) specialised(r);
+    else emit(r);
+  }
+  Request testBuild;
+  testBuild.name = "subdivision-test-build";
+  testBuild.capture = true;
+  testBuild.config.extraDefines = {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"};
+  emit(testBuild);
 }
 
 }  // namespace
@@ -31,102 +201,52 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s OUTDIR\n", argv[0]);
     return 2;
   }
-  std::filesystem::create_directories(argv[1]);
+  const std::string out = argv[1];
+  std::filesystem::create_directories(out);
   gl::ShaderSources sources;
-  struct Variant {
-    std::string name;
-    std::vector<gl::StageSource> stages;
-    std::vector<std::string> defines;
-    int version;
-  };
-  const std::vector<gl::StageSource> subdivision = {{GL_VERTEX_SHADER, "subdivision.vert"},
-                                                    {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
-                                                    {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
-                                                    {GL_FRAGMENT_SHADER, "colour.frag"}};
-  const std::vector<gl::StageSource> conventional = {{GL_VERTEX_SHADER, "conventional.vert"},
-                                                     {GL_TESS_CONTROL_SHADER, "conventional.tesc"},
-                                                     {GL_TESS_EVALUATION_SHADER, "conventional.tese"},
-                                                     {GL_FRAGMENT_SHADER, "colour.frag"}};
-  std::vector<Variant> variants = {
-      {"phong", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {}, 400},
-      {"gouraud", {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}}, {}, 400},
-      {"phong-marked", {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}}, {"FDPHONG_MARK_NONFINITE"}, 400},
-      {"conventional", conventional, {}, 400},
-      {"conventional-capture", conventional, {"FDPHONG_CAPTURE"}, 400},
-      {"conventional-test-build", conventional, {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"}, 400},
-  };
-  // Every combination of the subdivision switches (the control and evaluation stages are the
-  // ones the switches change; the vertex and fragment stages are validated with the first 64).
-  const std::vector<gl::StageSource> tessellation = {subdivision[1], subdivision[2]};
-  for (int bits = 0; bits < 256; ++bits) {
-    if ((bits & 128) != 0 && (bits & 1) != 0) continue;  // adaptive + lattice is refused by Config
-    std::vector<std::string> d;
-    std::string name = "subdivision";
-    auto flag = [&](int bit, const char* define, const char* tag) {
-      if (bits & (1 << bit)) {
-        d.push_back(define);
-        name += std::string("-") + tag;
+  // A GL 4.6 context, and a GL 4.1 one with ARB_shader_atomic_counters (the #extension path).
+  ContextInfo modern, older;
+  modern.majorVersion = 4;
+  modern.minorVersion = 6;
+  modern.atomicCounters = true;
+  older = modern;
+  older.minorVersion = 1;
+  std::map<std::string, std::string> written;  // relevant key -> file
+  std::ostringstream manifest;
+  std::size_t requests = 0;
+  bool failed = false;
+  everyRequest([&](const Request& request) {
+    for (const ContextInfo* info : {&modern, &older}) {
+      if (failed) return;
+      if (info == &older && !request.collectStats) continue;  // the context changes only the counters' path
+      shading::VariantRequest v{request.config, request.material, request.lights};
+      v.capture = request.capture;
+      v.collectStats = request.collectStats;
+      v.clusters = request.clusters;
+      v.perPixelPass = request.perPixelPass;
+      const gl::ProgramDescription d = shading::describeVariant(v, *info);
+      const std::string name = request.name + (info == &older ? "-gl41" : "");
+      manifest << name << " (" << d.name << "):";
+      ++requests;
+      for (const gl::StageSource& stage : d.stages) {
+        const char* ext = extension(stage.stage);
+        auto assembled = gl::assembleStage(sources, d, stage);
+        if (!ext || !assembled) {
+          std::fprintf(stderr, "%s: %s\n", name.c_str(),
+                       assembled ? ("stage of unknown type in " + stage.path).c_str() : assembled.error().c_str());
+          failed = true;
+          return;
+        }
+        const std::string key = relevantKey(d, stage, assembled->text);
+        auto [at, fresh] = written.emplace(key, fileStem(name, written.size()) + "." + ext);
+        if (fresh) std::ofstream(out + "/" + at->second) << assembled->text;
+        manifest << " " << at->second;
       }
-    };
-    flag(0, "FDPHONG_PATTERN_LATTICE", "lattice");
-    flag(1, "FDPHONG_RECOVERY", "recovery");
-    flag(2, "FDPHONG_DUAL_SPACE", "dual");
-    flag(3, "FDPHONG_CULL", "cull");
-    flag(4, "FDPHONG_CLIP", "clip");
-    flag(5, "FDPHONG_STATS", "stats");
-    flag(6, "FDPHONG_HTEST", "htest");
-    flag(7, "FDPHONG_ADAPTIVE", "adaptive");
-    variants.push_back({name, bits < 64 ? subdivision : tessellation, d, (bits & 32) ? 420 : 400});
-  }
-  variants.push_back({"subdivision-test-build", subdivision,
-                      {"FDPHONG_RECOVERY", "FDPHONG_DUAL_SPACE", "FDPHONG_CULL", "FDPHONG_CLIP", "FDPHONG_CAPTURE",
-                       "FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"},
-                      400});
-  // Specialised programs (Config::specialise): each mode with light sets of every shape and the
-  // flags at both values, as describeVariant emits them.
-  std::vector<Light> shapes(5);
-  shapes[0].type = LightType::Directional;
-  shapes[2].linearAttenuation = 0.1f;
-  shapes[3].type = shapes[4].type = LightType::Spot;
-  shapes[4].quadraticAttenuation = 0.1f;
-  std::vector<Light> sixteen;
-  for (int i = 0; i < kMaxLights; ++i) sixteen.push_back(shapes[std::size_t(i % 5)]);
-  const std::vector<std::pair<std::string, std::vector<Light>>> lightSets = {
-      {"0", {}}, {"1", {shapes[1]}}, {"5", shapes}, {"16", sixteen}};
-  const std::vector<std::pair<std::string, std::vector<gl::StageSource>>> programs = {
-      {"phong", variants[0].stages}, {"gouraud", variants[1].stages}, {"subdivision", subdivision},
-      {"conventional", conventional}};
-  for (const auto& [setName, lights] : lightSets)
-    for (int flags = 0; flags < 2; ++flags)
-      for (const auto& [programName, stages] : programs) {
-        Config config;
-        config.reflection = flags ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
-        config.srgbOutput = flags != 0;
-        Material material;
-        material.twoSided = flags != 0;
-        material.baseColourTexture = flags ? 1u : 0u;
-        std::vector<std::string> d = shading::specialisationDefines(config, material, lights);
-        if (programName == "subdivision") d.insert(d.end(), {"FDPHONG_RECOVERY", "FDPHONG_CULL", "FDPHONG_HTEST"});
-        variants.push_back({programName + "-lights-" + setName + (flags ? "-flags" : ""), stages, d, 400});
-      }
-  int files = 0;
-  for (const Variant& v : variants) {
-    gl::ProgramDescription description;
-    description.name = v.name;
-    description.stages = v.stages;
-    description.defines = shading::interfaceDefines();  // as the renderer's program assembly emits them
-    description.defines.insert(description.defines.end(), v.defines.begin(), v.defines.end());
-    description.glslVersion = v.version;
-    for (const gl::StageSource& stage : v.stages) {
-      auto assembled = gl::assembleStage(sources, description, stage);
-      if (!assembled) {
-        std::fprintf(stderr, "%s: %s\n", v.name.c_str(), assembled.error().c_str());
-        return 1;
-      }
-      std::ofstream(std::string(argv[1]) + "/" + v.name + "." + extension(stage.stage)) << assembled->text;
-      ++files;
+      manifest << "\n";
     }
-  }
-  std::printf("%d stage files of %zu variants written to %s\n", files, variants.size(), argv[1]);
+  });
+  if (failed) return 1;
+  std::ofstream(out + "/variants.txt") << manifest.str();
+  std::printf("%zu stage files for %zu variant requests written to %s\n", written.size(), requests, out.c_str());
   return 0;
 }
