@@ -15,7 +15,11 @@ fdphong_add_gl_test(fdphong_gl_detector_controls SOURCES detector_controls_test.
 fdphong_add_gl_test(fdphong_gl_hot_reload SOURCES hot_reload_test.cpp)
 fdphong_add_gl_test(fdphong_gl_error_policy SOURCES error_policy_test.cpp)
 fdphong_add_gl_test(fdphong_gl_shader_program SOURCES shader_program_test.cpp)
-fdphong_add_gl_test(fdphong_gl_specialisation SOURCES specialisation_test.cpp LABELS golden)
+# The OSMesa copy leaves out the bit-for-bit comparison of every specialised variant with the
+# general program (~100 programs: 90 s of llvmpipe compiling with a cold shader cache, for the same
+# GLSL and the same llvmpipe as the EGL copy); it keeps the goldens and the cache's behaviour.
+fdphong_add_gl_test(fdphong_gl_specialisation SOURCES specialisation_test.cpp LABELS golden
+  OSMESA_FILTER "-Specialisation.EveryVariantRendersTheGeneralProgramsImage")
 fdphong_add_gl_test(fdphong_gl_clusters SOURCES cluster_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_quality_levels SOURCES quality_levels_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_rivals SOURCES rivals_test.cpp)

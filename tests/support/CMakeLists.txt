@@ -10,7 +10,9 @@ fdphong_warnings(fdphong_test_support)
 # fdphong_add_gl_test(NAME SOURCES... [LABELS ...]): one binary, registered once per headless
 # backend as <name>.egl and <name>.osmesa, labelled gl + the backend + LABELS.
 function(fdphong_add_gl_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  # OSMESA_FILTER: a gtest filter for the OSMesa copy, for a test whose cost is compiling programs
+  # whose arithmetic is the same on both contexts (the EGL copy runs it whole).
+  cmake_parse_arguments(ARG "" "OSMESA_FILTER" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fdphong_test_support)
   # GL tests may reach into the library's private headers (src/) to test internals.
@@ -21,7 +23,11 @@ function(fdphong_add_gl_test name)
     list(APPEND backends osmesa)
   endif()
   foreach(backend IN LISTS backends)
-    add_test(NAME ${name}.${backend} COMMAND ${name} --backend=${backend})
+    set(filter)
+    if(backend STREQUAL "osmesa" AND ARG_OSMESA_FILTER)
+      set(filter "--gtest_filter=${ARG_OSMESA_FILTER}")
+    endif()
+    add_test(NAME ${name}.${backend} COMMAND ${name} --backend=${backend} ${filter})
     set(environment "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/${name}.${backend}")
     if("golden" IN_LIST ARG_LABELS)
       # Goldens are llvmpipe images: pin Mesa's software rasteriser (and Mesa's EGL vendor under
