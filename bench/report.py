@@ -29,7 +29,7 @@ NUMERIC = {
     "triangles_generated", "evaluation_invocations", "draw_calls", "peak_rss_mib", "psnr", "rmse", "max_error",
     "pixels_over_2", "pixels_over_8", "covered_pixels", "crack_pixels", "flip_mean", "flip_p99", "flip_mean_image",
     "counterpart_psnr", "counterpart_max_error", "counterpart_max_difference", "counterpart_pixels_differing",
-    "shading_rmse", "coverage_differences", "p99_error", "budget_ms",
+    "shading_rmse", "coverage_differences", "p99_error", "budget_ms", "silhouette_flips", "max_shading_error",
 }
 FAMILY_STYLE = {
     "phong": ("black", "*"), "gouraud": ("tab:gray", "X"), "phong-lean": ("tab:olive", "P"),

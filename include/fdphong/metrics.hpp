@@ -25,7 +25,20 @@ struct ImageComparison {
   long coverageDifferences = 0;  ///< pixels covered in exactly one of the two images
   int p99Error = 0;  ///< 99th percentile over covered pixels of the largest channel difference, 0..255
   long crackPixels = 0;     ///< see crackPixels()
+  /// Covered pixels of the reference that differ by more than kFlipThreshold only because an edge
+  /// moved by a pixel: the test has there (same coverage, every channel within 2 plus the
+  /// reference's own step beyond it) what the reference has at one of the 8 neighbours, across a
+  /// step of the reference (coverage, or a colour jump 4x the one on the other side). A silhouette against the background or against
+  /// another object (a sub-pixel difference in where an edge or a depth tie falls: the rasteriser
+  /// snaps generated vertices, which lie on a base edge only up to rounding, to its own grid) flips
+  /// such pixels; so does a texture or shading step moved by one pixel. A smooth gradient does not.
+  long silhouetteFlips = 0;
+  /// maxError over the covered pixels that are not silhouette flips: the shading error.
+  int maxShadingError = 0;
 };
+
+/// Differences above this (0..255) are told apart as silhouette flips or shading errors.
+constexpr int kFlipThreshold = 8;
 
 /// Compares `test` against `reference` (same size required; returns psnr 0 and maxError 255 if not).
 ImageComparison compareImages(const Image& reference, const Image& test);

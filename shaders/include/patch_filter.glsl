@@ -28,12 +28,27 @@ layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 8) uniform atomic_uint
 layout(binding = FDPHONG_ATOMIC_COUNTER_BINDING, offset = 12) uniform atomic_uint fdphongStatSubdivided;
 #endif
 
-// Orientation from clip-space x, y, w (2D homogeneous coordinates, Olano & Greer): the
-// determinant is positive exactly when the triangle faces the eye (counter-clockwise front faces),
-// whatever the signs of w, so a patch behind the eye or across the near plane is judged exactly.
+// Back-facing beyond doubt, so the control stage (and the geometry stages of mixed and quadratic
+// mode) never drops a patch the rasteriser would draw. The rasteriser decides a triangle's facing
+// from its window-space area after snapping the vertices to its sub-pixel grid (GL 4.6 section
+// 14.6.1; at least 4 sub-pixel bits, section 14.5): snapping moves each vertex by at most half a
+// step, 1/32 pixel, in x and in y, which changes twice the area by at most sqrt(2)/32 of the
+// perimeter. A patch is culled here only when twice its area is below minus a sixteenth of its
+// perimeter (in pixels), so the rasteriser would cull it too, whatever its rounding; the patches
+// this keeps are the nearly edge-on ones, and the rasteriser (culling per generated triangle, as it
+// culls the base triangle for per-pixel Phong) decides them. A patch with a corner at or behind the
+// eye (w <= 0) has no window-space area before clipping: there the orientation of its clip-space
+// x, y, w (2D homogeneous coordinates, Olano & Greer: positive exactly when it faces the eye,
+// whatever the signs of w) decides, culled only when negative by more than 1e-5 of its scale
+// (float rounding of the determinant is about 1e-6 of it).
 bool fdphongBackFacing(vec4 a, vec4 b, vec4 c) {
-  float det = dot(a.xyw, cross(b.xyw, c.xyw));
-  return det <= 0.0;
+  if (a.w <= 0.0 || b.w <= 0.0 || c.w <= 0.0)
+    return dot(a.xyw, cross(b.xyw, c.xyw)) < -1e-5 * length(a.xyw) * length(b.xyw) * length(c.xyw);
+  vec2 halfViewport = 0.5 * fdphongViewport.zw;
+  vec2 pa = a.xy / a.w * halfViewport, pb = b.xy / b.w * halfViewport, pc = c.xy / c.w * halfViewport;
+  vec2 ab = pb - pa, ac = pc - pa;
+  float twiceArea = ab.x * ac.y - ab.y * ac.x;
+  return twiceArea < -(length(ab) + length(ac) + length(pc - pb)) / 16.0;
 }
 
 // True when all three corners lie outside one clip plane (conservative: never drops a patch

@@ -20,6 +20,37 @@ int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) 
   return d;
 }
 
+// Whether the test pixel (x, y) is what the reference has across an edge next to it: at one of
+// its 8 neighbours n the reference has the test's coverage and colour (every channel within 2 plus
+// the reference's step from n to the pixel beyond it),
+// and between (x, y) and n the reference steps: a change of coverage, or a colour jump more than
+// 4 times the ones on either side, from (x, y) away from n and from n on (a smooth gradient, however steep, steps alike on
+// both sides, so a shading error there is not taken for a moved edge).
+bool takesTheColourAcrossAnEdge(const Image& reference, const Image& test, int x, int y) {
+  const std::uint8_t* t = test.at(x, y);
+  const std::uint8_t* r = reference.at(x, y);
+  const bool inTest = covered(test, x, y);
+  auto inside = [&](int px, int py) { return px >= 0 && py >= 0 && px < reference.width && py < reference.height; };
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = x + dx, ny = y + dy;
+      if ((dx == 0 && dy == 0) || !inside(nx, ny) || covered(reference, nx, ny) != inTest) continue;
+      const std::uint8_t* n = reference.at(nx, ny);
+      // The surface across the edge, shaded at (x, y) rather than at n: within 2 of n plus that
+      // surface's own step from n onwards.
+      const int fx = nx + dx, fy = ny + dy;
+      const bool further = inside(fx, fy) && covered(reference, fx, fy) == inTest;
+      const int slope = further ? pixelDifference(n, reference.at(fx, fy), 3) : 0;
+      if (inTest && pixelDifference(t, n, 3) > 2 + slope) continue;
+      if (covered(reference, nx, ny) != covered(reference, x, y)) return true;  // a silhouette
+      const int ox = x - dx, oy = y - dy;
+      const int other = inside(ox, oy) ? pixelDifference(r, reference.at(ox, oy), 3) : 0;
+      const int jump = pixelDifference(r, n, 3);
+      if (jump > 4 * other && jump > 4 * slope) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 ImageComparison compareImages(const Image& reference, const Image& test) {
@@ -51,6 +82,8 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
+      if (worst > kFlipThreshold && takesTheColourAcrossAnEdge(reference, test, x, y)) ++result.silhouetteFlips;
+      else result.maxShadingError = std::max(result.maxShadingError, worst);
       ++histogram[worst];
       if (worst > 2) ++result.pixelsOver2;
       if (worst > 8) ++result.pixelsOver8;

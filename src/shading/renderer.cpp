@@ -194,8 +194,12 @@ void Renderer::Impl::setPipelineState(GLuint program, GLuint vao) {
   g.DepthMask(GL_TRUE);
   g.Disable(GL_BLEND);
   g.PolygonMode(GL_FRONT_AND_BACK, config.wireframe ? GL_LINE : GL_FILL);
-  // Phong, Gouraud and the conventional TES cull in the rasteriser, per triangle; the paper's
-  // subdivision culls once per patch in the control stage, so the rasteriser test is off there.
+  // Phong, Gouraud, mixed, quadratic and the conventional TES cull in the rasteriser, per
+  // triangle (the geometry stages of mixed and quadratic only drop what it would certainly cull:
+  // patch_filter.glsl, fdphongBackFacing). The paper's subdivision culls once per patch in the
+  // control stage, by the same conservative test, and draws every generated triangle of a kept
+  // patch: a rasteriser test there would drop the generated triangles that rounding flips
+  // (measured: a crack pixel at lattice level 25 on the watertight test's torus).
   bool rasterCull = config.cullBackFaces && !material.twoSided &&
                     (config.mode != ShadingMode::Subdivision || config.conventional);
   rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);

@@ -50,17 +50,35 @@ Config uniform(int level) {
   return c;
 }
 
-// Clip-space orientation exactly as the control stage computes it, in double.
-double orientation(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3& c) {
-  auto clip = [&](const Vec3& p) {
-    Vec4 e = cam.view * Vec4{p.x, p.y, p.z, 1};
-    return cam.projection * e;
+// How far a patch is from the control stage's back-face decision (patch_filter.glsl,
+// fdphongBackFacing), in double: twice its window-space area plus a sixteenth of its perimeter
+// (pixels). Negative: certainly back-facing, culled; positive: kept (facing the eye, or so nearly
+// edge-on that the rasteriser decides). With a corner at or behind the eye: the clip-space
+// orientation plus 1e-5 of its scale.
+double backFacingMargin(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3& c) {
+  auto clip = [&](const Vec3& p) { return cam.projection * (cam.view * Vec4{p.x, p.y, p.z, 1}); };
+  const Vec4 A = clip(a), B = clip(b), C = clip(c);
+  if (A.w <= 0 || B.w <= 0 || C.w <= 0) {
+    auto length = [](const Vec4& v) { return std::sqrt(double(v.x) * v.x + double(v.y) * v.y + double(v.w) * v.w); };
+    const double det = double(A.x) * (double(B.y) * C.w - double(B.w) * C.y) -
+                       double(A.y) * (double(B.x) * C.w - double(B.w) * C.x) +
+                       double(A.w) * (double(B.x) * C.y - double(B.y) * C.x);
+    return det + 1e-5 * length(A) * length(B) * length(C);
+  }
+  auto window = [&](const Vec3& p, bool& behind) {
+    Vec4 q = clip(p);
+    behind = behind || q.w <= 0;
+    return std::pair<double, double>{double(q.x) / q.w * 0.5 * cam.viewportWidth,
+                                     double(q.y) / q.w * 0.5 * cam.viewportHeight};
   };
-  Vec4 A = clip(a), B = clip(b), C = clip(c);
-  auto det = [](double ax, double ay, double aw, double bx, double by, double bw, double cx, double cy, double cw) {
-    return ax * (by * cw - bw * cy) - ay * (bx * cw - bw * cx) + aw * (bx * cy - by * cx);
-  };
-  return det(A.x, A.y, A.w, B.x, B.y, B.w, C.x, C.y, C.w);
+  bool behind = false;
+  auto [ax, ay] = window(a, behind);
+  auto [bx, by] = window(b, behind);
+  auto [cx, cy] = window(c, behind);
+  if (behind) return 1e30;
+  const double twiceArea = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+  const double perimeter = std::hypot(bx - ax, by - ay) + std::hypot(cx - ax, cy - ay) + std::hypot(cx - bx, cy - by);
+  return twiceArea + perimeter / 16.0;
 }
 
 TEST(Filtering, SphereSeenFromOutsideCullsExactlyItsBackFaces) {
@@ -71,13 +89,13 @@ TEST(Filtering, SphereSeenFromOutsideCullsExactlyItsBackFaces) {
   std::size_t back = 0;
   double smallest = 1e30;
   for (std::size_t i = 0; i < sphere.indices.size(); i += 3) {
-    double d = orientation(cam, sphere.positions[sphere.indices[i]], sphere.positions[sphere.indices[i + 1]],
-                           sphere.positions[sphere.indices[i + 2]]);
-    // Pole triangles of a UV sphere are not degenerate here (the poles are one vertex per column).
-    if (d <= 0) ++back;
+    double d = backFacingMargin(cam, sphere.positions[sphere.indices[i]], sphere.positions[sphere.indices[i + 1]],
+                                sphere.positions[sphere.indices[i + 2]]);
+    if (d < 0) ++back;
     smallest = std::min(smallest, std::fabs(d));
   }
-  ASSERT_GT(smallest, 1e-6) << "a triangle is edge-on: the expected count would be ambiguous";
+  // (A few nearly edge-on triangles of the silhouette are kept: the rasteriser decides them.)
+  ASSERT_GT(smallest, 1e-3) << "a triangle is on the culling margin: the expected count would be ambiguous";
   Renderer r = renderer(uniform(3), cam, testLights(1));
   t.target->clear({0, 0, 0});
   ASSERT_TRUE(r.draw(mesh));
@@ -108,7 +126,8 @@ TEST(Filtering, SphereSeenFromOutsideCullsExactlyItsBackFaces) {
 struct Case {
   const char* name;
   Vec3 a, b, c;
-  bool culled;
+  bool culled;         // by the control stage
+  bool drawn = !culled;  // by the rasteriser, which culls what the control stage leaves to it
 };
 
 TEST(Filtering, ConstructedPatchesNearTheEyeAndTheFrustum) {
@@ -123,6 +142,9 @@ TEST(Filtering, ConstructedPatchesNearTheEyeAndTheFrustum) {
       {"straddling the near plane", {-1, -0.5f, -0.2f}, {1, -0.5f, -0.2f}, {0, 0.5f, -3}, false},
       {"one vertex behind the eye, facing it", {-1, -1, -4}, {0, 0.2f, 2}, {1, -1, -4}, false},
       {"one vertex behind the eye, facing away", {-1, -1, -4}, {1, -1, -4}, {0, 0.2f, 2}, true},
+      // In a plane through the eye: zero area on screen. Kept (the rasteriser, which draws no
+      // pixel of it, decides), where a test of the sign alone culls it.
+      {"edge-on: its plane goes through the eye", {0, -1, -5}, {0, 1, -5}, {0, 0, -8}, false, false},
       {"crossing the left plane", {-9, -1, -5}, {1, -1, -5}, {0, 1, -5}, false},
       {"entirely left of the frustum", {-30, -1, -5}, {-20, -1, -5}, {-25, 1, -5}, true},
       {"entirely beyond the far plane", {-1, -1, -80}, {1, -1, -80}, {0, 1, -80}, true},
@@ -140,12 +162,11 @@ TEST(Filtering, ConstructedPatchesNearTheEyeAndTheFrustum) {
     const Stats& s = r.stats();
     EXPECT_EQ(s.patchesCulledBackFace + s.patchesCulledFrustum, k.culled ? 1u : 0u) << k.name;
     EXPECT_EQ(s.patchesSubdivided, k.culled ? 0u : 1u) << k.name;
-    if (!k.culled) {
-      Image image = t.target->read();
-      long covered = 0;
-      for (std::size_t i = 3; i < image.pixels.size(); i += 4) covered += image.pixels[i] != 0;
-      EXPECT_GT(covered, 0) << k.name << ": kept, so it must draw";
-    }
+    Image image = t.target->read();
+    long covered = 0;
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) covered += image.pixels[i] != 0;
+    if (k.drawn) EXPECT_GT(covered, 0) << k.name << ": kept and facing the eye, so it must draw";
+    else EXPECT_EQ(covered, 0) << k.name << ": facing away, so nothing may draw";
   }
 }
 

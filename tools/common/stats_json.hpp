@@ -54,4 +54,11 @@ void putComparisonDetails(Json& j, const ImageComparison& c) {
   j["p99_error"] = c.p99Error;
 }
 
+/// Sets silhouette_flips and max_shading_error (ImageComparison), in that order.
+template <class Json>
+void putSilhouetteFlips(Json& j, const ImageComparison& c) {
+  j["silhouette_flips"] = c.silhouetteFlips;
+  j["max_shading_error"] = c.maxShadingError;
+}
+
 }  // namespace fdphong::tools

@@ -202,6 +202,7 @@ Status compareWithPhong(Renderer& renderer, const tools::GpuScene& gpu, Offscree
   const ImageComparison c = compareImages(target.read(), image);
   tools::putComparison(j, c);
   tools::putComparisonDetails(j, c);
+  tools::putSilhouetteFlips(j, c);
   return Status::success();
 }
 
