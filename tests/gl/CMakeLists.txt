@@ -25,3 +25,4 @@ fdphong_add_gl_test(fdphong_gl_quality_levels SOURCES quality_levels_test.cpp LA
 fdphong_add_gl_test(fdphong_gl_rivals SOURCES rivals_test.cpp)
 fdphong_add_gl_test(fdphong_gl_error_target SOURCES error_target_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_corpus_levels SOURCES corpus_levels_test.cpp LABELS stability)
+fdphong_add_gl_test(fdphong_gl_closed_blobs SOURCES closed_blobs_test.cpp LABELS stability)

@@ -137,6 +137,42 @@ TEST(Metrics, CracksAreHolesNotSilhouettes) {
   EXPECT_EQ(crackPixels(ref, test), 2);
 }
 
+// A silhouette flip is a pixel that took the colour from across an edge of the reference; a shading
+// error, however large, that no neighbour explains, and an error in a smooth gradient, are not.
+TEST(Metrics, SilhouetteFlipsAreToldFromShadingErrors) {
+  // Left half: an object of 200 (covered), right half background; a second object of 60 below.
+  Image ref = solid(16, 16, 200);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 8; x < 16; ++x) ref.at(x, y)[3] = 0, ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 0;
+  for (int y = 12; y < 16; ++y)
+    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 60;
+  Image test = ref;
+  test.at(7, 3)[3] = 0;  // the silhouette moved left by a pixel: background where the object was
+  test.at(7, 3)[0] = test.at(7, 3)[1] = test.at(7, 3)[2] = 0;
+  for (int c = 0; c < 3; ++c) test.at(4, 11)[c] = 61;  // the object boundary moved up: 60's colour, within 2
+  for (int c = 0; c < 3; ++c) test.at(3, 5)[c] = 140;  // a shading error of 60 in the object's interior
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 2);
+  EXPECT_EQ(c.maxError, 200);       // every pixel counts in maxError
+  EXPECT_EQ(c.maxShadingError, 60);  // the flips do not count in maxShadingError
+  EXPECT_EQ(c.crackPixels, 0);
+
+  // A steep but smooth gradient (12 per pixel): a pixel one step off has its neighbour's colour,
+  // but the reference steps alike on both sides of it, so that is a shading error, not a flip.
+  Image ramp(16, 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 16; ++x) {
+      std::uint8_t* p = ramp.at(x, y);
+      p[0] = p[1] = p[2] = std::uint8_t(20 + 12 * x);
+      p[3] = 255;
+    }
+  Image shifted = ramp;
+  for (int k = 0; k < 3; ++k) shifted.at(6, 2)[k] = ramp.at(7, 2)[k];
+  ImageComparison g = compareImages(ramp, shifted);
+  EXPECT_EQ(g.silhouetteFlips, 0);
+  EXPECT_EQ(g.maxShadingError, 12);
+}
+
 TEST(Math, InverseAndProjection) {
   Mat4 m = translation({1, 2, 3}) * scaling({2, 4, 8});
   Mat4 i = inverse(m) * m;
