@@ -43,7 +43,6 @@ struct ContextInfo {
   int maxCombinedTextureImageUnits = 0;
   int maxVertexAttribs = 0;
   bool pipelineStatistics = false;  ///< ARB_pipeline_statistics_query (or GL 4.6)
-  bool timerQuery = false;          ///< GL 3.3 timer queries
   bool atomicCounters = false;      ///< GL 4.2 or ARB_shader_atomic_counters: per-patch filter stats
   bool debugOutput = false;         ///< KHR_debug (or GL 4.3)
   bool softwareRenderer = false;    ///< llvmpipe / softpipe: used to pick the default batch budget

@@ -1,5 +1,5 @@
-// fdphong/math.hpp: the few value types the public API needs. No glm in public headers; include
-// fdphong/glm.hpp for conversions when your application uses glm.
+// fdphong/math.hpp: the few value types the public API needs. No glm in public headers: an
+// application that uses glm converts by members (Vec3{v.x, v.y, v.z}; Mat4 is m[column * 4 + row], as GL).
 #pragma once
 
 #include <cmath>

@@ -196,7 +196,7 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv"
+const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv", "mixed", "quadratic"
 const char* patternName(TessellationPattern p);  ///< "native", "lattice"
 /// The inverses of modeName and patternName; the error names the value and the choices.
 Result<ShadingMode> parseMode(const std::string& name);

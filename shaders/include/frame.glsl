@@ -45,7 +45,6 @@ struct FdphongLight {
 layout(std140) uniform FdphongFrame {
   mat4 fdphongModelView;
   mat4 fdphongProjection;
-  mat4 fdphongModelViewProjection;
   mat4 fdphongNormalMatrix;      // inverse transpose of the model-view's upper 3x3, in a mat4
   vec4 fdphongViewport;          // x, y, width, height in pixels
   vec4 fdphongAmbient;           // material ambient * scene ambient, rgb
@@ -62,7 +61,8 @@ layout(std140) uniform FdphongFrame {
 // no stage fuses or reorders it differently. So a subdivision patch at level 1 covers exactly
 // Gouraud's and Phong's pixels, and a corner shared by a subdivided and an undivided triangle is
 // bit-identical in both. (With a translation of 1e6 in the model and the view the product
-// fdphongModelViewProjection would round differently from projection * (model-view * p).)
+// model-view-projection would round differently from projection * (model-view * p), so the block
+// has none.)
 vec3 fdphongEyePosition(vec3 objectPosition) {
   precise vec4 eye = fdphongModelView * vec4(objectPosition, 1.0);
   return eye.xyz;

@@ -326,10 +326,6 @@ float fdphongTriangleLevelOfNeed(float need, vec3 p0, vec3 p1, vec3 p2) {
   return clamp(ceil(min(need, max(fdphongTriangleScreenSegments(p0, p1, p2), 1.0))), 1.0, float(fdphongCounts.w));
 }
 
-float fdphongTriangleLevel(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec3 n2) {
-  vec2 need = fdphongTriangleNeed(p0, p1, p2, n0, n1, n2, 0, 1);
-  return fdphongTriangleLevelOfNeed(fdphongInteriorNeed(need, vec2(0.0), vec2(0.0)), p0, p1, p2);
-}
 #endif
 
 // The triangle's own H-test (its interior may hold a highlight that no edge touches).

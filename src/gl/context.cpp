@@ -87,7 +87,6 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
     return Error{"tessellation shaders are not available (GL_MAX_TESS_GEN_LEVEL unreadable) on " + who};
   int version = info.majorVersion * 10 + info.minorVersion;
   info.pipelineStatistics = version >= 46 || hasExtension(gl, "GL_ARB_pipeline_statistics_query");
-  info.timerQuery = true;  // core since 3.3
   info.atomicCounters = version >= 42 || hasExtension(gl, "GL_ARB_shader_atomic_counters");
   if (info.atomicCounters && !readLimit(*impl, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, info.maxAtomicCounterBufferBindings))
     info.atomicCounters = false;  // advertised but unreadable: treat as absent

@@ -38,13 +38,13 @@ class Handle {
     else if constexpr (Kind == ObjectKind::Framebuffer) gl.GenFramebuffers(1, &id);
     else if constexpr (Kind == ObjectKind::Renderbuffer) gl.GenRenderbuffers(1, &id);
     else if constexpr (Kind == ObjectKind::Texture) gl.GenTextures(1, &id);
-    else static_assert(Kind != ObjectKind::Shader, "shaders are created with a stage: use wrap()");
+    else static_assert(Kind != ObjectKind::Shader, "shaders are created with a stage: construct Handle(gl, gl.CreateShader(stage))");
     return Handle(gl, id);
   }
 
   GLuint id() const { return id_; }
   explicit operator bool() const { return id_ != 0; }
-  /// Gives up ownership without deleting.
+  /// Gives up ownership without deleting (ShaderProgram::build hands its program to the host).
   GLuint release() { return std::exchange(id_, 0); }
 
   void reset() {

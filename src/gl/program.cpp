@@ -168,7 +168,6 @@ Result<Program> buildProgram(const Context::Impl& context, const ShaderSources& 
   const Functions& gl = context.gl;
   Program program = Program::create(gl);
   std::vector<Shader> shaders;
-  std::vector<std::string> firstFiles;
   std::vector<std::string> warnings;
   for (const StageSource& stage : description.stages) {
     Result<AssembledStage> assembled = assembleStage(sources, description, stage);

@@ -73,7 +73,6 @@ void packFrame(FrameBlock& f, const FrameInputs& in, const Mat4& model) {
   normal(3, 3) = 1;
   put(f.modelView, modelView);
   put(f.projection, in.camera.projection);
-  put(f.modelViewProjection, in.camera.projection * modelView);
   put(f.normalMatrix, normal);
   f.viewport[2] = float(in.camera.viewportWidth);
   f.viewport[3] = float(in.camera.viewportHeight);

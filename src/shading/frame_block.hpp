@@ -23,7 +23,6 @@ struct alignas(16) FrameLight {
 struct alignas(16) FrameBlock {
   float modelView[16];
   float projection[16];
-  float modelViewProjection[16];
   float normalMatrix[16];
   float viewport[4];
   float ambient[4];
@@ -34,14 +33,14 @@ struct alignas(16) FrameBlock {
   FrameLight lights[kMaxLights];
 };
 
-static_assert(offsetof(FrameBlock, viewport) == 256);
-static_assert(offsetof(FrameBlock, ambient) == 272);
-static_assert(offsetof(FrameBlock, specular) == 304);
-static_assert(offsetof(FrameBlock, counts) == 320);
-static_assert(offsetof(FrameBlock, tessParams) == 336);
-static_assert(offsetof(FrameBlock, lights) == 352);
+static_assert(offsetof(FrameBlock, viewport) == 192);
+static_assert(offsetof(FrameBlock, ambient) == 208);
+static_assert(offsetof(FrameBlock, specular) == 240);
+static_assert(offsetof(FrameBlock, counts) == 256);
+static_assert(offsetof(FrameBlock, tessParams) == 272);
+static_assert(offsetof(FrameBlock, lights) == 288);
 static_assert(sizeof(FrameLight) == 64);
-static_assert(sizeof(FrameBlock) == 352 + 64 * kMaxLights);
+static_assert(sizeof(FrameBlock) == 288 + 64 * kMaxLights);
 
 /// The flag bits of fdphongCounts.z for a draw (FDPHONG_FLAGS in a specialised program).
 std::int32_t frameFlags(const Config& config, const Material& material);
