@@ -53,6 +53,7 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/batching.cpp
   shading/capture.cpp
   shading/cluster_draw.cpp
+  shading/cluster_build.cpp
   shading/clusters.cpp
   shading/config.cpp
   shading/frame_budget.cpp
