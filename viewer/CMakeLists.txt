@@ -9,7 +9,7 @@ if(NOT glfw3_FOUND OR NOT FDPHONG_VIEWER_DEPS_FOUND OR NOT TARGET fdphong_toolki
 endif()
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(fdphong-viewer main.cpp app.cpp input.cpp ui.cpp compositor.cpp orbit.cpp options.cpp)
+add_executable(fdphong-viewer main.cpp app.cpp input.cpp ui.cpp overlays.cpp screenshot.cpp compositor.cpp orbit.cpp options.cpp)
 # libimgui.a first: its GLFW backend needs glfw after it on the link line.
 target_link_libraries(fdphong-viewer PRIVATE fdphong_toolkit PkgConfig::FDPHONG_VIEWER_DEPS glfw CLI11::CLI11
                                               ${CMAKE_DL_LIBS})

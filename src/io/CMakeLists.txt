@@ -27,6 +27,7 @@ fdphong_add_library(fdphong_io EXPORT_NAME io
     gltf_reader.cpp
     obj.cpp
     obj_numbers.cpp
+    polygon.cpp
     tinygltf_impl.cpp
     tinyobj_impl.cpp
     load_util.cpp
