@@ -48,7 +48,8 @@ bool fdphongBackFacing(vec4 a, vec4 b, vec4 c) {
   vec2 pa = a.xy / a.w * halfViewport, pb = b.xy / b.w * halfViewport, pc = c.xy / c.w * halfViewport;
   vec2 ab = pb - pa, ac = pc - pa;
   float twiceArea = ab.x * ac.y - ab.y * ac.x;
-  return twiceArea < -(length(ab) + length(ac) + length(pc - pb)) / 16.0;
+  // (the perimeter only where the area is negative at all: most kept patches face the eye)
+  return twiceArea < 0.0 && twiceArea < -(length(ab) + length(ac) + length(pc - pb)) / 16.0;
 }
 
 // True when all three corners lie outside one clip plane (conservative: never drops a patch
