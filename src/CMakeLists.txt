@@ -59,11 +59,33 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/frame_budget.cpp
   shading/frame_block.cpp
   shading/mesh.cpp
+  shading/patch_levels.cpp
   shading/program_cache.cpp
   shading/renderer.cpp
   shading/statistics_queries.cpp
   ${_embedded})
 target_include_directories(fdphong PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The control stage's level functions compiled as C++ (shading/patch_levels.cpp, through
+# shading/glsl_as_cpp.hpp): the snippets copied into the build tree with GLSL's `out T name`
+# parameters as `T& name`, everything else the very text the GPU compiles; regenerated when one
+# changes. The bench's CPU lighting reads the same copies (FDPHONG_GLSL_AS_CPP_DIR).
+set(FDPHONG_GLSL_AS_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/glsl_as_cpp)
+set(FDPHONG_GLSL_AS_CPP_DIR ${FDPHONG_GLSL_AS_CPP_DIR} PARENT_SCOPE)
+foreach(f frame.glsl forward_difference.glsl levels.glsl lighting.glsl sampled_needs.glsl)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/include/${f})
+  file(READ ${PROJECT_SOURCE_DIR}/shaders/include/${f} _text)
+  string(REGEX REPLACE "([(,][ \n]*)out ([A-Za-z0-9_]+) " "\\1\\2& " _text "${_text}")
+  file(WRITE ${FDPHONG_GLSL_AS_CPP_DIR}/${f}.tmp "${_text}")
+  configure_file(${FDPHONG_GLSL_AS_CPP_DIR}/${f}.tmp ${FDPHONG_GLSL_AS_CPP_DIR}/${f} COPYONLY)
+endforeach()
+# glm is header-only and used in that one source file: its headers at build time, nothing for a
+# consumer of the installed library to find.
+find_package(glm CONFIG REQUIRED)
+get_target_property(_glm_include glm::glm INTERFACE_INCLUDE_DIRECTORIES)
+list(REMOVE_ITEM _glm_include /usr/include)  # a system directory named again breaks #include_next
+set_source_files_properties(shading/patch_levels.cpp PROPERTIES
+  INCLUDE_DIRECTORIES "${FDPHONG_GLSL_AS_CPP_DIR};${_glm_include}")
 # A shared library of the system (no pkg-config file in Debian): a consumer of the static core links
 # it too (fdphongConfig.cmake finds it; fdphong.pc lists -lmeshoptimizer).
 target_link_libraries(fdphong PRIVATE meshoptimizer::meshoptimizer)

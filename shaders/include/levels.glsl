@@ -58,7 +58,7 @@ FdphongCone fdphongCone3(vec3 a, vec3 b, vec3 d) {
 float fdphongFactorBound(int i, vec3 centre, float radius) {
   FdphongLight light = fdphongLights[i];
   if (int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL) return 1.0;
-  float d = max(length(vec3(light.position) - centre) - radius, 0.0);
+  float d = max(length(light.position.xyz - centre) - radius, 0.0);
   float k = light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z);
   return k > 0.0 ? 1.0 / k : 1e30;
 }
@@ -99,7 +99,7 @@ FdphongSpecularBound fdphongBoundSpecular(int i, FdphongCone n, FdphongCone l, F
 // Light directions (towards the light) at points a and b; directional lights give one direction.
 vec3 fdphongToLight(int i, vec3 p) {
   FdphongLight light = fdphongLights[i];
-  return int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL ? -vec3(light.direction) : vec3(light.position) - p;
+  return int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - p;
 }
 
 // Diffuse need: Gouraud interpolation of N.L (curvature at most 1 in the angle) over the swing

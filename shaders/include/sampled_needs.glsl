@@ -176,7 +176,7 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
 // The interior's need from three invocations' parts: the bound's, and no more than the samples and
 // the unsampled lights' bounds ask.
 float fdphongSampledInteriorNeed(vec4 a, vec4 b, vec4 c, vec3 ca, vec3 cb, vec3 cc) {
-  float bound = fdphongInteriorNeed(a.xy, b.xy, c.xy);
+  float bound = fdphongInteriorNeed(vec2(a), vec2(b), vec2(c));
   float unsampled = max(max(a.z, max(b.z, c.z)), sqrt(a.w + b.w + c.w));  // z >= 1
   return min(bound, max(unsampled, fdphongSampledSegments(fdphongLargest(ca + cb + cc))));
 }

@@ -79,6 +79,39 @@ Result<GLuint> Renderer::Impl::tierPatchProgram() {
                       config.uniformBinding, config.textureUnit);
 }
 
+std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl& mesh, const shading::FrameBlock& frame,
+                                                               std::vector<shading::PatchRange> bounded) const {
+  // Where the clusters' bounds already fit a few draws, the mirror's cost buys nothing.
+  const std::uint32_t budget = batches.budgetPatches(config, context->info);
+  if (!shading::mirrorsLevels(config) || mesh.geometry.indices.empty() ||
+      shading::patchDraws(bounded, config, context->info, budget).size() <= kDrawsWithoutMirror)
+    return bounded;
+  // Each patch's ceiling from its screen size; then the lighting's samples for the patches whose
+  // ceilings weigh most, at most kSampledPatches of them.
+  const shading::PatchCeilings mirror(mesh.geometry, frame, shading::highestLevel(config, context->info));
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> patches;  // triangle, ceiling
+  for (const shading::PatchRange& r : bounded)
+    for (std::uint32_t t = r.first; t < r.first + r.count; ++t)
+      patches.emplace_back(t, r.level <= 1 ? std::uint8_t(1) : std::min(mirror.screenCeiling(t), std::uint8_t(r.level)));
+  std::vector<std::uint32_t> heaviest;
+  for (std::uint32_t i = 0; i < patches.size(); ++i)
+    if (patches[i].second > kSampleAbove) heaviest.push_back(i);
+  const auto weighs = [&](std::uint32_t a, std::uint32_t b) { return patches[a].second > patches[b].second; };
+  if (heaviest.size() > kSampledPatches) {
+    std::nth_element(heaviest.begin(), heaviest.begin() + kSampledPatches, heaviest.end(), weighs);
+    heaviest.resize(kSampledPatches);
+  }
+  for (std::uint32_t i : heaviest) patches[i].second = std::min(patches[i].second, mirror.sampledCeiling(patches[i].first));
+  std::vector<shading::PatchRange> ceilings;
+  for (auto [t, ceiling] : patches) {
+    if (!ceilings.empty() && ceilings.back().level == ceiling && ceilings.back().first + ceilings.back().count == t)
+      ++ceilings.back().count;
+    else
+      ceilings.push_back({t, 1, ceiling});
+  }
+  return ceilings;
+}
+
 Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
   stats = Stats{};
@@ -119,13 +152,15 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
       for (std::uint32_t t = set.twinStart[id]; t < set.twinStart[id + 1]; ++t) plainFlags[set.twins[t]] = 255;
     }
   }
-  const Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
+  Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
+  const shading::FrameBlock frame = packFrame(model);
+  if (!mixed) ranges.bounded = patchCeilings(mesh, frame, std::move(ranges.bounded));
 
   gl::ErrorScope errors(*context, "draw");
   gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
                        context->info.atomicCounters);
   const gl::Functions& g = gl();
-  uploadFrame(model);
+  uploadFrame(frame);
   if (!mixed && plainFlags != mesh.plainUploaded) {
     g.BindBuffer(GL_ARRAY_BUFFER, mesh.plainFlags.id());
     g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(plainFlags.size()), plainFlags.data(), GL_STREAM_DRAW);

@@ -1,7 +1,7 @@
 // Compiling fdphong's GLSL snippets (shaders/include/*.glsl) as C++ with glm, whose types and
 // functions follow GLSL's: the CPU mirror of the control stage (tests/support/levels_mirror.hpp)
 // and the bench's CPU lighting (tools/bench/cpu_lighting.cpp) run the very text the GPU compiles.
-// Not part of the library (which never compiles GLSL as C++).
+// The library compiles the control stage's level functions this way too (shading/patch_levels.cpp).
 //
 // Use:
 //   #include "shading/glsl_as_cpp.hpp"      // quietens the conversion warnings, defines the keywords
@@ -60,11 +60,13 @@ inline float max(double a, float b) { return glm::max(float(a), b); }
 // compiler extensions); set() keeps them consistent.
 struct UniformVec4 {
   vec3 xyz{0.0f}, rgb{0.0f};
-  float x = 0, y = 0, z = 0, w = 0, a = 0;
+  float x = 0, y = 0, z = 0, w = 0, r = 0, g = 0, b = 0, a = 0;
   void set(float x0, float y0, float z0, float w0) {
-    x = x0; y = y0; z = z0; w = a = w0;
+    x = r = x0; y = g = y0; z = b = z0; w = a = w0;
     xyz = rgb = vec3(x0, y0, z0);
   }
+  UniformVec4() = default;
+  UniformVec4(vec4 v) { set(v.x, v.y, v.z, v.w); }  // NOLINT: implicit, as a GLSL vec4 assignment
 };
 }  // namespace fdphong::glsl_as_cpp
 #endif  // FDPHONG_GLSL_AS_CPP_DECLARED

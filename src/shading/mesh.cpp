@@ -29,6 +29,7 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     indices = data.indices;
     impl->clusters = shading::ClusterSet{};
   }
+  if (!impl->clusters.clusters.empty()) impl->geometry = {data.positions, data.normals, indices};
   impl->plainUploaded.assign(data.positions.size(), 0);
   // Interleaved: position, normal, texcoord (8 floats).
   std::vector<float> interleaved;

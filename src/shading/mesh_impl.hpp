@@ -6,6 +6,7 @@
 
 #include "gl/handle.hpp"
 #include "shading/clusters.hpp"
+#include "shading/patch_levels.hpp"
 
 #include <vector>
 
@@ -17,6 +18,7 @@ struct Mesh::Impl {
   gl::Buffer elements;
   std::uint32_t indexCount = 0;
   shading::ClusterSet clusters;
+  shading::MeshGeometry geometry;        ///< the CPU's copy for adaptive levels per patch (with clusters)
   gl::Buffer plainFlags;                 ///< one byte per vertex, attribute AttributeLocations::plain
   std::vector<std::uint8_t> plainUploaded;  ///< what plainFlags holds now
 };

@@ -176,10 +176,14 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
   return impl_->drawIndexed(vertexArray, indexCount, indexSize, model, impl_->hostDraw());
 }
 
-void Renderer::Impl::uploadFrame(const Mat4& model) {
-  const gl::Functions& g = gl();
+shading::FrameBlock Renderer::Impl::packFrame(const Mat4& model) const {
   shading::FrameBlock frame;
   shading::packFrame(frame, {camera, material, lights, config, context->info.maxTessGenLevel}, model);
+  return frame;
+}
+
+void Renderer::Impl::uploadFrame(const shading::FrameBlock& frame) {
+  const gl::Functions& g = gl();
   g.BindBuffer(GL_UNIFORM_BUFFER, frameBuffer.id());
   g.BufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STREAM_DRAW);
   g.BindBufferBase(GL_UNIFORM_BUFFER, config.uniformBinding, frameBuffer.id());
@@ -254,7 +258,7 @@ Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int ind
   gl::ErrorScope errors(*context, "draw");
   gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
                        context->info.atomicCounters);
-  uploadFrame(model);
+  uploadFrame(packFrame(model));
   shading::Measurements measure;
   measure.counters = shading::usesPatchCounters(variant(request), context->info);
   measure.triangleCounters = shading::usesTriangleCounters(variant(request), context->info);

@@ -8,6 +8,7 @@
 #include "gl/handle.hpp"
 #include "shading/batching.hpp"
 #include "shading/clusters.hpp"
+#include "shading/frame_block.hpp"
 #include "shading/mesh_impl.hpp"
 #include "shading/program_cache.hpp"
 #include "shading/statistics_queries.hpp"
@@ -82,9 +83,19 @@ struct Renderer::Impl {
   /// Whether draw(mesh) goes through the cluster tier (cluster_draw.cpp).
   bool clustered(const Mesh::Impl& mesh) const;
   Status drawClustered(Mesh::Impl& mesh, const Mat4& model);
+  /// Adaptive levels: the patch clusters' ranges with their cluster bounds replaced by each patch's
+  /// ceiling on the CPU (patch_levels.hpp), when the bounds would cut the patches into more than
+  /// kDrawsWithoutMirror draws: every patch's screen cap, and the level functions for the
+  /// kSampledPatches patches of the highest caps above kSampleAbove.
+  std::vector<shading::PatchRange> patchCeilings(const Mesh::Impl& mesh, const shading::FrameBlock& frame,
+                                                 std::vector<shading::PatchRange> bounded) const;
+  static constexpr std::size_t kDrawsWithoutMirror = 2;
+  static constexpr std::size_t kSampledPatches = 128;
+  static constexpr std::uint8_t kSampleAbove = 8;
 
  private:
-  void uploadFrame(const Mat4& model);
+  shading::FrameBlock packFrame(const Mat4& model) const;
+  void uploadFrame(const shading::FrameBlock& frame);
   void setPipelineState(GLuint program, GLuint vao);
   void submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass);
   void submitPatches(const std::vector<shading::PatchRange>& ranges, int indexSize);

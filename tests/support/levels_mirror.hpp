@@ -12,12 +12,12 @@ namespace fdphong::mirror {
 using namespace fdphong::glsl_as_cpp;
 
 struct FdphongLight {
-  vec4 position, direction, colour, attenuation;
+  UniformVec4 position, direction, colour, attenuation;
 };
 inline mat4 fdphongProjection{1.0f};
 inline vec4 fdphongViewport{0, 0, 1, 1};
-inline vec4 fdphongDiffuse{0.6f, 0.6f, 0.6f, 1};
-inline vec4 fdphongSpecular{0.8f, 0.8f, 0.8f, 64};
+inline UniformVec4 fdphongDiffuse{vec4(0.6f, 0.6f, 0.6f, 1)};
+inline UniformVec4 fdphongSpecular{vec4(0.8f, 0.8f, 0.8f, 64)};
 inline ivec4 fdphongCounts{0, 1, 0, 64};
 inline vec4 fdphongTessParams{1.0f, 2.0f, 1.0f / 255.0f, 0};
 inline FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];

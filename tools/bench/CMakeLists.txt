@@ -7,16 +7,9 @@ find_package(PkgConfig REQUIRED)
 # context (never plain libGL symbols: see docs/field-notes on mixing libraries).
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
-# shaders/include/lighting.glsl compiled as C++ (cpu_lighting.cpp): GLSL's `out T name` parameters
-# become `T& name`; everything else is the very text the GPU compiles. Regenerated when it changes.
-set(_glsl ${PROJECT_SOURCE_DIR}/shaders/include)
-set(_mirror ${CMAKE_CURRENT_BINARY_DIR}/glsl_mirror)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_glsl}/lighting.glsl ${_glsl}/frame.glsl)
-file(READ ${_glsl}/lighting.glsl _lighting)
-string(REGEX REPLACE "([(,] *)out ([A-Za-z0-9_]+) " "\\1\\2& " _lighting "${_lighting}")
-file(WRITE ${_mirror}/lighting.glsl.tmp "${_lighting}")
-configure_file(${_mirror}/lighting.glsl.tmp ${_mirror}/lighting.glsl COPYONLY)
-configure_file(${_glsl}/frame.glsl ${_mirror}/frame.glsl COPYONLY)
+# shaders/include/lighting.glsl compiled as C++ (cpu_lighting.cpp), from the library's copies of
+# the snippets with `out` parameters rewritten (src/CMakeLists.txt, FDPHONG_GLSL_AS_CPP_DIR).
+set(_mirror ${FDPHONG_GLSL_AS_CPP_DIR})
 
 # The commit the binary was built from (the bench also asks git at run time).
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse HEAD

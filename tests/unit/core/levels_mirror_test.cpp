@@ -75,7 +75,7 @@ double brightest(const vec3* p, const vec3* n, int corners, const FdphongLight& 
       glm::dvec3 P = u * glm::dvec3(p[0]) + v * glm::dvec3(p[1]) + (corners == 3 ? w * glm::dvec3(p[2]) : glm::dvec3(0));
       glm::dvec3 N = glm::normalize(u * glm::dvec3(n[0]) + v * glm::dvec3(n[1]) + (corners == 3 ? w * glm::dvec3(n[2]) : glm::dvec3(0)));
       bool directional = light.position.w < 0.5f;
-      glm::dvec3 toLight = directional ? -glm::dvec3(vec3(light.direction)) : glm::dvec3(vec3(light.position)) - P;
+      glm::dvec3 toLight = directional ? -glm::dvec3(light.direction.xyz) : glm::dvec3(light.position.xyz) - P;
       double d = glm::length(toLight);
       glm::dvec3 L = toLight / d, V = glm::normalize(-P);
       double ndotl = glm::dot(N, L);

@@ -1,0 +1,156 @@
+#include "shading/patch_levels.hpp"
+
+#include "shading/glsl_as_cpp.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdphong::shading {
+namespace mirror {
+using namespace fdphong::glsl_as_cpp;
+
+// The uniform block the snippets read, set from the draw's FrameBlock (one per thread: renderers
+// on threads of their own do not share it).
+struct FdphongLight {
+  UniformVec4 position, direction, colour, attenuation;
+};
+thread_local mat4 fdphongProjection{1.0f};
+thread_local vec4 fdphongViewport{0, 0, 1, 1};
+thread_local UniformVec4 fdphongAmbient, fdphongDiffuse, fdphongSpecular;
+thread_local ivec4 fdphongCounts{0, 1, 0, 64};
+thread_local vec4 fdphongTessParams{1.0f, 2.0f, 1.0f / 255.0f, 0};
+thread_local FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
+
+#define FDPHONG_ADAPTIVE
+#define FDPHONG_HTEST
+#define FDPHONG_SAMPLED_NEEDS
+#include "sampled_needs.glsl"
+#undef FDPHONG_SAMPLED_NEEDS
+#undef FDPHONG_HTEST
+#undef FDPHONG_ADAPTIVE
+
+void set(const FrameBlock& block) {
+  auto set4 = [](UniformVec4& v, const float* f) { v.set(f[0], f[1], f[2], f[3]); };
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) fdphongProjection[c][r] = block.projection[c * 4 + r];
+  fdphongViewport = vec4(block.viewport[0], block.viewport[1], block.viewport[2], block.viewport[3]);
+  set4(fdphongAmbient, block.ambient);
+  set4(fdphongDiffuse, block.diffuse);
+  set4(fdphongSpecular, block.specular);
+  fdphongCounts = ivec4(block.counts[0], block.counts[1], block.counts[2], block.counts[3]);
+  fdphongTessParams = vec4(block.tessParams[0], block.tessParams[1], block.tessParams[2], block.tessParams[3]);
+  for (int i = 0; i < FDPHONG_MAX_LIGHTS; ++i) {
+    set4(fdphongLights[i].position, block.lights[i].position);
+    set4(fdphongLights[i].direction, block.lights[i].direction);
+    set4(fdphongLights[i].colour, block.lights[i].colour);
+    set4(fdphongLights[i].attenuation, block.lights[i].attenuation);
+  }
+}
+
+// subdivision.tesc's levels for one patch that is not culled (its three invocations in turn): the
+// highest of its outer levels and its inner level. Edges of plain clusters (level 1 on the GPU)
+// are taken at their own level, which is never lower.
+float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
+  float level = 1.0f;
+  vec4 parts[3];
+  vec3 atCentroid[3];
+  const bool sampled = fdphongTriangleScreenSegments(p[0], p[1], p[2]) > FDPHONG_SAMPLE_ABOVE;
+  for (int k = 0; k < 3; ++k) {
+    const int a = k == 2 ? 0 : k + 1, b = k == 0 ? 2 : k - 1;
+    level = std::max(level, fdphongEdgeLevel(p[a], p[b], n[a], n[b], c[a], c[b]));
+    atCentroid[k] = vec3(0.0f);
+    if (sampled) {
+      fdphongSampledTriangleNeed(p[0], p[1], p[2], n[0], n[1], n[2], k, 3, parts[k], atCentroid[k]);
+    } else {
+      const vec2 need = fdphongTriangleNeed(p[0], p[1], p[2], n[0], n[1], n[2], k, 3);
+      parts[k] = vec4(need.x, need.y, 1e30f, 0.0f);
+    }
+  }
+  const float need = fdphongSampledInteriorNeed(parts[0], parts[1], parts[2], atCentroid[0], atCentroid[1], atCentroid[2]);
+  return std::max(level, fdphongTriangleLevelOfNeed(need, p[0], p[1], p[2]));
+}
+
+}  // namespace mirror
+}  // namespace fdphong::shading
+
+#include "shading/glsl_as_cpp_end.hpp"
+
+namespace fdphong::shading {
+
+bool mirrorsLevels(const Config& config) {
+  return config.mode == ShadingMode::Subdivision && config.adaptive && config.hTest && !config.conventional;
+}
+
+namespace {
+
+// Back-facing with twice the margin of the control stage's fdphongBackFacing (patch_filter.glsl),
+// in double: the GPU culls it whatever its float rounding, and it generates no vertex.
+bool surelyBackFacing(const glm::vec4 c[3], const FrameBlock& block) {
+  for (int k = 0; k < 3; ++k)
+    if (!(c[k].w > 0.0f)) return false;
+  double x[3], y[3];
+  for (int k = 0; k < 3; ++k) {
+    x[k] = double(c[k].x) / double(c[k].w) * 0.5 * double(block.viewport[2]);
+    y[k] = double(c[k].y) / double(c[k].w) * 0.5 * double(block.viewport[3]);
+  }
+  const double twiceArea = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+  const double perimeter = std::hypot(x[1] - x[0], y[1] - y[0]) + std::hypot(x[2] - x[1], y[2] - y[1]) +
+                           std::hypot(x[0] - x[2], y[0] - y[2]);
+  return twiceArea < -perimeter / 8.0;
+}
+
+int ceilingOf(double level, int highest) {
+  return std::clamp(int(std::ceil(level * (1.0 + kCeilingMargin))) + 1, 1, std::max(highest, 1));
+}
+
+}  // namespace
+
+struct PatchCeilings::Corners {
+  glm::vec3 p[3], n[3];  // eye space
+  glm::vec4 c[3];        // clip space
+};
+
+std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
+  Corners k = corners(t);
+  if (surelyBackFacing(k.c, block_)) return 1;
+  // Every level of the patch is at most its longest edge's screen cap (levels.glsl).
+  return std::uint8_t(ceilingOf(std::max(double(mirror::fdphongTriangleScreenSegments(k.p[0], k.p[1], k.p[2])), 1.0), highest_));
+}
+
+float PatchCeilings::sampledLevel(std::uint32_t t) const {
+  Corners k = corners(t);
+  return mirror::patchLevel(k.p, k.n, k.c);
+}
+
+std::uint8_t PatchCeilings::sampledCeiling(std::uint32_t t) const {
+  return std::uint8_t(ceilingOf(sampledLevel(t), highest_));
+}
+
+PatchCeilings::PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest)
+    : mesh_(mesh), block_(block), highest_(std::clamp(highest, 1, 255)) {
+  mirror::set(block);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      modelView_[c * 4 + r] = block.modelView[c * 4 + r];
+      normalMatrix_[c * 4 + r] = block.normalMatrix[c * 4 + r];
+    }
+}
+
+PatchCeilings::Corners PatchCeilings::corners(std::uint32_t t) const {
+  const glm::mat4 modelView = glm::make_mat4(modelView_);
+  const glm::mat3 normals(glm::make_mat4(normalMatrix_));
+  Corners k;
+  for (int i = 0; i < 3; ++i) {  // subdivision.vert
+    const std::uint32_t v = mesh_.indices[3 * std::size_t(t) + std::size_t(i)];
+    const Vec3& position = mesh_.positions[v];
+    const Vec3& normal = mesh_.normals[v];
+    k.p[i] = glm::vec3(modelView * glm::vec4(position.x, position.y, position.z, 1.0f));
+    k.n[i] = normals * glm::vec3(normal.x, normal.y, normal.z);
+    k.c[i] = mirror::fdphongProjection * glm::vec4(k.p[i], 1.0f);
+  }
+  return k;
+}
+
+}  // namespace fdphong::shading

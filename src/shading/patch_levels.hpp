@@ -1,0 +1,63 @@
+// Adaptive subdivision's levels per patch, on the CPU, from the control stage's own level functions
+// (shaders/include/levels.glsl and sampled_needs.glsl compiled as C++ through glsl_as_cpp.hpp), so
+// the patch draws are sized by the levels patches really get instead of the cluster tier's bound,
+// which says "the screen cap" for every cluster that may hold a highlight.
+//
+// The GPU rounds differently (fused multiply-adds, llvmpipe's approximate pow and inversesqrt), so
+// each patch's ceiling is its CPU level with a margin (kCeilingMargin); the sliver and corpus tests
+// compare every patch's captured GPU level with it.
+#pragma once
+
+#include <fdphong/math.hpp>
+#include <fdphong/renderer.hpp>
+
+#include "shading/batching.hpp"
+#include "shading/frame_block.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fdphong::shading {
+
+/// What the CPU keeps of an uploaded mesh for the mirror: object-space positions and normals, and
+/// the index buffer as uploaded (each cluster's triangles contiguous).
+struct MeshGeometry {
+  std::vector<Vec3> positions, normals;
+  std::vector<std::uint32_t> indices;
+};
+
+/// The ceiling is the CPU's level x (1 + kCeilingMargin) + 1, at most the highest level.
+constexpr double kCeilingMargin = 0.125;
+
+
+/// Whether the mirror applies to `config`: adaptive levels with the H-test (the mirror is of that
+/// variant; any other configuration draws with its clusters' bounds).
+bool mirrorsLevels(const Config& config);
+
+/// The highest level each patch of a mesh can get this draw: no edge or interior of patch t gets
+/// a level above its ceiling on the GPU (a patch the control stage culls only generates fewer
+/// vertices). Not thread-safe across objects on one thread (the mirror's uniform block is per
+/// thread, set by the constructor).
+class PatchCeilings {
+ public:
+  /// `block`: the draw's packed uniform block; `highest`: the draw's highest level.
+  PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest);
+  /// From the patch's screen size alone (its longest edge's cap), cheap; 1 for a patch back-facing
+  /// beyond doubt (the GPU culls it).
+  std::uint8_t screenCeiling(std::uint32_t triangle) const;
+  /// From the level functions, sampled needs included (about 7 us a patch with 8 lights here).
+  std::uint8_t sampledCeiling(std::uint32_t triangle) const;
+  /// The level the control stage's functions give the patch on the CPU, before the margin (the
+  /// highest of its outer levels and its inner level, as if it were not culled).
+  float sampledLevel(std::uint32_t triangle) const;
+
+ private:
+  struct Corners;
+  Corners corners(std::uint32_t triangle) const;
+  const MeshGeometry& mesh_;
+  const FrameBlock& block_;
+  int highest_;
+  float modelView_[16], normalMatrix_[16];
+};
+
+}  // namespace fdphong::shading

@@ -1,0 +1,98 @@
+// The CPU's patch ceilings (shading/patch_levels.hpp), which size adaptive subdivision's patch
+// draws under Mesa's 65536 tessellated vertices per run, against the levels the GPU really gave
+// every patch (capture()): a ceiling below a patch's level would let a draw wrap the driver's
+// 16-bit indices and drop triangles. Meshes nobody tuned for (the corpus generators and a real
+// model from Debian's assimp test models), 1920x1080 as the corpus runs them, 8 lights, every
+// error target of the corpus (adaptive levels have the native pattern only).
+#include "drawing.hpp"
+#include "gl_fixture.hpp"
+#include "scene_on_gpu.hpp"
+
+#include "shading/frame_block.hpp"
+#include "shading/patch_levels.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <array>
+#include <map>
+
+namespace fdphong::testing {
+namespace {
+
+constexpr int kWidth = 1920, kHeight = 1080;
+
+TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  target->clear({0.1f, 0.1f, 0.12f});  // binds it: capture() needs a complete framebuffer
+  std::vector<std::string> meshes = {"builtin:blob:1", "builtin:blob:2", "builtin:jittered-torus:1",
+                                     "builtin:slivers:1", "builtin:terrain:1"};
+  const char* wuson = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
+  if (std::filesystem::exists(wuson))
+    meshes.emplace_back(wuson);
+  else
+    std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", wuson);
+  long patches = 0, sampledTighter = 0, atCeiling = 0, aboveCpu = 0, belowCpu = 0;
+  float mostAbove = 0;
+  for (const std::string& name : meshes) {
+    auto s = loadSceneOnGpu(name, kWidth, kHeight);
+    ASSERT_TRUE(s) << name;
+    const std::vector<Light> lights = lightsFor(*s, 8);
+    {
+      for (float errorTarget : {0.5f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f}) {
+        const Config config = adaptiveConfig(errorTarget);
+        auto r = Renderer::create(context(), config);
+        ASSERT_TRUE(r) << r.error();
+        r->setCamera(s->camera);
+        ASSERT_TRUE(r->setLights(lights));
+        for (std::size_t o = 0; o < s->meshes.size(); ++o) {
+          const io::SceneObject& object = s->scene.objects[o];
+          ASSERT_TRUE(r->setMaterial(object.material));
+          auto captured = r->capture(s->meshes[o], object.transform);
+          ASSERT_TRUE(captured) << captured.error();
+          // One patch per distinct corner triple, with the highest level the tessellator used.
+          std::map<std::array<std::int32_t, 3>, float> levels;
+          for (const Renderer::CapturedVertex& v : *captured) {
+            float level = std::max({v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel});
+            float& kept = levels[{v.corners[0], v.corners[1], v.corners[2]}];
+            kept = std::max(kept, level);
+          }
+          shading::MeshGeometry geometry{object.mesh.positions, object.mesh.normals, {}};
+          for (const auto& [corners, level] : levels)
+            for (std::int32_t c : corners) geometry.indices.push_back(std::uint32_t(c));
+          shading::FrameBlock block;
+          shading::packFrame(block, {s->camera, object.material, lights, config, context().info().maxTessGenLevel},
+                             object.transform);
+          const shading::PatchCeilings ceilings(geometry, block, config.maxLevel);
+          std::uint32_t t = 0;
+          for (const auto& [corners, level] : levels) {
+            const int screen = ceilings.screenCeiling(t), sampled = ceilings.sampledCeiling(t);
+            ++t;
+            ++patches;
+            sampledTighter += sampled < screen;
+            atCeiling += int(level) == std::min(screen, sampled);
+            const float cpu = ceilings.sampledLevel(t - 1);
+            aboveCpu += level > cpu;
+            belowCpu += level < cpu;
+            mostAbove = std::max(mostAbove, level - cpu);
+            ASSERT_LE(level, float(screen)) << name << " e" << errorTarget << ": patch " << corners[0] << ","
+                                            << corners[1] << "," << corners[2] << " above its screen ceiling";
+            ASSERT_LE(level, float(sampled)) << name << " e" << errorTarget << ": patch " << corners[0] << ","
+                                             << corners[1] << "," << corners[2] << " above its sampled ceiling";
+          }
+        }
+      }
+    }
+  }
+  std::printf("%ld subdivided patches: %ld with a sampled ceiling below the screen's, %ld at their ceiling; GPU level "
+              "above the CPU's on %ld (by %g at most), below on %ld\n",
+              patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu);
+  EXPECT_GT(patches, 10000) << "the sweep must subdivide patches";
+  EXPECT_GT(sampledTighter, patches / 4) << "the samples must tighten the ceilings, or the draws stay many";
+}
+
+}  // namespace
+}  // namespace fdphong::testing
+
+int main(int argc, char** argv) { return fdphong::testing::runGlTests(argc, argv); }
