@@ -50,6 +50,7 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   gl/shader_program.cpp
   gl/state_guard.cpp
   gl/offscreen.cpp
+  shading/auto_mode.cpp
   shading/batching.cpp
   shading/capture.cpp
   shading/cluster_draw.cpp

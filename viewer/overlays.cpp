@@ -33,6 +33,7 @@ const char* modeLabel(ShadingMode mode) {
     case ShadingMode::Gouraud: return "Gouraud";
     case ShadingMode::Mixed: return "mixed (Phong where a highlight may be)";
     case ShadingMode::Quadratic: return "quadratic interpolation";
+    case ShadingMode::Auto: return "auto (the cheapest per cluster)";
     case ShadingMode::Subdivision: break;
   }
   return "subdivision";

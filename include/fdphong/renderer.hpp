@@ -36,6 +36,24 @@ enum class ShadingMode {
   /// The paper's references [8][9]: lighting at each triangle's corners and edge midpoints,
   /// interpolated quadratically per pixel (continuous across shared edges).
   Quadratic,
+  /// The cheapest way to meet Config::errorTarget, per cluster and per draw (fdphong's own meshes
+  /// with the cluster tier): culled; Gouraud where the cluster's bounded Gouraud error is within
+  /// the target (or its sampled levels are all 1); per-pixel Phong where its triangles are so small
+  /// on screen that lighting their pixels costs less than subdividing them (Config::costs); else
+  /// adaptive subdivision. Host VAOs (no clusters) and capture() draw adaptive subdivision.
+  Auto,
+};
+
+/// What auto mode's choice between per-pixel Phong and adaptive subdivision weighs, per cluster:
+/// the cost of each on the running context in microseconds per unit. scripts/calibrate-costs
+/// measures them on the machine it runs on, each path alone; the defaults are llvmpipe's (Mesa
+/// 22.3, 2 cores), the patch costs raised to what frames that mix the paths measured there
+/// (docs/benchmarks.md, "Auto's cost model"). A host on a GPU sets its own.
+struct CostModel {
+  double patchUs = 8;                 ///< a triangle through the (adaptive) patch path, its control stage sampling the lights
+  double generatedTriangleUs = 0.5;   ///< each further generated triangle
+  double pixelLightUs = 0.006;        ///< per-pixel lighting, per covered pixel and light
+  double patchDrawUs = 3000;          ///< drawing by the patch path at all, once a draw
 };
 
 /// Which generated pattern the subdivision uses (docs/paper-mapping.md compares them).
@@ -72,7 +90,8 @@ struct Config {
                                ///< pattern only: the lattice needs one level everywhere
   float hTestThreshold = 1.0f / 255.0f;  ///< specular term (0..1) below which a highlight is invisible
   bool adaptive = false;       ///< per-edge levels from screen size and specular need, not `level`
-  float errorTarget = 2.0f;    ///< adaptive: tolerated colour error, in 1/255 units
+  float errorTarget = 2.0f;    ///< adaptive and auto: tolerated colour error, in 1/255 units
+  CostModel costs;             ///< auto: what per-pixel Phong and subdivision cost here
   float pixelsPerEdge = 1.0f;  ///< adaptive: a generated edge need not be shorter than this (pixels);
                                ///< larger values trade the error target for speed
   int maxLevel = 64;           ///< adaptive: cap on any edge's level (also capped by GL_MAX_TESS_GEN_LEVEL)
@@ -114,6 +133,9 @@ struct Stats {
   /// The cluster tier (Config::clusters): clusters culled on the CPU, drawn by the plain (Gouraud)
   /// path, and sent to the patch path; `patches` counts only the triangles of the last.
   std::uint64_t clustersCulled = 0, clustersPlain = 0, clustersPatch = 0;
+  /// Auto mode: of the clusters drawn, those shaded by Gouraud, per-pixel Phong and adaptive
+  /// subdivision (clustersPlain = clustersGouraud + clustersPhong, clustersPatch = clustersSubdiv).
+  std::uint64_t clustersGouraud = 0, clustersPhong = 0, clustersSubdiv = 0;
   /// Mixed mode: the triangles shaded per pixel and per vertex - whole clusters' with the cluster
   /// tier (clustersPatch / clustersPlain), else what its geometry stage decided per triangle (0
   /// without atomic counters); triangles culled in the geometry stage count in neither.
@@ -196,7 +218,7 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv", "mixed", "quadratic"
+const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv", "mixed", "quadratic", "auto"
 const char* patternName(TessellationPattern p);  ///< "native", "lattice"
 /// The inverses of modeName and patternName; the error names the value and the choices.
 Result<ShadingMode> parseMode(const std::string& name);

@@ -6,6 +6,7 @@
 #include "shading/renderer_impl.hpp"
 
 #include "gl/state_guard.hpp"
+#include "shading/auto_mode.hpp"
 #include "shading/frame_block.hpp"
 
 #include <algorithm>
@@ -20,6 +21,7 @@ struct Ranges {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> patches;  // first triangle, triangles
   std::vector<shading::PatchRange> bounded;  // the patch clusters one by one, with their level bounds
   std::vector<std::pair<std::uint32_t, std::uint32_t>> tested;   // mixed mode's per-triangle ones
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> phong;    // auto mode's per-pixel ones
 };
 
 // Adjacent clusters of one kind become one range.
@@ -41,6 +43,8 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
       r.patches.emplace_back(first / 3, count / 3);
     } else if (kinds[i] == shading::ClusterKind::Tested) {
       r.tested.emplace_back(first / 3, count / 3);
+    } else if (kinds[i] == shading::ClusterKind::Phong) {
+      r.phong.emplace_back(first / 3, count / 3);
     }
     i = end;
   }
@@ -71,12 +75,15 @@ Result<GLuint> Renderer::Impl::plainProgram() {
                       config.uniformBinding, config.textureUnit);
 }
 
-Result<GLuint> Renderer::Impl::tierPatchProgram() {
-  if (config.mode != ShadingMode::Mixed) return program(clusterDraw());
+Result<GLuint> Renderer::Impl::phongProgram() {
   Config phong = config;
   phong.mode = ShadingMode::Phong;
   return programs.get(shading::describeVariant({phong, material, lights, false, false, false}, context->info),
                       config.uniformBinding, config.textureUnit);
+}
+
+Result<GLuint> Renderer::Impl::tierPatchProgram() {
+  return config.mode == ShadingMode::Mixed ? phongProgram() : program(clusterDraw());
 }
 
 std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl& mesh, const shading::FrameBlock& frame,
@@ -124,23 +131,37 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   // Mixed mode's two passes, for the clusters it tests per triangle.
   Result<GLuint> perVertexPass = plain && mixed ? program(hostDraw()) : Result<GLuint>(0u);
   Result<GLuint> perPixelPass = perVertexPass && mixed ? perPixelPassProgram(hostDraw()) : Result<GLuint>(0u);
+  Result<GLuint> phong = perPixelPass && autoMode() ? phongProgram() : Result<GLuint>(0u);
   takeProgramBuilds();
   if (!patchProgram) return Error{patchProgram.error()};
   if (!plain) return Error{plain.error()};
   if (!perVertexPass) return Error{perVertexPass.error()};
   if (!perPixelPass) return Error{perPixelPass.error()};
+  if (!phong) return Error{phong.error()};
 
   const shading::ClusterSet& set = mesh.clusters;
   const int highest = shading::highestLevel(config, context->info);
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds, &clusterLevels, highest);
+  const shading::FrameBlock frame = packFrame(model);
+  if (autoMode() && !mesh.geometry.indices.empty()) {
+    const shading::PatchCeilings mirror(mesh.geometry, frame, highest);
+    shading::chooseAutoKinds(set, mirror, config.costs, int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
+                             clusterKinds, clusterEstimates);
+  }
   plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
-    if (clusterKinds[i] == shading::ClusterKind::Culled) ++stats.clustersCulled;
-    else if (clusterKinds[i] != shading::ClusterKind::Plain) ++stats.clustersPatch;  // Patch, Tested
-    if (mixed && clusterKinds[i] == shading::ClusterKind::Patch) stats.trianglesPerPixel += k.indexCount / 3;
-    if (clusterKinds[i] != shading::ClusterKind::Plain) continue;
-    ++stats.clustersPlain;
+    const shading::ClusterKind kind = clusterKinds[i];
+    if (kind == shading::ClusterKind::Culled) ++stats.clustersCulled;
+    else if (kind != shading::ClusterKind::Plain) ++stats.clustersPatch;  // Patch, Tested, Phong
+    if (mixed && kind == shading::ClusterKind::Patch) stats.trianglesPerPixel += k.indexCount / 3;
+    if (autoMode()) {
+      stats.clustersGouraud += kind == shading::ClusterKind::Plain;
+      stats.clustersPhong += kind == shading::ClusterKind::Phong;
+      stats.clustersSubdiv += kind == shading::ClusterKind::Patch;
+    }
+    if (kind != shading::ClusterKind::Plain && kind != shading::ClusterKind::Phong) continue;
+    if (kind == shading::ClusterKind::Plain) ++stats.clustersPlain;
     if (mixed) {
       stats.trianglesPerVertex += k.indexCount / 3;
       continue;
@@ -153,7 +174,6 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     }
   }
   Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
-  const shading::FrameBlock frame = packFrame(model);
   if (!mixed) ranges.bounded = patchCeilings(mesh, frame, std::move(ranges.bounded));
 
   gl::ErrorScope errors(*context, "draw");
@@ -186,6 +206,13 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
                         GLsizei(ranges.plainCounts.size()));
     ++stats.drawCalls;
   }
+  if (!ranges.phong.empty()) {  // auto mode's per-pixel clusters, culled by the rasteriser as Phong is
+    g.UseProgram(*phong);
+    const bool rasterCull = config.cullBackFaces && !material.twoSided;
+    rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
+    drawTriangleRanges(g, ranges.phong);
+    ++stats.drawCalls;
+  }
   if (mixed) {
     // The clusters that may hold a highlight: small triangles per pixel, whole; large ones by the
     // per-triangle test, in its two passes. (Raster culling stays on, as for the plain clusters.)
@@ -200,7 +227,7 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     for (auto [first, count] : ranges.patches) stats.patches += count;
     for (auto [first, count] : ranges.tested) stats.patches += count;
   } else if (!ranges.patches.empty()) {
-    if (!ranges.plainCounts.empty()) g.UseProgram(*patchProgram);
+    if (!ranges.plainCounts.empty() || !ranges.phong.empty()) g.UseProgram(*patchProgram);
     g.Disable(GL_CULL_FACE);  // the control stage culls per patch
     g.PatchParameteri(GL_PATCH_VERTICES, 3);
     // Draws sized by each cluster's level bound, not by every patch at the highest level.

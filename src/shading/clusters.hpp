@@ -65,7 +65,9 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
 /// Mixed mode: Plain is Gouraud for the whole cluster, Patch per-pixel Phong for the whole cluster,
 /// Tested the geometry stage's per-triangle choice (clusters of triangles large enough on screen
 /// for per-pixel savings to outweigh the test, kMixedTestPixels).
-enum class ClusterKind : std::uint8_t { Culled, Plain, Patch, Tested };
+/// Auto mode (auto_mode.hpp): Phong per-pixel Phong for the whole cluster, Plain and Patch as in
+/// subdivision.
+enum class ClusterKind : std::uint8_t { Culled, Plain, Patch, Tested, Phong };
 
 /// Mixed mode tests a cluster per triangle when its triangles cover at least this many pixels each
 /// (estimated from its projected bounding sphere): the geometry stage's highlight test costs about

@@ -19,7 +19,7 @@ struct Named {
 // One table per enum: the names the CLIs and logs use, and what parse accepts.
 constexpr Named<ShadingMode> kModes[] = {
     {ShadingMode::Phong, "phong"},     {ShadingMode::Gouraud, "gouraud"},     {ShadingMode::Subdivision, "subdiv"},
-    {ShadingMode::Mixed, "mixed"}, {ShadingMode::Quadratic, "quadratic"}};
+    {ShadingMode::Mixed, "mixed"}, {ShadingMode::Quadratic, "quadratic"}, {ShadingMode::Auto, "auto"}};
 constexpr Named<TessellationPattern> kPatterns[] = {{TessellationPattern::Native, "native"},
                                                     {TessellationPattern::Lattice, "lattice"}};
 
@@ -42,7 +42,7 @@ Result<E> parseIn(const Named<E> (&table)[N], const std::string& name, const cha
 const char* modeName(ShadingMode mode) { return nameIn(kModes, mode); }
 const char* patternName(TessellationPattern p) { return nameIn(kPatterns, p); }
 Result<ShadingMode> parseMode(const std::string& name) {
-  return parseIn(kModes, name, "mode", "phong, gouraud, subdiv, mixed or quadratic");
+  return parseIn(kModes, name, "mode", "phong, gouraud, subdiv, mixed, quadratic or auto");
 }
 Result<TessellationPattern> parsePattern(const std::string& name) {
   return parseIn(kPatterns, name, "pattern", "native or lattice");
@@ -65,7 +65,13 @@ Status Config::validate(const ContextInfo& info) const {
     return Error{"pixels per edge " + std::to_string(pixelsPerEdge) + " is out of range (0.5..4096)"};
   if (!(hTestThreshold >= 0.0f && hTestThreshold < 1.0f))
     return Error{"H-test threshold " + std::to_string(hTestThreshold) + " is out of range (0..1)"};
-  if (adaptive && pattern == TessellationPattern::Lattice)
+  const auto positive = [](double v) { return v > 0.0 && v < 1e6; };
+  if (!positive(costs.patchUs) || !positive(costs.generatedTriangleUs) || !positive(costs.pixelLightUs) ||
+      !positive(costs.patchDrawUs))
+    return Error{"cost model: patch " + std::to_string(costs.patchUs) + " us, generated triangle " +
+                 std::to_string(costs.generatedTriangleUs) + " us, pixel-light " + std::to_string(costs.pixelLightUs) +
+                 " us, patch draw " + std::to_string(costs.patchDrawUs) + " us: each must be above 0 and below 1e6"};
+  if ((adaptive || mode == ShadingMode::Auto) && pattern == TessellationPattern::Lattice)
     return Error{"the lattice pattern needs one level for all edges; adaptive levels need the native pattern"};
   if (batchTriangleBudget < 0)
     return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
@@ -102,7 +108,9 @@ Stats& Stats::operator+=(const Stats& s) {
                                       &Stats::evaluationInvocations, &Stats::drawCalls,
                                       &Stats::programsBuilt,        &Stats::clustersCulled,
                                       &Stats::clustersPlain,        &Stats::clustersPatch,
-                                      &Stats::trianglesPerPixel,    &Stats::trianglesPerVertex};
+                                      &Stats::trianglesPerPixel,    &Stats::trianglesPerVertex,
+                                      &Stats::clustersGouraud,      &Stats::clustersPhong,
+                                      &Stats::clustersSubdiv};
   for (Count c : kCounts) this->*c += s.*c;
   programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;

@@ -119,6 +119,24 @@ std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
   return std::uint8_t(ceilingOf(std::max(double(mirror::fdphongTriangleScreenSegments(k.p[0], k.p[1], k.p[2])), 1.0), highest_));
 }
 
+PatchCeilings::Sample PatchCeilings::sample(std::uint32_t t) const {
+  Corners k = corners(t);
+  Sample s;
+  s.backFacing = surelyBackFacing(k.c, block_);
+  if (s.backFacing) return s;
+  double x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    const double w = std::max(double(k.c[i].w), 1e-6);
+    x[i] = double(k.c[i].x) / w * 0.5 * double(block_.viewport[2]);
+    y[i] = double(k.c[i].y) / w * 0.5 * double(block_.viewport[3]);
+  }
+  // At most the viewport (a patch through the eye plane has no meaningful window area).
+  s.pixels = std::min(0.5 * std::abs((x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])),
+                      double(block_.viewport[2]) * double(block_.viewport[3]));
+  s.level = mirror::patchLevel(k.p, k.n, k.c);
+  return s;
+}
+
 float PatchCeilings::sampledLevel(std::uint32_t t) const {
   Corners k = corners(t);
   return mirror::patchLevel(k.p, k.n, k.c);

@@ -50,6 +50,14 @@ class PatchCeilings {
   /// The level the control stage's functions give the patch on the CPU, before the margin (the
   /// highest of its outer levels and its inner level, as if it were not culled).
   float sampledLevel(std::uint32_t triangle) const;
+  /// What auto mode samples of a patch: back-facing beyond doubt (then nothing else is computed),
+  /// its area in pixels, and sampledLevel().
+  struct Sample {
+    bool backFacing = false;
+    double pixels = 0;
+    float level = 1;
+  };
+  Sample sample(std::uint32_t triangle) const;
 
  private:
   struct Corners;

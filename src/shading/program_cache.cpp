@@ -22,6 +22,7 @@ Stages stagesOf(const Config& config) {
               {GL_GEOMETRY_SHADER, "quadratic.geom"},
               {GL_FRAGMENT_SHADER, "quadratic.frag"}};
     case ShadingMode::Subdivision: break;
+    case ShadingMode::Auto: break;  // never drawn as such: drawingConfig() makes it subdivision
   }
   // The conventional baseline has stages of its own (no forward differences, no filtering).
   const std::string stem = config.conventional ? "conventional" : "subdivision";

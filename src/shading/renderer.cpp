@@ -26,6 +26,10 @@ Status Renderer::Impl::prepare() {
     if (!patch) return Error{patch.error()};
     Result<GLuint> plain = plainProgram();
     if (!plain) return Error{plain.error()};
+    if (autoMode()) {
+      Result<GLuint> phong = phongProgram();
+      if (!phong) return Error{phong.error()};
+    }
     if (config.mode != ShadingMode::Mixed) return Status::success();
     // Mixed mode draws the host's VAOs (no clusters) and the clusters it tests per triangle with
     // its two passes.
@@ -66,11 +70,21 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 Renderer::~Renderer() = default;
 
+Config drawingConfig(const Config& config) {
+  if (config.mode != ShadingMode::Auto) return config;
+  Config c = config;
+  c.mode = ShadingMode::Subdivision;
+  c.adaptive = true;
+  c.conventional = false;
+  return c;
+}
+
 Result<Renderer> Renderer::create(const Context& context, const Config& config) {
   if (Status valid = config.validate(context.info()); !valid) return Error{valid.error()};
   auto impl = std::make_unique<Impl>();
   impl->context = &context.impl();
-  impl->config = config;
+  impl->userConfig = config;
+  impl->config = drawingConfig(config);
   impl->programs = shading::ProgramCache(context.impl(), config.shaderDirectory);
   const gl::Functions& gl = context.impl().gl;
   impl->frameBuffer = gl::Buffer::create(gl);
@@ -83,14 +97,15 @@ Status Renderer::setConfig(const Config& config) {
   if (Status valid = config.validate(impl_->context->info); !valid) return valid;
   bool newSources = config.shaderDirectory != impl_->config.shaderDirectory;
   // The measured triangles per patch (batch sizing) stays valid unless the levels can change.
-  if (shading::levelsMayDiffer(impl_->config, config)) impl_->batches.forget();
-  impl_->config = config;
+  if (shading::levelsMayDiffer(impl_->config, drawingConfig(config))) impl_->batches.forget();
+  impl_->userConfig = config;
+  impl_->config = drawingConfig(config);
   if (newSources) impl_->programs.setShaderDirectory(config.shaderDirectory);
   if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
 }
 
-const Config& Renderer::config() const { return impl_->config; }
+const Config& Renderer::config() const { return impl_->userConfig; }
 
 Status Renderer::reloadShaders() {
   impl_->programs.clear();

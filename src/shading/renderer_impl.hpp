@@ -6,6 +6,7 @@
 
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
+#include "shading/auto_mode.hpp"
 #include "shading/batching.hpp"
 #include "shading/clusters.hpp"
 #include "shading/frame_block.hpp"
@@ -29,9 +30,15 @@ inline GLenum indexType(int indexSize) {
   return indexSize == 4 ? GL_UNSIGNED_INT : indexSize == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE;
 }
 
+/// What the renderer draws with for `config`: auto mode is adaptive subdivision through the cluster
+/// tier, with some clusters drawn by Gouraud or per-pixel Phong (cluster_draw.cpp).
+Config drawingConfig(const Config& config);
+
 struct Renderer::Impl {
   const Context::Impl* context = nullptr;
-  Config config;
+  Config userConfig;  ///< as set (Renderer::config())
+  Config config;      ///< drawingConfig(userConfig): what every path below reads
+  bool autoMode() const { return userConfig.mode == ShadingMode::Auto; }
   std::vector<Light> lights;
   Material material;
   Camera camera;
@@ -69,6 +76,8 @@ struct Renderer::Impl {
   /// on llvmpipe a branch in the fragment stage runs both of its sides, and the per-triangle
   /// geometry stage costs more than it saves, docs/benchmarks.md).
   Result<GLuint> tierPatchProgram();
+  /// This configuration's per-pixel Phong program (mixed and auto mode's per-pixel clusters).
+  Result<GLuint> phongProgram();
   /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that
   /// create, setConfig, setLights, setMaterial and reloadShaders report its errors.
   Status prepare();
@@ -102,6 +111,7 @@ struct Renderer::Impl {
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of drawClustered
   std::vector<std::uint8_t> clusterLevels;         ///< scratch of drawClustered: patch clusters' level bounds
   std::vector<std::uint8_t> plainFlags;
+  std::vector<shading::ClusterEstimate> clusterEstimates;  ///< scratch of drawClustered (auto mode)
 };
 
 }  // namespace fdphong

@@ -27,3 +27,4 @@ fdphong_add_gl_test(fdphong_gl_error_target SOURCES error_target_test.cpp LABELS
 fdphong_add_gl_test(fdphong_gl_corpus_levels SOURCES corpus_levels_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_closed_blobs SOURCES closed_blobs_test.cpp LABELS stability)
 fdphong_add_gl_test(fdphong_gl_patch_ceilings SOURCES patch_ceilings_test.cpp LABELS stability)
+fdphong_add_gl_test(fdphong_gl_auto_mode SOURCES auto_mode_test.cpp LABELS stability)

@@ -301,7 +301,9 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
   if (options.corpus) {
     for (int s = 0; s < int(plan.scenes.size()); ++s) {
       plan.views.push_back({"corpus", s, 1920, 1080, 8, 0});
-      std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud)};
+      std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
+                               libraryMethod("mixed", ShadingMode::Mixed), libraryMethod("quadratic", ShadingMode::Quadratic),
+                               libraryMethod("auto", ShadingMode::Auto)};
       for (int l : corpusLevels()) m.push_back(uniform(l, TessellationPattern::Native, patches(s)));
       for (float t : corpusTargets()) m.push_back(adaptive(t));
       plan.methods.push_back(m);

@@ -20,13 +20,18 @@ void putPatchCounts(Json& j, const Stats& s) {
   j["patches_subdivided"] = s.patchesSubdivided;
 }
 
-/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it), and
+/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it),
+/// clusters_gouraud, clusters_phong, clusters_subdiv: auto mode's, and
 /// triangles_per_pixel, triangles_per_vertex: mixed mode's.
 template <class Json>
 void putClusterCounts(Json& j, const Stats& s) {
   j["clusters_culled"] = s.clustersCulled;
   j["clusters_plain"] = s.clustersPlain;
   j["clusters_patch"] = s.clustersPatch;
+  // Auto mode: how the drawn clusters were shaded (0 in other modes).
+  j["clusters_gouraud"] = s.clustersGouraud;
+  j["clusters_phong"] = s.clustersPhong;
+  j["clusters_subdiv"] = s.clustersSubdiv;
   // Mixed mode: triangles its geometry stage shaded per pixel / per vertex (0 in other modes).
   j["triangles_per_pixel"] = s.trianglesPerPixel;
   j["triangles_per_vertex"] = s.trianglesPerVertex;

@@ -27,7 +27,7 @@ struct Options {
   Config config;
   std::string model = io::defaultSceneName();
   std::string mode = "subdiv", pattern = "native", size = "800x600", backendName, background = "0.1,0.1,0.12";
-  std::string camera, out, stats, compareTo;
+  std::string camera, out, stats, compareTo, costModel;
   int lights = 3, frames = 5;
   float shininess = 0;
   double budgetMs = 0;  // --budget-ms: 0 = none
@@ -49,7 +49,8 @@ void addOptions(CLI::App& app, Options& o) {
   Config& c = o.config;
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + builtinNames() + ")")
       ->capture_default_str();
-  app.add_option("--mode", o.mode, "phong | gouraud | subdiv | mixed | quadratic")->capture_default_str();
+  app.add_option("--mode", o.mode, "phong | gouraud | subdiv | mixed | quadratic | auto (the cheapest per cluster that meets --error-target)")
+      ->capture_default_str();
   app.add_option("--level", c.level, "uniform subdivision level, 1..64")->capture_default_str();
   app.add_option("--pattern", o.pattern, "native (GL triangle domain) | lattice (the paper's pattern)")->capture_default_str();
   app.add_option("--size", o.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
@@ -84,6 +85,10 @@ void addOptions(CLI::App& app, Options& o) {
                  "adaptive subdivision under a frame-time budget: each frame's error target is steered (FrameBudget) "
                  "so the frames meet B milliseconds; --error-target is where it starts; frame_ms is the median of the "
                  "last frames (implies --adaptive)");
+  app.add_option("--cost-model", o.costModel,
+                 "auto: PATCH_US,TRIANGLE_US,PIXEL_LIGHT_US,PATCH_DRAW_US, what a patch, a generated triangle, a "
+                 "pixel lit by one light and drawing by the patch path at all cost here (default: llvmpipe's; "
+                 "scripts/calibrate-costs measures them)");
   app.add_flag("--no-specialise", o.noSpecialise,
                "one general program for any lights (light count, types and flags decided per pixel/vertex)");
 }
@@ -92,13 +97,15 @@ void addOptions(CLI::App& app, Options& o) {
 Status checkCombinations(const CLI::App& app, const Options& o) {
   if (app.count("--budget-ms")) {
     if (!(o.budgetMs > 0 && o.budgetMs <= 60000)) return Error{"--budget-ms must be in (0, 60000] milliseconds"};
-    if (o.config.mode != ShadingMode::Subdivision || o.config.conventional)
-      return Error{"--budget-ms steers adaptive subdivision: it needs --mode subdiv (not --conventional)"};
+    if ((o.config.mode != ShadingMode::Subdivision && o.config.mode != ShadingMode::Auto) || o.config.conventional)
+      return Error{"--budget-ms steers adaptive subdivision: it needs --mode subdiv or auto (not --conventional)"};
     if (app.count("--level")) return Error{"--level and --budget-ms exclude each other (the budget sets the levels)"};
   }
   if (app.count("--level") && o.config.adaptive) return Error{"--level and --adaptive exclude each other"};
-  if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !o.config.adaptive)
-    return Error{"--error-target, --pixels-per-edge and --max-level need --adaptive"};
+  const bool adaptive = o.config.adaptive || o.config.mode == ShadingMode::Auto;
+  if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !adaptive)
+    return Error{"--error-target, --pixels-per-edge and --max-level need --adaptive or --mode auto"};
+  if (app.count("--cost-model") && o.config.mode != ShadingMode::Auto) return Error{"--cost-model needs --mode auto"};
   if (!o.compareTo.empty() && o.compareTo != "phong") return Error{"--compare-to " + o.compareTo + ": only phong is supported"};
   return Status::success();
 }
@@ -130,7 +137,13 @@ Status checkOptions(const CLI::App& app, Options& o) {
   c.dualSpace = !o.noDualSpace;
   c.hTest = !o.noHTest;
   c.specialise = !o.noSpecialise;
-  if (app.count("--budget-ms")) c.adaptive = true;
+  if (app.count("--budget-ms") && c.mode == ShadingMode::Subdivision) c.adaptive = true;
+  if (!o.costModel.empty()) {
+    std::vector<double> v;
+    if (!tools::parseList(o.costModel, ',', v) || v.size() != 4)
+      return Error{"--cost-model " + o.costModel + ": expected PATCH_US,TRIANGLE_US,PIXEL_LIGHT_US,PATCH_DRAW_US"};
+    c.costs = {v[0], v[1], v[2], v[3]};
+  }
   c.reflection = o.blinn ? ReflectionModel::BlinnPhong : ReflectionModel::Phong;
   if (Status s = tools::validateConfigFlags(c); !s) return s;
   if (Status s = tools::checkLightCount(o.lights); !s) return s;
@@ -160,7 +173,8 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
   j["clip"] = config.clip;
   j["htest"] = config.hTest;
   j["adaptive"] = config.adaptive;
-  if (config.adaptive) j["error_target"] = timing.budgeted ? timing.errorTarget : config.errorTarget;
+  if (config.adaptive || config.mode == ShadingMode::Auto)
+    j["error_target"] = timing.budgeted ? timing.errorTarget : config.errorTarget;
   if (timing.budgeted) {
     j["budget_ms"] = o.budgetMs;
     j["budget_settled_frames"] = timing.framesToSettle;  // frames until the target settled; 0: never

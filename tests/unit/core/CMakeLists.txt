@@ -7,7 +7,7 @@ add_test(NAME core.shaders_validate_with_glslang
           ${PROJECT_BINARY_DIR}/test-output/shader-variants)
 set_tests_properties(core.shaders_validate_with_glslang PROPERTIES LABELS unit)
 
-add_executable(fdphong_core_unit core_unit_test.cpp frame_budget_test.cpp)
+add_executable(fdphong_core_unit core_unit_test.cpp frame_budget_test.cpp auto_choice_test.cpp)
 target_link_libraries(fdphong_core_unit PRIVATE fdphong fdphong_image GTest::gtest_main)
 target_include_directories(fdphong_core_unit PRIVATE ${PROJECT_SOURCE_DIR}/src)
 fdphong_warnings(fdphong_core_unit)
