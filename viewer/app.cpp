@@ -276,7 +276,8 @@ void App::checkShaderFiles() {
 
 // The frame budget: the current mode's draw time this frame sets the next frame's error target.
 void App::steerBudget() {
-  if (!budgetOn_ || !config_.adaptive || config_.mode != ShadingMode::Subdivision) return;
+  const bool steered = config_.mode == ShadingMode::Auto || (config_.adaptive && config_.mode == ShadingMode::Subdivision);
+  if (!budgetOn_ || !steered) return;
   if (budget_.settings().budgetMs != double(budgetMs_)) budget_.setBudget(double(budgetMs_));
   const float next = budget_.update(drawMs_);
   if (next != config_.errorTarget) {

@@ -61,6 +61,7 @@ void App::onKey(int key, int mods) {
     case GLFW_KEY_3: case GLFW_KEY_KP_3: setMode(ShadingMode::Subdivision); break;
     case GLFW_KEY_4: case GLFW_KEY_KP_4: setMode(ShadingMode::Mixed); break;
     case GLFW_KEY_5: case GLFW_KEY_KP_5: setMode(ShadingMode::Quadratic); break;
+    case GLFW_KEY_6: case GLFW_KEY_KP_6: setMode(ShadingMode::Auto); break;
     case GLFW_KEY_UP: case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD:
       config_.level = std::min(config_.level + 1, levelLimit());
       configDirty_ = true;

@@ -17,14 +17,15 @@ constexpr const char* kViewNames[] = {"shaded", "split", "heatmap"};  // in the 
 
 // What CLI11 reads as text (or as a flag the Options hold inverted), turned into Options after.
 struct Flags {
-  std::string mode = "subdiv", pattern = "native", view = "shaded", size, camera;
+  std::string mode = "auto", pattern = "native", view = "shaded", size, camera;
   std::vector<std::string> modelAfter;
   bool noVsync = false, noPanel = false, noStats = false, embedded = false;
 };
 
 void addShadingOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME; default " + io::defaultSceneName());
-  app.add_option("--mode", f.mode, "phong | gouraud | subdiv | mixed | quadratic")->capture_default_str();
+  app.add_option("--mode", f.mode, "auto (the cheapest per cluster that meets the error target) | phong | gouraud | "
+                 "subdiv | mixed | quadratic")->capture_default_str();
   app.add_option("--level", o.config.level, "uniform subdivision level, 1..64")->capture_default_str();
   app.add_option("--pattern", f.pattern, "native | lattice")->capture_default_str();
   app.add_flag("--adaptive", o.config.adaptive, "adaptive per-edge levels instead of the uniform level");

@@ -86,6 +86,10 @@ void App::drawStats() {
   if (subdiv && config_.clusters)
     ImGui::Text("clusters culled %s, plain %s, patch %s", thousands(s.clustersCulled).c_str(),
                 thousands(s.clustersPlain).c_str(), thousands(s.clustersPatch).c_str());
+  if (config_.mode == ShadingMode::Auto && config_.clusters)
+    ImGui::Text("clusters culled %s, Gouraud %s, per pixel %s, subdivided %s", thousands(s.clustersCulled).c_str(),
+                thousands(s.clustersGouraud).c_str(), thousands(s.clustersPhong).c_str(),
+                thousands(s.clustersSubdiv).c_str());
   if (config_.mode == ShadingMode::Mixed) {
     if (config_.clusters)
       ImGui::Text("clusters culled %s, Gouraud %s, tested %s", thousands(s.clustersCulled).c_str(),

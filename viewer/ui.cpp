@@ -86,6 +86,8 @@ void App::drawShadingSection() {
   ImGui::RadioButton("Mixed (4)", &mode, int(ShadingMode::Mixed));
   ImGui::SameLine();
   ImGui::RadioButton("Quadratic (5)", &mode, int(ShadingMode::Quadratic));
+  ImGui::SameLine();
+  ImGui::RadioButton("Auto (6)", &mode, int(ShadingMode::Auto));
   if (mode != int(config_.mode)) setMode(ShadingMode(mode));
   bool subdiv = config_.mode == ShadingMode::Subdivision;
   if (!subdiv) ImGui::BeginDisabled();
