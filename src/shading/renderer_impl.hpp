@@ -98,7 +98,7 @@ struct Renderer::Impl {
   /// kSampledPatches patches of the highest caps above kSampleAbove.
   std::vector<shading::PatchRange> patchCeilings(const Mesh::Impl& mesh, const shading::FrameBlock& frame,
                                                  std::vector<shading::PatchRange> bounded) const;
-  static constexpr std::size_t kDrawsWithoutMirror = 2;
+  static constexpr std::size_t kDrawsWithoutMirror = 16;
   static constexpr std::size_t kSampledPatches = 128;
   static constexpr std::uint8_t kSampleAbove = 8;
 
