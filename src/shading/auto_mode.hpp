@@ -1,10 +1,21 @@
-// Auto mode's choice per cluster (ShadingMode::Auto): after the cluster tier's classification
-// (culled, plain when its bounded Gouraud error is within the target, patch), each patch cluster
-// is estimated from a few of its patches, sampled with the control stage's own level functions
-// (PatchCeilings::sample), and drawn the cheapest way that meets the target under the cost model:
-//   Gouraud     every sampled patch at level 1: subdividing would change nothing the samples see;
-//   per-pixel   lighting its pixels costs less than the patch path and the triangles it generates;
-//   subdivision otherwise (adaptive levels).
+// Auto mode's choice per cluster (ShadingMode::Auto). After the cluster tier's classification
+// (culled, plain when its bounded Gouraud error is within the target, patch), each patch cluster is
+// estimated on the CPU through PatchCeilings: its pixels, and Gouraud's mean squared error over
+// them against per-pixel lighting, from 4-16 of its patches drawn in proportion to their pixels
+// (the lighting evaluated inside each by a midpoint rule). Then
+//   Gouraud      where that error is within the aim;
+//   subdivision  where the sampled patches at their adaptive levels come within the aim and the
+//                cost model (Config::costs) says subdividing costs less than lighting its pixels;
+//   per pixel    otherwise (its error is 0).
+// Last, the patch path costs a draw at all: where the clusters it won cost less per pixel together,
+// they all go per pixel.
+// Each cluster meets the aim on its own, not the draw on average: a draw's pixels overlap other
+// draws' (regr01.obj: 1.23M estimated pixels for 610k covered), so credit from the pixels of one
+// cluster would pay for error that others' pixels may hide. The aim is kAutoAim x the target: the
+// estimates are sampled, and the aim keeps their spread under the target (docs/benchmarks.md,
+// "Auto mode on the corpus"). Subdivided clusters are drawn at kAutoSubdivisionAim x the target
+// (autoSubdivisionTarget).
+//
 // Watertightness is the tier's: Gouraud and per-pixel clusters draw their base triangles, their
 // vertices are flagged plain, and the control stage keeps every edge between two flagged vertices
 // at level 1, so a subdivided neighbour meets them edge to edge.
@@ -26,24 +37,53 @@ struct ClusterEstimate {
   double frontPatches = 0; ///< of them, those not back-facing beyond doubt (estimated)
   double pixels = 0;       ///< the pixels they cover (estimated)
   double triangles = 0;    ///< the triangles adaptive subdivision generates for them (estimated)
-  bool levelOne = false;   ///< every sampled patch at level 1
+  bool levelOne = false;   ///< every sampled patch at level 1: subdividing changes nothing
+  double gouraudError = 0; ///< Gouraud's mean squared error over its pixels, (1/255)^2
+  double subdividedError = 0; ///< the same, each patch subdivided at its sampled level
 };
+
+/// The share of the error target auto mode aims each cluster at (RMSE), and the share its subdivided
+/// clusters are drawn at (adaptive subdivision's RMSE came to 0.6-1.0x its target on the corpus,
+/// docs/benchmarks.md, and the edges its Gouraud and per-pixel neighbours keep at level 1 add to it).
+constexpr double kAutoAim = 0.7;
+constexpr double kAutoSubdivisionAim = 0.6;
+float autoSubdivisionTarget(float errorTarget);
+
+/// The mean squared error a cluster subdivided at adaptive `target` is expected to keep: its
+/// samples' at their sampled levels, and no less than adaptive subdivision's own (measured
+/// 0.6-0.85x its target in RMSE on most of the corpus, docs/benchmarks.md: (0.85 x target)^2);
+/// never more than Gouraud's.
+double subdivisionError(const ClusterEstimate& estimate, double target);
 
 /// What subdividing the cluster and lighting its pixels add to its Gouraud cost (microseconds).
 double subdivisionCost(const ClusterEstimate& estimate, const CostModel& costs);
 double perPixelCost(const ClusterEstimate& estimate, const CostModel& costs, int lights);
 
-/// The cheapest kind for a patch cluster: Plain (Gouraud), Phong (per pixel) or Patch (subdivision).
-ClusterKind cheapestKind(const ClusterEstimate& estimate, const CostModel& costs, int lights);
-
-/// Patches sampled per cluster, and per draw: clusters past the draw's samples stay patches.
+/// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 4 to 16; and per
+/// draw: clusters past the draw's samples stay patches.
 constexpr std::uint32_t kAutoSamplesPerCluster = 4;
+constexpr std::uint32_t kAutoMostSamplesPerCluster = 16;
+constexpr double kAutoPixelsPerSample = 4000;
+/// The samples are drawn from the pixels of at most this many patches of a cluster, evenly spread.
+constexpr std::uint32_t kAutoMeasuredPatches = 32;
 constexpr std::uint32_t kAutoSamplesPerDraw = 512;
 
-/// Replaces each Patch of `kinds` by cheapestKind() of its samples; `estimates` receives them
-/// (one per cluster, zero for the others). Then, when the clusters left to subdivision would cost
-/// more together with CostModel::patchDrawUs than lighting their pixels, they go per pixel too.
+/// Estimates each Patch cluster of `kinds` (`estimates`: one per cluster, zero for the others and
+/// for those past the draw's samples): its pixels, Gouraud's error from samples chosen in
+/// proportion to their pixels, and where that is over the aim at `errorTarget` and subdivision
+/// might cost less than per-pixel lighting, what subdivision would generate and leave, from 4 of
+/// them (else `levelOne`: subdivision is not a choice).
+void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const std::vector<ClusterKind>& kinds,
+                      const CostModel& costs, int lights, double errorTarget, std::vector<ClusterEstimate>& estimates);
+
+/// The kinds for the sampled Patch clusters of `kinds` (Plain, Phong or Patch), from their
+/// estimates, at `errorTarget` (Config::errorTarget, 1/255 units). Clusters without an estimate
+/// keep their kind.
+void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
+                   std::vector<ClusterKind>& kinds);
+
+/// estimateClusters, then allocateKinds.
 void chooseAutoKinds(const ClusterSet& set, const PatchCeilings& mirror, const CostModel& costs, int lights,
-                     std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates);
+                     double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates);
 
 }  // namespace fdphong::shading

@@ -95,7 +95,8 @@ std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl&
     return bounded;
   // Each patch's ceiling from its screen size; then the lighting's samples for the patches whose
   // ceilings weigh most, at most kSampledPatches of them.
-  const shading::PatchCeilings mirror(mesh.geometry, frame, shading::highestLevel(config, context->info));
+  const shading::PatchCeilings mirror(mesh.geometry, frame, shading::highestLevel(config, context->info),
+                                      config.cullBackFaces && !material.twoSided);
   std::vector<std::pair<std::uint32_t, std::uint8_t>> patches;  // triangle, ceiling
   for (const shading::PatchRange& r : bounded)
     for (std::uint32_t t = r.first; t < r.first + r.count; ++t)
@@ -144,9 +145,9 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds, &clusterLevels, highest);
   const shading::FrameBlock frame = packFrame(model);
   if (autoMode() && !mesh.geometry.indices.empty()) {
-    const shading::PatchCeilings mirror(mesh.geometry, frame, highest);
+    const shading::PatchCeilings mirror(mesh.geometry, frame, highest, config.cullBackFaces && !material.twoSided);
     shading::chooseAutoKinds(set, mirror, config.costs, int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
-                             clusterKinds, clusterEstimates);
+                             userConfig.errorTarget, clusterKinds, clusterEstimates);
   }
   plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {

@@ -72,6 +72,66 @@ float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
   return std::max(level, fdphongTriangleLevelOfNeed(need, p[0], p[1], p[2]));
 }
 
+// The mean squared error over the patch, drawn with `level` segments a side (1: Gouraud), against
+// per-pixel lighting, in (1/255)^2 averaged over the channels (squaredError, below), the lattice's
+// vertex colours interpolated as the rasteriser interpolates a triangle's. Without a texture the output is clamped as output.glsl clamps it (the
+// sRGB encoding left out). With one, whose texels the CPU does not have, |diffuse difference| +
+// |specular difference| unclamped: an upper bound of texture x diffuse + specular, clamped, for any
+// texel in 0..1 (clamping never adds error).
+struct Lattice {
+  const vec3* p;
+  const vec3* n;
+  int level;
+  FdphongLit at(int i, int j) const {  // vertex (i, j) of the level's lattice: weights of p[1], p[2]
+    const float u = float(i) / float(level), v = float(j) / float(level), w = 1.0f - u - v;
+    return fdphongLight(w * p[0] + u * p[1] + v * p[2], w * n[0] + u * n[1] + v * n[2]);
+  }
+};
+
+// The error at barycentric (u, v) (weights of p[1], p[2]), squared, summed over the channels.
+float squaredErrorAt(const Lattice& lattice, bool textured, float u, float v) {
+  const vec3* p = lattice.p;
+  const vec3* n = lattice.n;
+  const float w = 1.0f - u - v;
+  const FdphongLit lit = fdphongLight(w * p[0] + u * p[1] + v * p[2], w * n[0] + u * n[1] + v * n[2]);
+  // The lattice triangle holding (u, v), and its weights there.
+  const int level = lattice.level;
+  const float su = u * float(level), sv = v * float(level);
+  const int i = std::clamp(int(su), 0, level - 1), j = std::clamp(int(sv), 0, level - 1 - i);
+  const float fu = su - float(i), fv = sv - float(j);
+  FdphongLit c[3];
+  float k[3];
+  if (fu + fv <= 1.0f || i + j + 2 > level) {
+    c[0] = lattice.at(i, j), c[1] = lattice.at(i + 1, j), c[2] = lattice.at(i, j + 1);
+    k[0] = 1.0f - fu - fv, k[1] = fu, k[2] = fv;
+  } else {
+    c[0] = lattice.at(i + 1, j + 1), c[1] = lattice.at(i, j + 1), c[2] = lattice.at(i + 1, j);
+    k[0] = fu + fv - 1.0f, k[1] = 1.0f - fu, k[2] = 1.0f - fv;
+  }
+  const vec3 diffuse = k[0] * c[0].diffuse + k[1] * c[1].diffuse + k[2] * c[2].diffuse;
+  const vec3 specular = k[0] * c[0].specular + k[1] * c[1].specular + k[2] * c[2].specular;
+  const vec3 d = textured ? abs(lit.diffuse - diffuse) + abs(lit.specular - specular)
+                          : clamp(lit.diffuse + lit.specular, 0.0f, 1.0f) - clamp(diffuse + specular, 0.0f, 1.0f);
+  return dot(d, d);
+}
+
+// The midpoint rule over the q^2 triangles of the patch at level q: q = 3 (9 samples), 2 on a patch
+// under 64 pixels, and more on a patch large on screen (one sample per 32 x 32 pixels, at most
+// q = 6), where a highlight can fall between 9 samples.
+float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
+  const Lattice lattice{p, n, std::max(level, 1)};
+  const bool textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
+  const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 6);
+  float sum = 0.0f;
+  for (int a = 0; a < q; ++a)
+    for (int b = 0; a + b < q; ++b) {
+      sum += squaredErrorAt(lattice, textured, (float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
+      if (a + b + 2 <= q)
+        sum += squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
+    }
+  return sum * (255.0f * 255.0f / 3.0f) / float(q * q);
+}
+
 }  // namespace mirror
 }  // namespace fdphong::shading
 
@@ -114,16 +174,18 @@ struct PatchCeilings::Corners {
 
 std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
   Corners k = corners(t);
-  if (surelyBackFacing(k.c, block_)) return 1;
+  if (culls_ && surelyBackFacing(k.c, block_)) return 1;
   // Every level of the patch is at most its longest edge's screen cap (levels.glsl).
   return std::uint8_t(ceilingOf(std::max(double(mirror::fdphongTriangleScreenSegments(k.p[0], k.p[1], k.p[2])), 1.0), highest_));
 }
 
-PatchCeilings::Sample PatchCeilings::sample(std::uint32_t t) const {
-  Corners k = corners(t);
-  Sample s;
-  s.backFacing = surelyBackFacing(k.c, block_);
-  if (s.backFacing) return s;
+double PatchCeilings::pixels(std::uint32_t t) const { return pixelsOf(corners(t)); }
+
+double PatchCeilings::pixelsOf(const Corners& k) const {
+  if (culls_ && surelyBackFacing(k.c, block_)) return 0.0;
+  for (int axis = 0; axis < 3; ++axis)  // outside one clip plane: no pixel, culled or not
+    for (float side : {-1.0f, 1.0f})
+      if (side * k.c[0][axis] > k.c[0].w && side * k.c[1][axis] > k.c[1].w && side * k.c[2][axis] > k.c[2].w) return 0.0;
   double x[3], y[3];
   for (int i = 0; i < 3; ++i) {
     const double w = std::max(double(k.c[i].w), 1e-6);
@@ -131,9 +193,20 @@ PatchCeilings::Sample PatchCeilings::sample(std::uint32_t t) const {
     y[i] = double(k.c[i].y) / w * 0.5 * double(block_.viewport[3]);
   }
   // At most the viewport (a patch through the eye plane has no meaningful window area).
-  s.pixels = std::min(0.5 * std::abs((x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])),
-                      double(block_.viewport[2]) * double(block_.viewport[3]));
+  return std::min(0.5 * std::abs((x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])),
+                  double(block_.viewport[2]) * double(block_.viewport[3]));
+}
+
+float PatchCeilings::gouraudError(std::uint32_t t) const {
+  const Corners k = corners(t);
+  return mirror::squaredError(k.p, k.n, 1, pixelsOf(k));
+}
+
+PatchCeilings::Subdivided PatchCeilings::subdivided(std::uint32_t t) const {
+  const Corners k = corners(t);
+  Subdivided s;
   s.level = mirror::patchLevel(k.p, k.n, k.c);
+  s.error = mirror::squaredError(k.p, k.n, int(std::ceil(s.level)), pixelsOf(k));
   return s;
 }
 
@@ -146,8 +219,8 @@ std::uint8_t PatchCeilings::sampledCeiling(std::uint32_t t) const {
   return std::uint8_t(ceilingOf(sampledLevel(t), highest_));
 }
 
-PatchCeilings::PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest)
-    : mesh_(mesh), block_(block), highest_(std::clamp(highest, 1, 255)) {
+PatchCeilings::PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest, bool culls)
+    : mesh_(mesh), block_(block), highest_(std::clamp(highest, 1, 255)), culls_(culls) {
   mirror::set(block);
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) {

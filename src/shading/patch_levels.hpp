@@ -40,31 +40,40 @@ bool mirrorsLevels(const Config& config);
 /// thread, set by the constructor).
 class PatchCeilings {
  public:
-  /// `block`: the draw's packed uniform block; `highest`: the draw's highest level.
-  PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest);
+  /// `block`: the draw's packed uniform block; `highest`: the draw's highest level; `culls`:
+  /// whether the control stage culls back-facing patches (Config::cullBackFaces, a one-sided
+  /// material), as the draw's program does.
+  PatchCeilings(const MeshGeometry& mesh, const FrameBlock& block, int highest, bool culls);
   /// From the patch's screen size alone (its longest edge's cap), cheap; 1 for a patch back-facing
-  /// beyond doubt (the GPU culls it).
+  /// beyond doubt where the GPU culls it.
   std::uint8_t screenCeiling(std::uint32_t triangle) const;
   /// From the level functions, sampled needs included (about 7 us a patch with 8 lights here).
   std::uint8_t sampledCeiling(std::uint32_t triangle) const;
   /// The level the control stage's functions give the patch on the CPU, before the margin (the
   /// highest of its outer levels and its inner level, as if it were not culled).
   float sampledLevel(std::uint32_t triangle) const;
-  /// What auto mode samples of a patch: back-facing beyond doubt (then nothing else is computed),
-  /// its area in pixels, and sampledLevel().
-  struct Sample {
-    bool backFacing = false;
-    double pixels = 0;
+  /// What auto mode estimates of a patch, in (1/255)^2 averaged over the channels:
+  /// its area in pixels (0 where the draw culls it as back-facing beyond doubt, or outside one clip
+  /// plane; at most the viewport);
+  double pixels(std::uint32_t triangle) const;
+  /// Gouraud's mean squared error over it against per-pixel lighting (the lighting sampled at the
+  /// centroids of the patch's triangles at level 3, more on a patch large on screen);
+  float gouraudError(std::uint32_t triangle) const;
+  /// sampledLevel(), and the same error with the patch subdivided at that level.
+  struct Subdivided {
     float level = 1;
+    float error = 0;
   };
-  Sample sample(std::uint32_t triangle) const;
+  Subdivided subdivided(std::uint32_t triangle) const;
 
  private:
   struct Corners;
   Corners corners(std::uint32_t triangle) const;
+  double pixelsOf(const Corners& corners) const;
   const MeshGeometry& mesh_;
   const FrameBlock& block_;
   int highest_;
+  bool culls_;
   float modelView_[16], normalMatrix_[16];
 };
 

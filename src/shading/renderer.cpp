@@ -5,6 +5,7 @@
 #include "shading/renderer_impl.hpp"
 
 #include "gl/state_guard.hpp"
+#include "shading/auto_mode.hpp"
 #include "shading/frame_block.hpp"
 
 #include <algorithm>
@@ -76,6 +77,7 @@ Config drawingConfig(const Config& config) {
   c.mode = ShadingMode::Subdivision;
   c.adaptive = true;
   c.conventional = false;
+  c.errorTarget = shading::autoSubdivisionTarget(config.errorTarget);  // auto aims under its target
   return c;
 }
 

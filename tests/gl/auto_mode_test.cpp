@@ -32,7 +32,8 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   ASSERT_TRUE(target);
   std::vector<std::string> meshes = {"builtin:slivers:1", "builtin:blob:1", "builtin:jittered-torus:2",
                                      "builtin:dense-blob:1"};
-  for (const char* model : {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/WusonOBJ.obj"}) {
+  for (const char* model : {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/WusonOBJ.obj",
+                            "/usr/share/assimp/models/OBJ/regr01.obj"}) {
     if (std::filesystem::exists(model))
       meshes.emplace_back(model);
     else

@@ -39,9 +39,13 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
     auto s = loadSceneOnGpu(name, kWidth, kHeight);
     ASSERT_TRUE(s) << name;
     const std::vector<Light> lights = lightsFor(*s, 8);
-    {
+    // Without back-face culling too (or a two-sided material): then the GPU subdivides back-facing
+    // patches, and their ceilings must not be 1.
+    for (bool cull : {true, false}) {
       for (float errorTarget : {0.5f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f}) {
-        const Config config = adaptiveConfig(errorTarget);
+        if (!cull && errorTarget != 2.0f) continue;
+        Config config = adaptiveConfig(errorTarget);
+        config.cullBackFaces = cull;
         auto r = Renderer::create(context(), config);
         ASSERT_TRUE(r) << r.error();
         r->setCamera(s->camera);
@@ -64,7 +68,8 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
           shading::FrameBlock block;
           shading::packFrame(block, {s->camera, object.material, lights, config, context().info().maxTessGenLevel},
                              object.transform);
-          const shading::PatchCeilings ceilings(geometry, block, config.maxLevel);
+          const shading::PatchCeilings ceilings(geometry, block, config.maxLevel,
+                                                config.cullBackFaces && !object.material.twoSided);
           std::uint32_t t = 0;
           for (const auto& [corners, level] : levels) {
             const int screen = ceilings.screenCeiling(t), sampled = ceilings.sampledCeiling(t);
@@ -76,9 +81,9 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
             aboveCpu += level > cpu;
             belowCpu += level < cpu;
             mostAbove = std::max(mostAbove, level - cpu);
-            ASSERT_LE(level, float(screen)) << name << " e" << errorTarget << ": patch " << corners[0] << ","
+            ASSERT_LE(level, float(screen)) << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
                                             << corners[1] << "," << corners[2] << " above its screen ceiling";
-            ASSERT_LE(level, float(sampled)) << name << " e" << errorTarget << ": patch " << corners[0] << ","
+            ASSERT_LE(level, float(sampled)) << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
                                              << corners[1] << "," << corners[2] << " above its sampled ceiling";
           }
         }

@@ -1,7 +1,8 @@
 // Auto mode's choice per cluster (shading/auto_mode.hpp) on constructed clusters, from exact
-// counts: each of Gouraud, per-pixel Phong and subdivision must win where the cost model says it
-// costs least, and the frame-wide rule (the patch path's cost per draw) must move clusters to
-// per-pixel shading only when that is cheaper in total.
+// counts: Gouraud where its estimated error is within the aim, else the cheaper of per-pixel Phong
+// and subdivision under the cost model, subdivision only where its levels meet the aim; and the
+// per-draw rule (the patch path's cost per draw) must move clusters to per-pixel shading only when
+// that is cheaper in total.
 #include "shading/auto_mode.hpp"
 
 #include <gtest/gtest.h>
@@ -12,25 +13,75 @@ namespace {
 // 1 us a patch, 0.5 us a further generated triangle, 0.01 us a pixel-light, 100 us a patch draw.
 CostModel costs() { return {1.0, 0.5, 0.01, 100.0}; }
 
-TEST(AutoChoice, EachKindWinsWhereItCostsLeast) {
-  ClusterEstimate flat{124, 62, 20000, 62, true};
-  EXPECT_EQ(cheapestKind(flat, costs(), 8), ClusterKind::Plain) << "every sample at level 1: Gouraud";
+// Target 2: the aim is 0.7 x 2 = 1.4 (RMSE), 1.96 in squared error.
+constexpr double kTarget = 2.0;
 
+ClusterKind kindOf(const ClusterEstimate& e, int lights = 8, CostModel c = costs()) {
+  std::vector<ClusterKind> kinds = {ClusterKind::Patch};
+  allocateKinds({e}, c, lights, kTarget, kinds);
+  return kinds[0];
+}
+
+TEST(AutoChoice, EachKindWinsWhereItCostsLeast) {
   // 62 front patches of 400 pixels each, at level 3: subdivision adds 62 + 8 x 62 x 0.5 = 310 us,
   // lighting their 24 800 pixels with 8 lights 1984 us.
-  ClusterEstimate large{124, 62, 24800, 9 * 62, false};
-  EXPECT_EQ(cheapestKind(large, costs(), 8), ClusterKind::Patch);
+  ClusterEstimate large{124, 62, 24800, 9 * 62, false, 9.0, 1.0};
   EXPECT_DOUBLE_EQ(subdivisionCost(large, costs()), 62 + 8 * 62 * 0.5);
   EXPECT_DOUBLE_EQ(perPixelCost(large, costs(), 8), 24800 * 8 * 0.01);
+
+  ClusterEstimate flat = large;
+  flat.gouraudError = 1.9;  // RMSE 1.38, within the aim of 1.4
+  EXPECT_EQ(kindOf(flat), ClusterKind::Plain) << "Gouraud within the aim";
+
+  EXPECT_EQ(kindOf(large), ClusterKind::Patch) << "RMSE 3 as Gouraud, 1 subdivided, for 310 us against 1984 us";
 
   // The same patches at 5 pixels each: 310 pixels cost 24.8 us per pixel, far below subdivision.
   ClusterEstimate small = large;
   small.pixels = 310;
-  EXPECT_EQ(cheapestKind(small, costs(), 8), ClusterKind::Phong);
+  EXPECT_EQ(kindOf(small), ClusterKind::Phong);
 
-  // With one light instead of 8 the same large cluster is cheaper per pixel only below 310 us /
-  // 0.01 = 31 000 pixels: at 24 800 it goes per pixel.
-  EXPECT_EQ(cheapestKind(large, costs(), 1), ClusterKind::Phong);
+  // With one light instead of 8 the same large cluster costs 248 us per pixel, under 310 us.
+  EXPECT_EQ(kindOf(large, 1), ClusterKind::Phong);
+}
+
+TEST(AutoChoice, SubdivisionOnlyWhereItMeetsTheAim) {
+  // Cheaper than per pixel, but its sampled levels leave RMSE 1.5 (squared 2.25 > 1.96): per pixel.
+  ClusterEstimate short_{124, 62, 24800, 9 * 62, false, 9.0, 2.25};
+  EXPECT_EQ(kindOf(short_), ClusterKind::Phong);
+  // Every sampled patch at level 1: subdividing changes nothing, and Gouraud is over the aim.
+  ClusterEstimate levelOne{124, 62, 24800, 62, true, 9.0, 9.0};
+  EXPECT_EQ(kindOf(levelOne), ClusterKind::Phong);
+  // Subdivision's error is never taken below what adaptive subdivision keeps at its target
+  // ((0.85 x 1.2)^2 at target 1.2), nor above Gouraud's.
+  ClusterEstimate exact{124, 62, 24800, 9 * 62, false, 9.0, 0.0};
+  EXPECT_DOUBLE_EQ(subdivisionError(exact, 1.2), 0.85 * 0.85 * 1.2 * 1.2);
+  exact.subdividedError = 20.0;
+  EXPECT_DOUBLE_EQ(subdivisionError(exact, 1.2), 9.0);
+}
+
+TEST(AutoChoice, ThePatchDrawGoesPerPixelWhenThatCostsLessInTotal) {
+  // Two clusters subdivided at 310 us each; per pixel 400 us each. With a patch draw of 100 us
+  // subdivision costs 720 us against 800: it stays. At 300 us a draw, 920 against 800: per pixel.
+  ClusterEstimate e{124, 62, 5000, 9 * 62, false, 9.0, 1.0};
+  ASSERT_DOUBLE_EQ(perPixelCost(e, costs(), 8), 400.0);
+  std::vector<ClusterKind> kinds = {ClusterKind::Patch, ClusterKind::Patch};
+  allocateKinds({e, e}, costs(), 8, kTarget, kinds);
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Patch, ClusterKind::Patch}));
+  CostModel dear = costs();
+  dear.patchDrawUs = 300;
+  kinds = {ClusterKind::Patch, ClusterKind::Patch};
+  allocateKinds({e, e}, dear, 8, kTarget, kinds);
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Phong, ClusterKind::Phong}));
+}
+
+TEST(AutoChoice, TheAimIsAShareOfTheTarget) {
+  EXPECT_FLOAT_EQ(autoSubdivisionTarget(2.0f), float(kAutoSubdivisionAim * 2.0));
+  // RMSE 1.45 as Gouraud: over the aim at target 2 (1.4), within it at target 2.2 (1.54).
+  ClusterEstimate e{124, 62, 24800, 9 * 62, false, 1.45 * 1.45, 1.0};
+  EXPECT_NE(kindOf(e), ClusterKind::Plain);
+  std::vector<ClusterKind> kinds = {ClusterKind::Patch};
+  allocateKinds({e}, costs(), 8, 2.2, kinds);
+  EXPECT_EQ(kinds[0], ClusterKind::Plain);
 }
 
 ClusterSet clustersOf(int count) {
@@ -51,8 +102,8 @@ TEST(AutoChoice, KindsOtherThanPatchAreKept) {
   std::vector<ClusterEstimate> estimates;
   MeshGeometry mesh;
   FrameBlock block{};
-  const PatchCeilings mirror(mesh, block, 64);
-  chooseAutoKinds(set, mirror, costs(), 8, kinds, estimates);
+  const PatchCeilings mirror(mesh, block, 64, true);
+  chooseAutoKinds(set, mirror, costs(), 8, kTarget, kinds, estimates);
   EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Culled, ClusterKind::Plain, ClusterKind::Culled}));
   ASSERT_EQ(estimates.size(), 3u);
   EXPECT_EQ(estimates[0].patches, 0.0);
