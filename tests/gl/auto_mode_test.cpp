@@ -9,6 +9,8 @@
 //     patch, no more triangles than the Gouraud mode, and its image.
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
+
+#include "shading/auto_mode.hpp"
 #include "scene_on_gpu.hpp"
 
 #include <fdphong/metrics.hpp>
@@ -56,6 +58,14 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
                 static_cast<unsigned long long>(st.clustersGouraud), static_cast<unsigned long long>(st.clustersPhong),
                 static_cast<unsigned long long>(st.clustersSubdiv), static_cast<unsigned long long>(st.clustersCulled));
     EXPECT_EQ(e.crackPixels, 0) << name << ": a hole where per-pixel Phong covers";
+    // Auto's promise: the target, as RMSE over the covered pixels (it aims each cluster at 0.7x).
+    EXPECT_LE(e.rmse, double(autoConfig().errorTarget)) << name;
+    if (name.find("spider.obj") != std::string::npos) {
+      // Textured: the estimate bounds what any texel can make of the lighting's error, so the frame
+      // stays within the aim (taking every texel as white, it saturates and estimates 0 on the
+      // brightest clusters: 44.2 dB, RMSE 1.57).
+      EXPECT_LE(e.rmse, shading::kAutoAim * double(autoConfig().errorTarget)) << name;
+    }
     EXPECT_EQ(st.clustersGouraud, st.clustersPlain) << name;
     EXPECT_EQ(st.clustersPhong + st.clustersSubdiv, st.clustersPatch) << name;
     EXPECT_GT(st.clustersGouraud + st.clustersPhong + st.clustersSubdiv, 0u) << name << ": nothing drawn";
