@@ -72,6 +72,7 @@ void App::onKey(int key, int mods) {
       break;
     case GLFW_KEY_A: config_.adaptive = !config_.adaptive; configDirty_ = true; break;
     case GLFW_KEY_W: config_.wireframe = !config_.wireframe; break;
+    case GLFW_KEY_C: config_.tintByPath = !config_.tintByPath; configDirty_ = true; break;
     case GLFW_KEY_E: view_ = view_ == View::Heatmap ? View::Shaded : View::Heatmap; comparisonAge_ = 1000; break;
     case GLFW_KEY_S: view_ = view_ == View::Split ? View::Shaded : View::Split; comparisonAge_ = 1000; break;
     case GLFW_KEY_L: animateLights_ = !animateLights_; break;

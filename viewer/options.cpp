@@ -31,6 +31,8 @@ void addShadingOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_flag("--adaptive", o.config.adaptive, "adaptive per-edge levels instead of the uniform level");
   app.add_option("--view", f.view, "shaded | split (Phong | current) | heatmap (error against Phong)")->capture_default_str();
   app.add_flag("--wireframe", o.config.wireframe, "draw the generated triangles over the image");
+  app.add_flag("--tint-paths", o.config.tintByPath,
+               "tint each triangle by the path that drew it (Gouraud green, per-pixel Phong blue, subdivision red)");
   app.add_option("--size", f.size, "window size WIDTHxHEIGHT (screen coordinates; default 1280x800)");
   app.add_option("--budget-ms", o.budgetMs, "start with the frame budget on at B ms (implies --adaptive; the panel's \"frame budget\")");
   app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))->capture_default_str();

@@ -45,10 +45,11 @@ struct KeyHelp {
   const char* what;
 };
 const KeyHelp kKeys[] = {
-    {"1 / 2 / 3 / 4 / 5", "per-pixel Phong / Gouraud / subdivision / mixed / quadratic"},
+    {"1 / 2 / 3 / 4 / 5 / 6", "per-pixel Phong / Gouraud / subdivision / mixed / quadratic / auto"},
     {"Up / Down (+ / -)", "subdivision level"},
     {"A", "adaptive levels on / off"},
     {"W", "wireframe of the generated triangles"},
+    {"C", "tint by path: Gouraud green, per pixel blue, subdivided red (auto's clusters)"},
     {"E", "error heatmap against per-pixel Phong"},
     {"S", "split screen: Phong | current"},
     {"L", "animate the lights"},

@@ -163,6 +163,8 @@ void App::drawViewSection() {
   if (view_ == View::Split) ImGui::SliderFloat("divider", &split_, 0.05f, 0.95f, "%.2f");
   if (view_ == View::Heatmap) ImGui::SliderFloat("full scale", &heatScale_, 1.0f, 64.0f, "%.0f /255");
   ImGui::Checkbox("wireframe (W)", &config_.wireframe);
+  if (ImGui::Checkbox("tint by path (C)", &config_.tintByPath)) configDirty_ = true;
+  if (config_.tintByPath) ImGui::TextDisabled("Gouraud green, per pixel blue, subdivided red");
   if (config_.wireframe) {
     colourEdit("line colour", wireColour_);
     ImGui::SliderFloat("line opacity", &wireOpacity_, 0.1f, 1.0f);

@@ -98,6 +98,11 @@ struct Config {
 
   // Draw path.
   bool wireframe = false;        ///< draw the generated triangles as lines (polygon mode restored after)
+  /// A view of how each triangle was drawn, for debugging and the viewer: every program mixes its
+  /// colour 45% towards its path's tint (Gouraud green, per-pixel Phong blue, subdivision red,
+  /// mixed purple, quadratic yellow), so auto mode's and the cluster tier's choices show per
+  /// cluster. Off, the programs are exactly the untinted ones.
+  bool tintByPath = false;
   int batchTriangleBudget = 0;   ///< generated triangles per draw call; 0 = chosen from the renderer
   /// The cluster tier (subdivision, fdphong's own meshes): per draw, on the CPU, each cluster of
   /// ~124 triangles is culled, drawn by the Gouraud vertex path when no edge of it can need more

@@ -18,6 +18,10 @@ vec4 fdphongCombine(vec3 diffuse, vec3 specular, vec2 uv) {
   vec3 base = vec3(1.0);
   if (FDPHONG_HAS(FDPHONG_FLAG_TEXTURE)) base = texture(fdphongBaseColour, uv).rgb;
   vec3 c = base * diffuse + specular;
+#ifdef FDPHONG_TINT
+  // Config::tintByPath: the colour of the path that drew this program's triangles.
+  c = mix(clamp(c, 0.0, 1.0), FDPHONG_TINT, 0.45);
+#endif
 #ifdef FDPHONG_MARK_NONFINITE
   // Test builds: a NaN or Inf anywhere shows as magenta instead of whatever the driver makes of it.
   if (any(isnan(c)) || any(isinf(c))) return vec4(1.0, 0.0, 1.0, 1.0);

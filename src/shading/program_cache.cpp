@@ -57,6 +57,19 @@ void addSubdivisionDefines(gl::ProgramDescription& d, const VariantRequest& r, c
   }
 }
 
+// Config::tintByPath's colour for the program drawing `mode` (GLSL).
+const char* pathTint(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::Phong: return "vec3(0.15, 0.35, 1.0)";
+    case ShadingMode::Gouraud: return "vec3(0.1, 0.85, 0.2)";
+    case ShadingMode::Mixed: return "vec3(0.7, 0.2, 0.9)";
+    case ShadingMode::Quadratic: return "vec3(0.95, 0.85, 0.1)";
+    case ShadingMode::Subdivision:
+    case ShadingMode::Auto: break;
+  }
+  return "vec3(1.0, 0.2, 0.1)";
+}
+
 }  // namespace
 
 std::vector<std::string> specialisationDefines(const Config& config, const Material& material,
@@ -93,6 +106,7 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
     d.defines.insert(d.defines.end(), special.begin(), special.end());
   }
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
+  if (c.tintByPath) d.defines.push_back(std::string("FDPHONG_TINT ") + pathTint(c.mode));
   d.stages = stagesOf(c);
   d.name = modeName(c.mode);
   if (c.mode == ShadingMode::Mixed || c.mode == ShadingMode::Quadratic) {

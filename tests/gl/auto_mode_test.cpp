@@ -15,6 +15,7 @@
 
 #include <fdphong/metrics.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -87,6 +88,58 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   EXPECT_GT(phong, 0u);
   EXPECT_GT(subdiv, 0u);
   EXPECT_GE(allThree, 1) << "no mesh had Gouraud, per-pixel and subdivided clusters meeting";
+}
+
+// Config::tintByPath shows auto mode's choice: every covered pixel is the untinted colour mixed 45%
+// towards the tint of one of the three paths, and a path's tint shows only where the statistics
+// say clusters went that way. The geometry is the untinted frame's, so coverage is identical;
+// 8-bit rounding of both images leaves the recovered tint within 1.8/255 per channel.
+TEST(AutoMode, TintShowsEachClustersPath) {
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  const float tints[3][3] = {{0.1f, 0.85f, 0.2f}, {0.15f, 0.35f, 1.0f}, {1.0f, 0.2f, 0.1f}};  // Gouraud, Phong, subdivision
+  long seen[3] = {0, 0, 0};
+  for (const char* name : {"builtin:dense-blob:1", "builtin:blob:1", "builtin:jittered-torus:1"}) {
+    auto s = loadSceneOnGpu(name, kWidth, kHeight);
+    ASSERT_TRUE(s) << name;
+    const std::vector<Light> lights = lightsFor(*s, 8);
+    const Frame plain = renderScene(*s, autoConfig(), *target, lights);
+    Config tinted = autoConfig();
+    tinted.tintByPath = true;
+    const Frame t = renderScene(*s, tinted, *target, lights);
+    ASSERT_TRUE(plain.status && t.status) << name;
+    long count[3] = {0, 0, 0}, unknown = 0, coverage = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const std::uint8_t* u = plain.image.at(x, y);
+        const std::uint8_t* v = t.image.at(x, y);
+        coverage += (u[3] > 0) != (v[3] > 0);
+        if (u[3] == 0) continue;
+        int kind = -1;
+        for (int k = 0; k < 3 && kind < 0; ++k) {
+          bool match = true;
+          for (int c = 0; c < 3; ++c) {
+            const double recovered = (double(v[c]) - 0.55 * double(u[c])) / 0.45 / 255.0;
+            match = match && std::abs(recovered - double(tints[k][c])) <= 3.0 / 255.0;
+          }
+          if (match) kind = k;
+        }
+        if (kind < 0) ++unknown;
+        else ++count[kind];
+      }
+    std::printf("%s tinted: %ld Gouraud, %ld per-pixel, %ld subdivided pixels; clusters %llu / %llu / %llu\n", name,
+                count[0], count[1], count[2], static_cast<unsigned long long>(t.stats.clustersGouraud),
+                static_cast<unsigned long long>(t.stats.clustersPhong), static_cast<unsigned long long>(t.stats.clustersSubdiv));
+    EXPECT_EQ(coverage, 0) << name << ": the tint must not move a pixel's coverage";
+    EXPECT_EQ(unknown, 0) << name << ": covered pixels not tinted by any path";
+    EXPECT_EQ(count[0] > 0, t.stats.clustersGouraud > 0) << name;
+    EXPECT_EQ(count[1] > 0, t.stats.clustersPhong > 0) << name;
+    EXPECT_EQ(count[2] > 0, t.stats.clustersSubdiv > 0) << name;
+    for (int k = 0; k < 3; ++k) seen[k] += count[k];
+  }
+  EXPECT_GT(seen[0], 0);
+  EXPECT_GT(seen[1], 0);
+  EXPECT_GT(seen[2], 0);
 }
 
 }  // namespace

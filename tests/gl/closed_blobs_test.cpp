@@ -54,7 +54,8 @@ TEST(ClosedBlobs, NoCrackAtAnyLevelAndFewSilhouetteFlips) {
     ASSERT_GT(silhouette, s.size);  // the blob fills a good part of the view
     std::vector<std::pair<std::string, Config>> configs;
     for (int level = s.firstLevel; level <= 64; ++level) configs.push_back({"L" + std::to_string(level), subdivisionConfig(level)});
-    for (float target : {0.5f, 1.0f, 2.0f, 4.0f}) configs.push_back({"adaptive " + std::to_string(target), adaptiveConfig(target)});
+    for (float errorTarget : {0.5f, 1.0f, 2.0f, 4.0f})
+      configs.push_back({"adaptive " + std::to_string(errorTarget), adaptiveConfig(errorTarget)});
     for (const auto& [what, config] : configs) {
       const Frame frame = renderFrame(config, view, *mesh, *target, {0, 0, 0});
       const ImageComparison c = compareImages(phong.image, frame.image);

@@ -78,6 +78,9 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--conventional", c.conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
   app.add_flag("--blinn", o.blinn, "Blinn-Phong instead of Phong reflection");
   app.add_flag("--srgb", c.srgbOutput, "sRGB-encode the output (default: linear)");
+  app.add_flag("--tint-paths", c.tintByPath,
+               "tint each triangle by the path that drew it: Gouraud green, per-pixel Phong blue, subdivision red, "
+               "mixed purple, quadratic yellow (auto mode's choice per cluster)");
   app.add_flag("--clusters,!--no-clusters", c.clusters,
                "subdiv: the cluster tier, on by default (clusters culled, drawn plain by the Gouraud path, or as "
                "patches; decided on the CPU); --no-clusters sends every triangle to the patch path");
