@@ -85,8 +85,11 @@ endforeach()
 find_package(glm CONFIG REQUIRED)
 get_target_property(_glm_include glm::glm INTERFACE_INCLUDE_DIRECTORIES)
 list(REMOVE_ITEM _glm_include /usr/include)  # a system directory named again breaks #include_next
+# Auto mode lights thousands of samples a frame through it: optimised as far as the result stays
+# the GPU's arithmetic (no fast-math: -fno-math-errno only lets sqrt inline).
 set_source_files_properties(shading/patch_levels.cpp PROPERTIES
-  INCLUDE_DIRECTORIES "${FDPHONG_GLSL_AS_CPP_DIR};${_glm_include}")
+  INCLUDE_DIRECTORIES "${FDPHONG_GLSL_AS_CPP_DIR};${_glm_include}"
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-O3;-fno-math-errno>")
 # A shared library of the system (no pkg-config file in Debian): a consumer of the static core links
 # it too (fdphongConfig.cmake finds it; fdphong.pc lists -lmeshoptimizer).
 target_link_libraries(fdphong PRIVATE meshoptimizer::meshoptimizer)

@@ -65,13 +65,23 @@ void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const 
       while (m + 1 < measured && below + area[m] <= at) below += area[m++];
       chosen.push_back(first + m * stride);
     }
-    for (std::uint32_t c : chosen) e.gouraudError += mirror.gouraudError(c);
-    e.gouraudError /= double(samples);
+    // The mean, plus one standard error: with a few samples a cluster whose estimate came out low
+    // by chance would stay Gouraud while the high ones are upgraded, and the frame would miss the
+    // aim (WusonOBJ: RMSE 1.60 from 2 samples a cluster, 1.35 from 16, against an aim of 1.4).
+    double sum = 0, squares = 0;
+    for (std::uint32_t c : chosen) {
+      const double error = mirror.gouraudError(c);
+      sum += error;
+      squares += error * error;
+    }
+    const double mean = sum / double(samples);
+    const double variance = samples > 1 ? std::max(squares - sum * mean, 0.0) / double(samples - 1) : mean * mean;
+    e.gouraudError = mean + std::sqrt(variance / double(samples));
     if (e.gouraudError <= aim * aim) continue;  // Gouraud: nothing more to know
     // Subdivision costs at least its patches: where that alone is over lighting its pixels, per pixel.
     if (e.frontPatches * costs.patchUs >= perPixelCost(e, costs, lights)) continue;
     // What subdividing would generate and leave, from the first of the same samples.
-    const std::uint32_t deeper = std::min<std::uint32_t>(samples, kAutoSamplesPerCluster);
+    const std::uint32_t deeper = std::min<std::uint32_t>(samples, kAutoSubdivisionSamples);
     double perPatch = 0;
     for (std::uint32_t j = 0; j < deeper; ++j) {
       const PatchCeilings::Subdivided s = mirror.subdivided(chosen[j * samples / deeper]);
@@ -84,20 +94,59 @@ void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const 
   }
 }
 
+namespace {
+
+struct Upgrade {
+  ClusterKind kind = ClusterKind::Phong;
+  double gain = 0;  // squared error x pixels it removes
+  double cost = 0;  // microseconds it adds
+};
+
+// Per pixel (error 0), or subdivided where its sampled levels meet the aim: whichever costs less
+// (`cheapest`), or removes more error per microsecond.
+Upgrade upgradeOf(const ClusterEstimate& e, const CostModel& costs, int lights, double target, bool cheapest) {
+  const double aim = kAutoAim * target;
+  const Upgrade phong{ClusterKind::Phong, e.pixels * e.gouraudError, perPixelCost(e, costs, lights)};
+  const double left = subdivisionError(e, kAutoSubdivisionAim * target);
+  if (e.levelOne || left > aim * aim) return phong;
+  const Upgrade subdivided{ClusterKind::Patch, e.pixels * (e.gouraudError - left), subdivisionCost(e, costs)};
+  if (cheapest) return subdivided.cost < phong.cost ? subdivided : phong;
+  return subdivided.gain * phong.cost > phong.gain * subdivided.cost ? subdivided : phong;  // no division by 0
+}
+
+}  // namespace
+
 void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
                    std::vector<ClusterKind>& kinds) {
   const double target = std::max(errorTarget, 1e-3), aim = kAutoAim * target;
+  // Gouraud first, except where a cluster is over the target on its own; what the draw's pixels
+  // then hold over the aim is the excess the upgrades must remove.
+  double excess = 0;
+  std::vector<std::size_t> open;
   for (std::size_t i = 0; i < kinds.size(); ++i) {
     if (kinds[i] != ClusterKind::Patch || estimates[i].patches == 0) continue;
     const ClusterEstimate& e = estimates[i];
-    if (e.gouraudError <= aim * aim) {
+    excess += e.pixels * (e.gouraudError - aim * aim);
+    if (e.gouraudError > target * target) {
+      const Upgrade u = upgradeOf(e, costs, lights, target, true);
+      kinds[i] = u.kind;
+      excess -= u.gain;
+    } else {
       kinds[i] = ClusterKind::Plain;
-      continue;
+      if (e.gouraudError > 0) open.push_back(i);
     }
-    // Per pixel meets any target; subdivision where its samples' levels meet the aim and it costs less.
-    const bool subdivisionMeets = !e.levelOne && subdivisionError(e, kAutoSubdivisionAim * target) <= aim * aim;
-    kinds[i] = subdivisionMeets && subdivisionCost(e, costs) < perPixelCost(e, costs, lights) ? ClusterKind::Patch
-                                                                                               : ClusterKind::Phong;
+  }
+  if (excess > 0) {
+    std::vector<std::pair<std::size_t, Upgrade>> upgrades;
+    for (std::size_t i : open) upgrades.emplace_back(i, upgradeOf(estimates[i], costs, lights, target, false));
+    std::sort(upgrades.begin(), upgrades.end(), [](const auto& a, const auto& b) {
+      return a.second.gain * b.second.cost > b.second.gain * a.second.cost;
+    });
+    for (const auto& [i, u] : upgrades) {
+      if (excess <= 0) break;
+      kinds[i] = u.kind;
+      excess -= u.gain;
+    }
   }
   // Subdivision at all costs a patch draw: where the clusters it won would cost less per pixel
   // together, they all go per pixel.

@@ -1,20 +1,17 @@
 // Auto mode's choice per cluster (ShadingMode::Auto). After the cluster tier's classification
 // (culled, plain when its bounded Gouraud error is within the target, patch), each patch cluster is
 // estimated on the CPU through PatchCeilings: its pixels, and Gouraud's mean squared error over
-// them against per-pixel lighting, from 4-16 of its patches drawn in proportion to their pixels
-// (the lighting evaluated inside each by a midpoint rule). Then
-//   Gouraud      where that error is within the aim;
-//   subdivision  where the sampled patches at their adaptive levels come within the aim and the
-//                cost model (Config::costs) says subdividing costs less than lighting its pixels;
-//   per pixel    otherwise (its error is 0).
-// Last, the patch path costs a draw at all: where the clusters it won cost less per pixel together,
-// they all go per pixel.
-// Each cluster meets the aim on its own, not the draw on average: a draw's pixels overlap other
-// draws' (regr01.obj: 1.23M estimated pixels for 610k covered), so credit from the pixels of one
-// cluster would pay for error that others' pixels may hide. The aim is kAutoAim x the target: the
-// estimates are sampled, and the aim keeps their spread under the target (docs/benchmarks.md,
-// "Auto mode on the corpus"). Subdivided clusters are drawn at kAutoSubdivisionAim x the target
-// (autoSubdivisionTarget).
+// them against per-pixel lighting, from 2-16 of its patches drawn in proportion to their pixels
+// (the lighting evaluated inside each by a midpoint rule), plus one standard error. Then, per draw:
+//   every cluster is Gouraud, except one over the target on its own, which takes the cheaper of
+//   per-pixel Phong (error 0) and subdivision (where its sampled levels meet the aim);
+//   while the draw's pixels hold more squared error than the aim's, the clusters that remove the
+//   most error per microsecond under the cost model (Config::costs) go per pixel or are subdivided;
+//   the patch path costs a draw at all: where the clusters it won cost less per pixel together,
+//   they all go per pixel.
+// The aim is kAutoAim x the target (RMSE): the estimates are sampled, and the draws' pixels overlap
+// (regr01.obj: 1.23M estimated pixels for 610k covered), so a draw's average is not the frame's.
+// Subdivided clusters are drawn at kAutoSubdivisionAim x the target (autoSubdivisionTarget).
 //
 // Watertightness is the tier's: Gouraud and per-pixel clusters draw their base triangles, their
 // vertices are flagged plain, and the control stage keeps every edge between two flagged vertices
@@ -59,20 +56,23 @@ double subdivisionError(const ClusterEstimate& estimate, double target);
 double subdivisionCost(const ClusterEstimate& estimate, const CostModel& costs);
 double perPixelCost(const ClusterEstimate& estimate, const CostModel& costs, int lights);
 
-/// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 4 to 16; and per
-/// draw: clusters past the draw's samples stay patches.
-constexpr std::uint32_t kAutoSamplesPerCluster = 4;
+/// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 2 to 16 (a sample
+/// costs about 10 us with 8 lights here: 2CylinderEngine samples 970 clusters a frame); and per
+/// draw: clusters past the draw's samples stay patches. Subdivision's levels and error come from at
+/// most kAutoSubdivisionSamples of them. The samples are drawn from the pixels of at most
+/// kAutoMeasuredPatches patches of a cluster, evenly spread.
+constexpr std::uint32_t kAutoSamplesPerCluster = 2;
 constexpr std::uint32_t kAutoMostSamplesPerCluster = 16;
-constexpr double kAutoPixelsPerSample = 4000;
-/// The samples are drawn from the pixels of at most this many patches of a cluster, evenly spread.
-constexpr std::uint32_t kAutoMeasuredPatches = 32;
+constexpr std::uint32_t kAutoSubdivisionSamples = 4;
+constexpr double kAutoPixelsPerSample = 2000;
+constexpr std::uint32_t kAutoMeasuredPatches = 16;
 constexpr std::uint32_t kAutoSamplesPerDraw = 512;
 
 /// Estimates each Patch cluster of `kinds` (`estimates`: one per cluster, zero for the others and
 /// for those past the draw's samples): its pixels, Gouraud's error from samples chosen in
 /// proportion to their pixels, and where that is over the aim at `errorTarget` and subdivision
-/// might cost less than per-pixel lighting, what subdivision would generate and leave, from 4 of
-/// them (else `levelOne`: subdivision is not a choice).
+/// might cost less than per-pixel lighting, what subdivision would generate and leave, from
+/// kAutoSubdivisionSamples of them (else `levelOne`: subdivision is not a choice).
 void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const std::vector<ClusterKind>& kinds,
                       const CostModel& costs, int lights, double errorTarget, std::vector<ClusterEstimate>& estimates);
 

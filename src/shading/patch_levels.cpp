@@ -82,9 +82,19 @@ struct Lattice {
   const vec3* p;
   const vec3* n;
   int level;
+  // Vertex colours lit once each, for lattices of up to kCached vertices (a level-1 lattice's are
+  // its 3 corners, shared by every sample).
+  static constexpr int kCached = 136;  // level 15
+  mutable FdphongLit cache[kCached];
+  mutable bool lit[kCached] = {};
   FdphongLit at(int i, int j) const {  // vertex (i, j) of the level's lattice: weights of p[1], p[2]
+    const int slot = j * (level + 1) - j * (j - 1) / 2 + i;  // rows of level + 1, level, ... vertices
+    const bool cached = (level + 1) * (level + 2) / 2 <= kCached;
+    if (cached && lit[slot]) return cache[slot];
     const float u = float(i) / float(level), v = float(j) / float(level), w = 1.0f - u - v;
-    return fdphongLight(w * p[0] + u * p[1] + v * p[2], w * n[0] + u * n[1] + v * n[2]);
+    const FdphongLit c = fdphongLight(w * p[0] + u * p[1] + v * p[2], w * n[0] + u * n[1] + v * n[2]);
+    if (cached) cache[slot] = c, lit[slot] = true;
+    return c;
   }
 };
 

@@ -74,6 +74,38 @@ TEST(AutoChoice, ThePatchDrawGoesPerPixelWhenThatCostsLessInTotal) {
   EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Phong, ClusterKind::Phong}));
 }
 
+TEST(AutoChoice, ADrawSharesItsErrorBudget) {
+  // RMSE 1.8 on 10 000 pixels (over the aim of 1.4, under the target of 2) beside RMSE 0.5 on
+  // 30 000: the draw holds (10 000 x 3.24 + 30 000 x 0.25) / 40 000 = 1.0 < 1.96, both Gouraud.
+  ClusterEstimate over{124, 62, 10000, 9 * 62, false, 1.8 * 1.8, 1.0};
+  ClusterEstimate under{124, 62, 30000, 9 * 62, false, 0.5 * 0.5, 0.1};
+  std::vector<ClusterKind> kinds = {ClusterKind::Patch, ClusterKind::Patch};
+  allocateKinds({over, under}, costs(), 8, kTarget, kinds);
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Plain, ClusterKind::Plain}));
+  // Alone, the first is over the aim: it is upgraded (subdivided: 310 us against 800 us per pixel).
+  kinds = {ClusterKind::Patch};
+  allocateKinds({over}, costs(), 8, kTarget, kinds);
+  EXPECT_EQ(kinds[0], ClusterKind::Patch);
+  // Over the target on its own (RMSE 2.5), a cluster is upgraded whatever its neighbours hold.
+  ClusterEstimate far{124, 62, 1000, 9 * 62, false, 2.5 * 2.5, 1.0};
+  kinds = {ClusterKind::Patch, ClusterKind::Patch};
+  allocateKinds({far, under}, costs(), 8, kTarget, kinds);
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Phong, ClusterKind::Plain})) << "80 us per pixel, 310 subdivided";
+  // Two clusters over the aim, where upgrading either one suffices: one of them goes.
+  ClusterEstimate big{124, 62, 20000, 62, true, 2.0 * 2.0, 4.0}, small = big;
+  small.pixels = 10000;
+  ClusterEstimate calm{124, 62, 60000, 62, true, 0.2 * 0.2, 0.04};
+  kinds = {ClusterKind::Patch, ClusterKind::Patch, ClusterKind::Patch};
+  allocateKinds({big, small, calm}, costs(), 8, kTarget, kinds);
+  // Excess: 20 000 x 2.04 + 10 000 x 2.04 - 60 000 x 1.92 < 0: all Gouraud.
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Plain, ClusterKind::Plain, ClusterKind::Plain}));
+  calm.pixels = 20000;  // excess 61 200 - 38 400 = 22 800; either upgrade removes 40 000 or more,
+  kinds = {ClusterKind::Patch, ClusterKind::Patch, ClusterKind::Patch};  // both 50 per microsecond
+  allocateKinds({big, small, calm}, costs(), 8, kTarget, kinds);
+  EXPECT_EQ(kinds[2], ClusterKind::Plain);
+  EXPECT_EQ(int(kinds[0] == ClusterKind::Phong) + int(kinds[1] == ClusterKind::Phong), 1) << "one upgrade is enough";
+}
+
 TEST(AutoChoice, TheAimIsAShareOfTheTarget) {
   EXPECT_FLOAT_EQ(autoSubdivisionTarget(2.0f), float(kAutoSubdivisionAim * 2.0));
   // RMSE 1.45 as Gouraud: over the aim at target 2 (1.4), within it at target 2.2 (1.54).
