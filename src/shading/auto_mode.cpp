@@ -102,13 +102,13 @@ struct Upgrade {
   double cost = 0;  // microseconds it adds
 };
 
-// Per pixel (error 0), or subdivided where its sampled levels meet the aim: whichever costs less
-// (`cheapest`), or removes more error per microsecond.
-Upgrade upgradeOf(const ClusterEstimate& e, const CostModel& costs, int lights, double target, bool cheapest) {
-  const double aim = kAutoAim * target;
+// Per pixel (error 0), or subdivided where its sampled levels leave at most `limit` (squared):
+// whichever costs less (`cheapest`), or removes more error per microsecond.
+Upgrade upgradeOf(const ClusterEstimate& e, const CostModel& costs, int lights, double target, double limit,
+                  bool cheapest) {
   const Upgrade phong{ClusterKind::Phong, e.pixels * e.gouraudError, perPixelCost(e, costs, lights)};
   const double left = subdivisionError(e, kAutoSubdivisionAim * target);
-  if (e.levelOne || left > aim * aim) return phong;
+  if (e.levelOne || left > limit) return phong;
   const Upgrade subdivided{ClusterKind::Patch, e.pixels * (e.gouraudError - left), subdivisionCost(e, costs)};
   if (cheapest) return subdivided.cost < phong.cost ? subdivided : phong;
   return subdivided.gain * phong.cost > phong.gain * subdivided.cost ? subdivided : phong;  // no division by 0
@@ -128,7 +128,7 @@ void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostMode
     const ClusterEstimate& e = estimates[i];
     excess += e.pixels * (e.gouraudError - aim * aim);
     if (e.gouraudError > target * target) {
-      const Upgrade u = upgradeOf(e, costs, lights, target, true);
+      const Upgrade u = upgradeOf(e, costs, lights, target, target * target, true);
       kinds[i] = u.kind;
       excess -= u.gain;
     } else {
@@ -138,7 +138,8 @@ void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostMode
   }
   if (excess > 0) {
     std::vector<std::pair<std::size_t, Upgrade>> upgrades;
-    for (std::size_t i : open) upgrades.emplace_back(i, upgradeOf(estimates[i], costs, lights, target, false));
+    for (std::size_t i : open)
+      upgrades.emplace_back(i, upgradeOf(estimates[i], costs, lights, target, estimates[i].gouraudError, false));
     std::sort(upgrades.begin(), upgrades.end(), [](const auto& a, const auto& b) {
       return a.second.gain * b.second.cost > b.second.gain * a.second.cost;
     });

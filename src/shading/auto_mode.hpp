@@ -4,7 +4,7 @@
 // them against per-pixel lighting, from 2-16 of its patches drawn in proportion to their pixels
 // (the lighting evaluated inside each by a midpoint rule), plus one standard error. Then, per draw:
 //   every cluster is Gouraud, except one over the target on its own, which takes the cheaper of
-//   per-pixel Phong (error 0) and subdivision (where its sampled levels meet the aim);
+//   per-pixel Phong (error 0) and subdivision (where its sampled levels bring it within the target);
 //   while the draw's pixels hold more squared error than the aim's, the clusters that remove the
 //   most error per microsecond under the cost model (Config::costs) go per pixel or are subdivided;
 //   the patch path costs a draw at all: where the clusters it won cost less per pixel together,

@@ -44,10 +44,13 @@ TEST(AutoChoice, EachKindWinsWhereItCostsLeast) {
   EXPECT_EQ(kindOf(large, 1), ClusterKind::Phong);
 }
 
-TEST(AutoChoice, SubdivisionOnlyWhereItMeetsTheAim) {
-  // Cheaper than per pixel, but its sampled levels leave RMSE 1.5 (squared 2.25 > 1.96): per pixel.
-  ClusterEstimate short_{124, 62, 24800, 9 * 62, false, 9.0, 2.25};
+TEST(AutoChoice, SubdivisionOnlyWhereItBringsAClusterWithinTheTarget) {
+  // Over the target as Gouraud (RMSE 3); subdivision is cheaper than per pixel, but its sampled
+  // levels leave RMSE 2.1 (squared 4.41 > 4): per pixel. At RMSE 1.5 it is subdivided.
+  ClusterEstimate short_{124, 62, 24800, 9 * 62, false, 9.0, 4.41};
   EXPECT_EQ(kindOf(short_), ClusterKind::Phong);
+  short_.subdividedError = 2.25;
+  EXPECT_EQ(kindOf(short_), ClusterKind::Patch);
   // Every sampled patch at level 1: subdividing changes nothing, and Gouraud is over the aim.
   ClusterEstimate levelOne{124, 62, 24800, 62, true, 9.0, 9.0};
   EXPECT_EQ(kindOf(levelOne), ClusterKind::Phong);
