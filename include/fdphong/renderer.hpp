@@ -36,11 +36,12 @@ enum class ShadingMode {
   /// The paper's references [8][9]: lighting at each triangle's corners and edge midpoints,
   /// interpolated quadratically per pixel (continuous across shared edges).
   Quadratic,
-  /// The cheapest way to meet Config::errorTarget, per cluster and per draw (fdphong's own meshes
-  /// with the cluster tier): culled; Gouraud where the cluster's bounded Gouraud error is within
-  /// the target (or its sampled levels are all 1); per-pixel Phong where its triangles are so small
-  /// on screen that lighting their pixels costs less than subdividing them (Config::costs); else
-  /// adaptive subdivision. Host VAOs (no clusters) and capture() draw adaptive subdivision.
+  /// The cheapest way to keep the frame within Config::errorTarget (RMSE), per cluster and per
+  /// draw (fdphong's own meshes with the cluster tier): culled; Gouraud, per-pixel Phong or adaptive
+  /// subdivision, from each cluster's Gouraud error against per-pixel lighting estimated on the CPU
+  /// and the cost model (Config::costs): no cluster over the target on its own, the draw within 0.7x
+  /// it, the cheapest upgrades per error removed (src/shading/auto_mode.hpp). Host VAOs and
+  /// capture() draw adaptive subdivision at 0.6x the target.
   Auto,
 };
 

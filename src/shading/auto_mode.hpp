@@ -56,13 +56,13 @@ double subdivisionError(const ClusterEstimate& estimate, double target);
 double subdivisionCost(const ClusterEstimate& estimate, const CostModel& costs);
 double perPixelCost(const ClusterEstimate& estimate, const CostModel& costs, int lights);
 
-/// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 2 to 16 (a sample
+/// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 2 to 8 (a sample
 /// costs about 10 us with 8 lights here: 2CylinderEngine samples 970 clusters a frame); and per
 /// draw: clusters past the draw's samples stay patches. Subdivision's levels and error come from at
 /// most kAutoSubdivisionSamples of them. The samples are drawn from the pixels of at most
 /// kAutoMeasuredPatches patches of a cluster, evenly spread.
 constexpr std::uint32_t kAutoSamplesPerCluster = 2;
-constexpr std::uint32_t kAutoMostSamplesPerCluster = 16;
+constexpr std::uint32_t kAutoMostSamplesPerCluster = 8;
 constexpr std::uint32_t kAutoSubdivisionSamples = 4;
 constexpr double kAutoPixelsPerSample = 2000;
 constexpr std::uint32_t kAutoMeasuredPatches = 16;

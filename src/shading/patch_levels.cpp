@@ -127,11 +127,11 @@ float squaredErrorAt(const Lattice& lattice, bool textured, float u, float v) {
 
 // The midpoint rule over the q^2 triangles of the patch at level q: q = 3 (9 samples), 2 on a patch
 // under 64 pixels, and more on a patch large on screen (one sample per 32 x 32 pixels, at most
-// q = 6), where a highlight can fall between 9 samples.
+// q = 4), where a highlight can fall between 9 samples.
 float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
   const Lattice lattice{p, n, std::max(level, 1)};
   const bool textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
-  const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 6);
+  const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 4);
   float sum = 0.0f;
   for (int a = 0; a < q; ++a)
     for (int b = 0; a + b < q; ++b) {
