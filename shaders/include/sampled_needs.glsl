@@ -23,7 +23,7 @@
 // measured so that the RMS error over covered pixels stays under the target (docs/benchmarks.md,
 // "Adaptive levels from samples, on the corpus").
 #ifndef FDPHONG_SAMPLE_CALIBRATION
-#define FDPHONG_SAMPLE_CALIBRATION 2.5
+#define FDPHONG_SAMPLE_CALIBRATION 20.0
 #endif
 
 // Light i's share of the colour at eye-space point p with (interpolated) normal n, material
@@ -82,6 +82,22 @@ float fdphongSampledSegments(float d) {
   return pow(d / errorTarget, 1.0 / 3.0) * pow(FDPHONG_SAMPLE_CALIBRATION / errorTarget, 1.0 / 6.0);
 }
 
+// A deviation weighs with the pixels it spreads over. Minimising the frame's squared error for its
+// triangles asks n^6 in proportion to pixels x d^2 per patch, n in proportion to (d L)^(1/3) for
+// an edge of L pixels (its neighbourhood's area ~ L^2), and the frame's own totals set the scale,
+// which makes the levels independent of the resolution when L is taken relative to the viewport.
+// So the deviation is scaled by L / (FDPHONG_SAMPLE_LENGTH x the viewport's height) before
+// fdphongSampledSegments, at most by 1: an edge longer than that holds no more than its highlight
+// (made longer, the coarse blobs lost 0.5-1 dB at equal triangles; measured in docs/benchmarks.md,
+// "Levels weighed by the pixels they cover").
+#ifndef FDPHONG_SAMPLE_LENGTH
+#define FDPHONG_SAMPLE_LENGTH 0.474
+#endif
+float fdphongSampledScale(float screenSegments) {
+  float pixels = max(screenSegments, 1.0) * max(fdphongTessParams.x, 0.5);
+  return min(pixels / (FDPHONG_SAMPLE_LENGTH * max(fdphongViewport.w, 1.0)), 1.0);
+}
+
 // Sampling is worth its cost only where the bound under the screen cap asks for more than this many
 // segments: below it the samples could save at most one segment of a short edge, and on a dense
 // model (2CylinderEngine, 8 lights) sampling every such edge cost 1.5x the frame for the same
@@ -113,7 +129,8 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
   // Only the lights that may hold a highlight here are sampled; the others keep their diffuse bound
   // (sampling every light cost the dense 2CylinderEngine 1.3-1.5x its frame for the same triangles).
   float peak = 0.0, diffuseOnly = 1.0, unsampled2 = 0.0;
-  float enough = fdphongSampledDeviation(bound);
+  float scale = fdphongSampledScale(cap);
+  float enough = fdphongSampledDeviation(bound) / scale;
   vec3 midpoint = vec3(0.0);
   vec3 pm = 0.5 * (pa + pb), nm = 0.5 * (na + nb);
   for (int i = 0; i < count; ++i) {
@@ -129,7 +146,7 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
     if (peak >= enough) return bound;  // the samples already ask for the bound: the other lights cannot lower it
   }
   float unsampled = max(diffuseOnly, sqrt(unsampled2));
-  return min(bound, max(unsampled, fdphongSampledSegments(max(fdphongLargest(midpoint), peak))));
+  return min(bound, max(unsampled, fdphongSampledSegments(scale * max(fdphongLargest(midpoint), peak))));
 }
 
 // What lights first, first + step, ... ask of the triangle's interior, in the parts the other
@@ -170,7 +187,9 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
       }
     }
   }
-  parts.z = max(parts.z, fdphongSampledSegments(peak));
+  float scale = fdphongSampledScale(fdphongTriangleScreenSegments(p0, p1, p2));
+  atCentroid *= scale;
+  parts.z = max(parts.z, fdphongSampledSegments(scale * peak));
 }
 
 // The interior's need from three invocations' parts: the bound's, and no more than the samples and

@@ -79,6 +79,7 @@ float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
 // |specular difference| unclamped: an upper bound of texture x diffuse + specular, clamped, for any
 // texel in 0..1 (clamping never adds error).
 struct Lattice {
+  Lattice(const vec3* corners, const vec3* normals, int segments) : p(corners), n(normals), level(segments) {}
   const vec3* p;
   const vec3* n;
   int level;
@@ -129,7 +130,7 @@ float squaredErrorAt(const Lattice& lattice, bool textured, float u, float v) {
 // under 64 pixels, and more on a patch large on screen (one sample per 32 x 32 pixels, at most
 // q = 4), where a highlight can fall between 9 samples.
 float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
-  const Lattice lattice{p, n, std::max(level, 1)};
+  const Lattice lattice(p, n, std::max(level, 1));
   const bool textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
   const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 4);
   float sum = 0.0f;

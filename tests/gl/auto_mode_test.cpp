@@ -99,7 +99,7 @@ TEST(AutoMode, TintShowsEachClustersPath) {
   ASSERT_TRUE(target);
   const float tints[3][3] = {{0.1f, 0.85f, 0.2f}, {0.15f, 0.35f, 1.0f}, {1.0f, 0.2f, 0.1f}};  // Gouraud, Phong, subdivision
   long seen[3] = {0, 0, 0};
-  for (const char* name : {"builtin:dense-blob:1", "builtin:blob:1", "builtin:jittered-torus:1"}) {
+  for (const char* name : {"builtin:dense-blob:1", "builtin:blob:1", "builtin:slivers:1"}) {
     auto s = loadSceneOnGpu(name, kWidth, kHeight);
     ASSERT_TRUE(s) << name;
     const std::vector<Light> lights = lightsFor(*s, 8);
