@@ -9,8 +9,8 @@
 //             the light's half vector, where its highlight peaks;
 //   interiors at the centroid and, per light, at the point of the triangle whose interpolated
 //             normal is parallel to the half vector (when the triangle holds one).
-// A deviation d at error target T asks for (d/T)^(1/3) (K/T)^(1/6) segments (fdphongSampledSegments).
-// The bound stays as the detector: a light whose bound asks for no more than one segment is not
+// A deviation d at error target T asks for (d/T)^(1/3) (K/T)^(1/6) segments (fdphongSampledSegments),
+// d first weighed by the pixels it spreads over (fdphongSampledScale). The bound stays as the detector: a light whose bound asks for no more than one segment is not
 // sampled, and the level is never above the bound's (so the cluster tier's CPU bound, which sizes
 // the patch draws, stays an upper bound of every level).
 // Watertightness: an edge's samples are a function of its two endpoints only, taken in the
@@ -21,7 +21,7 @@
 
 // K in the segments of a deviation d at target T, (d/T)^(1/3) (K/T)^(1/6) (fdphongSampledSegments),
 // measured so that the RMS error over covered pixels stays under the target (docs/benchmarks.md,
-// "Adaptive levels from samples, on the corpus").
+// "Adaptive levels from samples, on the corpus" and "Levels weighed by the pixels they cover").
 #ifndef FDPHONG_SAMPLE_CALIBRATION
 #define FDPHONG_SAMPLE_CALIBRATION 20.0
 #endif

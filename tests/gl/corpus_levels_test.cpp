@@ -5,7 +5,7 @@
 // the cheapest uniform level that reaches its PSNR, and hold its error target (shading RMSE).
 //
 // 640x360, 8 point lights, the meshes' own shininess: the corpus's setting at a ninth of the pixels.
-// kRatio is what the sampled levels reach here with a margin (measured 0.51-0.80 on these meshes,
+// kRatio is what the sampled levels reach here with a margin (measured 0.39-0.82 on these meshes,
 // docs/benchmarks.md); the levels from the bound alone gave 0.9-1.3, so this fails if the samples
 // stop deciding. The 0.5 is not met on every mesh: docs/benchmarks.md says where and why.
 #include "drawing.hpp"
