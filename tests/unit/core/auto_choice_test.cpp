@@ -4,6 +4,9 @@
 // per-draw rule (the patch path's cost per draw) must move clusters to per-pixel shading only when
 // that is cheaper in total.
 #include "shading/auto_mode.hpp"
+#include "shading/frame_block.hpp"
+
+#include <fdphong/math.hpp>
 
 #include <gtest/gtest.h>
 
@@ -142,6 +145,37 @@ TEST(AutoChoice, KindsOtherThanPatchAreKept) {
   EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Culled, ClusterKind::Plain, ClusterKind::Culled}));
   ASSERT_EQ(estimates.size(), 3u);
   EXPECT_EQ(estimates[0].patches, 0.0);
+}
+
+// Auto's estimate of Gouraud's error (PatchCeilings::gouraudError) on one triangle facing the eye
+// under a point light close above it, the material so bright that without a texture both Gouraud
+// and per-pixel lighting clamp to white everywhere: no error to see. With a base-colour texture
+// (whose texels the CPU does not have) the estimate must not clamp, or it would call the cluster
+// exact where any texel under 1 shows the lighting's variation.
+TEST(AutoChoice, ATexturedMaterialsErrorIsBoundedNotTakenAsWhite) {
+  MeshGeometry mesh;
+  mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+  mesh.normals = {normalize(Vec3{-0.6f, -0.6f, 1}), normalize(Vec3{0.6f, -0.6f, 1}), normalize(Vec3{0, 0.6f, 1})};
+  mesh.indices = {0, 1, 2};
+  Camera camera;
+  camera.view = lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+  camera.projection = perspective(0.8f, 1.0f, 0.1f, 100.0f);
+  camera.viewportWidth = camera.viewportHeight = 512;
+  Material material;
+  material.diffuse = {50, 50, 50};  // saturates wherever N.L > 0.02
+  material.shininess = 16;
+  Light light;
+  light.position = {0.2f, 0.1f, 1.5f};
+  const std::vector<Light> lights = {light};
+  const Config config;
+  FrameBlock block{};
+  packFrame(block, {camera, material, lights, config, 64}, Mat4{});
+  const float untextured = PatchCeilings(mesh, block, 64, true).gouraudError(0);
+  material.baseColourTexture = 1;  // only the flag matters on the CPU
+  packFrame(block, {camera, material, lights, config, 64}, Mat4{});
+  const float textured = PatchCeilings(mesh, block, 64, true).gouraudError(0);
+  EXPECT_EQ(untextured, 0.0f) << "saturated: Gouraud and per-pixel lighting are both white";
+  EXPECT_GT(textured, 4.0f) << "a texel under 1 shows the lighting's variation: an RMSE of 2/255 or more here";
 }
 
 }  // namespace
