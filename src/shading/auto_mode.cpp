@@ -68,9 +68,10 @@ void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const 
     // The mean, plus one standard error: with a few samples a cluster whose estimate came out low
     // by chance would stay Gouraud while the high ones are upgraded, and the frame would miss the
     // aim (WusonOBJ: RMSE 1.60 from 2 samples a cluster, 1.35 from 16, against an aim of 1.4).
-    double sum = 0, squares = 0;
-    for (std::uint32_t c : chosen) {
-      const double error = mirror.gouraudError(c);
+    double sum = 0, squares = 0, error = 0;
+    for (std::size_t j = 0; j < chosen.size(); ++j) {
+      // A patch larger than the sampling step is drawn more than once, in a row: lit once.
+      if (j == 0 || chosen[j] != chosen[j - 1]) error = mirror.gouraudError(chosen[j]);
       sum += error;
       squares += error * error;
     }

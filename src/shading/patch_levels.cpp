@@ -156,16 +156,22 @@ bool mirrorsLevels(const Config& config) {
 
 namespace {
 
+// The corners' window coordinates relative to the viewport's centre (pixels), w clamped above 0.
+void windowCoordinates(const glm::vec4 c[3], const FrameBlock& block, double x[3], double y[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const double w = std::max(double(c[k].w), 1e-6);
+    x[k] = double(c[k].x) / w * 0.5 * double(block.viewport[2]);
+    y[k] = double(c[k].y) / w * 0.5 * double(block.viewport[3]);
+  }
+}
+
 // Back-facing with twice the margin of the control stage's fdphongBackFacing (patch_filter.glsl),
 // in double: the GPU culls it whatever its float rounding, and it generates no vertex.
 bool surelyBackFacing(const glm::vec4 c[3], const FrameBlock& block) {
   for (int k = 0; k < 3; ++k)
     if (!(c[k].w > 0.0f)) return false;
   double x[3], y[3];
-  for (int k = 0; k < 3; ++k) {
-    x[k] = double(c[k].x) / double(c[k].w) * 0.5 * double(block.viewport[2]);
-    y[k] = double(c[k].y) / double(c[k].w) * 0.5 * double(block.viewport[3]);
-  }
+  windowCoordinates(c, block, x, y);
   const double twiceArea = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
   const double perimeter = std::hypot(x[1] - x[0], y[1] - y[0]) + std::hypot(x[2] - x[1], y[2] - y[1]) +
                            std::hypot(x[0] - x[2], y[0] - y[2]);
@@ -198,11 +204,7 @@ double PatchCeilings::pixelsOf(const Corners& k) const {
     for (float side : {-1.0f, 1.0f})
       if (side * k.c[0][axis] > k.c[0].w && side * k.c[1][axis] > k.c[1].w && side * k.c[2][axis] > k.c[2].w) return 0.0;
   double x[3], y[3];
-  for (int i = 0; i < 3; ++i) {
-    const double w = std::max(double(k.c[i].w), 1e-6);
-    x[i] = double(k.c[i].x) / w * 0.5 * double(block_.viewport[2]);
-    y[i] = double(k.c[i].y) / w * 0.5 * double(block_.viewport[3]);
-  }
+  windowCoordinates(k.c, block_, x, y);
   // At most the viewport (a patch through the eye plane has no meaningful window area).
   return std::min(0.5 * std::abs((x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])),
                   double(block_.viewport[2]) * double(block_.viewport[3]));
