@@ -53,6 +53,8 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/auto_mode.cpp
   shading/batching.cpp
   shading/capture.cpp
+  shading/draw_execute.cpp
+  shading/draw_programs.cpp
   shading/cluster_draw.cpp
   shading/cluster_build.cpp
   shading/clusters.cpp

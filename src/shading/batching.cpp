@@ -1,5 +1,7 @@
 #include "shading/batching.hpp"
 
+#include "shading/draw_path.hpp"
+
 #include <algorithm>
 
 namespace fdphong::shading {
@@ -12,7 +14,7 @@ std::uint32_t verticesPerPatch(const Config& config, int level) {
   // The native triangle domain's concentric rings (3h(h+1)+1 for L = 2h, 3(h+1)^2 for L = 2h+1),
   // or the quad domain's (L+1)^2 grid. Lower outer levels only remove vertices.
   std::uint32_t l = std::uint32_t(std::max(level, 1));
-  if (config.pattern == TessellationPattern::Lattice && !config.conventional) return (l + 1) * (l + 1);
+  if (config.pattern == TessellationPattern::Lattice && pathOf(config) != DrawPath::Conventional) return (l + 1) * (l + 1);
   std::uint32_t h = l / 2;
   return l % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1);
 }
@@ -20,7 +22,7 @@ std::uint32_t verticesPerPatch(const Config& config, int level) {
 bool levelsMayDiffer(const Config& a, const Config& b) {
   return a.mode != b.mode || a.level != b.level || a.adaptive != b.adaptive || a.pattern != b.pattern ||
          a.hTest != b.hTest || a.errorTarget != b.errorTarget || a.pixelsPerEdge != b.pixelsPerEdge ||
-         a.maxLevel != b.maxLevel || a.conventional != b.conventional;
+         a.maxLevel != b.maxLevel || pathOf(a) != pathOf(b);
 }
 
 std::uint32_t BatchSizer::budgetPatches(const Config& config, const ContextInfo& info) const {

@@ -1,8 +1,10 @@
-// Renderer::draw through the cluster tier (clusters.hpp): the clusters are classified on the CPU,
-// the vertices of plain clusters flagged (uploaded only when they change), the plain clusters drawn
-// by the Gouraud program in one glMultiDrawElements and the patch clusters by the subdivision
-// program (its cluster variant, which keeps plain clusters' edges at level 1), both under one
-// StateGuard, one frame block and one set of statistics queries.
+// Renderer::draw through the cluster tier (clusters.hpp), as a plan (draw_plan.hpp): the clusters
+// are classified on the CPU (and in auto mode each given the cheapest path within the error target,
+// auto_mode.hpp), the vertices of plain clusters flagged (uploaded only when they change), and
+// adjacent clusters of one kind become one range of their program: plain clusters by the Gouraud
+// program in one glMultiDrawElements, auto's per-pixel ones by the Phong program, patch clusters by
+// the subdivision program (its cluster variant, which keeps plain clusters' edges at level 1) in
+// draws sized by their level bounds, mixed mode's tested clusters by its two passes.
 #include "shading/renderer_impl.hpp"
 
 #include "gl/state_guard.hpp"
@@ -16,12 +18,11 @@ namespace fdphong {
 namespace {
 
 struct Ranges {
-  std::vector<GLsizei> plainCounts;
-  std::vector<const void*> plainOffsets;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> patches;  // first triangle, triangles
+  std::vector<shading::TriangleRange> plain;
+  std::vector<shading::TriangleRange> patches;
   std::vector<shading::PatchRange> bounded;  // the patch clusters one by one, with their level bounds
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> tested;   // mixed mode's per-triangle ones
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> phong;    // auto mode's per-pixel ones
+  std::vector<shading::TriangleRange> tested;  // mixed mode's per-triangle ones
+  std::vector<shading::TriangleRange> phong;   // auto mode's per-pixel ones
 };
 
 // Adjacent clusters of one kind become one range.
@@ -37,8 +38,7 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
     const std::uint32_t first = set.clusters[i].firstIndex;
     const std::uint32_t count = set.clusters[end - 1].firstIndex + set.clusters[end - 1].indexCount - first;
     if (kinds[i] == shading::ClusterKind::Plain) {
-      r.plainCounts.push_back(GLsizei(count));
-      r.plainOffsets.push_back(reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
+      r.plain.emplace_back(first / 3, count / 3);
     } else if (kinds[i] == shading::ClusterKind::Patch) {
       r.patches.emplace_back(first / 3, count / 3);
     } else if (kinds[i] == shading::ClusterKind::Tested) {
@@ -51,39 +51,10 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
   return r;
 }
 
-// One glMultiDrawElements over triangle ranges (first triangle, triangles) of the mesh's buffer.
-void drawTriangleRanges(const gl::Functions& g, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& ranges) {
-  std::vector<GLsizei> counts;
-  std::vector<const void*> offsets;
-  for (auto [first, count] : ranges) {
-    counts.push_back(GLsizei(count * 3));
-    offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * sizeof(std::uint32_t)));
-  }
-  g.MultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(), GLsizei(counts.size()));
-}
-
 }  // namespace
 
 bool Renderer::Impl::clustered(const Mesh::Impl& mesh) const {
   return clusterTier() && !mesh.clusters.clusters.empty();
-}
-
-Result<GLuint> Renderer::Impl::plainProgram() {
-  Config gouraud = config;
-  gouraud.mode = ShadingMode::Gouraud;
-  return programs.get(shading::describeVariant({gouraud, material, lights, false, false, false}, context->info),
-                      config.uniformBinding, config.textureUnit);
-}
-
-Result<GLuint> Renderer::Impl::phongProgram() {
-  Config phong = config;
-  phong.mode = ShadingMode::Phong;
-  return programs.get(shading::describeVariant({phong, material, lights, false, false, false}, context->info),
-                      config.uniformBinding, config.textureUnit);
-}
-
-Result<GLuint> Renderer::Impl::tierPatchProgram() {
-  return config.mode == ShadingMode::Mixed ? phongProgram() : program(clusterDraw());
 }
 
 std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl& mesh, const shading::FrameBlock& frame,
@@ -120,32 +91,31 @@ std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl&
   return ceilings;
 }
 
-Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
-  if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
-  stats = Stats{};
+Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const Mat4& model) {
   const DrawRequest request = clusterDraw();
   // In prepare()'s order, stopping at the first failure: a draw after a failed build reports the
   // same error and builds nothing more.
   Result<GLuint> patchProgram = tierPatchProgram();
-  Result<GLuint> plain = patchProgram ? plainProgram() : Result<GLuint>(Error{patchProgram.error()});
+  if (!patchProgram) return Error{patchProgram.error()};
+  Result<GLuint> plain = plainProgram();
+  if (!plain) return Error{plain.error()};
   const bool mixed = config.mode == ShadingMode::Mixed;
   // Mixed mode's two passes, for the clusters it tests per triangle.
-  Result<GLuint> perVertexPass = plain && mixed ? program(hostDraw()) : Result<GLuint>(0u);
-  Result<GLuint> perPixelPass = perVertexPass && mixed ? perPixelPassProgram(hostDraw()) : Result<GLuint>(0u);
-  Result<GLuint> phong = perPixelPass && autoMode() ? phongProgram() : Result<GLuint>(0u);
-  takeProgramBuilds();
-  if (!patchProgram) return Error{patchProgram.error()};
-  if (!plain) return Error{plain.error()};
+  Result<GLuint> perVertexPass = mixed ? program(hostDraw()) : Result<GLuint>(0u);
   if (!perVertexPass) return Error{perVertexPass.error()};
+  Result<GLuint> perPixelPass = mixed ? perPixelPassProgram(hostDraw()) : Result<GLuint>(0u);
   if (!perPixelPass) return Error{perPixelPass.error()};
+  Result<GLuint> phong = autoMode() ? phongProgram() : Result<GLuint>(0u);
   if (!phong) return Error{phong.error()};
 
+  shading::DrawPlan plan;
+  Stats& known = plan.stats;  // what the CPU counts
   const shading::ClusterSet& set = mesh.clusters;
   const int highest = shading::highestLevel(config, context->info);
   shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds, &clusterLevels, highest);
-  const shading::FrameBlock frame = packFrame(model);
+  plan.frame = packFrame(model);
   if (autoMode() && !mesh.geometry.indices.empty()) {
-    const shading::PatchCeilings mirror(mesh.geometry, frame, highest, config.cullBackFaces && !material.twoSided);
+    const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest, config.cullBackFaces && !material.twoSided);
     shading::chooseAutoKinds(set, mirror, config.costs, int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
                              userConfig.errorTarget, clusterKinds, clusterEstimates);
   }
@@ -153,18 +123,18 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     const shading::ClusterKind kind = clusterKinds[i];
-    if (kind == shading::ClusterKind::Culled) ++stats.clustersCulled;
-    else if (kind != shading::ClusterKind::Plain) ++stats.clustersPatch;  // Patch, Tested, Phong
-    if (mixed && kind == shading::ClusterKind::Patch) stats.trianglesPerPixel += k.indexCount / 3;
+    if (kind == shading::ClusterKind::Culled) ++known.clustersCulled;
+    else if (kind != shading::ClusterKind::Plain) ++known.clustersPatch;  // Patch, Tested, Phong
+    if (mixed && kind == shading::ClusterKind::Patch) known.trianglesPerPixel += k.indexCount / 3;
     if (autoMode()) {
-      stats.clustersGouraud += kind == shading::ClusterKind::Plain;
-      stats.clustersPhong += kind == shading::ClusterKind::Phong;
-      stats.clustersSubdiv += kind == shading::ClusterKind::Patch;
+      known.clustersGouraud += kind == shading::ClusterKind::Plain;
+      known.clustersPhong += kind == shading::ClusterKind::Phong;
+      known.clustersSubdiv += kind == shading::ClusterKind::Patch;
     }
     if (kind != shading::ClusterKind::Plain && kind != shading::ClusterKind::Phong) continue;
-    if (kind == shading::ClusterKind::Plain) ++stats.clustersPlain;
+    if (kind == shading::ClusterKind::Plain) ++known.clustersPlain;
     if (mixed) {
-      stats.trianglesPerVertex += k.indexCount / 3;
+      known.trianglesPerVertex += k.indexCount / 3;
       continue;
     }
     // 255: the attribute is a normalised unsigned byte, read as 1.0
@@ -175,74 +145,57 @@ Status Renderer::Impl::drawClustered(Mesh::Impl& mesh, const Mat4& model) {
     }
   }
   Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
-  if (!mixed) ranges.bounded = patchCeilings(mesh, frame, std::move(ranges.bounded));
-
-  gl::ErrorScope errors(*context, "draw");
-  gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
-                       context->info.atomicCounters);
-  const gl::Functions& g = gl();
-  uploadFrame(frame);
   if (!mixed && plainFlags != mesh.plainUploaded) {
-    g.BindBuffer(GL_ARRAY_BUFFER, mesh.plainFlags.id());
-    g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(plainFlags.size()), plainFlags.data(), GL_STREAM_DRAW);
     mesh.plainUploaded = plainFlags;
+    plan.flagBuffer = mesh.plainFlags.id();
+    plan.flags = &mesh.plainUploaded;
   }
-  shading::Measurements measure;
-  // The patch variant's counters only when patches are drawn (zeroing and reading them costs a
-  // buffer upload and a readback per draw).
-  measure.counters = !ranges.patches.empty() && shading::usesPatchCounters(variant(request), context->info);
-  measure.triangleCounters = !ranges.tested.empty() && shading::usesTriangleCounters(variant(request), context->info);
-  measure.queries = config.collectStats;
-  measure.invocations = measure.queries && context->info.pipelineStatistics && !mixed;
-  if (measure.counters || measure.triangleCounters) queries.bindCounters(config.atomicCounterBinding);
-  // The first program this draw runs (binding the patch program for nothing costs llvmpipe a
-  // state validation of its tessellation stages).
-  setPipelineState(ranges.plainCounts.empty() ? *patchProgram : *plain, mesh.vao.id());
 
-  queries.begin(measure);
-  if (!ranges.plainCounts.empty()) {
-    const bool rasterCull = config.cullBackFaces && !material.twoSided;
-    rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
-    g.MultiDrawElements(GL_TRIANGLES, ranges.plainCounts.data(), GL_UNSIGNED_INT, ranges.plainOffsets.data(),
-                        GLsizei(ranges.plainCounts.size()));
-    ++stats.drawCalls;
-  }
-  if (!ranges.phong.empty()) {  // auto mode's per-pixel clusters, culled by the rasteriser as Phong is
-    g.UseProgram(*phong);
-    const bool rasterCull = config.cullBackFaces && !material.twoSided;
-    rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
-    drawTriangleRanges(g, ranges.phong);
-    ++stats.drawCalls;
-  }
+  // Gouraud and per-pixel clusters are culled by the rasteriser, as those modes are; mixed mode's
+  // tested clusters too (its geometry stage only drops what the rasteriser would certainly drop);
+  // the subdivision program's control stage culls per patch.
+  const bool cull = config.cullBackFaces && !material.twoSided;
+  const bool drawsPatches = !ranges.patches.empty(), testsTriangles = !ranges.tested.empty();
+  plan.steps.push_back({*plain, false, cull, std::move(ranges.plain)});
+  plan.steps.push_back({*phong, false, cull, std::move(ranges.phong)});
   if (mixed) {
     // The clusters that may hold a highlight: small triangles per pixel, whole; large ones by the
-    // per-triangle test, in its two passes. (Raster culling stays on, as for the plain clusters.)
-    const std::pair<GLuint, const std::vector<std::pair<std::uint32_t, std::uint32_t>>*> passes[] = {
-        {*patchProgram, &ranges.patches}, {*perVertexPass, &ranges.tested}, {*perPixelPass, &ranges.tested}};
-    for (auto [program, list] : passes) {
-      if (list->empty()) continue;
-      g.UseProgram(program);
-      drawTriangleRanges(g, *list);
-      ++stats.drawCalls;
-    }
-    for (auto [first, count] : ranges.patches) stats.patches += count;
-    for (auto [first, count] : ranges.tested) stats.patches += count;
-  } else if (!ranges.patches.empty()) {
-    if (!ranges.plainCounts.empty() || !ranges.phong.empty()) g.UseProgram(*patchProgram);
-    g.Disable(GL_CULL_FACE);  // the control stage culls per patch
-    g.PatchParameteri(GL_PATCH_VERTICES, 3);
-    // Draws sized by each cluster's level bound, not by every patch at the highest level.
-    submitPatches(ranges.bounded, 4);
-    for (const shading::PatchRange& r : ranges.bounded) stats.patches += r.count;
+    // per-triangle test, in its two passes.
+    for (auto [first, count] : ranges.patches) known.patches += count;
+    for (auto [first, count] : ranges.tested) known.patches += count;
+    plan.steps.push_back({*patchProgram, false, cull, std::move(ranges.patches)});
+    plan.steps.push_back({*perVertexPass, false, cull, ranges.tested});
+    plan.steps.push_back({*perPixelPass, false, cull, std::move(ranges.tested)});
+  } else if (drawsPatches) {
+    // Draws sized by each cluster's level bound (or each patch's ceiling), not by every patch at
+    // the highest level.
+    const std::vector<shading::PatchRange> bounded = patchCeilings(mesh, plan.frame, std::move(ranges.bounded));
+    for (const shading::PatchRange& r : bounded) known.patches += r.count;
+    plan.steps.push_back({*patchProgram, true, false,
+                          shading::patchDraws(bounded, config, context->info, batches.budgetPatches(config, context->info))});
   }
-  if (!measure.counters && !mixed) {
-    stats.patchesSubdivided = stats.patches;  // no per-patch filtering measured in this draw
-    stats.patchCountsMeasured = ranges.patches.empty() && config.collectStats;  // no patches: all counts known (0)
+  // Steps with nothing to draw go; an empty plan draws nothing. The first program bound is the
+  // first that draws (binding the patch program for nothing costs llvmpipe a state validation of its
+  // tessellation stages).
+  plan.steps.erase(std::remove_if(plan.steps.begin(), plan.steps.end(),
+                                  [](const shading::DrawStep& s) { return s.ranges.empty(); }),
+                   plan.steps.end());
+  if (plan.steps.empty()) plan.steps.push_back({*plain, false, cull, {}});
+
+  plan.vertexArray = mesh.vao.id();
+  plan.indexSize = 4;
+  plan.what = mixed ? "mixed, clusters" : "subdiv, clusters";
+  // The patch variant's counters only when patches are drawn (zeroing and reading them costs a
+  // buffer upload and a readback per draw).
+  plan.measure.counters = drawsPatches && shading::usesPatchCounters(variant(request), context->info);
+  plan.measure.triangleCounters = testsTriangles && shading::usesTriangleCounters(variant(request), context->info);
+  plan.measure.queries = config.collectStats;
+  plan.measure.invocations = plan.measure.queries && context->info.pipelineStatistics && !mixed;
+  if (!plan.measure.counters && !mixed) {
+    known.patchesSubdivided = known.patches;  // no per-patch filtering measured in this draw
+    known.patchCountsMeasured = !drawsPatches && config.collectStats;  // no patches: all counts known (0)
   }
-  queries.end(stats);
-  if (std::string raised = errors.raised(); !raised.empty())
-    return Error{std::string("draw (") + modeName(config.mode) + ", clusters) raised " + raised};
-  return Status::success();
+  return plan;
 }
 
 }  // namespace fdphong

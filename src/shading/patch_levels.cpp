@@ -1,5 +1,6 @@
 #include "shading/patch_levels.hpp"
 
+#include "shading/draw_path.hpp"
 #include "shading/glsl_as_cpp.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -151,7 +152,7 @@ float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
 namespace fdphong::shading {
 
 bool mirrorsLevels(const Config& config) {
-  return config.mode == ShadingMode::Subdivision && config.adaptive && config.hTest && !config.conventional;
+  return pathOf(config) == DrawPath::Subdivision && config.adaptive && config.hTest;
 }
 
 namespace {

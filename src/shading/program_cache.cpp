@@ -1,6 +1,7 @@
 #include "shading/program_cache.hpp"
 
 #include "gl/state_guard.hpp"
+#include "shading/draw_path.hpp"
 #include "shading/frame_block.hpp"
 #include "shading/shader_interface.hpp"
 
@@ -11,24 +12,26 @@ namespace {
 
 using Stages = std::vector<gl::StageSource>;
 
-Stages stagesOf(const Config& config) {
-  switch (config.mode) {
-    case ShadingMode::Phong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
-    case ShadingMode::Gouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
-    case ShadingMode::Mixed:
+Stages stagesOf(DrawPath path) {
+  switch (path) {
+    case DrawPath::Phong: return {{GL_VERTEX_SHADER, "phong.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+    case DrawPath::Gouraud: return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}};
+    case DrawPath::Mixed:
       return {{GL_VERTEX_SHADER, "mixed.vert"}, {GL_GEOMETRY_SHADER, "mixed.geom"}, {GL_FRAGMENT_SHADER, "mixed.frag"}};
-    case ShadingMode::Quadratic:
+    case DrawPath::Quadratic:
       return {{GL_VERTEX_SHADER, "quadratic.vert"},
               {GL_GEOMETRY_SHADER, "quadratic.geom"},
               {GL_FRAGMENT_SHADER, "quadratic.frag"}};
-    case ShadingMode::Subdivision: break;
-    case ShadingMode::Auto: break;  // never drawn as such: drawingConfig() makes it subdivision
+    case DrawPath::Subdivision: break;
+    case DrawPath::Conventional:  // stages of its own: no forward differences, no filtering
+      return {{GL_VERTEX_SHADER, "conventional.vert"},
+              {GL_TESS_CONTROL_SHADER, "conventional.tesc"},
+              {GL_TESS_EVALUATION_SHADER, "conventional.tese"},
+              {GL_FRAGMENT_SHADER, "colour.frag"}};
   }
-  // The conventional baseline has stages of its own (no forward differences, no filtering).
-  const std::string stem = config.conventional ? "conventional" : "subdivision";
-  return {{GL_VERTEX_SHADER, stem + ".vert"},
-          {GL_TESS_CONTROL_SHADER, stem + ".tesc"},
-          {GL_TESS_EVALUATION_SHADER, stem + ".tese"},
+  return {{GL_VERTEX_SHADER, "subdivision.vert"},
+          {GL_TESS_CONTROL_SHADER, "subdivision.tesc"},
+          {GL_TESS_EVALUATION_SHADER, "subdivision.tese"},
           {GL_FRAGMENT_SHADER, "colour.frag"}};
 }
 
@@ -86,11 +89,11 @@ std::vector<std::string> specialisationDefines(const Config& config, const Mater
 }
 
 bool usesPatchCounters(const VariantRequest& r, const ContextInfo& info) {
-  return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Subdivision && !r.config.conventional;
+  return r.collectStats && info.atomicCounters && pathOf(r.config) == DrawPath::Subdivision;
 }
 
 bool usesTriangleCounters(const VariantRequest& r, const ContextInfo& info) {
-  return r.collectStats && info.atomicCounters && r.config.mode == ShadingMode::Mixed;
+  return r.collectStats && info.atomicCounters && pathOf(r.config) == DrawPath::Mixed;
 }
 
 gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInfo& info) {
@@ -107,14 +110,15 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   }
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
   if (c.tintByPath) d.defines.push_back(std::string("FDPHONG_TINT ") + pathTint(c.mode));
-  d.stages = stagesOf(c);
+  const DrawPath path = pathOf(c);
+  d.stages = stagesOf(path);
   d.name = modeName(c.mode);
-  if (c.mode == ShadingMode::Mixed || c.mode == ShadingMode::Quadratic) {
+  if (path == DrawPath::Mixed || path == DrawPath::Quadratic) {
     // Their geometry stage drops back-facing and off-screen triangles as the control stage drops
     // patches (before mixed mode's highlight test and quadratic mode's three midpoint lightings).
     if (c.cullBackFaces && !r.material.twoSided) d.defines.push_back("FDPHONG_CULL");
     if (c.clip) d.defines.push_back("FDPHONG_CLIP");
-    if (c.mode == ShadingMode::Mixed) {
+    if (path == DrawPath::Mixed) {
       d.defines.push_back(std::string("FDPHONG_MIXED_PER_PIXEL ") + (r.perPixelPass ? "1" : "0"));
       d.name += r.perPixelPass ? " (per-pixel pass)" : " (per-vertex pass)";
     }
@@ -125,13 +129,13 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
       if (info.majorVersion * 10 + info.minorVersion < 42) d.extensions.push_back("GL_ARB_shader_atomic_counters");
     }
   }
-  if (c.mode != ShadingMode::Subdivision) return d;
+  if (!tessellates(path)) return d;
   if (r.capture) {
     d.defines.push_back("FDPHONG_CAPTURE");
     d.feedbackVaryings = {"fdCaptureClip",  "fdCaptureEye",   "vDiffuse",          "vSpecular",
                           "fdCaptureOuter", "fdCaptureInner", "fdCaptureCornerIds"};
   }
-  if (c.conventional) {
+  if (path == DrawPath::Conventional) {
     d.name = "subdivision (conventional)";
     return d;
   }

@@ -14,47 +14,6 @@
 
 namespace fdphong {
 
-void Renderer::Impl::takeProgramBuilds() {
-  stats.programsBuilt = programs.built() - programsBuiltSeen;
-  stats.programBuildMilliseconds = programs.buildMilliseconds() - buildMsSeen;
-  programsBuiltSeen = programs.built();
-  buildMsSeen = programs.buildMilliseconds();
-}
-
-Status Renderer::Impl::prepare() {
-  if (clusterTier()) {
-    Result<GLuint> patch = tierPatchProgram();
-    if (!patch) return Error{patch.error()};
-    Result<GLuint> plain = plainProgram();
-    if (!plain) return Error{plain.error()};
-    if (autoMode()) {
-      Result<GLuint> phong = phongProgram();
-      if (!phong) return Error{phong.error()};
-    }
-    if (config.mode != ShadingMode::Mixed) return Status::success();
-    // Mixed mode draws the host's VAOs (no clusters) and the clusters it tests per triangle with
-    // its two passes.
-  }
-  Result<GLuint> program = this->program(hostDraw());
-  if (!program) return Error{program.error()};
-  if (config.mode == ShadingMode::Mixed) {
-    Result<GLuint> perPixel = perPixelPassProgram(hostDraw());
-    if (!perPixel) return Error{perPixel.error()};
-  }
-  return Status::success();
-}
-
-Result<GLuint> Renderer::Impl::program(const DrawRequest& request) {
-  return programs.get(shading::describeVariant(variant(request), context->info), config.uniformBinding,
-                      config.textureUnit);
-}
-
-Result<GLuint> Renderer::Impl::perPixelPassProgram(const DrawRequest& request) {
-  shading::VariantRequest v = variant(request);
-  v.perPixelPass = true;
-  return programs.get(shading::describeVariant(v, context->info), config.uniformBinding, config.textureUnit);
-}
-
 void Renderer::Impl::learn(const shading::MeasuredDraw& draw) {
   if (draw.read.queries && config.mode == ShadingMode::Subdivision) batches.observe(draw.stats, draw.read.counters);
 }
@@ -161,9 +120,13 @@ Status Renderer::setMaterial(const Material& material) {
 
 void Renderer::setCamera(const Camera& camera) { impl_->camera = camera; }
 
+// A draw reads top-down: its statistics slot, a plan of everything it will issue (the cluster tier's,
+// or the whole index buffer's), then the one skeleton that issues it (draw_execute.cpp).
 Status Renderer::draw(const Mesh& mesh, const Mat4& model) {
-  if (impl_->clustered(*mesh.impl_)) return impl_->drawClustered(*mesh.impl_, model);
-  return impl_->drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, impl_->hostDraw());
+  Impl& impl = *impl_;
+  impl.beginDraw();
+  if (impl.clustered(*mesh.impl_)) return impl.execute(impl.planClustered(*mesh.impl_, model));
+  return impl.execute(impl.planIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, impl.hostDraw()));
 }
 
 Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize, const Mat4& model) {
@@ -199,104 +162,43 @@ shading::FrameBlock Renderer::Impl::packFrame(const Mat4& model) const {
   return frame;
 }
 
-void Renderer::Impl::uploadFrame(const shading::FrameBlock& frame) {
-  const gl::Functions& g = gl();
-  g.BindBuffer(GL_UNIFORM_BUFFER, frameBuffer.id());
-  g.BufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STREAM_DRAW);
-  g.BindBufferBase(GL_UNIFORM_BUFFER, config.uniformBinding, frameBuffer.id());
-}
-
-void Renderer::Impl::setPipelineState(GLuint program, GLuint vao) {
-  const gl::Functions& g = gl();
-  g.UseProgram(program);
-  g.BindVertexArray(vao);
-  g.Enable(GL_DEPTH_TEST);
-  g.DepthFunc(GL_LESS);
-  g.DepthMask(GL_TRUE);
-  g.Disable(GL_BLEND);
-  g.PolygonMode(GL_FRONT_AND_BACK, config.wireframe ? GL_LINE : GL_FILL);
-  // Phong, Gouraud, mixed, quadratic and the conventional TES cull in the rasteriser, per
-  // triangle (the geometry stages of mixed and quadratic only drop what it would certainly cull:
-  // patch_filter.glsl, fdphongBackFacing). The paper's subdivision culls once per patch in the
-  // control stage, by the same conservative test, and draws every generated triangle of a kept
-  // patch: a rasteriser test there would drop the generated triangles that rounding flips
-  // (measured: a crack pixel at lattice level 25 on the watertight test's torus).
-  bool rasterCull = config.cullBackFaces && !material.twoSided &&
-                    (config.mode != ShadingMode::Subdivision || config.conventional);
-  rasterCull ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
-  if (material.baseColourTexture) {
-    g.ActiveTexture(GL_TEXTURE0 + config.textureUnit);
-    g.BindTexture(GL_TEXTURE_2D, material.baseColourTexture);
-  }
-}
-
-// The draw calls: one for Phong and Gouraud, two for mixed mode (its per-vertex pass, bound, then
-// `perPixelPass`), patch draws cut by the batch sizer for subdivision.
-void Renderer::Impl::submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass) {
-  const gl::Functions& g = gl();
-  if (config.mode != ShadingMode::Subdivision) {
-    g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), indexType(indexSize), nullptr);
-    stats.drawCalls = 1;
-    if (config.mode == ShadingMode::Mixed) {
-      g.UseProgram(perPixelPass);
-      g.DrawElements(GL_TRIANGLES, GLsizei(indexCount), indexType(indexSize), nullptr);
-      stats.drawCalls = 2;
-    }
-    return;
-  }
-  g.PatchParameteri(GL_PATCH_VERTICES, 3);
-  // A host's vertex array has no clusters: every patch may reach the highest level.
-  submitPatches({{0, indexCount / 3, shading::highestLevel(config, context->info)}}, indexSize);
-}
-
-// Patches of the bound element buffer, in draws sized by their ranges' level bounds (patchDraws).
-void Renderer::Impl::submitPatches(const std::vector<shading::PatchRange>& ranges, int indexSize) {
-  const gl::Functions& g = gl();
-  for (auto [first, count] : shading::patchDraws(ranges, config, context->info, batches.budgetPatches(config, context->info))) {
-    g.DrawElements(GL_PATCHES, GLsizei(count * 3), indexType(indexSize),
-                   reinterpret_cast<const void*>(std::uintptr_t(first) * 3 * std::uintptr_t(indexSize)));
-    ++stats.drawCalls;
-  }
-}
-
-Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
-                                   const DrawRequest& request) {
-  // A slot of its own for this draw's measurements; an old draw's results the host never read
-  // still teach the batch sizer, if the GPU has them.
-  if (std::optional<shading::MeasuredDraw> old = queries.advance()) learn(*old);
-  stats = Stats{};
-  if (indexCount == 0) return Status::success();
+Result<shading::DrawPlan> Renderer::Impl::planIndexed(GLuint vao, std::uint32_t indexCount, int indexSize,
+                                                      const Mat4& model, const DrawRequest& request) {
+  shading::DrawPlan plan;
+  if (indexCount == 0) return plan;
+  const shading::DrawPath path = shading::pathOf(config);
   Result<GLuint> prog = program(request);
-  Result<GLuint> perPixel = prog && config.mode == ShadingMode::Mixed ? perPixelPassProgram(request) : Result<GLuint>(0u);
-  takeProgramBuilds();
   if (!prog) return Error{prog.error()};
-  if (!perPixel) return Error{perPixel.error()};
-
-  gl::ErrorScope errors(*context, "draw");
-  gl::StateGuard guard(gl(), config.uniformBinding, config.atomicCounterBinding, config.textureUnit,
-                       context->info.atomicCounters);
-  uploadFrame(packFrame(model));
-  shading::Measurements measure;
-  measure.counters = shading::usesPatchCounters(variant(request), context->info);
-  measure.triangleCounters = shading::usesTriangleCounters(variant(request), context->info);
-  measure.queries = request.collectStats;
-  measure.invocations = measure.queries && context->info.pipelineStatistics && config.mode == ShadingMode::Subdivision;
-  if (measure.counters || measure.triangleCounters) queries.bindCounters(config.atomicCounterBinding);
-  setPipelineState(*prog, vao);
-
-  queries.begin(measure);
-  stats.patches = indexCount / 3;
-  if (request.capture) gl().BeginTransformFeedback(GL_TRIANGLES);
-  submit(indexCount, indexSize, *perPixel);
-  if (request.capture) gl().EndTransformFeedback();
-  if (!measure.counters && config.mode == ShadingMode::Subdivision) {
-    stats.patchesSubdivided = stats.patches;  // no per-patch filtering in this variant
-    stats.patchCountsMeasured = config.conventional;
+  const std::uint32_t triangles = indexCount / 3;
+  const bool cull = config.cullBackFaces && !material.twoSided && shading::rasteriserCulls(path);
+  if (shading::tessellates(path)) {
+    // A host's vertex array has no clusters: every patch may reach the highest level.
+    plan.steps.push_back({*prog, true, cull,
+                          shading::patchDraws({{0, triangles, shading::highestLevel(config, context->info)}}, config,
+                                              context->info, batches.budgetPatches(config, context->info))});
+  } else {
+    plan.steps.push_back({*prog, false, cull, {{0, triangles}}});
   }
-  queries.end(stats);
-  if (std::string raised = errors.raised(); !raised.empty())
-    return Error{std::string("draw (") + modeName(config.mode) + ") raised " + raised};
-  return Status::success();
+  if (path == shading::DrawPath::Mixed) {  // its per-vertex pass, then its per-pixel pass
+    Result<GLuint> perPixel = perPixelPassProgram(request);
+    if (!perPixel) return Error{perPixel.error()};
+    plan.steps.push_back({*perPixel, false, cull, {{0, triangles}}});
+  }
+  plan.vertexArray = vao;
+  plan.indexSize = indexSize;
+  plan.frame = packFrame(model);
+  plan.capture = request.capture;
+  plan.what = modeName(config.mode);
+  plan.measure.counters = shading::usesPatchCounters(variant(request), context->info);
+  plan.measure.triangleCounters = shading::usesTriangleCounters(variant(request), context->info);
+  plan.measure.queries = request.collectStats;
+  plan.measure.invocations = plan.measure.queries && context->info.pipelineStatistics && shading::tessellates(path);
+  plan.stats.patches = triangles;
+  if (!plan.measure.counters && shading::tessellates(path)) {
+    plan.stats.patchesSubdivided = triangles;  // no per-patch filtering in this variant
+    plan.stats.patchCountsMeasured = path == shading::DrawPath::Conventional;
+  }
+  return plan;
 }
 
 }  // namespace fdphong

@@ -9,6 +9,8 @@
 #include "shading/auto_mode.hpp"
 #include "shading/batching.hpp"
 #include "shading/clusters.hpp"
+#include "shading/draw_path.hpp"
+#include "shading/draw_plan.hpp"
 #include "shading/frame_block.hpp"
 #include "shading/mesh_impl.hpp"
 #include "shading/program_cache.hpp"
@@ -58,6 +60,7 @@ struct Renderer::Impl {
   shading::VariantRequest variant(const DrawRequest& request) const {
     return {config, material, lights, request.capture, request.collectStats, request.clusters};
   }
+  // The programs a configuration draws with (draw_programs.cpp).
   Result<GLuint> program(const DrawRequest& request);
   /// Mixed mode's per-pixel pass (program(request) is its per-vertex pass).
   Result<GLuint> perPixelPassProgram(const DrawRequest& request);
@@ -65,8 +68,8 @@ struct Renderer::Impl {
   /// subdivision, plain clusters skip the patch path; in mixed mode, clusters that cannot hold a
   /// highlight skip its per-triangle test and are drawn by the Gouraud program.
   bool clusterTier() const {
-    return config.clusters &&
-           ((config.mode == ShadingMode::Subdivision && !config.conventional) || config.mode == ShadingMode::Mixed);
+    const shading::DrawPath path = shading::pathOf(config);
+    return config.clusters && (path == shading::DrawPath::Subdivision || path == shading::DrawPath::Mixed);
   }
   DrawRequest clusterDraw() const { return {config.collectStats, false, true}; }
   /// The cluster tier's plain path: this configuration's Gouraud program.
@@ -83,15 +86,19 @@ struct Renderer::Impl {
   Status prepare();
   /// Puts the programs built since the previous draw into `stats`.
   void takeProgramBuilds();
-  /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
-  void resolve();
-  /// The batch sizer learns from a draw's measured triangles.
-  void learn(const shading::MeasuredDraw& draw);
-  Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
-                     const DrawRequest& request);
+
+  // A draw, top-down: beginDraw, a planner, execute.
+  /// A slot of its own for this draw's measurements; an old draw's results the host never read
+  /// still teach the batch sizer, if the GPU has them.
+  void beginDraw();
+  /// A whole index buffer in one program (or mixed mode's two, or patch draws cut by the batch
+  /// sizer) (renderer.cpp).
+  Result<shading::DrawPlan> planIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
+                                        const DrawRequest& request);
   /// Whether draw(mesh) goes through the cluster tier (cluster_draw.cpp).
   bool clustered(const Mesh::Impl& mesh) const;
-  Status drawClustered(Mesh::Impl& mesh, const Mat4& model);
+  /// The cluster tier's plan: each cluster culled or given a path, its ranges per program.
+  Result<shading::DrawPlan> planClustered(Mesh::Impl& mesh, const Mat4& model);
   /// Adaptive levels: the patch clusters' ranges with their cluster bounds replaced by each patch's
   /// ceiling on the CPU (patch_levels.hpp), when the bounds would cut the patches into more than
   /// kDrawsWithoutMirror draws: every patch's screen cap, and the level functions for the
@@ -101,17 +108,24 @@ struct Renderer::Impl {
   static constexpr std::size_t kDrawsWithoutMirror = 16;
   static constexpr std::size_t kSampledPatches = 128;
   static constexpr std::uint8_t kSampleAbove = 8;
+  /// The one draw skeleton (draw_execute.cpp): takes the program builds, returns the planner's
+  /// error, else issues the plan under one ErrorScope and StateGuard with its queries.
+  Status execute(Result<shading::DrawPlan> plan);
+  /// beginDraw, planIndexed, execute (drawVertexArray, capture).
+  Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
+                     const DrawRequest& request);
+
+  /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
+  void resolve();
+  /// The batch sizer learns from a draw's measured triangles.
+  void learn(const shading::MeasuredDraw& draw);
+  shading::FrameBlock packFrame(const Mat4& model) const;
 
  private:
-  shading::FrameBlock packFrame(const Mat4& model) const;
-  void uploadFrame(const shading::FrameBlock& frame);
-  void setPipelineState(GLuint program, GLuint vao);
-  void submit(std::uint32_t indexCount, int indexSize, GLuint perPixelPass);
-  void submitPatches(const std::vector<shading::PatchRange>& ranges, int indexSize);
-  std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of drawClustered
-  std::vector<std::uint8_t> clusterLevels;         ///< scratch of drawClustered: patch clusters' level bounds
-  std::vector<std::uint8_t> plainFlags;
-  std::vector<shading::ClusterEstimate> clusterEstimates;  ///< scratch of drawClustered (auto mode)
+  std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of planClustered
+  std::vector<std::uint8_t> clusterLevels;         ///< scratch of planClustered: patch clusters' level bounds
+  std::vector<shading::ClusterEstimate> clusterEstimates;  ///< scratch of planClustered (auto mode)
+  std::vector<std::uint8_t> plainFlags;            ///< scratch of planClustered
 };
 
 }  // namespace fdphong
