@@ -303,10 +303,10 @@ void App::ensureTargets(int width, int height) {
   comparisonAge_ = 1000;
 }
 
+// With `total`, the renderer's frame statistics: this frame begins, and `total` is the latest frame
+// whose results are all in (the one before, normally). Nothing waits for a draw.
 Status App::drawObjects(Renderer& renderer, Stats* total) {
-  if (total) *total = Stats{};  // nothing drawn yet: no stale counts when a draw fails
-  Stats sum;
-  sum.gpuMilliseconds = 0;
+  if (total) renderer.beginFrame();
   const tools::GpuScene& g = scene_->gpu;
   for (std::size_t i = 0; i < g.meshes.size(); ++i) {
     Material m = g.materials[i];
@@ -318,10 +318,8 @@ Status App::drawObjects(Renderer& renderer, Stats* total) {
     }
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(g.meshes[i], g.transforms[i]); !s) return s;
-    if (!total) continue;
-    sum += renderer.stats();
   }
-  if (total) *total = sum;
+  if (total) *total = renderer.frameStats().total;
   return Status::success();
 }
 
@@ -346,6 +344,9 @@ void App::renderFrame(int width, int height) {
   auto start = std::chrono::steady_clock::now();
   currentTarget_->clear(background_, 0.0f);
   if (Status s = drawObjects(*current_, &stats_); !s) drawErrors = s.error();
+  // The frame budget steers on the time the shaded frame takes to finish; without it the draw
+  // time is the CPU's submission alone (no wait).
+  if (budgetOn_) context_->finish();
   drawMs_ = msSince(start);
   gpuMs_ = stats_.gpuMilliseconds;
   steerBudget();

@@ -160,6 +160,19 @@ struct Stats {
   Stats& operator+=(const Stats& other);
 };
 
+/// What the draws of one frame did (Renderer::beginFrame, Renderer::frameStats).
+struct FrameStats {
+  std::uint64_t frame = 0;  ///< beginFrame() calls before its draws (0: the draws before the first)
+  std::uint64_t draws = 0;  ///< draw() and drawVertexArray() calls that drew something
+  /// Draws whose GPU results were lost (more draws in flight than the renderer keeps slots for):
+  /// `total` has only what the CPU knew of them.
+  std::uint64_t drawsUnmeasured = 0;
+  /// Every draw's Stats added up (Stats::operator+=); gpuMilliseconds is their sum while all
+  /// measured it.
+  Stats total;
+  bool complete = false;  ///< false until some frame's results have all arrived
+};
+
 class Renderer {
  public:
   /// Creates a renderer; programs are compiled on first use of each configuration (or now for
@@ -200,6 +213,16 @@ class Renderer {
   /// this call waits for the GPU to finish that draw; a host that never calls it never waits.
   /// Needs the GL context current, like every other call.
   const Stats& stats() const;
+
+  /// Starts the next frame for frameStats(): call it once per frame before its draws. It asks the
+  /// GPU, without waiting, which earlier draws' results are in; ask after the previous frame was
+  /// flushed (a swap or glFinish), or the question itself flushes it on some drivers (llvmpipe).
+  void beginFrame();
+  /// The latest frame whose draws' results have all arrived, normally the one before the frame
+  /// just begun (after a glFinish, that one). Reads nothing and never waits: a host that draws
+  /// many objects a frame reads its statistics here instead of stats() after each object, which
+  /// waits for every draw in turn. stats() still works, and its reads count in the frame.
+  const FrameStats& frameStats() const;
 
   /// One generated vertex as the evaluation stage emitted it (transform feedback).
   struct CapturedVertex {

@@ -80,6 +80,12 @@ const Stats& Renderer::stats() const {
   return impl_->stats;
 }
 
+void Renderer::beginFrame() {
+  for (const shading::MeasuredDraw& draw : impl_->queries.beginFrame()) impl_->learn(draw);
+}
+
+const FrameStats& Renderer::frameStats() const { return impl_->queries.frameStats(); }
+
 Status Renderer::setLights(const std::vector<Light>& lights) {
   if (lights.size() > std::size_t(kMaxLights))
     return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) + " are supported"};

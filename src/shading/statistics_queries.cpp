@@ -7,30 +7,88 @@ namespace fdphong::shading {
 StatisticsQueries StatisticsQueries::create(const gl::Functions& gl) {
   StatisticsQueries q;
   q.gl_ = &gl;
-  for (Slot& s : q.slots_) {
-    s.counterBuffer = gl::Buffer::create(gl);
-    s.primitives = gl::Query::create(gl);
-    s.invocations = gl::Query::create(gl);
-    s.time = gl::Query::create(gl);
-  }
+  q.slots_.reserve(kSlots);
+  q.open_.emplace_back();
+  q.open_.back().stats.total.gpuMilliseconds = 0;
   return q;
 }
 
-std::optional<MeasuredDraw> StatisticsQueries::advance() {
-  current_ = (current_ + 1) % kSlots;
-  Slot& slot = slots_[current_];
-  if (!slot.pending.any()) return std::nullopt;
-  if (slot.pending.queries) {
+StatisticsQueries::Slot& StatisticsQueries::newSlot() {
+  Slot& s = slots_.emplace_back();
+  s.counterBuffer = gl::Buffer::create(*gl_);
+  s.primitives = gl::Query::create(*gl_);
+  s.invocations = gl::Query::create(*gl_);
+  s.time = gl::Query::create(*gl_);
+  return s;
+}
+
+// Each query the slot will read is asked, so that reading them afterwards cannot wait.
+bool StatisticsQueries::available(const Slot& slot) const {
+  const auto in = [&](const gl::Query& q) {
     GLuint64 available = 0;
-    gl_->GetQueryObjectui64v(slot.primitives.id(), GL_QUERY_RESULT_AVAILABLE, &available);
-    if (!available) {
-      slot.pending = Measurements{};  // dropped, never waited for
-      return std::nullopt;
-    }
+    gl_->GetQueryObjectui64v(q.id(), GL_QUERY_RESULT_AVAILABLE, &available);
+    return available != 0;
+  };
+  if (slot.pending.queries && !(in(slot.primitives) && in(slot.time))) return false;
+  return !slot.pending.invocations || in(slot.invocations);
+}
+
+StatisticsQueries::OpenFrame& StatisticsQueries::frameOf(std::uint64_t frame) {
+  for (auto it = open_.rbegin(); it != open_.rend(); ++it)
+    if (it->stats.frame == frame) return *it;
+  return open_.back();  // (every frame with unread draws is open; the current one always is)
+}
+
+void StatisticsQueries::closeFrames() {
+  while (open_.size() > 1 && open_.front().unread == 0) {
+    complete_ = open_.front().stats;
+    complete_.complete = true;
+    open_.pop_front();
   }
+}
+
+MeasuredDraw StatisticsQueries::take(std::size_t index) {
+  Slot& slot = slots_[index];
   MeasuredDraw out{slot.stats, slot.pending};
   read(slot, out.stats);
+  free_.push_back(index);
+  OpenFrame& f = frameOf(slot.frame);
+  f.stats.total += out.stats;
+  --f.unread;
+  closeFrames();
   return out;
+}
+
+void StatisticsQueries::drop(std::size_t index) {
+  Slot& slot = slots_[index];
+  slot.pending = Measurements{};
+  free_.push_back(index);
+  OpenFrame& f = frameOf(slot.frame);
+  f.stats.total += slot.stats;  // what the CPU knew of it
+  ++f.stats.drawsUnmeasured;
+  --f.unread;
+  closeFrames();
+}
+
+std::optional<MeasuredDraw> StatisticsQueries::advance() {
+  if (held_) free_.push_back(current_);  // the last draw never ended (it failed before its queries)
+  held_ = true;
+  drawing_ = true;
+  std::optional<MeasuredDraw> old;
+  if (free_.empty() && slots_.size() < (framed_ ? kMostSlots : kSlots)) {
+    newSlot();
+    free_.push_back(slots_.size() - 1);
+  } else if (free_.empty()) {
+    // Every slot waits to be read: the oldest goes, read if the GPU has it, never waited for.
+    const std::size_t oldest = unread_.front();
+    unread_.pop_front();
+    if (available(slots_[oldest])) old = take(oldest);
+    else drop(oldest);
+  }
+  current_ = free_.back();
+  free_.pop_back();
+  slots_[current_].pending = Measurements{};
+  return old;
 }
 
 void StatisticsQueries::bindCounters(GLuint binding) {
@@ -59,14 +117,39 @@ void StatisticsQueries::end(const Stats& stats) {
     gl_->EndQuery(GL_PRIMITIVES_GENERATED);
   }
   slot.stats = stats;
+  slot.frame = frame_;
+  held_ = false;
+  OpenFrame& f = open_.back();
+  ++f.stats.draws;
+  if (slot.pending.any()) {
+    unread_.push_back(current_);
+    ++f.unread;
+  } else {
+    f.stats.total += stats;  // nothing to wait for
+    free_.push_back(current_);
+  }
 }
 
 std::optional<MeasuredDraw> StatisticsQueries::resolveLast() {
-  Slot& slot = slots_[current_];
-  if (!slot.pending.any()) return std::nullopt;
-  MeasuredDraw out{slot.stats, slot.pending};
-  read(slot, out.stats);
-  return out;
+  if (!drawing_ || !slots_[current_].pending.any()) return std::nullopt;
+  // The current draw's slot is the newest unread one.
+  if (!unread_.empty() && unread_.back() == current_) unread_.pop_back();
+  return take(current_);
+}
+
+std::vector<MeasuredDraw> StatisticsQueries::beginFrame() {
+  framed_ = true;
+  std::vector<MeasuredDraw> read;
+  while (!unread_.empty() && available(slots_[unread_.front()])) {
+    const std::size_t oldest = unread_.front();
+    unread_.pop_front();
+    read.push_back(take(oldest));
+  }
+  OpenFrame& next = open_.emplace_back();
+  next.stats.frame = ++frame_;
+  next.stats.total.gpuMilliseconds = 0;
+  closeFrames();
+  return read;
 }
 
 // Reads (waiting) what `slot` measured into `stats`, and marks it read.

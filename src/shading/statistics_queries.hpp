@@ -2,14 +2,17 @@
 // invocations (ARB_pipeline_statistics_query) and the four atomic counters of the control stage's
 // patch decisions.
 //
-// Each draw measures into its own slot of a ring, and nothing is read until the host asks for
-// Stats. Polling or reusing a query whose draw the driver has not finished costs far more than the
-// query: llvmpipe flushes its scene to answer a poll and finishes all rendering before a query still
-// in flight is begun again (lp_query.c), so one query set reused draw after draw (and polled before
-// each) cut a 115-mesh frame into 115 scenes, each loading and storing the whole framebuffer:
-// measured, 2CylinderEngine Gouraud at 1920x1080, 47 ms a frame against 26 ms without queries.
-// With the ring a slot comes back only kSlots draws later, normally in a later frame, whose
-// rendering the host has flushed; its unread results are then read if they are in (for the batch
+// Each draw measures into a slot of its own, and nothing is read until the host asks. Polling or
+// reusing a query whose draw the driver has not finished costs far more than the query: llvmpipe
+// flushes its scene to answer a poll and finishes all rendering before a query still in flight is
+// begun again (lp_query.c), so one query set reused draw after draw (and polled before each) cut a
+// 115-mesh frame into 115 scenes (docs/benchmarks.md, "Statistics without a wait per draw").
+//
+// So slots come from a pool that grows with the draws in flight (up to kMostSlots); a slot is taken
+// back when its results were read. Frames (beginFrame) group the draws: at the start of a frame the
+// earlier frames' results are polled once, in draw order, after the host has flushed them (a swap,
+// a finish), and a frame whose results are all in becomes frameStats(). Without beginFrame a slot
+// comes back kSlots draws later; its unread results are then read if they are in (for the batch
 // sizer), never waited for.
 #pragma once
 
@@ -17,8 +20,9 @@
 
 #include <fdphong/renderer.hpp>
 
-#include <array>
+#include <deque>
 #include <optional>
+#include <vector>
 
 namespace fdphong::shading {
 
@@ -39,11 +43,14 @@ struct MeasuredDraw {
 
 class StatisticsQueries {
  public:
+  /// Draws whose results may stay unread while the host never calls beginFrame.
   static constexpr std::size_t kSlots = 64;
+  /// Draws whose results may stay unread at all (a frame of more draws drops the oldest results).
+  static constexpr std::size_t kMostSlots = 4096;
   static StatisticsQueries create(const gl::Functions& gl);
 
-  /// Moves to the next slot, for a new draw. If that slot holds an older draw whose results were
-  /// never read, they are returned when the GPU has produced them (no wait), else dropped.
+  /// Takes a slot for a new draw. If it is an older draw's whose results were never read, they are
+  /// returned when the GPU has produced them (no wait), else dropped.
   std::optional<MeasuredDraw> advance();
   /// Zeroes the current slot's patch counters and binds them at `binding` (inside the draw's StateGuard).
   void bindCounters(GLuint binding);
@@ -55,18 +62,45 @@ class StatisticsQueries {
   /// were read already (or nothing was measured).
   std::optional<MeasuredDraw> resolveLast();
 
+  /// Ends the current frame and starts the next: polls the results of earlier frames in draw
+  /// order, never waiting; each one read is also returned (for the batch sizer).
+  std::vector<MeasuredDraw> beginFrame();
+  /// The latest frame whose draws' results are all in.
+  const FrameStats& frameStats() const { return complete_; }
+
  private:
   struct Slot {
     gl::Buffer counterBuffer;
     gl::Query primitives, invocations, time;
     Measurements pending;
     Stats stats;
+    std::uint64_t frame = 0;
+  };
+  struct OpenFrame {
+    FrameStats stats;
+    std::size_t unread = 0;  ///< its draws' slots still pending
   };
   void read(Slot& slot, Stats& stats) const;
+  Slot& newSlot();
+  bool available(const Slot& slot) const;
+  /// Reads (waiting) what `slot` measured into `stats`, frees it and counts it in its frame.
+  MeasuredDraw take(std::size_t slot);
+  /// Frees `slot` without its results (the pool was full before the GPU had them).
+  void drop(std::size_t slot);
+  OpenFrame& frameOf(std::uint64_t frame);
+  void closeFrames();
 
   const gl::Functions* gl_ = nullptr;
-  std::array<Slot, kSlots> slots_;
-  std::size_t current_ = kSlots - 1;
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> free_;
+  std::deque<std::size_t> unread_;  ///< slots with pending results, in draw order
+  std::size_t current_ = 0;
+  bool drawing_ = false;  ///< current_ is a draw's (advance() was called)
+  bool held_ = false;     ///< current_ is in neither free_ nor unread_ (advance() without end())
+  std::uint64_t frame_ = 0;
+  bool framed_ = false;   ///< the host calls beginFrame
+  std::deque<OpenFrame> open_;  ///< frames with unread draws, oldest first; the last is frame_
+  FrameStats complete_;
 };
 
 }  // namespace fdphong::shading

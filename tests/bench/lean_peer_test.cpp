@@ -88,7 +88,7 @@ class LeanPeerTest : public ::testing::Test {
     EXPECT_TRUE(renderer->setLights(lights));
     target_->clear(kBackground, 0.0f);
     Stats stats;
-    Status s = tools::drawScene(*renderer, gpu_, &stats);
+    Status s = tools::drawScene(testing::context(), *renderer, gpu_, &stats);
     EXPECT_TRUE(s) << s.error();
     return target_->read();
   }

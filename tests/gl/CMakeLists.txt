@@ -1,4 +1,5 @@
 fdphong_add_gl_test(fdphong_gl_tessellation_counts SOURCES tessellation_counts_test.cpp)
+fdphong_add_gl_test(fdphong_gl_frame_stats SOURCES frame_stats_test.cpp)
 fdphong_add_gl_test(fdphong_gl_shading SOURCES shading_test.cpp LABELS golden)
 fdphong_add_gl_test(fdphong_gl_embedding SOURCES embedding_test.cpp)
 fdphong_add_gl_test(fdphong_gl_filter SOURCES filter_test.cpp LABELS stability)

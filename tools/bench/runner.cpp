@@ -258,7 +258,7 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
     if (method.budgetFactor > 0)
       if (Status s = steerToBudget(v, method); !s) return s;
     return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
-      return tools::drawScene(*renderer_, *v.gpu, stats, shininess);
+      return tools::drawScene(context_, *renderer_, *v.gpu, stats, shininess);
     }, t);
   }
   if (method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud) {

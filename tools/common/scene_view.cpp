@@ -72,18 +72,27 @@ std::vector<Light> defaultLights(const io::Scene& scene, int count) {
   return lights;
 }
 
-Status drawScene(Renderer& renderer, const GpuScene& scene, Stats* total, float shininessOverride) {
+Status drawScene(const Context& context, Renderer& renderer, const GpuScene& scene, Stats* total,
+                 float shininessOverride) {
   if (total) {
     *total = Stats{};
-    total->gpuMilliseconds = 0;
+    renderer.beginFrame();
   }
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     Material m = scene.materials[i];
     if (shininessOverride > 0) m.shininess = shininessOverride;
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(scene.meshes[i], scene.transforms[i]); !s) return s;
-    if (total) *total += renderer.stats();
   }
+  if (!total) return Status::success();
+  // The frame's statistics, read once after it finished (no wait per object).
+  context.finish();
+  renderer.beginFrame();
+  const FrameStats& frame = renderer.frameStats();
+  if (!frame.complete || frame.drawsUnmeasured > 0)
+    return Error{"the frame's statistics are incomplete (" + std::to_string(frame.drawsUnmeasured) + " of " +
+                 std::to_string(frame.draws) + " draws unmeasured)"};
+  *total = frame.total;
   return Status::success();
 }
 
@@ -106,7 +115,7 @@ Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const
     context.finish();
     auto start = std::chrono::steady_clock::now();
     target.clear(background, 0.0f);
-    if (Status s = drawScene(renderer, scene, timed ? nullptr : &t.stats, shininessOverride); !s)
+    if (Status s = drawScene(context, renderer, scene, timed ? nullptr : &t.stats, shininessOverride); !s)
       return Error{s.error()};
     context.finish();
     auto end = std::chrono::steady_clock::now();

@@ -30,11 +30,11 @@ Camera orbitCamera(const io::Scene& scene, float azimuthDegrees, float elevation
 /// `count` deterministic point lights on a ring above and in front of the scene, scaled to it.
 std::vector<Light> defaultLights(const io::Scene& scene, int count);
 
-/// Draws every object. With `total`, each draw's statistics are read and summed: Renderer::stats()
-/// waits for that draw to finish, so a frame that reads them serialises the CPU and the GPU draw
-/// by draw (on llvmpipe: no overlap of the next draw's set-up with the last one's rasterisation),
-/// which no frame worth timing does. nullptr: nothing is read, nothing waits.
-Status drawScene(Renderer& renderer, const GpuScene& scene, Stats* total, float shininessOverride = 0);
+/// Draws every object as one frame. With `total`, the frame's statistics (Renderer::frameStats),
+/// read once after the frame has finished (`context` waits for it once, not for each draw).
+/// nullptr: nothing is read, nothing waits.
+Status drawScene(const Context& context, Renderer& renderer, const GpuScene& scene, Stats* total,
+                 float shininessOverride = 0);
 
 /// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish,
 /// in ms. The timed frames read no statistics (see drawScene); the warm-up frames and one untimed

@@ -207,14 +207,13 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
 }
 
 // --compare-to phong: the same frame in per-pixel Phong, and the error metrics of `image` against it.
-Status compareWithPhong(Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target, const Options& o,
+Status compareWithPhong(const Context& context, Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target, const Options& o,
                         const Image& image, nlohmann::json& j) {
   Config reference = o.config;
   reference.mode = ShadingMode::Phong;
   if (Status s = renderer.setConfig(reference); !s) return s;
   target.clear(o.backgroundColour, 0.0f);
-  Stats ignored;
-  if (Status s = tools::drawScene(renderer, gpu, &ignored, o.shininess); !s) return s;
+  if (Status s = tools::drawScene(context, renderer, gpu, nullptr, o.shininess); !s) return s;
   j["compare_to"] = "phong";
   const ImageComparison c = compareImages(target.read(), image);
   tools::putComparison(j, c);
@@ -259,7 +258,7 @@ Status renderScene(const Context& context, HeadlessBackend backend, const io::Sc
   Image image = target->read();
   nlohmann::json j = describeRun(context, o, backend, *gpu, *timing);
   if (o.compareTo == "phong")
-    if (Status s = compareWithPhong(*renderer, *gpu, *target, o, image, j); !s) return s;
+    if (Status s = compareWithPhong(context, *renderer, *gpu, *target, o, image, j); !s) return s;
   return writeOutputs(o, image, j);
 }
 
