@@ -92,6 +92,9 @@ list(REMOVE_ITEM _glm_include /usr/include)  # a system directory named again br
 set_source_files_properties(shading/patch_levels.cpp PROPERTIES
   INCLUDE_DIRECTORIES "${FDPHONG_GLSL_AS_CPP_DIR};${_glm_include}"
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-O3;-fno-math-errno>")
+# The cluster tier's CPU bounds take levels.glsl's constants and region functions the same way.
+set_source_files_properties(shading/clusters.cpp PROPERTIES
+  INCLUDE_DIRECTORIES "${FDPHONG_GLSL_AS_CPP_DIR};${_glm_include}")
 # A shared library of the system (no pkg-config file in Debian): a consumer of the static core links
 # it too (fdphongConfig.cmake finds it; fdphong.pc lists -lmeshoptimizer).
 target_link_libraries(fdphong PRIVATE meshoptimizer::meshoptimizer)

@@ -16,14 +16,17 @@
 #include "frame.glsl"
 #include "forward_difference.glsl"
 
+// The bounds' constants. The cluster tier's CPU bounds (src/shading/clusters.cpp) compile this file
+// as C++ and take them, and the functions below, from here.
 #define FDPHONG_CONE_SLACK 2e-3  // radians added to every cone: covers acos/normalise rounding
+#define FDPHONG_WIDE_CONE 1.5    // a cone radius from which a cone bounds nothing useful
 #ifndef FDPHONG_SPECULAR_CALIBRATION
 #define FDPHONG_SPECULAR_CALIBRATION 0.25
 #endif
 
 struct FdphongCone {
   vec3 axis;
-  float radius;  // radians; >= 1.5 means "no useful bound"
+  float radius;  // radians; >= FDPHONG_WIDE_CONE means "no useful bound"
 };
 
 FdphongCone fdphongCone2(vec3 a, vec3 b) {
@@ -76,7 +79,7 @@ FdphongSpecularBound fdphongBoundSpecular(int i, FdphongCone n, FdphongCone l, F
   float strength = max(max(fdphongLights[i].colour.r * fdphongSpecular.r, fdphongLights[i].colour.g * fdphongSpecular.g),
                        fdphongLights[i].colour.b * fdphongSpecular.b) * factor;
   float cosine = 1.0;
-  if (n.radius < 1.5 && l.radius < 1.5 && v.radius < 1.5) {
+  if (n.radius < FDPHONG_WIDE_CONE && l.radius < FDPHONG_WIDE_CONE && v.radius < FDPHONG_WIDE_CONE) {
     float angle;
     if (FDPHONG_HAS(FDPHONG_FLAG_BLINN)) {
       // N.H: H is the bisector of L and V, which moves by no more than rL + rV while L and V stay
@@ -102,19 +105,29 @@ vec3 fdphongToLight(int i, vec3 p) {
   return int(light.position.w + 0.5) == FDPHONG_LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - p;
 }
 
-// Diffuse need: Gouraud interpolation of N.L (curvature at most 1 in the angle) over the swing
-// rN + rL errs by (h^2 / 8) x diffuse x light colour. None where every normal of the region faces
-// away from every direction to the light (N.L <= 0 throughout: Gouraud and Phong both add nothing),
-// unless the material is two-sided (its normals turn towards the eye).
-float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) {
-  if (!FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && n.radius < 1.5 && l.radius < 1.5 &&
-      acos(clamp(dot(n.axis, l.axis), -1.0, 1.0)) - n.radius - l.radius >= 1.5717963)
-    return 0.0;
+// Whether every normal of cone `n` faces away from every direction of cone `l` (N.L <= 0 throughout:
+// Gouraud and Phong both add nothing).
+bool fdphongFacesAway(FdphongCone n, FdphongCone l) {
+  return n.radius < FDPHONG_WIDE_CONE && l.radius < FDPHONG_WIDE_CONE &&
+         acos(clamp(dot(n.axis, l.axis), -1.0, 1.0)) - n.radius - l.radius >= 1.5717963;
+}
+
+// Diffuse need: Gouraud interpolation of N.L (curvature at most 1 in the angle) over the swing of
+// normals within `nRadius` and light directions within `lRadius` errs by (h^2 / 8) x diffuse x light
+// colour.
+float fdphongDiffuseSegmentsOver(int i, float nRadius, float lRadius, float factor) {
   float strength = max(max(fdphongLights[i].colour.r * fdphongDiffuse.r, fdphongLights[i].colour.g * fdphongDiffuse.g),
                        fdphongLights[i].colour.b * fdphongDiffuse.b) * min(factor, 1e6);
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
   // cone radii are half-spreads: the angle itself swings over twice their sum
-  return 2.0 * (min(n.radius, 3.2) + min(l.radius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
+  return 2.0 * (min(nRadius, 3.2) + min(lRadius, 3.2)) * sqrt(strength / (8.0 * errorTarget));
+}
+
+// The diffuse need over cones `n` and `l`: none where the region faces away from the light, unless
+// the material is two-sided (its normals turn towards the eye).
+float fdphongDiffuseSegments(int i, FdphongCone n, FdphongCone l, float factor) {
+  if (!FDPHONG_HAS(FDPHONG_FLAG_TWO_SIDED) && fdphongFacesAway(n, l)) return 0.0;
+  return fdphongDiffuseSegmentsOver(i, n.radius, l.radius, factor);
 }
 
 float fdphongSegments(FdphongSpecularBound s) {

@@ -112,8 +112,8 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   Stats& known = plan.stats;  // what the CPU counts
   const shading::ClusterSet& set = mesh.clusters;
   const int highest = shading::highestLevel(config, context->info);
-  shading::classifyClusters(set, {config, material, lights, camera, model}, clusterKinds, &clusterLevels, highest);
   plan.frame = packFrame(model);
+  shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels, highest);
   if (autoMode() && !mesh.geometry.indices.empty()) {
     const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest, config.cullBackFaces && !material.twoSided);
     shading::chooseAutoKinds(set, mirror, config.costs, int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),

@@ -4,6 +4,21 @@
 
 #include "shading/cluster_math.hpp"
 #include "shading/frame_block.hpp"
+#include "shading/glsl_as_cpp.hpp"
+
+namespace fdphong::shading {
+namespace {
+// The control stage's bounds (levels.glsl) compiled as C++: the CPU bounds below take its constants
+// and its per-region functions from there, and apply them to a whole cluster's cones.
+namespace glsl {
+using namespace fdphong::glsl_as_cpp;
+#include "shading/frame_as_cpp.hpp"
+#include "levels.glsl"
+}  // namespace glsl
+}  // namespace
+}  // namespace fdphong::shading
+
+#include "shading/glsl_as_cpp_end.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +27,8 @@
 namespace fdphong::shading {
 namespace {
 
-// The control stage's constants (levels.glsl), which the CPU bounds must not undercut.
-constexpr double kConeSlack = 2e-3;
-constexpr double kSpecularCalibration = 0.25;
-constexpr double kUniformDiffuseLevel = 4.0;  // FDPHONG_UNIFORM_DIFFUSE_LEVEL: uniform levels' diffuse need x L / K
-
 using namespace cluster_math;
+static_assert(kNoBound >= FDPHONG_WIDE_CONE, "a cone of no bound must read as one");
 
 // What a draw's model-view does to lengths and angles.
 struct Similarity {
@@ -66,52 +77,25 @@ struct Region {
 
 // The half-angle, seen from `distance` or further, of a segment of length `length`.
 double edgeSwing(double length, double distance) {
-  return distance > length ? std::asin(0.6 * length / distance) * 1.0001 + kConeSlack : kNoBound;
+  return distance > length ? std::asin(0.6 * length / distance) * 1.0001 + FDPHONG_CONE_SLACK : kNoBound;
 }
 
 Cone lightCone(const FrameLight& light, const Region& r) {
   if (int(light.position[3] + 0.5f) == kLightDirectional)
-    return {D3{-light.direction[0], -light.direction[1], -light.direction[2]}, kConeSlack};
+    return {D3{-light.direction[0], -light.direction[1], -light.direction[2]}, FDPHONG_CONE_SLACK};
   D3 toLight = D3{light.position[0], light.position[1], light.position[2]} - r.centre;
   double d = len(toLight);
-  return {toLight, d > r.radius ? std::asin(r.radius / d) + kConeSlack : kNoBound};
+  return {toLight, d > r.radius ? std::asin(r.radius / d) + FDPHONG_CONE_SLACK : kNoBound};
 }
 
-double factorBound(const FrameLight& light, const Region& r) {
-  if (int(light.position[3] + 0.5f) == kLightDirectional) return 1;
-  D3 p{light.position[0], light.position[1], light.position[2]};
-  double d = std::max(len(p - r.centre) - r.radius, 0.0);
-  double k = light.attenuation[0] + d * (light.attenuation[1] + d * light.attenuation[2]);
-  return k > 0 ? 1 / k : 1e30;
+glsl::FdphongCone glslCone(const Cone& c) {
+  const D3 a = unit(c.axis);
+  return {glm::vec3(float(a.x), float(a.y), float(a.z)), float(c.radius)};
 }
 
-struct SpecularBound {
-  double peak, variation;
-};
-
-// levels.glsl's fdphongBoundSpecular for the region.
-SpecularBound boundSpecular(const FrameLight& light, const Material& m, bool blinn, const Cone& n, const Cone& l,
-                            const Cone& v, double factor) {
-  SpecularBound b;
-  b.variation = 2 * n.radius + l.radius + v.radius;
-  double strength = std::max({light.colour[0] * m.specular.x, light.colour[1] * m.specular.y,
-                              light.colour[2] * m.specular.z}) * factor;
-  double cosine = 1;
-  if (n.radius < 1.5 && l.radius < 1.5 && v.radius < 1.5) {
-    double a;
-    if (blinn) {
-      D3 h = unit(l.axis) + unit(v.axis);
-      double between = angle(l.axis, v.axis) + l.radius + v.radius;
-      a = (between < 2.09 && len(h) > 1e-6) ? angle(n.axis, h) - n.radius - l.radius - v.radius : 0.0;
-    } else {
-      D3 nn = unit(n.axis), ll = unit(l.axis);
-      D3 r = nn * (2 * dot(nn, ll)) - ll;  // reflect(-L, N)
-      a = angle(r, v.axis) - b.variation;
-    }
-    cosine = a <= 0 ? 1 : a >= 1.5707963 ? 0 : std::cos(a);
-  }
-  b.peak = strength * std::pow(cosine, double(m.shininess));
-  return b;
+glsl::FdphongCone widened(glsl::FdphongCone c) {
+  c.radius += 1e-5f;
+  return c;
 }
 
 struct Need {
@@ -122,12 +106,11 @@ struct Need {
   double summed = 1;
 };
 
-// levels.glsl's fdphongRegionNeed over the cluster's region.
-Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLight>& lights) {
+// levels.glsl's fdphongRegionNeed over the cluster's region (glsl::set() has this draw's block).
+Need regionNeed(const Region& r, const ClusterDraw& d) {
   const Config& c = d.config;
-  const Material& m = d.material;
-  const double errorTarget = std::max(double(c.errorTarget), 1e-3) / 255.0;
-  const bool blinn = c.reflection == ReflectionModel::BlinnPhong;
+  const FrameBlock& frame = d.frame;
+  const float threshold = glsl::fdphongTessParams.z;
   Need need;
   // Every edge and triangle of the cluster lies in one facing group (its normals in that group's
   // cone), so a light's peak on a group bounds it on each of the group's edges; without facing
@@ -138,60 +121,56 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
   // segment, but more together, is drawn plain although some edge of it would get level 2 there:
   // a deliberate exception to "plain only where every edge is at level 1". Summing here too
   // would bound it, but these bounds hold each light's worst edge and group at once, and on
-  // 2CylinderEngine (8 lights, shininess 64) that turned 0 patch clusters at e16 into 288-385
-  // (41 -> 99-126 ms). What it costs, measured: tests/gl/error_target_test.cpp holds the target
-  // with the tier on, and the tier keeps within 0.1 dB of the path without it (cluster_test.cpp).
+  // dense models with many lights that turns plain clusters into patch clusters (docs/benchmarks.md,
+  // "The error target is a promise"); tests/gl/error_target_test.cpp holds the target with the tier on.
   const int groups = std::max(r.facingCount, 1);
   double specular[6] = {};
   double specular2 = 0;  // the sum over the lights of their largest specular need squared
-  for (const FrameLight& light : lights) {
-    Cone l = lightCone(light, r);
-    double factor = factorBound(light, r);
-    SpecularBound s = boundSpecular(light, m, blinn, r.n, l, r.v, factor);
+  const glsl::FdphongCone n = glslCone(r.n), v = glslCone(r.v);
+  const glm::vec3 centre(float(r.centre.x), float(r.centre.y), float(r.centre.z));
+  for (int i = 0; i < frame.counts[0]; ++i) {
+    const FrameLight& light = frame.lights[i];
+    const Cone lc = lightCone(light, r);
+    const glsl::FdphongCone l = glslCone(lc);
+    const float factor = glsl::fdphongFactorBound(i, centre, float(r.radius));
+    const glsl::FdphongSpecularBound s = glsl::fdphongBoundSpecular(i, n, l, v, factor);
     // The peak on each group: the cluster's one cone bounds them all, so only where it admits a
     // highlight are the groups asked.
     double peak[6];
     for (int g = 0; g < groups; ++g)
-      peak[g] = r.facingCount > 0 && s.peak >= c.hTestThreshold
-                    ? boundSpecular(light, m, blinn, r.facing[g], l, r.v, factor).peak
+      peak[g] = r.facingCount > 0 && s.peak >= threshold
+                    ? glsl::fdphongBoundSpecular(i, glslCone(r.facing[g]), l, v, factor).peak
                     : s.peak;
     for (int g = 0; g < groups; ++g)
-      if (peak[g] >= c.hTestThreshold) need.highlight = true;
+      if (peak[g] >= threshold) need.highlight = true;
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
     // cones at most the swing of the longest edge seen from the nearest point of the sphere.
     const double nEdge = std::min(r.edgeNormal, r.n.radius);
-    const double lEdge = std::min(l.radius, int(light.position[3] + 0.5f) == kLightDirectional
-                                                ? kConeSlack
-                                                : edgeSwing(r.edgeLength, len(D3{light.position[0], light.position[1],
-                                                                                 light.position[2]} - r.centre) -
-                                                                              r.radius));
+    const double lEdge = std::min(lc.radius, int(light.position[3] + 0.5f) == kLightDirectional
+                                                 ? FDPHONG_CONE_SLACK
+                                                 : edgeSwing(r.edgeLength, len(D3{light.position[0], light.position[1],
+                                                                                  light.position[2]} - r.centre) -
+                                                                               r.radius));
     const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius));
-    double diffuse = std::max({light.colour[0] * m.diffuse.x, light.colour[1] * m.diffuse.y,
-                               light.colour[2] * m.diffuse.z}) * std::min(factor, 1e6);
-    // levels.glsl: no diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's
-    // and triangle's), unless two-sided.
-    if (!m.twoSided && r.n.radius < 1.5 && l.radius < 1.5 &&
-        std::acos(std::clamp(dot(r.n.axis, l.axis) / (len(r.n.axis) * len(l.axis)), -1.0, 1.0)) - r.n.radius - l.radius >=
-            1.5717963 + 1e-6)
-      diffuse = 0;
+    // No diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's and
+    // triangle's), unless two-sided; else the need over the edges' cones.
+    // (Its cones widened by 1e-5: the test runs in float, and per edge on the GPU in float too.)
+    const bool away = !d.material.twoSided && glsl::fdphongFacesAway(widened(n), widened(l));
     // Uniform levels hold a region without a highlight to its diffuse need scaled by L / K.
-    const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / kUniformDiffuseLevel;
-    need.segments = std::max(need.segments, diffuseScale * 2 * (std::min(nEdge, 3.2) + std::min(lEdge, 3.2)) *
-                                                std::sqrt(diffuse / (8 * errorTarget)));
+    const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / FDPHONG_UNIFORM_DIFFUSE_LEVEL;
+    if (!away)
+      need.segments = std::max(need.segments, diffuseScale * double(glsl::fdphongDiffuseSegmentsOver(
+                                                                 i, float(nEdge), float(lEdge), factor)));
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
-    const double variation = 2 * nEdge + lEdge + vEdge;
+    const float variation = float(2 * nEdge + lEdge + vEdge);
     double lightSpecular = 0;
     for (int g = 0; g < groups; ++g) {
-      if (c.hTest && peak[g] < c.hTestThreshold) continue;
-      lightSpecular = std::max(lightSpecular, kSpecularCalibration * 2 * variation *
-                                                  std::sqrt(double(m.shininess) * peak[g] / (8 * errorTarget)));
+      if (c.hTest && peak[g] < threshold) continue;
+      const double segments = glsl::fdphongSegments({float(peak[g]), variation});
+      lightSpecular = std::max(lightSpecular, segments);
+      specular[g] = std::max(specular[g], segments);
     }
     specular2 += lightSpecular * lightSpecular;
-    for (int g = 0; g < groups; ++g) {
-      if (c.hTest && peak[g] < c.hTestThreshold) continue;
-      specular[g] = std::max(specular[g], kSpecularCalibration * 2 * variation *
-                                              std::sqrt(double(m.shininess) * peak[g] / (8 * errorTarget)));
-    }
   }
   const double largest = *std::max_element(specular, specular + groups);
   need.summed = std::max(need.segments, std::sqrt(specular2));
@@ -202,23 +181,24 @@ Need regionNeed(const Region& r, const ClusterDraw& d, const std::vector<FrameLi
 // The screen cap's segments for the cluster's longest edge at its nearest depth (levels.glsl's
 // fdphongScreenSegments bounds every edge and interior of it); < 0 where it gives no cap (the sphere
 // reaches the eye).
-double screenSegments(const Region& r, double longestEdge, const ClusterDraw& d) {
+double screenSegments(const Region& r, double longestEdge) {
   const double depthMin = -r.centre.z - r.radius;
   if (!(depthMin > longestEdge)) return -1;
-  const double pixels = longestEdge * d.camera.projection(1, 1) * 0.5 * d.camera.viewportHeight / depthMin;
-  return pixels / std::max(double(d.config.pixelsPerEdge), 0.5);
+  // fdphongScreenSegments of an edge of that length, centred at that depth.
+  const float half = float(0.5 * longestEdge), z = float(-depthMin);
+  return double(glsl::fdphongScreenSegments(glm::vec3(-half, 0.0f, z), glm::vec3(half, 0.0f, z)));
 }
 
 // Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel). The
 // region's need, where it was computed, is left in `need` (clusterLevelBound takes it).
 bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d,
-           const std::vector<FrameLight>& lights, std::optional<Need>& need) {
+           std::optional<Need>& need) {
   const Config& c = d.config;
   if (c.mode == ShadingMode::Mixed) {
     // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
     // per-triangle test in mixed.geom would clear every triangle of it). A cone too wide to bound
-    // the normals bounds the specular term by its strength alone (boundSpecular).
-    need = regionNeed(r, d, lights);
+    // the normals bounds the specular term by its strength alone (fdphongBoundSpecular).
+    need = regionNeed(r, d);
     return !need->highlight;
   }
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
@@ -228,7 +208,7 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
     // The screen-space cap: every edge of the cluster is at most longestEdge long and at least
     // depthMin deep; under one pixel-per-edge step its level is 1 whatever the lighting asks
     // (adaptive levels; uniform ones cap only the diffuse level of regions without a highlight).
-    const double screen = screenSegments(r, longestEdge, d);
+    const double screen = screenSegments(r, longestEdge);
     if (screen >= 0 && screen <= 0.999) {
       if (c.adaptive) return true;
       screenCapped = true;
@@ -237,8 +217,8 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   // Uniform levels: plain only without a possible highlight, which a wide normal cone cannot rule
   // out. Adaptive levels ask per edge: a wide cluster (a part's several faces) can still have only
   // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
-  if (!c.adaptive && (k.normalAngle >= 1.5 || r.n.radius >= 1.5)) return false;
-  need = regionNeed(r, d, lights);
+  if (!c.adaptive && (k.normalAngle >= FDPHONG_WIDE_CONE || r.n.radius >= FDPHONG_WIDE_CONE)) return false;
+  need = regionNeed(r, d);
   if (!c.adaptive) return c.hTest && !need->highlight && (screenCapped || need->segments <= 1.0);
   return need->segments <= 1.0;  // starts at 1: no light asked for more
 }
@@ -259,13 +239,13 @@ bool outsideFrustum(const Mat4& p, D3 c, double radius) {
 
 // The highest level any edge or interior of a patch cluster can get (classifyClusters' `levels`);
 // `known`: its region's need, if plain() computed it.
-int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d, const std::vector<FrameLight>& lights,
-                      const std::optional<Need>& known, int highest) {
+int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d, const std::optional<Need>& known,
+                      int highest) {
   const Config& c = d.config;
   // Test builds' defines may raise any level (FDPHONG_TEST_MIN_EDGE_LEVEL): no bound.
   if (!c.adaptive || c.mode != ShadingMode::Subdivision || !c.extraDefines.empty()) return highest;
-  double need = known ? known->summed : regionNeed(r, d, lights).summed;
-  if (const double screen = screenSegments(r, longestEdge, d); screen >= 0) need = std::min(need, std::max(screen, 1.0));
+  double need = known ? known->summed : regionNeed(r, d).summed;
+  if (const double screen = screenSegments(r, longestEdge); screen >= 0) need = std::min(need, std::max(screen, 1.0));
   // + 1: the control stage rounds in float what this bounds in double
   return int(std::clamp(std::ceil(need * (1 + 1e-4)) + 1, 1.0, double(highest)));
 }
@@ -280,8 +260,7 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
   const Mat4 toObject = inverse(mv);
   const D3 eye = transformPoint(toObject, D3{});  // the eye in object space, for the face cones
   const bool coneCull = c.cullBackFaces && !d.material.twoSided && s.orientation;
-  std::vector<FrameLight> lights;
-  for (std::size_t i : packingOrder(d.lights)) lights.push_back(packLight(d.lights[i], d.camera.view));
+  glsl::set(d.frame);
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const Cluster& k = set.clusters[i];
     Region r;
@@ -299,19 +278,19 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
       }
     }
     const double distance = len(r.centre);
-    r.v = {r.centre * -1.0, distance > r.radius ? std::asin(r.radius / distance) + kConeSlack : kNoBound};
-    r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + kConeSlack : kNoBound};
+    r.v = {r.centre * -1.0, distance > r.radius ? std::asin(r.radius / distance) + FDPHONG_CONE_SLACK : kNoBound};
+    r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + FDPHONG_CONE_SLACK : kNoBound};
     if (s.conformal)
       for (int g = 0; g < k.facingCones; ++g)
-        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])), double(k.facingAngle[g]) + kConeSlack};
-    r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + kConeSlack : kNoBound;
+        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])), double(k.facingAngle[g]) + FDPHONG_CONE_SLACK};
+    r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
     r.edgeLength = double(k.longestEdge) * s.scale;
     std::optional<Need> need;
-    if (plain(k, r, k.longestEdge * s.scale, d, lights, need)) {
+    if (plain(k, r, k.longestEdge * s.scale, d, need)) {
       kinds[i] = ClusterKind::Plain;
     } else if (levels && c.mode == ShadingMode::Subdivision) {
       (*levels)[i] =
-          std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, lights, need, std::min(highestLevel, 255)));
+          std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, need, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {
       // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).
       const double depth = std::max(-r.centre.z - r.radius, 1e-6 * (distance + r.radius));

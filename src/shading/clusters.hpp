@@ -17,6 +17,8 @@
 #include <fdphong/mesh.hpp>
 #include <fdphong/renderer.hpp>
 
+#include "shading/frame_block.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -78,9 +80,11 @@ constexpr double kMixedTestPixels = 256;
 struct ClusterDraw {
   const Config& config;
   const Material& material;
-  const std::vector<Light>& lights;  ///< world space, as given to Renderer::setLights
   const Camera& camera;
   const Mat4& model;
+  /// The draw's frame block (packFrame): the lights in eye space, in packing order, and everything
+  /// else the control stage's bounds read.
+  const FrameBlock& frame;
 };
 
 /// The kind of every cluster for this draw, and with `levels` (subdivision) the highest level any
