@@ -30,8 +30,8 @@ patch out vec2 fdInteriorNeed[3];      // invocation k's part of the interior's 
 #endif
 
 #ifdef FDPHONG_CAPTURE
-// Which triangle this is, as the indices of its corners: llvmpipe's gl_PrimitiveID for patches is
-// not one number per patch (measured: about 340 distinct ids for 1000 patches), vertex ids are.
+// Which triangle this is, as the indices of its corners: vertex ids are one number per patch, and
+// llvmpipe's gl_PrimitiveID for patches is not (docs/benchmarks.md, "The compute pre-pass").
 flat in int cVertexId[];
 patch out ivec3 fdCaptureCorners;
 #endif

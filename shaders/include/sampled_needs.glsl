@@ -76,7 +76,7 @@ float fdphongLargest(vec3 v) { return max(abs(v.x), max(abs(v.y), abs(v.z))); }
 // The square root of 1/T keeps the RMS error proportional to the target (n segments cut a smooth
 // function's error by n^2); the cube root of d, not its square root, spreads the triangles over the
 // patches as minimising the total squared error asks (n^6 in proportion to the squared error a
-// patch holds): measured 0.55-0.75x uniform's triangles at equal PSNR where sqrt(d/T) gave 0.9-1.2x.
+// patch holds; against sqrt(d/T): docs/benchmarks.md, "Adaptive levels from samples").
 float fdphongSampledSegments(float d) {
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
   return pow(d / errorTarget, 1.0 / 3.0) * pow(FDPHONG_SAMPLE_CALIBRATION / errorTarget, 1.0 / 6.0);
@@ -88,8 +88,7 @@ float fdphongSampledSegments(float d) {
 // which makes the levels independent of the resolution when L is taken relative to the viewport.
 // So the deviation is scaled by L / (FDPHONG_SAMPLE_LENGTH x the viewport's height) before
 // fdphongSampledSegments, at most by 1: an edge longer than that holds no more than its highlight
-// (made longer, the coarse blobs lost 0.5-1 dB at equal triangles; measured in docs/benchmarks.md,
-// "Levels weighed by the pixels they cover").
+// (the length chosen: docs/benchmarks.md, "Levels weighed by the pixels they cover").
 #ifndef FDPHONG_SAMPLE_LENGTH
 #define FDPHONG_SAMPLE_LENGTH 0.474
 #endif

@@ -47,9 +47,9 @@ constexpr double kAutoSubdivisionAim = 0.6;
 float autoSubdivisionTarget(float errorTarget);
 
 /// The mean squared error a cluster subdivided at adaptive `target` is expected to keep: its
-/// samples' at their sampled levels, and no less than adaptive subdivision's own (measured
-/// 0.6-0.85x its target in RMSE on most of the corpus, docs/benchmarks.md: (0.85 x target)^2);
-/// never more than Gouraud's.
+/// samples' at their sampled levels, and no less than (0.85 x target)^2, what adaptive subdivision
+/// keeps on most of the corpus (docs/benchmarks.md, "Auto mode on the corpus"); never more than
+/// Gouraud's.
 double subdivisionError(const ClusterEstimate& estimate, double target);
 
 /// What subdividing the cluster and lighting its pixels add to its Gouraud cost (microseconds).

@@ -81,9 +81,8 @@ void BatchSizer::observe(const Stats& stats, bool counters) {
   if (stats.patches == 0) return;
   // With the patch counters, triangles per *subdivided* patch: subdivided patches cluster in the
   // index buffer (a highlight, a band of slivers), so a draw may hold nothing else, and an average
-  // over culled and whole patches would let such a draw grow far past the budget (measured,
-  // fdphong-render, a 3 x 512 sliver lathe at 128x128, 535 of 2048 patches subdivided: 12.9 s ->
-  // 4.6 s a frame at level 64, 725 -> 289 ms at 16).
+  // over culled and whole patches would let such a draw grow far past the budget
+  // (docs/benchmarks.md, "Batch sizes from subdivided patches").
   if (counters && stats.patchesSubdivided > 0)
     trianglesPerPatch_ =
         double(stats.primitivesGenerated - std::min<std::uint64_t>(stats.patchesWhole, stats.primitivesGenerated)) /

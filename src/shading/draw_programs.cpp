@@ -35,28 +35,27 @@ Status Renderer::Impl::prepare() {
 }
 
 Result<GLuint> Renderer::Impl::program(const DrawRequest& request) {
-  return programs.get(shading::describeVariant(variant(request), context->info), config.uniformBinding,
-                      config.textureUnit);
+  return programs.get(variant(request), context->info, config.uniformBinding, config.textureUnit);
 }
 
 Result<GLuint> Renderer::Impl::perPixelPassProgram(const DrawRequest& request) {
   shading::VariantRequest v = variant(request);
   v.perPixelPass = true;
-  return programs.get(shading::describeVariant(v, context->info), config.uniformBinding, config.textureUnit);
+  return programs.get(v, context->info, config.uniformBinding, config.textureUnit);
 }
 
 Result<GLuint> Renderer::Impl::plainProgram() {
   Config gouraud = config;
   gouraud.mode = ShadingMode::Gouraud;
-  return programs.get(shading::describeVariant({gouraud, material, lights, false, false, false}, context->info),
-                      config.uniformBinding, config.textureUnit);
+  return programs.get({gouraud, material, lights, false, false, false}, context->info, config.uniformBinding,
+                      config.textureUnit);
 }
 
 Result<GLuint> Renderer::Impl::phongProgram() {
   Config phong = config;
   phong.mode = ShadingMode::Phong;
-  return programs.get(shading::describeVariant({phong, material, lights, false, false, false}, context->info),
-                      config.uniformBinding, config.textureUnit);
+  return programs.get({phong, material, lights, false, false, false}, context->info, config.uniformBinding,
+                      config.textureUnit);
 }
 
 Result<GLuint> Renderer::Impl::tierPatchProgram() {

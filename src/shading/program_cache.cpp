@@ -48,7 +48,7 @@ void addSubdivisionDefines(gl::ProgramDescription& d, const VariantRequest& r, c
   // The lattice takes one level for every edge of every patch: an H-test that left some patches
   // (or edges) at level 1 would open T-junctions against their neighbours. At uniform level 1
   // every edge is at level 1 anyway: the H-test could change nothing and would only cost its
-  // light loops (measured 2.2-2.6 us per patch on llvmpipe).
+  // light loops (their cost per patch: docs/benchmarks.md, "Forward-difference TES at least as fast").
   if (c.hTest && c.pattern == TessellationPattern::Native && (c.adaptive || c.level > 1))
     d.defines.push_back("FDPHONG_HTEST");
   if (c.adaptive) d.defines.push_back("FDPHONG_ADAPTIVE");
@@ -147,10 +147,64 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   return d;
 }
 
+VariantKey variantKey(const VariantRequest& r, GLuint uniformBinding, GLuint textureUnit) {
+  const Config& c = r.config;
+  VariantKey k;
+  std::uint64_t bits = 0;
+  int at = 0;
+  const auto put = [&](std::uint64_t value, int width) {
+    bits |= value << at;
+    at += width;
+  };
+  put(std::uint64_t(c.mode), 3);
+  put(std::uint64_t(c.pattern), 2);
+  put(c.conventional, 1);
+  put(c.recovery, 1);
+  put(c.dualSpace, 1);
+  put(c.cullBackFaces && !r.material.twoSided, 1);
+  put(c.clip, 1);
+  put(c.hTest, 1);
+  put(c.adaptive, 1);
+  put(c.level > 1, 1);  // (the H-test's define at uniform level 1)
+  put(c.tintByPath, 1);
+  put(c.specialise, 1);
+  put(r.capture, 1);
+  put(r.collectStats, 1);
+  put(r.clusters, 1);
+  put(r.perPixelPass, 1);
+  put(c.specialise ? std::uint64_t(frameFlags(c, r.material)) : 0, 4);
+  put(c.atomicCounterBinding & 0xffffu, 16);  // 38 bits
+  k.packed[0] = bits;
+  k.packed[1] = std::uint64_t(c.locations.position & 0xffu) | std::uint64_t(c.locations.normal & 0xffu) << 8 |
+                std::uint64_t(c.locations.texCoord & 0xffu) << 16 | std::uint64_t(c.locations.plain & 0xffu) << 24 |
+                std::uint64_t(uniformBinding & 0xffffu) << 32 | std::uint64_t(textureUnit & 0xffffu) << 48;
+  if (c.specialise) {  // the light-set shape: its count and 3 bits a light, in packing order
+    const std::vector<std::size_t> order = packingOrder(r.lights);
+    std::uint64_t lights = order.size();
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const LightShape shape = lightShape(r.lights[order[i]]);
+      lights |= std::uint64_t(int(shape.code) | (shape.attenuates ? 4 : 0)) << (5 + 3 * i);
+    }
+    k.packed[2] = lights;  // 5 + 3 x 16 bits
+  }
+  k.extraDefines = c.extraDefines;
+  return k;
+}
+static_assert(kMaxLights <= 16, "the light-set shape packs 3 bits a light after a 5-bit count into 64 bits");
+
+std::size_t VariantKeyHash::operator()(const VariantKey& k) const {
+  std::size_t h = 0;
+  const auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  for (std::uint64_t w : k.packed) mix(std::hash<std::uint64_t>{}(w));
+  for (const std::string& s : k.extraDefines) mix(std::hash<std::string>{}(s));
+  return h;
+}
+
 ProgramCache::ProgramCache(const Context::Impl& context, const std::string& shaderDirectory)
     : context_(&context), sources_(shaderDirectory) {}
 
 void ProgramCache::clear() {
+  byRequest_.clear();
   programs_.clear();
   failed_.clear();
 }
@@ -171,6 +225,19 @@ std::string ProgramCache::keyOf(const gl::ProgramDescription& d, GLuint uniformB
   for (const auto& [name, location] : d.attributeLocations) key += "|at " + name + " " + std::to_string(location);
   for (const std::string& s : d.feedbackVaryings) key += "|out " + s;
   return key + "|ubo " + std::to_string(uniformBinding) + "|unit " + std::to_string(textureUnit);
+}
+
+Result<GLuint> ProgramCache::get(const VariantRequest& request, const ContextInfo& info, GLuint uniformBinding,
+                                 GLuint textureUnit) {
+  VariantKey key = variantKey(request, uniformBinding, textureUnit);
+  if (auto found = byRequest_.find(key); found != byRequest_.end()) {
+    found->second->second.lastUse = ++uses_;
+    return found->second->second.program.id();
+  }
+  const gl::ProgramDescription d = describeVariant(request, info);
+  Result<GLuint> program = get(d, uniformBinding, textureUnit);
+  if (program) byRequest_.emplace(std::move(key), programs_.find(keyOf(d, uniformBinding, textureUnit)));
+  return program;
 }
 
 Result<GLuint> ProgramCache::get(const gl::ProgramDescription& d, GLuint uniformBinding, GLuint textureUnit) {
@@ -194,6 +261,7 @@ Result<GLuint> ProgramCache::get(const gl::ProgramDescription& d, GLuint uniform
     auto oldest = programs_.begin();
     for (auto it = programs_.begin(); it != programs_.end(); ++it)
       if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+    byRequest_.clear();  // (its iterators into programs_ may name the one erased)
     programs_.erase(oldest);
   }
   programs_.emplace(key, Entry{std::move(built).value(), ++uses_});

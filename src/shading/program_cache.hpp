@@ -13,9 +13,11 @@
 
 #include <fdphong/renderer.hpp>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace fdphong::shading {
@@ -42,6 +44,20 @@ bool usesTriangleCounters(const VariantRequest& request, const ContextInfo& info
 
 gl::ProgramDescription describeVariant(const VariantRequest& request, const ContextInfo& info);
 
+/// Everything of a request (and the bindings) that describeVariant reads, packed into a few words:
+/// the cache finds a program by it without building the description's strings. Fields a variant
+/// does not read are left out where that is cheap to know (the light-set shape and the material's
+/// flags unless specialised), so requests that differ only in them share a key.
+struct VariantKey {
+  std::array<std::uint64_t, 3> packed{};
+  std::vector<std::string> extraDefines;  ///< Config::extraDefines (test builds; normally empty)
+  bool operator==(const VariantKey& o) const { return packed == o.packed && extraDefines == o.extraDefines; }
+};
+VariantKey variantKey(const VariantRequest& request, GLuint uniformBinding, GLuint textureUnit);
+struct VariantKeyHash {
+  std::size_t operator()(const VariantKey& k) const;
+};
+
 class ProgramCache {
  public:
   ProgramCache() = default;
@@ -51,6 +67,9 @@ class ProgramCache {
   /// the base-colour sampler on `textureUnit`. A build that failed is not retried (its error is
   /// returned again, logged once) until clear().
   Result<GLuint> get(const gl::ProgramDescription& description, GLuint uniformBinding, GLuint textureUnit);
+  /// The program of `request`: found by its packed key (variantKey), described and built on a miss.
+  Result<GLuint> get(const VariantRequest& request, const ContextInfo& info, GLuint uniformBinding,
+                     GLuint textureUnit);
   void clear();
   std::size_t size() const { return programs_.size(); }
   /// Programs built so far and the wall time their compile and link took (ms), over the cache's life.
@@ -73,6 +92,8 @@ class ProgramCache {
     std::uint64_t lastUse = 0;
   };
   std::map<std::string, Entry> programs_;
+  /// Packed keys of requests seen, to their program; cleared whenever a program goes.
+  std::unordered_map<VariantKey, std::map<std::string, Entry>::iterator, VariantKeyHash> byRequest_;
   std::map<std::string, std::string> failed_;
   std::uint64_t uses_ = 0, built_ = 0;
   double buildMs_ = 0;

@@ -6,6 +6,9 @@
 #include <fdphong/metrics.hpp>
 #include <fdphong/renderer.hpp>
 
+#include <cstdint>
+#include <utility>
+
 namespace fdphong::tools {
 
 /// Sets patches, patches_culled (back face + frustum), patches_culled_backface,
@@ -20,21 +23,20 @@ void putPatchCounts(Json& j, const Stats& s) {
   j["patches_subdivided"] = s.patchesSubdivided;
 }
 
-/// Sets clusters_culled, clusters_plain, clusters_patch: the cluster tier's (0, 0, 0 without it),
-/// clusters_gouraud, clusters_phong, clusters_subdiv: auto mode's, and
-/// triangles_per_pixel, triangles_per_vertex: mixed mode's.
+/// The cluster tier's counts (0 without it): clusters_culled, clusters_plain, clusters_patch; auto
+/// mode's (how the drawn clusters were shaded, 0 in other modes): clusters_gouraud, clusters_phong,
+/// clusters_subdiv; mixed mode's (triangles its geometry stage shaded per pixel / per vertex, 0 in
+/// other modes): triangles_per_pixel, triangles_per_vertex. In that order.
+inline constexpr std::pair<const char*, std::uint64_t Stats::*> kClusterCounts[] = {
+    {"clusters_culled", &Stats::clustersCulled},         {"clusters_plain", &Stats::clustersPlain},
+    {"clusters_patch", &Stats::clustersPatch},           {"clusters_gouraud", &Stats::clustersGouraud},
+    {"clusters_phong", &Stats::clustersPhong},           {"clusters_subdiv", &Stats::clustersSubdiv},
+    {"triangles_per_pixel", &Stats::trianglesPerPixel}, {"triangles_per_vertex", &Stats::trianglesPerVertex}};
+
+/// Sets kClusterCounts' keys.
 template <class Json>
 void putClusterCounts(Json& j, const Stats& s) {
-  j["clusters_culled"] = s.clustersCulled;
-  j["clusters_plain"] = s.clustersPlain;
-  j["clusters_patch"] = s.clustersPatch;
-  // Auto mode: how the drawn clusters were shaded (0 in other modes).
-  j["clusters_gouraud"] = s.clustersGouraud;
-  j["clusters_phong"] = s.clustersPhong;
-  j["clusters_subdiv"] = s.clustersSubdiv;
-  // Mixed mode: triangles its geometry stage shaded per pixel / per vertex (0 in other modes).
-  j["triangles_per_pixel"] = s.trianglesPerPixel;
-  j["triangles_per_vertex"] = s.trianglesPerVertex;
+  for (const auto& [key, count] : kClusterCounts) j[key] = s.*count;
 }
 
 /// Sets psnr, rmse, max_error, pixels_over_2, pixels_over_8, covered_pixels and crack_pixels, in

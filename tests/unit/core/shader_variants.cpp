@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -187,6 +188,17 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
     if (bits == 0 || bits == (1024 - 1 - 128)) specialised(r);
     else emit(r);
   }
+  // Bindings and attribute locations a host moved (they change the program, and its key).
+  for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Subdivision, ShadingMode::Mixed}) {
+    Request r;
+    r.name = std::string("moved-") + modeName(mode);
+    r.config.mode = mode;
+    r.config.locations = {5, 6, 7, 4};
+    r.config.uniformBinding = 3;
+    r.config.textureUnit = 2;
+    r.collectStats = true;
+    emit(r);
+  }
   Request testBuild;
   testBuild.name = "subdivision-test-build";
   testBuild.capture = true;
@@ -212,6 +224,9 @@ int main(int argc, char** argv) {
   older = modern;
   older.minorVersion = 1;
   std::map<std::string, std::string> written;  // relevant key -> file
+  // The program cache finds programs by the packed key: two requests with one key must have one
+  // description (else the cache would hand one of them the other's program).
+  std::unordered_map<shading::VariantKey, std::string, shading::VariantKeyHash> byKey[2];
   std::ostringstream manifest;
   std::size_t requests = 0;
   bool failed = false;
@@ -226,6 +241,15 @@ int main(int argc, char** argv) {
       v.perPixelPass = request.perPixelPass;
       const gl::ProgramDescription d = shading::describeVariant(v, *info);
       const std::string name = request.name + (info == &older ? "-gl41" : "");
+      const GLuint binding = request.config.uniformBinding, unit = request.config.textureUnit;
+      auto [known, fresh] = byKey[info == &older].emplace(shading::variantKey(v, binding, unit),
+                                                          shading::ProgramCache::keyOf(d, binding, unit));
+      if (!fresh && known->second != shading::ProgramCache::keyOf(d, binding, unit)) {
+        std::fprintf(stderr, "%s: its packed variant key is another request's, whose description differs:\n%s\n%s\n",
+                     name.c_str(), known->second.c_str(), shading::ProgramCache::keyOf(d, binding, unit).c_str());
+        failed = true;
+        return;
+      }
       manifest << name << " (" << d.name << "):";
       ++requests;
       for (const gl::StageSource& stage : d.stages) {
