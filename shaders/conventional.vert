@@ -2,9 +2,7 @@
 // stage: the corners pass on in object space, untransformed; the evaluation stage transforms every
 // generated vertex, as a textbook tessellation shader does.
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out vec3 cObjectPosition;
 out vec3 cObjectNormal;

@@ -1,9 +1,7 @@
 // Gouraud mode: the lighting function at each vertex of the base mesh.
 #include "include/lighting.glsl"
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out vec3 vDiffuse;
 out vec3 vSpecular;
@@ -11,7 +9,7 @@ out vec2 vTexCoord;
 
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);
-  FdphongLit lit = fdphongVertexColour(fdphongLight(p, mat3(fdphongNormalMatrix) * fdphongNormal));
+  FdphongLit lit = fdphongVertexColour(fdphongLight(p, fdphongEyeNormal()));
   vDiffuse = lit.diffuse;
   vSpecular = lit.specular;
   vTexCoord = fdphongTexCoord;

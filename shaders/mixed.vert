@@ -2,9 +2,7 @@
 // (eye-space position and normal), and in the per-vertex pass the vertex lit as in Gouraud mode.
 #include "include/lighting.glsl"
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out vec3 gEyePosition;
 out vec3 gEyeNormal;
@@ -15,7 +13,7 @@ out vec4 gClipPosition;
 
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);
-  vec3 n = mat3(fdphongNormalMatrix) * fdphongNormal;
+  vec3 n = fdphongEyeNormal();
   gEyePosition = p;
   gEyeNormal = n;
 #if FDPHONG_MIXED_PER_PIXEL

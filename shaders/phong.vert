@@ -1,9 +1,7 @@
 // Phong mode: per-pixel lighting (the reference). The vertex stage only transforms.
 #include "include/frame.glsl"
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out vec3 vEyePosition;
 out vec3 vEyeNormal;
@@ -11,7 +9,7 @@ out vec2 vTexCoord;
 
 void main() {
   vEyePosition = fdphongEyePosition(fdphongPosition);
-  vEyeNormal = mat3(fdphongNormalMatrix) * fdphongNormal;
+  vEyeNormal = fdphongEyeNormal();
   vTexCoord = fdphongTexCoord;
   gl_Position = fdphongClipPosition(vEyePosition);
 }

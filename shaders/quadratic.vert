@@ -2,9 +2,7 @@
 // triangle around the vertex, and what the geometry stage needs for the edge midpoints.
 #include "include/quadratic.glsl"
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out FdphongCorner {
   vec3 position;  // eye space
@@ -18,7 +16,7 @@ out FdphongCorner {
 
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);
-  vec3 n = mat3(fdphongNormalMatrix) * fdphongNormal;
+  vec3 n = fdphongEyeNormal();
   FdphongSample q = fdphongSampleAt(p, n);
   corner.position = p;
   corner.normal = n;

@@ -4,9 +4,7 @@
 // (The conventional baseline has its own stages: conventional.vert, .tesc, .tese.)
 #include "include/frame.glsl"
 
-in vec3 fdphongPosition;
-in vec3 fdphongNormal;
-in vec2 fdphongTexCoord;
+#include "include/attributes.glsl"
 
 out vec3 cPosition;      // eye space
 out vec3 cNormal;        // eye space
@@ -26,7 +24,7 @@ out float cPlain;
 
 void main() {
   cPosition = fdphongEyePosition(fdphongPosition);
-  cNormal = mat3(fdphongNormalMatrix) * fdphongNormal;
+  cNormal = fdphongEyeNormal();
   cClipPosition = fdphongClipPosition(cPosition);
 #ifdef FDPHONG_CARRIES_TEXCOORD
   cTexCoord = fdphongTexCoord;

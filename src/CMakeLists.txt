@@ -3,6 +3,7 @@
 # Shader files, listed (no GLOB): embedded into the library at build time.
 set(FDPHONG_SHADER_FILES
   include/frame.glsl
+  include/attributes.glsl
   include/lighting.glsl
   include/output.glsl
   include/forward_difference.glsl
