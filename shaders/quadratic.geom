@@ -16,15 +16,7 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
-in FdphongCorner {
-  vec3 position;
-  vec3 normal;
-  vec4 clip;
-  vec2 texCoord;
-  vec3 diffuse;
-  float cosine[FDPHONG_QUADRATIC_LIGHTS];
-  float factor[FDPHONG_QUADRATIC_LIGHTS];
-} corner[];
+in FDPHONG_QUADRATIC_CORNER corner[];
 
 out vec2 vTexCoord;
 out vec3 vBarycentric;

@@ -4,15 +4,7 @@
 
 #include "include/attributes.glsl"
 
-out FdphongCorner {
-  vec3 position;  // eye space
-  vec3 normal;    // eye space, not normalised (the midpoint takes the mean of two)
-  vec4 clip;
-  vec2 texCoord;
-  vec3 diffuse;
-  float cosine[FDPHONG_QUADRATIC_LIGHTS];
-  float factor[FDPHONG_QUADRATIC_LIGHTS];
-} corner;
+out FDPHONG_QUADRATIC_CORNER corner;
 
 void main() {
   vec3 p = fdphongEyePosition(fdphongPosition);

@@ -5,6 +5,7 @@
 // no matrix is applied here. The end of the stage (rasteriser, lighting, capture) is emit_vertex.glsl.
 #include "include/emit_vertex.glsl"
 #include "include/forward_difference.glsl"
+#include "include/subdivision_corner.glsl"
 
 #ifdef FDPHONG_PATTERN_LATTICE
 layout(quads, equal_spacing, ccw) in;
@@ -12,12 +13,7 @@ layout(quads, equal_spacing, ccw) in;
 layout(triangles, equal_spacing, ccw) in;
 #endif
 
-in vec3 tPosition[];
-in vec3 tNormal[];
-in vec4 tClipPosition[];
-#ifdef FDPHONG_CARRIES_TEXCOORD
-in vec2 tTexCoord[];
-#endif
+in FDPHONG_PATCH_CORNER patchCorner[];
 // The lattice's level: the inner level the control stage chose (at least 1, a whole patch's).
 float fdphongLevel() { return max(gl_TessLevelInner[0], 1.0); }
 
@@ -35,30 +31,32 @@ struct FdphongVertex {
 FdphongVertex fdphongLattice(float i, float j) {
   float s = 1.0 / fdphongLevel();
   FdphongVertex v;
-  v.position = tPosition[0] + i * ((tPosition[1] - tPosition[0]) * s) + j * ((tPosition[2] - tPosition[1]) * s);
-  v.normal = tNormal[0] + i * ((tNormal[1] - tNormal[0]) * s) + j * ((tNormal[2] - tNormal[1]) * s);
-  v.clip = tClipPosition[0] + i * ((tClipPosition[1] - tClipPosition[0]) * s) +
-           j * ((tClipPosition[2] - tClipPosition[1]) * s);
+  // Corner 0, then i steps along 0 -> 1 and j along 1 -> 2, for each attribute.
+#define FDPHONG_LATTICE(m) (patchCorner[0].m + i * ((patchCorner[1].m - patchCorner[0].m) * s) + j * ((patchCorner[2].m - patchCorner[1].m) * s))
+  v.position = FDPHONG_LATTICE(position);
+  v.normal = FDPHONG_LATTICE(normal);
+  v.clip = FDPHONG_LATTICE(clip);
 #ifdef FDPHONG_CARRIES_TEXCOORD
-  v.texCoord = tTexCoord[0] + i * ((tTexCoord[1] - tTexCoord[0]) * s) + j * ((tTexCoord[2] - tTexCoord[1]) * s);
+  v.texCoord = FDPHONG_LATTICE(texCoord);
 #else
   v.texCoord = vec2(0.0);
 #endif
+#undef FDPHONG_LATTICE
   return v;
 }
 
 // Step k of n along the edge from corner c0 to corner c1, walked in the canonical direction.
 FdphongVertex fdphongEdge(int c0, int c1, int k, int n) {
-  if (fdphongBefore(tClipPosition[c1], tClipPosition[c0])) {
+  if (fdphongBefore(patchCorner[c1].clip, patchCorner[c0].clip)) {
     int t = c0; c0 = c1; c1 = t;
     k = n - k;
   }
   FdphongVertex v;
-  v.position = fdphongEdgePoint(tPosition[c0], tPosition[c1], k, n);
-  v.normal = fdphongEdgePoint(tNormal[c0], tNormal[c1], k, n);
-  v.clip = fdphongEdgePoint(tClipPosition[c0], tClipPosition[c1], k, n);
+  v.position = fdphongEdgePoint(patchCorner[c0].position, patchCorner[c1].position, k, n);
+  v.normal = fdphongEdgePoint(patchCorner[c0].normal, patchCorner[c1].normal, k, n);
+  v.clip = fdphongEdgePoint(patchCorner[c0].clip, patchCorner[c1].clip, k, n);
 #ifdef FDPHONG_CARRIES_TEXCOORD
-  v.texCoord = fdphongEdgePoint(tTexCoord[c0], tTexCoord[c1], k, n);
+  v.texCoord = fdphongEdgePoint(patchCorner[c0].texCoord, patchCorner[c1].texCoord, k, n);
 #else
   v.texCoord = vec2(0.0);
 #endif

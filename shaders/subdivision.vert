@@ -5,34 +5,26 @@
 #include "include/frame.glsl"
 
 #include "include/attributes.glsl"
+#include "include/subdivision_corner.glsl"
 
-out vec3 cPosition;      // eye space
-out vec3 cNormal;        // eye space
-out vec4 cClipPosition;
-#ifdef FDPHONG_CARRIES_TEXCOORD
-out vec2 cTexCoord;
-#endif
-#ifdef FDPHONG_CAPTURE
-flat out int cVertexId;
-#endif
+out FDPHONG_VERTEX_CORNER corner;
 #ifdef FDPHONG_CLUSTERS
 // 1 on every vertex of a cluster the renderer draws by the plain (Gouraud) path this frame
 // (src/shading/clusters.hpp): the control stage keeps such a cluster's edges at level 1.
 in float fdphongPlain;
-out float cPlain;
 #endif
 
 void main() {
-  cPosition = fdphongEyePosition(fdphongPosition);
-  cNormal = fdphongEyeNormal();
-  cClipPosition = fdphongClipPosition(cPosition);
+  corner.position = fdphongEyePosition(fdphongPosition);
+  corner.normal = fdphongEyeNormal();
+  corner.clip = fdphongClipPosition(corner.position);
 #ifdef FDPHONG_CARRIES_TEXCOORD
-  cTexCoord = fdphongTexCoord;
+  corner.texCoord = fdphongTexCoord;
 #endif
 #ifdef FDPHONG_CAPTURE
-  cVertexId = gl_VertexID;
+  corner.vertexId = gl_VertexID;
 #endif
 #ifdef FDPHONG_CLUSTERS
-  cPlain = fdphongPlain;
+  corner.plain = fdphongPlain;
 #endif
 }

@@ -4,6 +4,7 @@
 set(FDPHONG_SHADER_FILES
   include/frame.glsl
   include/attributes.glsl
+  include/subdivision_corner.glsl
   include/lighting.glsl
   include/output.glsl
   include/forward_difference.glsl

@@ -15,6 +15,11 @@
 #define FDPHONG_QUADRATIC_LIGHTS FDPHONG_MAX_LIGHTS
 #endif
 
+// A triangle corner as quadratic.vert hands it to quadratic.geom: eye-space position and normal
+// (not normalised: the midpoint takes the mean of two), clip position, texture coordinate, and the
+// corner's sample (FdphongSample's members).
+#define FDPHONG_QUADRATIC_CORNER FdphongCorner { vec3 position; vec3 normal; vec4 clip; vec2 texCoord; vec3 diffuse; float cosine[FDPHONG_QUADRATIC_LIGHTS]; float factor[FDPHONG_QUADRATIC_LIGHTS]; }
+
 struct FdphongSample {
   vec3 diffuse;                             // ambient + diffuse terms, with the material's colour
   float cosine[FDPHONG_QUADRATIC_LIGHTS];   // per light: R.V or N.H where N.L > 0, clamped at 0; else 0
