@@ -303,10 +303,11 @@ void App::ensureTargets(int width, int height) {
   comparisonAge_ = 1000;
 }
 
-// With `total`, the renderer's frame statistics: this frame begins, and `total` is the latest frame
-// whose results are all in (the one before, normally). Nothing waits for a draw.
+// One frame of the renderer (its statistics, auto mode's error shared by the objects). With `total`,
+// its frame statistics: the latest frame whose results are all in (the one before, normally).
+// Nothing waits for a draw.
 Status App::drawObjects(Renderer& renderer, Stats* total) {
-  if (total) renderer.beginFrame();
+  renderer.beginFrame();
   const tools::GpuScene& g = scene_->gpu;
   for (std::size_t i = 0; i < g.meshes.size(); ++i) {
     Material m = g.materials[i];

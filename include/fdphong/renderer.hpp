@@ -214,9 +214,11 @@ class Renderer {
   /// Needs the GL context current, like every other call.
   const Stats& stats() const;
 
-  /// Starts the next frame for frameStats(): call it once per frame before its draws. It asks the
+  /// Starts the next frame: call it once per frame before its draws. For frameStats() it asks the
   /// GPU, without waiting, which earlier draws' results are in; ask after the previous frame was
   /// flushed (a swap or glFinish), or the question itself flushes it on some drivers (llvmpipe).
+  /// In auto mode the error target is then the frame's: the draws share it (from the frame before,
+  /// the upgrades worth making across all of them); without frames each draw meets it alone.
   void beginFrame();
   /// The latest frame whose draws' results have all arrived, normally the one before the frame
   /// just begun (after a glFinish, that one). Reads nothing and never waits: a host that draws

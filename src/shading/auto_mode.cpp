@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fdphong::shading {
 
@@ -115,11 +116,82 @@ Upgrade upgradeOf(const ClusterEstimate& e, const CostModel& costs, int lights, 
   return subdivided.gain * phong.cost > phong.gain * subdivided.cost ? subdivided : phong;  // no division by 0
 }
 
+void keepPatchDrawWorthIt(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights,
+                          std::vector<ClusterKind>& kinds);
+
 }  // namespace
 
+void AutoFramePrice::record(const Part& part) {
+  recorded_ = true;
+  current_.gouraudError += part.gouraudError;
+  current_.pixels += part.pixels;
+  current_.upgrades.insert(current_.upgrades.end(), part.upgrades.begin(), part.upgrades.end());
+  lastPart_ = part;
+}
+
+void AutoFramePrice::endFrame() {
+  if (recorded_) {
+    last_ = std::move(current_);
+    std::sort(last_.upgrades.begin(), last_.upgrades.end(),
+              [](const auto& a, const auto& b) { return a.first * b.second > b.first * a.second; });
+    known_ = true;
+    pricedAim_ = -1;
+  }
+  recorded_ = false;
+  current_ = Part{};
+}
+
+double AutoFramePrice::price(double aim) {
+  if (aim == pricedAim_) return price_;
+  pricedAim_ = aim;
+  double excess = last_.gouraudError - aim * aim * last_.pixels;
+  price_ = std::numeric_limits<double>::infinity();  // within the aim: no upgrade
+  for (const auto& [gain, cost] : last_.upgrades) {
+    if (excess <= 0) break;
+    excess -= gain;
+    price_ = cost > 0 ? gain / cost : std::numeric_limits<double>::max();
+  }
+  if (excess > 0) price_ = 0;  // every upgrade that removes error, and still over the aim
+  return price_;
+}
+
 void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
-                   std::vector<ClusterKind>& kinds) {
+                   std::vector<ClusterKind>& kinds, AutoFramePrice* frame) {
   const double target = std::max(errorTarget, 1e-3), aim = kAutoAim * target;
+  if (frame) {
+    // The draw's part of the frame, whatever the price: Gouraud's error and every upgrade.
+    AutoFramePrice::Part part;
+    std::vector<std::pair<std::size_t, Upgrade>> best;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      if (kinds[i] != ClusterKind::Patch || estimates[i].patches == 0) continue;
+      const ClusterEstimate& e = estimates[i];
+      part.gouraudError += e.pixels * e.gouraudError;
+      part.pixels += e.pixels;
+      if (e.gouraudError <= 0) continue;
+      best.emplace_back(i, upgradeOf(e, costs, lights, target, e.gouraudError, false));
+      part.upgrades.emplace_back(best.back().second.gain, best.back().second.cost);
+    }
+    frame->record(part);
+    if (frame->known()) {
+      // Where the frame as a whole is within its aim as Gouraud, every cluster is Gouraud; else a
+      // cluster over the target on its own still takes the cheapest upgrade that meets it (the
+      // estimates are samples, and a draw's pixels overlap: a frame short of error to spare keeps
+      // each cluster's own promise), and the others those worth the frame's price.
+      const double price = frame->price(aim);
+      for (std::size_t i = 0; i < kinds.size(); ++i)
+        if (kinds[i] == ClusterKind::Patch && estimates[i].patches > 0) kinds[i] = ClusterKind::Plain;
+      if (price != std::numeric_limits<double>::infinity())
+        for (const auto& [i, u] : best) {
+          const ClusterEstimate& e = estimates[i];
+          if (e.gouraudError > target * target)
+            kinds[i] = upgradeOf(e, costs, lights, target, target * target, true).kind;
+          else if (u.gain > 0 && u.gain >= price * u.cost)
+            kinds[i] = u.kind;
+        }
+      keepPatchDrawWorthIt(estimates, costs, lights, kinds);
+      return;
+    }
+  }
   // Gouraud first, except where a cluster is over the target on its own; what the draw's pixels
   // then hold over the aim is the excess the upgrades must remove.
   double excess = 0;
@@ -150,8 +222,15 @@ void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostMode
       excess -= u.gain;
     }
   }
-  // Subdivision at all costs a patch draw: where the clusters it won would cost less per pixel
-  // together, they all go per pixel.
+  keepPatchDrawWorthIt(estimates, costs, lights, kinds);
+}
+
+namespace {
+
+// Subdivision at all costs a patch draw: where the clusters it won would cost less per pixel
+// together, they all go per pixel.
+void keepPatchDrawWorthIt(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights,
+                          std::vector<ClusterKind>& kinds) {
   double subdivision = costs.patchDrawUs, perPixel = 0;
   bool any = false;
   for (std::size_t i = 0; i < kinds.size(); ++i) {
@@ -166,10 +245,13 @@ void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostMode
     if (k == ClusterKind::Patch) k = ClusterKind::Phong;
 }
 
+}  // namespace
+
 void chooseAutoKinds(const ClusterSet& set, const PatchCeilings& mirror, const CostModel& costs, int lights,
-                     double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates) {
+                     double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates,
+                     AutoFramePrice* frame) {
   estimateClusters(set, mirror, kinds, costs, lights, errorTarget, estimates);
-  allocateKinds(estimates, costs, lights, errorTarget, kinds);
+  allocateKinds(estimates, costs, lights, errorTarget, kinds, frame);
 }
 
 }  // namespace fdphong::shading

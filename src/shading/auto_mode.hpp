@@ -9,6 +9,12 @@
 //   most error per microsecond under the cost model (Config::costs) go per pixel or are subdivided;
 //   the patch path costs a draw at all: where the clusters it won cost less per pixel together,
 //   they all go per pixel.
+// With frames (Renderer::beginFrame) the error is shared by the frame's draws, as the target is the
+// frame's: each draw records what Gouraud would leave over the aim and the upgrades it could make
+// (AutoFramePrice); from the frame before, the price in removed error per microsecond that meets
+// the aim over the whole frame; each draw then takes exactly the upgrades worth that price, and a
+// cluster over the target on its own stays Gouraud where the frame has error to spare. A scene of
+// many objects already within the target as a whole is then drawn by Gouraud (2CylinderEngine).
 // The aim is kAutoAim x the target (RMSE): the estimates are sampled, and the draws' pixels overlap
 // (regr01.obj: 1.23M estimated pixels for 610k covered), so a draw's average is not the frame's.
 // Subdivided clusters are drawn at kAutoSubdivisionAim x the target (autoSubdivisionTarget).
@@ -24,6 +30,7 @@
 #include "shading/patch_levels.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fdphong::shading {
@@ -76,14 +83,43 @@ constexpr std::uint32_t kAutoSamplesPerDraw = 512;
 void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const std::vector<ClusterKind>& kinds,
                       const CostModel& costs, int lights, double errorTarget, std::vector<ClusterEstimate>& estimates);
 
+/// Auto mode's error shared by the draws of a frame: the price (squared error x pixels removed per
+/// microsecond) from which an upgrade is worth it, from what the draws of the frame before recorded.
+class AutoFramePrice {
+ public:
+  /// Whether a frame with auto draws has ended (before that each draw meets the aim alone).
+  bool known() const { return known_; }
+  /// The price at which the last frame's upgrades, best gain per microsecond first, bring its
+  /// squared error to `aim`^2 (RMSE, 1/255): infinite when Gouraud already does, 0 when they cannot.
+  /// (At another target than the last frame's, as the frame budget steers it, from the same records.)
+  double price(double aim);
+  /// A draw's part: Gouraud's squared error x pixels and the pixels, and the (gain, cost) of each
+  /// upgrade it could make.
+  struct Part {
+    double gouraudError = 0, pixels = 0;
+    std::vector<std::pair<double, double>> upgrades;  // gain, cost
+  };
+  void record(const Part& part);
+  /// The part record() was last given (a draw that repeats its decision records it again).
+  const Part& lastPart() const { return lastPart_; }
+  /// Ends a frame (Renderer::beginFrame); a frame without auto draws keeps the records it had.
+  void endFrame();
+
+ private:
+  Part last_, current_, lastPart_;
+  bool known_ = false, recorded_ = false;
+  double pricedAim_ = -1, price_ = 0;
+};
+
 /// The kinds for the sampled Patch clusters of `kinds` (Plain, Phong or Patch), from their
 /// estimates, at `errorTarget` (Config::errorTarget, 1/255 units). Clusters without an estimate
-/// keep their kind.
+/// keep their kind. With `frame`, the draw records its part and takes the frame's price when known.
 void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
-                   std::vector<ClusterKind>& kinds);
+                   std::vector<ClusterKind>& kinds, AutoFramePrice* frame = nullptr);
 
 /// estimateClusters, then allocateKinds.
 void chooseAutoKinds(const ClusterSet& set, const PatchCeilings& mirror, const CostModel& costs, int lights,
-                     double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates);
+                     double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates,
+                     AutoFramePrice* frame = nullptr);
 
 }  // namespace fdphong::shading

@@ -12,6 +12,7 @@
 #include "shading/frame_block.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <optional>
 
 namespace fdphong {
@@ -113,13 +114,31 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   const shading::ClusterSet& set = mesh.clusters;
   const int highest = shading::highestLevel(config, context->info);
   plan.frame = packFrame(model);
-  shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels, highest);
-  if (autoMode() && !mesh.geometry.indices.empty()) {
-    const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest, config.cullBackFaces && !material.twoSided);
-    shading::chooseAutoKinds(set, mirror, config.costs, int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
-                             userConfig.errorTarget, clusterKinds, clusterEstimates);
+  Mesh::Impl::AutoDecision& decided = mesh.autoDecision;
+  const double price = autoPrice.known() ? autoPrice.price(shading::kAutoAim * std::max(double(userConfig.errorTarget), 1e-3))
+                                         : -1;
+  const bool repeated = autoMode() && decided.renderer == this && decided.configGeneration == configGeneration &&
+                        decided.price == price && std::memcmp(&decided.frame, &plan.frame, sizeof plan.frame) == 0;
+  if (repeated) {
+    // The same draw as last time: the same kinds, and the same part of the frame's error.
+    clusterKinds = decided.kinds;
+    clusterLevels = decided.levels;
+    autoPrice.record(decided.part);
+  } else {
+    shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels, highest);
+    if (autoMode() && !mesh.geometry.indices.empty()) {
+      const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest, config.cullBackFaces && !material.twoSided);
+      shading::chooseAutoKinds(set, mirror, config.costs,
+                               int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))), userConfig.errorTarget,
+                               clusterKinds, clusterEstimates, &autoPrice);
+      decided = {this, configGeneration, price, plan.frame, clusterKinds, clusterLevels, autoPrice.lastPart()};
+    } else {
+      decided.renderer = nullptr;  // the plain flags below are another decision's
+    }
   }
-  plainFlags.assign(mixed ? 0 : set.vertexCount, 0);  // mixed mode has no shared levels to keep
+  // Mixed mode has no shared levels to keep; a repeated decision's flags are uploaded already.
+  const bool flagged = !mixed && !repeated;
+  plainFlags.assign(flagged ? set.vertexCount : 0, 0);
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     const shading::ClusterKind kind = clusterKinds[i];
@@ -133,10 +152,8 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     }
     if (kind != shading::ClusterKind::Plain && kind != shading::ClusterKind::Phong) continue;
     if (kind == shading::ClusterKind::Plain) ++known.clustersPlain;
-    if (mixed) {
-      known.trianglesPerVertex += k.indexCount / 3;
-      continue;
-    }
+    if (mixed) known.trianglesPerVertex += k.indexCount / 3;
+    if (!flagged) continue;
     // 255: the attribute is a normalised unsigned byte, read as 1.0
     for (std::uint32_t v = 0; v < k.vertexCount; ++v) {
       const std::uint32_t id = set.vertices[k.firstVertex + v];
@@ -145,7 +162,7 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     }
   }
   Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
-  if (!mixed && plainFlags != mesh.plainUploaded) {
+  if (flagged && plainFlags != mesh.plainUploaded) {
     mesh.plainUploaded = plainFlags;
     plan.flagBuffer = mesh.plainFlags.id();
     plan.flags = &mesh.plainUploaded;

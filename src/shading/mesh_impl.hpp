@@ -6,6 +6,8 @@
 
 #include "gl/handle.hpp"
 #include "shading/clusters.hpp"
+#include "shading/auto_mode.hpp"
+#include "shading/frame_block.hpp"
 #include "shading/patch_levels.hpp"
 
 #include <vector>
@@ -21,6 +23,17 @@ struct Mesh::Impl {
   shading::MeshGeometry geometry;        ///< the CPU's copy for adaptive levels per patch (with clusters)
   gl::Buffer plainFlags;                 ///< one byte per vertex, attribute AttributeLocations::plain
   std::vector<std::uint8_t> plainUploaded;  ///< what plainFlags holds now
+  /// Auto mode's last decision for this mesh: a draw with the same renderer, configuration, frame
+  /// block and frame price repeats it instead of estimating again (a static scene, a still view).
+  struct AutoDecision {
+    const void* renderer = nullptr;
+    std::uint64_t configGeneration = 0;
+    double price = -1;
+    shading::FrameBlock frame{};
+    std::vector<shading::ClusterKind> kinds;
+    std::vector<std::uint8_t> levels;
+    shading::AutoFramePrice::Part part;
+  } autoDecision;
 };
 
 }  // namespace fdphong

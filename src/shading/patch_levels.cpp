@@ -103,6 +103,13 @@ float squaredErrorAt(const Lattice& lattice, bool textured, float u, float v) {
 // The midpoint rule over the q^2 triangles of the patch at level q: q = 3 (9 samples), 2 on a patch
 // under 64 pixels, and more on a patch large on screen (one sample per 32 x 32 pixels, at most
 // q = 4), where a highlight can fall between 9 samples.
+//
+// Highlights narrower than the samples' spacing fall between them. So each light's peak inside the
+// patch (the point whose interpolated normal has its half vector's direction, as sampled_needs.glsl
+// finds it) is sampled too, and stands for the share of the patch its lobe covers: where the
+// specular term is above half its peak, within acos(2^(-1/s)) of the half vector in N.H (half that
+// in the normal for Phong's R.V, which turns twice as fast), over the patch's triangle of normals;
+// the lobe's mean squared error taken as half the peak's.
 float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
   const Lattice lattice(p, n, std::max(level, 1));
   const bool textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
@@ -114,7 +121,23 @@ float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
       if (a + b + 2 <= q)
         sum += squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
     }
-  return sum * (255.0f * 255.0f / 3.0f) / float(q * q);
+  const float midpoint = sum / float(q * q);
+  const vec3 m0 = normalize(n[0]), m1 = normalize(n[1]), m2 = normalize(n[2]);
+  const float normalArea = 0.5f * length(cross(m1 - m0, m2 - m0));
+  const float lobe = std::acos(std::pow(0.5f, 1.0f / std::max(fdphongSpecular.a, 1.0f))) *
+                     (FDPHONG_HAS(FDPHONG_FLAG_BLINN) ? 1.0f : 0.5f);
+  const float share = normalArea > 0.0f ? std::min(3.14159265f * lobe * lobe / normalArea, 1.0f) : 1.0f;
+  const vec3 e1 = n[1] - n[0], e2 = n[2] - n[0], pc = (p[0] + p[1] + p[2]) / 3.0f;
+  float highlights = 0.0f;
+  for (int i = 0; i < FDPHONG_LIGHTS_USED; ++i) {
+    const vec3 h = fdphongHalfVector(i, pc);
+    const float det = dot(e1, cross(e2, h));
+    if (!(std::abs(det) > 1e-12f)) continue;
+    const float u = -dot(n[0], cross(e2, h)) / det, v = -dot(e1, cross(n[0], h)) / det;
+    if (!(u >= 0.0f && v >= 0.0f && u + v <= 1.0f && dot(e1, cross(e2, n[0])) / det > 0.0f)) continue;
+    highlights += share * std::max(0.5f * squaredErrorAt(lattice, textured, u, v) - midpoint, 0.0f);
+  }
+  return (midpoint + highlights) * (255.0f * 255.0f / 3.0f);
 }
 
 }  // namespace mirror
@@ -137,6 +160,35 @@ void windowCoordinates(const glm::vec4 c[3], const FrameBlock& block, double x[3
     x[k] = double(c[k].x) / w * 0.5 * double(block.viewport[2]);
     y[k] = double(c[k].y) / w * 0.5 * double(block.viewport[3]);
   }
+}
+
+// The area of the triangle (x, y) inside the rectangle |x| <= halfWidth, |y| <= halfHeight: the
+// triangle clipped to each side in turn (Sutherland-Hodgman), then the shoelace formula.
+double visibleArea(const double x[3], const double y[3], double halfWidth, double halfHeight) {
+  double px[9], py[9], qx[9], qy[9];
+  int n = 3;
+  for (int i = 0; i < 3; ++i) px[i] = x[i], py[i] = y[i];
+  for (int side = 0; side < 4 && n > 0; ++side) {
+    // inside: s * coordinate <= limit, the coordinate x for sides 0-1, y for 2-3
+    const double s = side % 2 ? -1.0 : 1.0, limit = side < 2 ? halfWidth : halfHeight;
+    const auto d = [&](int i) { return limit - s * (side < 2 ? px[i] : py[i]); };
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      const double di = d(i), dj = d(j);
+      if (di >= 0) qx[m] = px[i], qy[m++] = py[i];
+      if ((di >= 0) != (dj >= 0)) {
+        const double t = di / (di - dj);
+        qx[m] = px[i] + t * (px[j] - px[i]);
+        qy[m++] = py[i] + t * (py[j] - py[i]);
+      }
+    }
+    n = m;
+    for (int i = 0; i < n; ++i) px[i] = qx[i], py[i] = qy[i];
+  }
+  double twice = 0;
+  for (int i = 0; i < n; ++i) twice += px[i] * py[(i + 1) % n] - px[(i + 1) % n] * py[i];
+  return 0.5 * std::abs(twice);
 }
 
 // Back-facing with twice the margin of the control stage's fdphongBackFacing (patch_filter.glsl),
@@ -177,11 +229,12 @@ double PatchCeilings::pixelsOf(const Corners& k) const {
   for (int axis = 0; axis < 3; ++axis)  // outside one clip plane: no pixel, culled or not
     for (float side : {-1.0f, 1.0f})
       if (side * k.c[0][axis] > k.c[0].w && side * k.c[1][axis] > k.c[1].w && side * k.c[2][axis] > k.c[2].w) return 0.0;
+  const double viewport = double(block_.viewport[2]) * double(block_.viewport[3]);
+  // A patch through the eye plane has no meaningful window area: at most the viewport.
+  if (!(k.c[0].w > 0.0f && k.c[1].w > 0.0f && k.c[2].w > 0.0f)) return viewport;
   double x[3], y[3];
   windowCoordinates(k.c, block_, x, y);
-  // At most the viewport (a patch through the eye plane has no meaningful window area).
-  return std::min(0.5 * std::abs((x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0])),
-                  double(block_.viewport[2]) * double(block_.viewport[3]));
+  return std::min(visibleArea(x, y, 0.5 * double(block_.viewport[2]), 0.5 * double(block_.viewport[3])), viewport);
 }
 
 float PatchCeilings::gouraudError(std::uint32_t t) const {

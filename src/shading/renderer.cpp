@@ -61,6 +61,7 @@ Status Renderer::setConfig(const Config& config) {
   if (shading::levelsMayDiffer(impl_->config, drawingConfig(config))) impl_->batches.forget();
   impl_->userConfig = config;
   impl_->config = drawingConfig(config);
+  ++impl_->configGeneration;
   if (newSources) impl_->programs.setShaderDirectory(config.shaderDirectory);
   if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
@@ -81,6 +82,7 @@ const Stats& Renderer::stats() const {
 }
 
 void Renderer::beginFrame() {
+  impl_->autoPrice.endFrame();
   for (const shading::MeasuredDraw& draw : impl_->queries.beginFrame()) impl_->learn(draw);
 }
 

@@ -48,6 +48,8 @@ struct Renderer::Impl {
   shading::ProgramCache programs;
   shading::BatchSizer batches;
   shading::StatisticsQueries queries;
+  shading::AutoFramePrice autoPrice;  ///< auto mode's error shared across a frame's draws
+  std::uint64_t configGeneration = 0;  ///< setConfig calls (auto's repeated decisions, mesh_impl.hpp)
   std::uint64_t programsBuiltSeen = 0;  ///< programs.built() when the last draw took its count
   double buildMsSeen = 0;
   gl::Buffer frameBuffer;

@@ -90,6 +90,49 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   EXPECT_GE(allThree, 1) << "no mesh had Gouraud, per-pixel and subdivided clusters meeting";
 }
 
+// With frames (Renderer::beginFrame) the target is the frame's: 2CylinderEngine's 115 objects are
+// within it as Gouraud (53.7 dB) although some of their clusters are over it on their own. Drawn
+// without frames each draw meets the target alone and some clusters go per pixel; from the second
+// frame on, every cluster is Gouraud and the image is Gouraud's.
+TEST(AutoMode, AFrameOfManyObjectsSharesItsTarget) {
+  const std::string model = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  ASSERT_TRUE(std::filesystem::exists(model)) << model << ": Debian's assimp-testmodels, which scripts/deps installs";
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  auto s = loadSceneOnGpu(model, kWidth, kHeight);
+  ASSERT_TRUE(s);
+  const std::vector<Light> lights = lightsFor(*s, 8);
+  const Frame reference = renderScene(*s, phongConfig(), *target, lights);
+  const Frame gouraud = renderScene(*s, gouraudConfig(), *target, lights);
+  const Frame alone = renderScene(*s, autoConfig(), *target, lights);  // no frames: each draw alone
+  EXPECT_GT(alone.stats.clustersPhong + alone.stats.clustersSubdiv, 0u) << "each draw alone upgrades some clusters";
+
+  auto r = Renderer::create(context(), autoConfig());
+  ASSERT_TRUE(r) << r.error();
+  r->setCamera(s->camera);
+  ASSERT_TRUE(r->setLights(lights));
+  for (int frame = 0; frame < 3; ++frame) {
+    r->beginFrame();
+    target->clear({0.1f, 0.1f, 0.12f});
+    Stats sum;
+    for (std::size_t i = 0; i < s->meshes.size(); ++i) {
+      ASSERT_TRUE(r->setMaterial(s->scene.objects[i].material));
+      ASSERT_TRUE(r->draw(s->meshes[i], s->scene.objects[i].transform));
+      sum += r->stats();
+    }
+    if (frame == 0) {
+      EXPECT_EQ(sum.clustersPhong, alone.stats.clustersPhong) << "the first frame has no frame before it";
+      continue;
+    }
+    EXPECT_EQ(sum.clustersPhong + sum.clustersSubdiv, 0u) << "frame " << frame;
+    EXPECT_GT(sum.clustersGouraud, 0u);
+    const Image image = target->read();
+    const ImageComparison e = compareImages(reference.image, image);
+    EXPECT_LE(e.rmse, double(autoConfig().errorTarget));
+    EXPECT_EQ(compareImages(gouraud.image, image).maxError, 0) << "Gouraud's image, frame " << frame;
+  }
+}
+
 // Config::tintByPath shows auto mode's choice: every covered pixel is the untinted colour mixed 45%
 // towards the tint of one of the three paths, and a path's tint shows only where the statistics
 // say clusters went that way. The geometry is the untinted frame's, so coverage is identical;

@@ -74,10 +74,8 @@ std::vector<Light> defaultLights(const io::Scene& scene, int count) {
 
 Status drawScene(const Context& context, Renderer& renderer, const GpuScene& scene, Stats* total,
                  float shininessOverride) {
-  if (total) {
-    *total = Stats{};
-    renderer.beginFrame();
-  }
+  renderer.beginFrame();
+  if (total) *total = Stats{};
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     Material m = scene.materials[i];
     if (shininessOverride > 0) m.shininess = shininessOverride;

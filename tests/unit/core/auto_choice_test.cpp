@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace fdphong::shading {
 namespace {
 
@@ -110,6 +112,64 @@ TEST(AutoChoice, ADrawSharesItsErrorBudget) {
   allocateKinds({big, small, calm}, costs(), 8, kTarget, kinds);
   EXPECT_EQ(kinds[2], ClusterKind::Plain);
   EXPECT_EQ(int(kinds[0] == ClusterKind::Phong) + int(kinds[1] == ClusterKind::Phong), 1) << "one upgrade is enough";
+}
+
+// With frames, the error is the frame's: a draw over the target on its own stays Gouraud where the
+// frame's other draws leave error to spare, and where the frame is over its aim the best upgrades
+// of the whole frame are made, in whichever draw they are.
+TEST(AutoChoice, AFrameSharesItsErrorAcrossDraws) {
+  // Draw A: one cluster at RMSE 3 (over the target alone), 24 800 pixels. Draw B: a flat cluster
+  // (squared error 0.25) of 2 480 000 pixels: the frame's mean squared error is
+  // (24 800 x 9 + 2 480 000 x 0.25) / 2 504 800 = 0.34, under the aim's 1.96.
+  const ClusterEstimate a{124, 62, 24800, 9 * 62, false, 9.0, 1.0};
+  const ClusterEstimate b{12400, 6200, 2480000, 6200, false, 0.25, 0.25};
+  AutoFramePrice frame;
+  std::vector<ClusterKind> kindsA = {ClusterKind::Patch}, kindsB = {ClusterKind::Patch};
+  // The first frame has no price yet: each draw meets the aim alone.
+  allocateKinds({a}, costs(), 8, kTarget, kindsA, &frame);
+  allocateKinds({b}, costs(), 8, kTarget, kindsB, &frame);
+  EXPECT_EQ(kindsA[0], ClusterKind::Patch);
+  EXPECT_EQ(kindsB[0], ClusterKind::Plain);
+  frame.endFrame();
+  ASSERT_TRUE(frame.known());
+  EXPECT_EQ(frame.price(0.7 * kTarget), std::numeric_limits<double>::infinity()) << "the frame is within its aim";
+  kindsA = {ClusterKind::Patch};
+  allocateKinds({a}, costs(), 8, kTarget, kindsA, &frame);
+  EXPECT_EQ(kindsA[0], ClusterKind::Plain) << "the frame has error to spare for draw A's cluster";
+
+  // A frame over its aim: B at RMSE 1.87 (3.5, within the target, over the aim), and a third draw
+  // C, at 2.5 on 100 000 pixels, whose patches are all at level 1 (per pixel is its one upgrade:
+  // 250 000 for 8 000 us, 31 a microsecond). The excess over the aim is
+  // 24 800 x 9 + 2 480 000 x 3.5 + 100 000 x 2.5 - 1.96 x 2 604 800 = 4 047 792. Subdividing B
+  // removes 2 480 000 x (3.5 - 1.0404) for 6 200 us (984 a microsecond; 1.0404 = (0.85 x 1.2)^2,
+  // what subdivision keeps), more than the excess alone: that is the frame's price. Alone, C's
+  // draw is over its aim and lit per pixel; in the frame it is not worth the price and stays
+  // Gouraud. A, over the target on its own, keeps its own promise (subdivided, the cheapest that
+  // meets it) as the frame has no error to spare.
+  ClusterEstimate rough = b;
+  rough.gouraudError = 3.5;
+  const ClusterEstimate c{500, 250, 100000, 250, true, 2.5, 2.5};
+  std::vector<ClusterKind> kindsRough, kindsC = {ClusterKind::Patch};
+  allocateKinds({c}, costs(), 8, kTarget, kindsC);
+  EXPECT_EQ(kindsC[0], ClusterKind::Phong) << "alone, C's draw is over its aim";
+  const auto frameOf = [&] {
+    kindsA = {ClusterKind::Patch};
+    kindsRough = {ClusterKind::Patch};
+    kindsC = {ClusterKind::Patch};
+    allocateKinds({a}, costs(), 8, kTarget, kindsA, &frame);
+    allocateKinds({rough}, costs(), 8, kTarget, kindsRough, &frame);
+    allocateKinds({c}, costs(), 8, kTarget, kindsC, &frame);
+    frame.endFrame();
+  };
+  frameOf();
+  const double bPrice = 2480000 * (3.5 - 1.02 * 1.02) / 6200;
+  EXPECT_NEAR(frame.price(0.7 * kTarget), bPrice, 1e-9 * bPrice);
+  frameOf();
+  EXPECT_EQ(kindsRough[0], ClusterKind::Patch) << "the frame's best upgrade";
+  EXPECT_EQ(kindsC[0], ClusterKind::Plain) << "not worth the frame's price";
+  EXPECT_EQ(kindsA[0], ClusterKind::Patch) << "over the target on its own, in a frame without error to spare";
+  // At a tighter target the upgrades cannot bring the frame to its aim: every one is worth it.
+  EXPECT_DOUBLE_EQ(frame.price(0.7 * 1.0), 0.0);
 }
 
 TEST(AutoChoice, TheAimIsAShareOfTheTarget) {
