@@ -56,6 +56,8 @@ void App::onKey(int key, int mods) {
   if (ImGui::GetIO().WantTextInput) return;
   (void)mods;
   switch (key) {
+    // one key (or its few statements) a line (kept as laid out):
+    // clang-format off
     case GLFW_KEY_1: case GLFW_KEY_KP_1: setMode(ShadingMode::Phong); break;
     case GLFW_KEY_2: case GLFW_KEY_KP_2: setMode(ShadingMode::Gouraud); break;
     case GLFW_KEY_3: case GLFW_KEY_KP_3: setMode(ShadingMode::Subdivision); break;
@@ -91,6 +93,7 @@ void App::onKey(int key, int mods) {
       break;
     case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
     default: break;
+    // clang-format on
   }
 }
 

@@ -23,6 +23,7 @@ fdphong_add_library(fdphong_io EXPORT_NAME io
     corpus.cpp
     gltf.cpp
     gltf_fields.cpp
+    gltf_material.cpp
     gltf_input.cpp
     gltf_reader.cpp
     obj.cpp

@@ -40,31 +40,6 @@ struct Built {
   bool hasTexCoords = false;
 };
 
-float clampf(double v, float lo, float hi) {
-  if (!std::isfinite(v)) return lo;
-  return float(std::min(double(hi), std::max(double(lo), v)));
-}
-
-// The documented metallic-roughness -> Phong mapping (docs/loaders.md, "Materials").
-Material phongFromPbr(const tinygltf::Material& m) {
-  const auto& pbr = m.pbrMetallicRoughness;
-  Vec3 base{0.8f, 0.8f, 0.8f};
-  if (pbr.baseColorFactor.size() >= 3)
-    base = {clampf(pbr.baseColorFactor[0], 0, 1), clampf(pbr.baseColorFactor[1], 0, 1),
-            clampf(pbr.baseColorFactor[2], 0, 1)};
-  float metallic = clampf(pbr.metallicFactor, 0, 1);
-  float roughness = clampf(pbr.roughnessFactor, 0, 1);
-  Material out;
-  out.diffuse = base * (1.0f - metallic);
-  float dielectric = 0.04f + 0.46f * (1.0f - roughness);   // 0.04 (rough) .. 0.5 (mirror-smooth)
-  out.specular = Vec3{dielectric, dielectric, dielectric} * (1.0f - metallic) + base * metallic;
-  out.ambient = base * 0.05f;
-  float alpha = std::max(roughness * roughness, 1e-3f);
-  out.shininess = clampf(2.0 / double(alpha * alpha) - 2.0, 1.0f, 1024.0f);
-  out.twoSided = m.doubleSided;
-  return out;
-}
-
 class GltfLoader {
  public:
   GltfLoader(std::string file, tinygltf::Model& model, Scene& scene)
@@ -208,7 +183,7 @@ class GltfLoader {
     if (b.material < 0) return {};
     if (std::size_t(b.material) >= model_.materials.size()) return "material " + std::to_string(b.material) + " does not exist";
     const auto& m = model_.materials[std::size_t(b.material)];
-    obj.material = phongFromPbr(m);
+    obj.material = detail::phongFromPbr(m);
     int texIndex = m.pbrMetallicRoughness.baseColorTexture.index;
     if (texIndex < 0) return {};
     if (std::size_t(texIndex) >= model_.textures.size()) return "texture " + std::to_string(texIndex) + " does not exist";

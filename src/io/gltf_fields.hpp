@@ -15,6 +15,7 @@
 
 #include "tinygltf_config.hpp"
 
+#include <fdphong/scene_types.hpp>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -29,5 +30,8 @@ std::string checkGeometryFields(const nlohmann::json& doc);
 /// After tinygltf parsed `doc` into `model`: checks every material, texture and primitive material
 /// field fdphong reads, appends one warning per bad field and makes `model` hold what is used.
 void checkAppearanceFields(const nlohmann::json& doc, tinygltf::Model& model, std::vector<std::string>& warnings);
+
+/// The documented metallic-roughness -> Phong mapping (docs/loaders.md, "Materials"); gltf_material.cpp.
+Material phongFromPbr(const tinygltf::Material& m);
 
 }  // namespace fdphong::io::detail

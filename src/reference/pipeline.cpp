@@ -83,9 +83,12 @@ std::array<double, 9> inverseVertexMatrix(const std::array<const SubdivisionVert
   const double det = x0 * (y1 - y2) - y0 * (x1 - x2) + (x1 * y2 - x2 * y1);
   const double s = det != 0 ? 1.0 / det : 0.0;
   // The adjugate divided by the determinant. Columns correspond to vertices 0, 1, 2.
+  // the 3x3 matrix a row a line (kept as laid out):
+  // clang-format off
   return {(y1 - y2) * s,           (y2 - y0) * s,           (y0 - y1) * s,
           (x2 - x1) * s,           (x0 - x2) * s,           (x1 - x0) * s,
           (x1 * y2 - x2 * y1) * s, (x2 * y0 - x0 * y2) * s, (x0 * y1 - x1 * y0) * s};
+  // clang-format on
 }
 
 /// Plane coefficients of one attribute: the 3x3 matrix times the vertex values.
@@ -119,8 +122,11 @@ PipelineOptions PipelineOptions::proposed(int level, int attributeCount) {
 Matrix4 perspectiveMatrix(double fovyRadians, double aspect, double zNear, double zFar) {
   Matrix4 p;
   const double f = 1.0 / std::tan(fovyRadians / 2);
+  // the projection matrix (kept as laid out):
+  // clang-format off
   p.m = {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (zFar + zNear) / (zNear - zFar), -1,
          0, 0, 2 * zFar * zNear / (zNear - zFar), 0};
+  // clang-format on
   return p;
 }
 

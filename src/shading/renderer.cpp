@@ -93,6 +93,8 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
     return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) + " are supported"};
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
+    // the fields three a line (kept as laid out):
+    // clang-format off
     const std::pair<const char*, float> values[] = {
         {"position.x", l.position.x}, {"position.y", l.position.y}, {"position.z", l.position.z},
         {"direction.x", l.direction.x}, {"direction.y", l.direction.y}, {"direction.z", l.direction.z},
@@ -100,6 +102,7 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
         {"constantAttenuation", l.constantAttenuation}, {"linearAttenuation", l.linearAttenuation},
         {"quadraticAttenuation", l.quadraticAttenuation}, {"spotInnerDegrees", l.spotInnerDegrees},
         {"spotOuterDegrees", l.spotOuterDegrees}};
+    // clang-format on
     for (auto& [name, v] : values)
       if (!std::isfinite(v))
         return Error{"light " + std::to_string(i) + " " + name + " is " + std::to_string(v) + " (must be finite)"};
@@ -115,10 +118,13 @@ Status Renderer::setLights(const std::vector<Light>& lights) {
 Status Renderer::setMaterial(const Material& material) {
   if (!(material.shininess >= 1.0f && material.shininess <= 1024.0f))
     return Error{"shininess " + std::to_string(material.shininess) + " is out of range (1..1024)"};
+  // one colour a line (kept as laid out):
+  // clang-format off
   const std::pair<const char*, float> values[] = {
       {"ambient.r", material.ambient.x}, {"ambient.g", material.ambient.y}, {"ambient.b", material.ambient.z},
       {"diffuse.r", material.diffuse.x}, {"diffuse.g", material.diffuse.y}, {"diffuse.b", material.diffuse.z},
       {"specular.r", material.specular.x}, {"specular.g", material.specular.y}, {"specular.b", material.specular.z}};
+  // clang-format on
   for (auto& [name, v] : values)
     if (!std::isfinite(v)) return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
   impl_->material = material;

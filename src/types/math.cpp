@@ -39,9 +39,12 @@ Mat4 lookAt(Vec3d eyeIn, Vec3d centreIn, Vec3 upIn) {
   if (dot(s, s) == 0) s = normalize(cross(f, D3{1, 0, 0}));  // looking along `up`
   D3 u = cross(s, f);
   Mat4 m;
+  // one matrix row a line (kept as laid out):
+  // clang-format off
   m(0, 0) = s.x; m(0, 1) = s.y; m(0, 2) = s.z; m(0, 3) = -dot(s, eye);
   m(1, 0) = u.x; m(1, 1) = u.y; m(1, 2) = u.z; m(1, 3) = -dot(u, eye);
   m(2, 0) = -f.x; m(2, 1) = -f.y; m(2, 2) = -f.z; m(2, 3) = dot(f, eye);
+  // clang-format on
   return m;
 }
 
@@ -59,13 +62,19 @@ Mat4 perspective(float fovy, float aspect, float zNear, float zFar) {
 
 Mat4 translation(Vec3d t) {
   Mat4 m;
+  // one matrix column a line (kept as laid out):
+  // clang-format off
   m(0, 3) = t.x; m(1, 3) = t.y; m(2, 3) = t.z;
+  // clang-format on
   return m;
 }
 
 Mat4 scaling(Vec3 s) {
   Mat4 m;
+  // the diagonal on a line (kept as laid out):
+  // clang-format off
   m(0, 0) = s.x; m(1, 1) = s.y; m(2, 2) = s.z;
+  // clang-format on
   return m;
 }
 

@@ -94,9 +94,12 @@ nlohmann::ordered_json machineJson(const MachineInfo& m) {
 }
 
 nlohmann::ordered_json optionsJson(const RunOptions& o) {
+  // related options a line (kept as laid out):
+  // clang-format off
   return {{"warmup", o.warmup}, {"frames", o.frames}, {"max_run_seconds", o.maxRunSeconds},
           {"max_gpu_triangles", o.maxGpuTriangles}, {"max_cpu_triangles", o.maxCpuTriangles},
           {"max_single_draw", o.maxSingleDraw}, {"images", o.images}};
+  // clang-format on
 }
 
 Status writeFile(const std::string& path, const std::string& text) {

@@ -58,6 +58,8 @@ bool parseInt(const std::string& text, long lo, long hi, long& out) {
 // In the order of OperationCounters' groups: memory (Table 1 row 1), vertex generation, projection
 // (row 2), triangle tests (row 3), attribute setup (row 4).
 json countersJson(const ref::OperationCounters& c) {
+  // related counters a line (kept as laid out):
+  // clang-format off
   return {{"memory_reads", c.memoryReads}, {"memory_writes", c.memoryWrites}, {"memory_accesses", c.memoryAccesses()},
           {"stack_pushes", c.stackPushes}, {"stack_pops", c.stackPops}, {"max_stack_depth", c.maxStackDepth},
           {"vertices_generated", c.verticesGenerated}, {"vector_additions", c.vectorAdditions},
@@ -67,6 +69,7 @@ json countersJson(const ref::OperationCounters& c) {
           {"matrix_inversions_3x3", c.matrixInversions3x3}, {"matrix_multiplications_3x3", c.matrixMultiplications3x3},
           {"matrix_multiplications_1x3", c.matrixMultiplications1x3},
           {"setup_cost_3x3_equivalent", c.setupCost3x3Equivalent()}};
+  // clang-format on
 }
 
 /// Integral values as JSON integers (counts), others as numbers.
@@ -337,9 +340,12 @@ json stressTotals(const StressArgs& s, const ref::StressReport& report) {
 json stressJson(const StressArgs& s, const ref::StressReport& report, bool clean, const Figure& figure) {
   const ref::StressOptions& o = s.options;
   json out;
+  // related options a line (kept as laid out):
+  // clang-format off
   out["options"] = {{"min_level", o.minLevel}, {"max_level", o.maxLevel},
                     {"random_cases", o.randomCases}, {"random_pairs", o.randomPairs},
                     {"window", o.windowSize}, {"tile", o.tileSize}, {"seed", o.seed}};
+  // clang-format on
   out["cases_per_arithmetic"] = report.casesPerArithmetic;
   out["results"] = stressTotals(s, report);
   out["recovery_clean"] = clean;
