@@ -245,8 +245,11 @@ void App::reloadShaders() {
     if (Status s = (*r)->reloadShaders(); !s && errors.find(s.error()) == std::string::npos) errors += s.error() + "\n";
   renderError_ = errors;
   comparisonAge_ = 1000;
-  if (!errors.empty()) std::fprintf(stderr, "fdphong-viewer: shader reload: %s", errors.c_str());
-  else std::printf("fdphong-viewer: shaders reloaded from %s\n", config_.shaderDirectory.empty() ? "the library" : config_.shaderDirectory.c_str());
+  if (!errors.empty())
+    std::fprintf(stderr, "fdphong-viewer: shader reload: %s", errors.c_str());
+  else
+    std::printf("fdphong-viewer: shaders reloaded from %s\n",
+                config_.shaderDirectory.empty() ? "the library" : config_.shaderDirectory.c_str());
   std::fflush(stdout);
 }
 
@@ -276,7 +279,8 @@ void App::checkShaderFiles() {
 
 // The frame budget: the current mode's draw time this frame sets the next frame's error target.
 void App::steerBudget() {
-  const bool steered = config_.mode == ShadingMode::Auto || (config_.adaptive && config_.mode == ShadingMode::Subdivision);
+  const bool steered =
+      config_.mode == ShadingMode::Auto || (config_.adaptive && config_.mode == ShadingMode::Subdivision);
   if (!budgetOn_ || !steered) return;
   if (budget_.settings().budgetMs != double(budgetMs_)) budget_.setBudget(double(budgetMs_));
   const float next = budget_.update(drawMs_);
@@ -416,8 +420,10 @@ int App::run() {
 
     bool last = options_.frames > 0 && frame_ >= options_.frames;
     std::string shotPath;
-    if (last && !options_.screenshot.empty()) shotPath = options_.screenshot;
-    else if (screenshotRequested_) shotPath = nextScreenshotPath();
+    if (last && !options_.screenshot.empty())
+      shotPath = options_.screenshot;
+    else if (screenshotRequested_)
+      shotPath = nextScreenshotPath();
     screenshotRequested_ = false;
     std::string shotError;
     if (!shotPath.empty() && !screenshotUi_) shotError = takeScreenshot(shotPath, fbW, fbH);

@@ -94,16 +94,16 @@ class App {
   Config config_;
   bool configDirty_ = true;
   View view_ = View::Shaded;
-  float split_ = 0.5f;          ///< divider position, fraction of the width
-  float heatScale_ = 16.0f;     ///< 1/255 units at the top of the ramp
+  float split_ = 0.5f;  ///< divider position, fraction of the width
+  float heatScale_ = 16.0f;  ///< 1/255 units at the top of the ramp
   Vec3 wireColour_{0.2f, 0.9f, 1.0f};
   float wireOpacity_ = 0.7f;
   Vec3 background_{0.1f, 0.1f, 0.12f};
 
   std::vector<Light> lights_;
   bool animateLights_ = false;
-  float lightAngle_ = 0;        ///< degrees around the vertical axis through the scene centre
-  float lightSpeed_ = 30;       ///< degrees per second
+  float lightAngle_ = 0;  ///< degrees around the vertical axis through the scene centre
+  float lightSpeed_ = 30;  ///< degrees per second
   bool overrideShininess_ = false, overrideColours_ = false;
   Material material_;
 
@@ -120,9 +120,9 @@ class App {
   std::string lastScreenshot_;
   std::string pendingLoad_;
   char pathBuffer_[1024] = {};
-  std::string loadError_;       ///< shown in the banner until dismissed or a load succeeds
-  std::string renderError_;     ///< configuration / shader errors (hot reload), until the next apply or reload
-  std::string drawError_;       ///< the last frame's draw error, if any
+  std::string loadError_;  ///< shown in the banner until dismissed or a load succeeds
+  std::string renderError_;  ///< configuration / shader errors (hot reload), until the next apply or reload
+  std::string drawError_;  ///< the last frame's draw error, if any
   std::string warnings_;
 
   // Hot reload.

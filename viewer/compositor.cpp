@@ -9,9 +9,9 @@ namespace fdphong::viewer {
 
 const std::array<Vec3, kHeatStops>& heatStops() {
   // dark blue (no error) -> blue -> green -> yellow -> red (full scale and above)
-  static const std::array<Vec3, kHeatStops> stops = {
-      Vec3{0.03f, 0.04f, 0.20f}, Vec3{0.10f, 0.35f, 0.95f}, Vec3{0.10f, 0.85f, 0.40f},
-      Vec3{0.98f, 0.90f, 0.10f}, Vec3{0.95f, 0.12f, 0.08f}};
+  static const std::array<Vec3, kHeatStops> stops = {Vec3{0.03f, 0.04f, 0.20f}, Vec3{0.10f, 0.35f, 0.95f},
+                                                     Vec3{0.10f, 0.85f, 0.40f}, Vec3{0.98f, 0.90f, 0.10f},
+                                                     Vec3{0.95f, 0.12f, 0.08f}};
   return stops;
 }
 

@@ -20,13 +20,13 @@ constexpr int kHeatStops = 5;
 const std::array<Vec3, kHeatStops>& heatStops();
 
 struct CompositeParams {
-  int width = 0, height = 0;         ///< framebuffer pixels (all textures have this size)
-  std::uint32_t current = 0;         ///< colour texture of the current mode
-  std::uint32_t reference = 0;       ///< colour texture of per-pixel Phong (split, heatmap)
-  std::uint32_t wire = 0;            ///< wireframe colour texture (alpha = line coverage), 0 = none
-  int view = 0;                      ///< 0 shaded, 1 split, 2 heatmap
-  float splitX = 0;                  ///< split: framebuffer x of the divider
-  float heatFullScale = 16;          ///< heatmap: error (1/255 units) shown as the last stop
+  int width = 0, height = 0;  ///< framebuffer pixels (all textures have this size)
+  std::uint32_t current = 0;  ///< colour texture of the current mode
+  std::uint32_t reference = 0;  ///< colour texture of per-pixel Phong (split, heatmap)
+  std::uint32_t wire = 0;  ///< wireframe colour texture (alpha = line coverage), 0 = none
+  int view = 0;  ///< 0 shaded, 1 split, 2 heatmap
+  float splitX = 0;  ///< split: framebuffer x of the divider
+  float heatFullScale = 16;  ///< heatmap: error (1/255 units) shown as the last stop
   Vec3 wireColour{0.2f, 0.9f, 1.0f};
   float wireOpacity = 0.7f;
   Vec3 background{0.1f, 0.1f, 0.12f};

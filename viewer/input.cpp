@@ -38,9 +38,12 @@ void App::handleMouse() {
   lastX_ = x;
   lastY_ = y;
   if (dx == 0 && dy == 0) return;
-  bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-  if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT && !shift) orbit_.rotate(dx, dy);
-  else orbit_.movePan(scene_->scene, dx, dy, winW, winH);
+  bool shift =
+      glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT && !shift)
+    orbit_.rotate(dx, dy);
+  else
+    orbit_.movePan(scene_->scene, dx, dy, winW, winH);
 }
 
 void App::onScroll(double dy) {
@@ -93,7 +96,7 @@ void App::onKey(int key, int mods) {
       break;
     case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
     default: break;
-    // clang-format on
+      // clang-format on
   }
 }
 

@@ -33,7 +33,8 @@ std::string headlessHint() {
   std::error_code ec;
   std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   std::string render = "build/bin/fdphong-render";
-  if (!ec && std::filesystem::exists(self.parent_path() / "fdphong-render", ec)) render = (self.parent_path() / "fdphong-render").string();
+  if (!ec && std::filesystem::exists(self.parent_path() / "fdphong-render", ec))
+    render = (self.parent_path() / "fdphong-render").string();
   return "Render without a window instead (EGL or OSMesa, e.g. Mesa's llvmpipe):\n  " + render +
          " [MODEL] --mode phong|gouraud|subdiv --level 8 --out out.png   (--help lists every flag)";
 }
@@ -137,8 +138,8 @@ int main(int argc, char** argv) {
   if (!window) {
     std::string why = glfwLastError;
     glfwTerminate();
-    return fail("this display offers no OpenGL 4.0 core context, which fdphong needs for tessellation shaders (" +
-                why + ").");
+    return fail("this display offers no OpenGL 4.0 core context, which fdphong needs for tessellation shaders (" + why +
+                ").");
   }
   glfwMakeContextCurrent(window);
   int code = runApp(window, options);

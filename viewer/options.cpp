@@ -24,19 +24,25 @@ struct Flags {
 
 void addShadingOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME; default " + io::defaultSceneName());
-  app.add_option("--mode", f.mode, "auto (the cheapest per cluster that meets the error target) | phong | gouraud | "
-                 "subdiv | mixed | quadratic")->capture_default_str();
+  app.add_option("--mode", f.mode,
+                 "auto (the cheapest per cluster that meets the error target) | phong | gouraud | "
+                 "subdiv | mixed | quadratic")
+      ->capture_default_str();
   app.add_option("--level", o.config.level, "uniform subdivision level, 1..64")->capture_default_str();
   app.add_option("--pattern", f.pattern, "native | lattice")->capture_default_str();
   app.add_flag("--adaptive", o.config.adaptive, "adaptive per-edge levels instead of the uniform level");
-  app.add_option("--view", f.view, "shaded | split (Phong | current) | heatmap (error against Phong)")->capture_default_str();
+  app.add_option("--view", f.view, "shaded | split (Phong | current) | heatmap (error against Phong)")
+      ->capture_default_str();
   app.add_flag("--wireframe", o.config.wireframe, "draw the generated triangles over the image");
   app.add_flag("--tint-paths", o.config.tintByPath,
                "tint each triangle by the path that drew it (Gouraud green, per-pixel Phong blue, subdivision red)");
   app.add_option("--size", f.size, "window size WIDTHxHEIGHT (screen coordinates; default 1280x800)");
-  app.add_option("--budget-ms", o.budgetMs, "start with the frame budget on at B ms (implies --adaptive; the panel's \"frame budget\")");
-  app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))->capture_default_str();
-  app.add_option("--camera", f.camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; 0 frames the scene)");
+  app.add_option("--budget-ms", o.budgetMs,
+                 "start with the frame budget on at B ms (implies --adaptive; the panel's \"frame budget\")");
+  app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))
+      ->capture_default_str();
+  app.add_option("--camera", f.camera,
+                 "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; 0 frames the scene)");
   app.add_flag("--no-vsync", f.noVsync, "start with vsync off");
   app.add_flag("--no-panel", f.noPanel, "start with the panel hidden (Tab shows it)");
   app.add_flag("--no-stats", f.noStats, "start with the stats overlay hidden");
@@ -46,12 +52,14 @@ void addAutomationOptions(CLI::App& app, Options& o, Flags& f) {
   app.add_option("--frames", o.frames, "render N frames, write --screenshot, exit 0 (automation)");
   app.add_option("--screenshot", o.screenshot, "with --frames: PNG written after the last frame");
   app.add_option("--screenshot-dir", o.screenshotDir, "where P writes viewer-NNNN.png")->capture_default_str();
-  app.add_flag("--screenshot-ui", o.screenshotUi, "screenshots include the panel and overlays (default: the image only)");
+  app.add_flag("--screenshot-ui", o.screenshotUi,
+               "screenshots include the panel and overlays (default: the image only)");
   app.add_option("--model-after", f.modelAfter, "N FILE: at frame N load FILE as if it was dropped on the window")
       ->expected(2);
   app.add_option("--shader-dir", o.config.shaderDirectory,
                  "directory searched before the embedded shaders, watched for hot reload (default: none)");
-  app.add_flag("--embedded-shaders", f.embedded, "use only the shaders compiled into fdphong (the default; overrides --shader-dir)");
+  app.add_flag("--embedded-shaders", f.embedded,
+               "use only the shaders compiled into fdphong (the default; overrides --shader-dir)");
   app.add_option("--ui-scale", o.uiScale, "panel scale (default: the monitor's content scale)");
 }
 
@@ -116,9 +124,10 @@ Status checkOptions(const CLI::App& app, const Flags& f, Options& o) {
 const char* viewName(View view) { return kViewNames[int(view)]; }
 
 std::optional<int> parseOptions(int argc, char** argv, Options& o) {
-  CLI::App app{"fdphong-viewer: look at per-pixel Phong, Gouraud and the paper's forward-difference\n"
-               "subdivision interactively. Keys: press H in the window (or see docs/viewer.md).\n"
-               "Needs a display with OpenGL 4.0; without one use fdphong-render (headless)."};
+  CLI::App app{
+      "fdphong-viewer: look at per-pixel Phong, Gouraud and the paper's forward-difference\n"
+      "subdivision interactively. Keys: press H in the window (or see docs/viewer.md).\n"
+      "Needs a display with OpenGL 4.0; without one use fdphong-render (headless)."};
   Flags flags;
   addShadingOptions(app, o, flags);
   addAutomationOptions(app, o, flags);

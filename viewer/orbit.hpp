@@ -9,8 +9,8 @@ namespace fdphong::viewer {
 
 struct Orbit {
   float azimuth = 30, elevation = 20;  ///< degrees
-  float distance = 0;                  ///< world units; 0 = frame the scene (resolved on first use)
-  Vec3 pan{0, 0, 0};                   ///< offset of the orbit centre from the scene's centre
+  float distance = 0;  ///< world units; 0 = frame the scene (resolved on first use)
+  Vec3 pan{0, 0, 0};  ///< offset of the orbit centre from the scene's centre
 
   /// Camera for a viewport of width x height pixels.
   Camera camera(const io::Scene& scene, int width, int height) const;

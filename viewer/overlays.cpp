@@ -77,13 +77,17 @@ void App::drawStats() {
   const Stats& s = stats_;
   bool subdiv = config_.mode == ShadingMode::Subdivision;
   if (subdiv)
-    ImGui::Text("%s, %s%s", config_.adaptive ? "subdiv adaptive" : ("subdiv level " + std::to_string(config_.level)).c_str(),
+    ImGui::Text("%s, %s%s",
+                config_.adaptive ? "subdiv adaptive" : ("subdiv level " + std::to_string(config_.level)).c_str(),
                 patternName(config_.pattern), config_.conventional ? ", conventional" : "");
   else
     ImGui::Text("%s", modeLabel(config_.mode));
-  ImGui::Text("frame %.2f ms (%.0f fps)  draw %.2f ms CPU", cpuFrameMs_, cpuFrameMs_ > 0 ? 1000.0 / cpuFrameMs_ : 0.0, drawMs_);
-  if (gpuMs_ >= 0) ImGui::Text("GPU %.2f ms (timer query)", gpuMs_);
-  else ImGui::Text("GPU time not measured");
+  ImGui::Text("frame %.2f ms (%.0f fps)  draw %.2f ms CPU", cpuFrameMs_, cpuFrameMs_ > 0 ? 1000.0 / cpuFrameMs_ : 0.0,
+              drawMs_);
+  if (gpuMs_ >= 0)
+    ImGui::Text("GPU %.2f ms (timer query)", gpuMs_);
+  else
+    ImGui::Text("GPU time not measured");
   if (subdiv && config_.clusters)
     ImGui::Text("clusters culled %s, plain %s, patch %s", thousands(s.clustersCulled).c_str(),
                 thousands(s.clustersPlain).c_str(), thousands(s.clustersPatch).c_str());
@@ -100,7 +104,8 @@ void App::drawStats() {
   }
   ImGui::Text(subdiv ? "patches %s submitted" : "triangles %s submitted", thousands(s.patches).c_str());
   if (subdiv && s.patchCountsMeasured) {
-    ImGui::Text("  culled %s (back %s, frustum %s)", thousands(s.patchesCulledBackFace + s.patchesCulledFrustum).c_str(),
+    ImGui::Text("  culled %s (back %s, frustum %s)",
+                thousands(s.patchesCulledBackFace + s.patchesCulledFrustum).c_str(),
                 thousands(s.patchesCulledBackFace).c_str(), thousands(s.patchesCulledFrustum).c_str());
     ImGui::Text("  whole %s, subdivided %s", thousands(s.patchesWhole).c_str(), thousands(s.patchesSubdivided).c_str());
   }
@@ -111,7 +116,8 @@ void App::drawStats() {
                 comparison_->maxError, comparison_->pixelsOver2);
   if (!frameHistory_.empty()) {
     std::vector<float> h(frameHistory_.begin(), frameHistory_.end());
-    ImGui::PlotLines("##frames", h.data(), int(h.size()), 0, nullptr, 0.0f, FLT_MAX, ImVec2(0, 30 * ImGui::GetFontSize() / 13.0f));
+    ImGui::PlotLines("##frames", h.data(), int(h.size()), 0, nullptr, 0.0f, FLT_MAX,
+                     ImVec2(0, 30 * ImGui::GetFontSize() / 13.0f));
   }
   ImGui::TextDisabled("%s", rendererName_.c_str());
   ImGui::TextDisabled("GL %s", glVersion_.c_str());
@@ -141,7 +147,8 @@ void App::drawLegend(int, int) {
   ImGui::Dummy(ImVec2(w, h));
   char label[32];
   for (int i = 0; i < kHeatStops; ++i) {
-    std::snprintf(label, sizeof label, i == kHeatStops - 1 ? "%.0f+" : "%.0f", double(heatScale_) * i / (kHeatStops - 1));
+    std::snprintf(label, sizeof label, i == kHeatStops - 1 ? "%.0f+" : "%.0f",
+                  double(heatScale_) * i / (kHeatStops - 1));
     float tw = ImGui::CalcTextSize(label).x;
     float x = w * float(i) / float(kHeatStops - 1) - (i == 0 ? 0 : i == kHeatStops - 1 ? tw : tw * 0.5f);
     if (i > 0) ImGui::SameLine(x + ImGui::GetStyle().WindowPadding.x);
@@ -159,8 +166,8 @@ void App::drawSplitLabels(int fbWidth, int) {
   float y = vp->WorkPos.y + vp->WorkSize.y - ImGui::GetFontSize() * 2.0f;
   const char* left = "per-pixel Phong";
   std::string right = config_.mode != ShadingMode::Subdivision ? modeLabel(config_.mode)
-                      : config_.adaptive ? "subdivision, adaptive"
-                                         : "subdivision, level " + std::to_string(config_.level);
+                      : config_.adaptive                       ? "subdivision, adaptive"
+                                                               : "subdivision, level " + std::to_string(config_.level);
   float lw = ImGui::CalcTextSize(left).x;
   auto label = [&](float at, const char* text) {
     ImVec2 size = ImGui::CalcTextSize(text);
@@ -182,9 +189,10 @@ void App::drawBanner() {
   if (text.empty()) return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   float scale = ImGui::GetFontSize() / 13.0f;
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 12), ImGuiCond_Always,
-                          ImVec2(0.5f, 1));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(200 * scale, 0), ImVec2(std::min(vp->WorkSize.x - 24, 640 * scale), FLT_MAX));
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 12),
+                          ImGuiCond_Always, ImVec2(0.5f, 1));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(200 * scale, 0),
+                                      ImVec2(std::min(vp->WorkSize.x - 24, 640 * scale), FLT_MAX));
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.45f, 0.06f, 0.06f, 0.92f));
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
@@ -203,7 +211,8 @@ void App::drawHelp() {
   ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
                           ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
+  ImGuiWindowFlags flags =
+      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
   if (ImGui::Begin("Keys (H closes)", &showHelp_, flags)) {
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
       for (const KeyHelp& k : kKeys) {

@@ -31,21 +31,21 @@ using LogCallback = std::function<void(LogLevel level, std::string_view message)
 
 /// What the context can do, read once at creation.
 struct ContextInfo {
-  std::string renderer;        ///< GL_RENDERER
-  std::string vendor;          ///< GL_VENDOR
-  std::string version;         ///< GL_VERSION
+  std::string renderer;  ///< GL_RENDERER
+  std::string vendor;  ///< GL_VENDOR
+  std::string version;  ///< GL_VERSION
   int majorVersion = 0;
   int minorVersion = 0;
-  int maxTessGenLevel = 0;     ///< GL_MAX_TESS_GEN_LEVEL (at least 64 on any GL 4.0 implementation)
+  int maxTessGenLevel = 0;  ///< GL_MAX_TESS_GEN_LEVEL (at least 64 on any GL 4.0 implementation)
   int maxPatchVertices = 0;
   int maxUniformBufferBindings = 0;
   int maxAtomicCounterBufferBindings = 0;
   int maxCombinedTextureImageUnits = 0;
   int maxVertexAttribs = 0;
   bool pipelineStatistics = false;  ///< ARB_pipeline_statistics_query (or GL 4.6)
-  bool atomicCounters = false;      ///< GL 4.2 or ARB_shader_atomic_counters: per-patch filter stats
-  bool debugOutput = false;         ///< KHR_debug (or GL 4.3)
-  bool softwareRenderer = false;    ///< llvmpipe / softpipe: used to pick the default batch budget
+  bool atomicCounters = false;  ///< GL 4.2 or ARB_shader_atomic_counters: per-patch filter stats
+  bool debugOutput = false;  ///< KHR_debug (or GL 4.3)
+  bool softwareRenderer = false;  ///< llvmpipe / softpipe: used to pick the default batch budget
   /// Most vertices the tessellator may generate in one run of the evaluation stage before the
   /// driver misdraws; 0 = no known limit. Mesa's draw module (llvmpipe, softpipe) keeps a run's
   /// output in 16-bit indices: 65536. The renderer sizes its patch draws to stay under it.
@@ -53,8 +53,8 @@ struct ContextInfo {
 };
 
 struct ContextOptions {
-  LogCallback log;                 ///< may be empty
-  bool debugOutput = false;        ///< route KHR_debug messages to `log` (needs a debug context for all)
+  LogCallback log;  ///< may be empty
+  bool debugOutput = false;  ///< route KHR_debug messages to `log` (needs a debug context for all)
   /// Overrides ContextInfo::maxTessellatedVerticesPerRun: -1 = detect from the renderer, 0 = assume
   /// no limit (tests use it to show the driver defect the limit avoids), N = at most N.
   std::int64_t tessellatedVerticesPerRun = -1;

@@ -24,13 +24,13 @@ namespace fdphong {
 class FrameBudget {
  public:
   struct Settings {
-    double budgetMs = 16.6;           ///< the frame time to meet
+    double budgetMs = 16.6;  ///< the frame time to meet
     float initialErrorTarget = 2.0f;  ///< where reset() starts
-    float minErrorTarget = 0.5f;      ///< the finest target it asks for (1/255 units)
-    float maxErrorTarget = 64.0f;     ///< the coarsest
-    double aim = 0.9;                 ///< fraction of the budget aimed at
-    double deadBand = 0.1;            ///< relative band around the aim that leaves the target alone
-    double gain = 0.7;                ///< fraction of the estimated correction applied per frame
+    float minErrorTarget = 0.5f;  ///< the finest target it asks for (1/255 units)
+    float maxErrorTarget = 64.0f;  ///< the coarsest
+    double aim = 0.9;  ///< fraction of the budget aimed at
+    double deadBand = 0.1;  ///< relative band around the aim that leaves the target alone
+    double gain = 0.7;  ///< fraction of the estimated correction applied per frame
   };
 
   FrameBudget();

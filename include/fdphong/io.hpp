@@ -19,18 +19,18 @@ namespace fdphong::io {
 
 struct SceneObject {
   std::string name;
-  MeshData mesh;                 ///< always has normals (computed, angle-weighted, when the file has none)
-  Material material;             ///< baseColourTexture is 0 here; see textureIndex
-  Mat4 transform;                ///< object -> world, in double: glTF node hierarchy flattened; OBJ objects
-                                 ///< are re-centred on their bounds and the offset is this translation
-  int textureIndex = -1;         ///< index into Scene::textures, -1 for none
+  MeshData mesh;  ///< always has normals (computed, angle-weighted, when the file has none)
+  Material material;  ///< baseColourTexture is 0 here; see textureIndex
+  Mat4 transform;  ///< object -> world, in double: glTF node hierarchy flattened; OBJ objects
+      ///< are re-centred on their bounds and the offset is this translation
+  int textureIndex = -1;  ///< index into Scene::textures, -1 for none
 };
 
 struct Scene {
   std::vector<SceneObject> objects;
   std::vector<Image> textures;
-  std::vector<std::string> warnings;   ///< things skipped (points, lines, unsupported optional data)
-  Vec3 boundsMin{0, 0, 0};             ///< world-space bounds of every object
+  std::vector<std::string> warnings;  ///< things skipped (points, lines, unsupported optional data)
+  Vec3 boundsMin{0, 0, 0};  ///< world-space bounds of every object
   Vec3 boundsMax{0, 0, 0};
   /// The bounds' centre in double: aim a camera at it (lookAt takes Vec3d) so a scene 1e6 units
   /// from the origin is framed as exactly as one at the origin; boundsMin/Max are rounded to float.
@@ -64,7 +64,7 @@ void computeNormals(MeshData& mesh);
 
 // Writers (used by fdphong-assetgen and the tests): one mesh, one material.
 struct GltfWriteOptions {
-  bool binary = false;                 ///< true: GLB; false: .gltf JSON with the buffer as a data URI
+  bool binary = false;  ///< true: GLB; false: .gltf JSON with the buffer as a data URI
   std::string name = "mesh";
   Vec3 baseColour{0.8f, 0.8f, 0.8f};
   float metallic = 0.0f;
@@ -73,7 +73,8 @@ struct GltfWriteOptions {
 /// glTF 2.0 bytes for `mesh` (positions, normals and texture coordinates when present, u32 indices).
 std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptions& options = {});
 /// OBJ text for `mesh`; with a non-empty `mtlFile` it says `mtllib mtlFile` and `usemtl materialName`.
-std::string encodeObj(const MeshData& mesh, const std::string& mtlFile = {}, const std::string& materialName = "material");
+std::string encodeObj(const MeshData& mesh, const std::string& mtlFile = {},
+                      const std::string& materialName = "material");
 /// MTL text with one material (Ka, Kd, Ks, Ns).
 std::string encodeMtl(const std::string& materialName, const Material& material);
 /// A `data:` URI holding `bytes` in base64 (RFC 4648), the way a .gltf embeds a buffer or an image.

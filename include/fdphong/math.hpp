@@ -7,9 +7,15 @@
 
 namespace fdphong {
 
-struct Vec2 { float x = 0, y = 0; };
-struct Vec3 { float x = 0, y = 0, z = 0; };
-struct Vec4 { float x = 0, y = 0, z = 0, w = 0; };
+struct Vec2 {
+  float x = 0, y = 0;
+};
+struct Vec3 {
+  float x = 0, y = 0, z = 0;
+};
+struct Vec4 {
+  float x = 0, y = 0, z = 0, w = 0;
+};
 /// A point in double precision, for world coordinates far from the origin (georeferenced or CAD
 /// data): a translation or an eye position of 1e6 keeps its fraction here.
 /// Converts implicitly from Vec3, so every function taking a Vec3d takes a Vec3 too.
@@ -24,9 +30,7 @@ inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}
 inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3 operator*(Vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
 inline float dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline float length(Vec3 a) { return std::sqrt(dot(a, a)); }
 inline Vec3 normalize(Vec3 a) {
   float l = length(a);

@@ -26,10 +26,10 @@ struct MeshData {
 
 /// Attribute locations the shaders read (used for fdphong's own meshes and expected in a host VAO).
 struct AttributeLocations {
-  std::uint32_t position = 0;   ///< vec3
-  std::uint32_t normal = 1;     ///< vec3
-  std::uint32_t texCoord = 2;   ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
-  std::uint32_t plain = 3;      ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
+  std::uint32_t position = 0;  ///< vec3
+  std::uint32_t normal = 1;  ///< vec3
+  std::uint32_t texCoord = 2;  ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
+  std::uint32_t plain = 3;  ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
 };
 
 /// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.
@@ -42,7 +42,7 @@ class Mesh {
   Mesh& operator=(Mesh&&) noexcept;
   ~Mesh();
 
-  std::uint32_t vertexArray() const;   ///< GL name of the VAO
+  std::uint32_t vertexArray() const;  ///< GL name of the VAO
   std::uint32_t indexCount() const;
   std::uint32_t triangleCount() const { return indexCount() / 3; }
 

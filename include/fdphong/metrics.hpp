@@ -12,19 +12,19 @@
 namespace fdphong {
 
 struct ImageComparison {
-  double psnr = 0;          ///< dB over covered RGB channels; 999 when identical (JSON has no infinity)
-  double rmse = 0;          ///< in 0..255 units, over covered RGB channels
-  int maxError = 0;         ///< largest per-channel absolute difference over covered pixels, 0..255
-  long pixelsOver2 = 0;     ///< covered pixels whose largest channel difference exceeds 2
-  long pixelsOver8 = 0;     ///< covered pixels whose largest channel difference exceeds 8
-  long coveredPixels = 0;   ///< pixels covered in the reference
+  double psnr = 0;  ///< dB over covered RGB channels; 999 when identical (JSON has no infinity)
+  double rmse = 0;  ///< in 0..255 units, over covered RGB channels
+  int maxError = 0;  ///< largest per-channel absolute difference over covered pixels, 0..255
+  long pixelsOver2 = 0;  ///< covered pixels whose largest channel difference exceeds 2
+  long pixelsOver8 = 0;  ///< covered pixels whose largest channel difference exceeds 8
+  long coveredPixels = 0;  ///< pixels covered in the reference
   /// RMSE (0..255 units) over the pixels covered in both images: the shading error alone, without
   /// the pixels a silhouette moved to or from (a single background pixel inside a small frame's
   /// coverage outweighs all the shading error there)
   double shadingRmse = 0;
   long coverageDifferences = 0;  ///< pixels covered in exactly one of the two images
   int p99Error = 0;  ///< 99th percentile over covered pixels of the largest channel difference, 0..255
-  long crackPixels = 0;     ///< see crackPixels()
+  long crackPixels = 0;  ///< see crackPixels()
   /// Covered pixels of the reference that differ by more than kFlipThreshold only because an edge
   /// moved by a pixel: the test has there (same coverage, every channel within 2 plus the
   /// reference's own step beyond it) what the reference has at one of the 8 neighbours, across a

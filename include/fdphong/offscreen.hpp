@@ -23,7 +23,7 @@ class OffscreenTarget {
 
   int width() const;
   int height() const;
-  std::uint32_t framebuffer() const;    ///< GL name of the FBO
+  std::uint32_t framebuffer() const;  ///< GL name of the FBO
   std::uint32_t colourTexture() const;  ///< GL name of the colour attachment (a texture)
 
   /// Binds the FBO for drawing and sets the viewport to cover it. Unlike Renderer::draw this

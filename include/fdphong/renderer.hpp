@@ -25,8 +25,8 @@
 namespace fdphong {
 
 enum class ShadingMode {
-  Phong,        ///< lighting at every pixel: the reference
-  Gouraud,      ///< lighting at every vertex of the base mesh
+  Phong,  ///< lighting at every pixel: the reference
+  Gouraud,  ///< lighting at every vertex of the base mesh
   Subdivision,  ///< the paper: forward-difference subdivision, lighting at every generated vertex
   /// The paper's reference [11]: a triangle that may hold a highlight (the H-test's bound) is shaded
   /// per pixel, every other one per vertex. Decided per cluster for fdphong's own meshes with the
@@ -51,15 +51,15 @@ enum class ShadingMode {
 /// 22.3, 2 cores), the patch costs raised to what frames that mix the paths measured there
 /// (docs/benchmarks.md, "Auto's cost model"). A host on a GPU sets its own.
 struct CostModel {
-  double patchUs = 8;                 ///< a triangle through the (adaptive) patch path, its control stage sampling the lights
-  double generatedTriangleUs = 0.5;   ///< each further generated triangle
-  double pixelLightUs = 0.006;        ///< per-pixel lighting, per covered pixel and light
-  double patchDrawUs = 3000;          ///< drawing by the patch path at all, once a draw
+  double patchUs = 8;  ///< a triangle through the (adaptive) patch path, its control stage sampling the lights
+  double generatedTriangleUs = 0.5;  ///< each further generated triangle
+  double pixelLightUs = 0.006;  ///< per-pixel lighting, per covered pixel and light
+  double patchDrawUs = 3000;  ///< drawing by the patch path at all, once a draw
 };
 
 /// Which generated pattern the subdivision uses (docs/paper-mapping.md compares them).
 enum class TessellationPattern {
-  Native,   ///< GL's triangle domain: concentric rings, per-edge levels possible
+  Native,  ///< GL's triangle domain: concentric rings, per-edge levels possible
   Lattice,  ///< quad domain folded onto the triangle: the paper's L*L lattice, one level for all edges
 };
 
@@ -68,7 +68,7 @@ enum class ReflectionModel { Phong, BlinnPhong };
 struct Config {
   ShadingMode mode = ShadingMode::Subdivision;
   ReflectionModel reflection = ReflectionModel::Phong;
-  bool srgbOutput = false;   ///< false: linear RGB written as is; true: sRGB-encoded in the shader
+  bool srgbOutput = false;  ///< false: linear RGB written as is; true: sRGB-encoded in the shader
   /// Programs specialised for what a draw fixes: the light count and each light's type and
   /// attenuation, the reflection model, two-sidedness, texture, sRGB output are compiled in (one
   /// program per shape of the light set, built on first use and kept; moving or recolouring lights
@@ -77,45 +77,45 @@ struct Config {
   bool specialise = true;
 
   // Subdivision: the paper's schemes, each a switch so it can be measured alone.
-  int level = 4;                            ///< uniform level, 1 .. GL_MAX_TESS_GEN_LEVEL
+  int level = 4;  ///< uniform level, 1 .. GL_MAX_TESS_GEN_LEVEL
   TessellationPattern pattern = TessellationPattern::Native;
-  bool dualSpace = true;       ///< §III.A: project corners once; off: project every generated vertex
-  bool recovery = true;        ///< §II: shared edges from their endpoints, bit-identical; off: naive
-  bool conventional = false;   ///< in-GPU baseline: barycentric object space, full transforms per
-                               ///< vertex, no forward differences and no filtering
+  bool dualSpace = true;  ///< §III.A: project corners once; off: project every generated vertex
+  bool recovery = true;  ///< §II: shared edges from their endpoints, bit-identical; off: naive
+  bool conventional = false;  ///< in-GPU baseline: barycentric object space, full transforms per
+      ///< vertex, no forward differences and no filtering
   // Triangle filtering (§III.B), per patch in the control stage.
-  bool cullBackFaces = true;   ///< pre-culling (ignored for two-sided materials)
-  bool clip = true;            ///< pre-clipping: drop patches outside one clip plane
-  bool hTest = true;           ///< H-test: a patch no light can give a specular term above
-                               ///< hTestThreshold is drawn whole (level 1, plain Gouraud). Native
-                               ///< pattern only: the lattice needs one level everywhere
+  bool cullBackFaces = true;  ///< pre-culling (ignored for two-sided materials)
+  bool clip = true;  ///< pre-clipping: drop patches outside one clip plane
+  bool hTest = true;  ///< H-test: a patch no light can give a specular term above
+      ///< hTestThreshold is drawn whole (level 1, plain Gouraud). Native
+      ///< pattern only: the lattice needs one level everywhere
   float hTestThreshold = 1.0f / 255.0f;  ///< specular term (0..1) below which a highlight is invisible
-  bool adaptive = false;       ///< per-edge levels from screen size and specular need, not `level`
-  float errorTarget = 2.0f;    ///< adaptive and auto: tolerated colour error, in 1/255 units
-  CostModel costs;             ///< auto: what per-pixel Phong and subdivision cost here
+  bool adaptive = false;  ///< per-edge levels from screen size and specular need, not `level`
+  float errorTarget = 2.0f;  ///< adaptive and auto: tolerated colour error, in 1/255 units
+  CostModel costs;  ///< auto: what per-pixel Phong and subdivision cost here
   float pixelsPerEdge = 1.0f;  ///< adaptive: a generated edge need not be shorter than this (pixels);
-                               ///< larger values trade the error target for speed
-  int maxLevel = 64;           ///< adaptive: cap on any edge's level (also capped by GL_MAX_TESS_GEN_LEVEL)
+      ///< larger values trade the error target for speed
+  int maxLevel = 64;  ///< adaptive: cap on any edge's level (also capped by GL_MAX_TESS_GEN_LEVEL)
 
   // Draw path.
-  bool wireframe = false;        ///< draw the generated triangles as lines (polygon mode restored after)
+  bool wireframe = false;  ///< draw the generated triangles as lines (polygon mode restored after)
   /// A view of how each triangle was drawn, for debugging and the viewer: every program mixes its
   /// colour 45% towards its path's tint (Gouraud green, per-pixel Phong blue, subdivision red,
   /// mixed purple, quadratic yellow), so auto mode's and the cluster tier's choices show per
   /// cluster. Off, the programs are exactly the untinted ones.
   bool tintByPath = false;
-  int batchTriangleBudget = 0;   ///< generated triangles per draw call; 0 = chosen from the renderer
+  int batchTriangleBudget = 0;  ///< generated triangles per draw call; 0 = chosen from the renderer
   /// The cluster tier (subdivision, fdphong's own meshes): per draw, on the CPU, each cluster of
   /// ~124 triangles is culled, drawn by the Gouraud vertex path when no edge of it can need more
   /// than level 1 ("plain"), or sent to the tessellation path. Shared edges stay watertight (the
   /// control stage keeps plain clusters' edges at level 1). Host VAOs and capture() have no clusters.
   bool clusters = true;
-  bool collectStats = true;      ///< pipeline-statistics queries and per-patch counters
+  bool collectStats = true;  ///< pipeline-statistics queries and per-patch counters
 
   AttributeLocations locations;
-  std::uint32_t uniformBinding = 0;      ///< uniform buffer binding point of FdphongFrame
+  std::uint32_t uniformBinding = 0;  ///< uniform buffer binding point of FdphongFrame
   std::uint32_t atomicCounterBinding = 0;  ///< atomic counter buffer binding of the patch counters
-  std::uint32_t textureUnit = 0;         ///< unit of the base-colour texture
+  std::uint32_t textureUnit = 0;  ///< unit of the base-colour texture
 
   // Shaders: a directory searched before the embedded copies (hot reload); empty = embedded only.
   std::string shaderDirectory;
@@ -128,14 +128,14 @@ struct Config {
 
 /// What the last draw() did.
 struct Stats {
-  std::uint64_t patches = 0;                 ///< triangles submitted
+  std::uint64_t patches = 0;  ///< triangles submitted
   std::uint64_t patchesCulledBackFace = 0;
   std::uint64_t patchesCulledFrustum = 0;
-  std::uint64_t patchesWhole = 0;            ///< left at level 1 (H-test or adaptive level 1)
+  std::uint64_t patchesWhole = 0;  ///< left at level 1 (H-test or adaptive level 1)
   std::uint64_t patchesSubdivided = 0;
-  std::uint64_t primitivesGenerated = 0;     ///< GL_PRIMITIVES_GENERATED
-  std::uint64_t evaluationInvocations = 0;   ///< GL_TESS_EVALUATION_SHADER_INVOCATIONS (0 without the query)
-  std::uint64_t drawCalls = 0;               ///< after batching
+  std::uint64_t primitivesGenerated = 0;  ///< GL_PRIMITIVES_GENERATED
+  std::uint64_t evaluationInvocations = 0;  ///< GL_TESS_EVALUATION_SHADER_INVOCATIONS (0 without the query)
+  std::uint64_t drawCalls = 0;  ///< after batching
   /// The cluster tier (Config::clusters): clusters culled on the CPU, drawn by the plain (Gouraud)
   /// path, and sent to the patch path; `patches` counts only the triangles of the last.
   std::uint64_t clustersCulled = 0, clustersPlain = 0, clustersPatch = 0;
@@ -146,9 +146,9 @@ struct Stats {
   /// tier (clustersPatch / clustersPlain), else what its geometry stage decided per triangle (0
   /// without atomic counters); triangles culled in the geometry stage count in neither.
   std::uint64_t trianglesPerPixel = 0, trianglesPerVertex = 0;
-  bool patchCountsMeasured = false;          ///< false: patch kinds unknown (no atomic counters)
-  bool invocationsMeasured = false;          ///< false: no ARB_pipeline_statistics_query
-  double gpuMilliseconds = -1;               ///< GL_TIME_ELAPSED; -1 when not measured
+  bool patchCountsMeasured = false;  ///< false: patch kinds unknown (no atomic counters)
+  bool invocationsMeasured = false;  ///< false: no ARB_pipeline_statistics_query
+  double gpuMilliseconds = -1;  ///< GL_TIME_ELAPSED; -1 when not measured
   /// Programs compiled and linked since the previous draw (by this draw, or by setLights,
   /// setMaterial or setConfig before it: a light set or material of a new shape), and their
   /// wall time in milliseconds. 0 while every variant the scene needs is cached.
@@ -228,12 +228,12 @@ class Renderer {
 
   /// One generated vertex as the evaluation stage emitted it (transform feedback).
   struct CapturedVertex {
-    Vec4 clip;       ///< gl_Position
-    Vec3 eye;        ///< eye-space position the vertex was lit at
-    Vec3 diffuse;    ///< lit colour, before the base-colour texture (linear)
+    Vec4 clip;  ///< gl_Position
+    Vec3 eye;  ///< eye-space position the vertex was lit at
+    Vec3 diffuse;  ///< lit colour, before the base-colour texture (linear)
     Vec3 specular;
     float outerLevels[3];  ///< the patch's gl_TessLevelOuter[0..2] (edges 1-2, 2-0, 0-1) as the tessellator used them
-    float innerLevel;      ///< gl_TessLevelInner[0]
+    float innerLevel;  ///< gl_TessLevelInner[0]
     std::int32_t corners[3];  ///< the patch's corner vertex indices (as in the element buffer)
   };
   /// Subdivision mode only: runs the current configuration with rasterisation discarded and
@@ -249,7 +249,7 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-const char* modeName(ShadingMode mode);          ///< "phong", "gouraud", "subdiv", "mixed", "quadratic", "auto"
+const char* modeName(ShadingMode mode);  ///< "phong", "gouraud", "subdiv", "mixed", "quadratic", "auto"
 const char* patternName(TessellationPattern p);  ///< "native", "lattice"
 /// The inverses of modeName and patternName; the error names the value and the choices.
 Result<ShadingMode> parseMode(const std::string& name);

@@ -27,12 +27,30 @@ class [[nodiscard]] Result {
   explicit operator bool() const { return value_.has_value(); }
   bool ok() const { return value_.has_value(); }
 
-  T& value() & { assert(ok()); return *value_; }
-  const T& value() const& { assert(ok()); return *value_; }
-  T&& value() && { assert(ok()); return std::move(*value_); }
-  T* operator->() { assert(ok()); return &*value_; }
-  const T* operator->() const { assert(ok()); return &*value_; }
-  T& operator*() & { assert(ok()); return *value_; }
+  T& value() & {
+    assert(ok());
+    return *value_;
+  }
+  const T& value() const& {
+    assert(ok());
+    return *value_;
+  }
+  T&& value() && {
+    assert(ok());
+    return std::move(*value_);
+  }
+  T* operator->() {
+    assert(ok());
+    return &*value_;
+  }
+  const T* operator->() const {
+    assert(ok());
+    return &*value_;
+  }
+  T& operator*() & {
+    assert(ok());
+    return *value_;
+  }
 
   /// The error text; empty when ok().
   const std::string& error() const { return error_; }

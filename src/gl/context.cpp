@@ -24,12 +24,12 @@ bool hasExtension(const gl::Functions& gl, const char* name) {
 }
 
 void APIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei length, const GLchar* message,
-                             const void* user) {
+                            const void* user) {
   auto* impl = const_cast<Context::Impl*>(static_cast<const Context::Impl*>(user));
   if (type == GL_DEBUG_TYPE_ERROR) ++impl->debugErrors;
-  LogLevel level = type == GL_DEBUG_TYPE_ERROR ? LogLevel::Error
+  LogLevel level = type == GL_DEBUG_TYPE_ERROR                  ? LogLevel::Error
                    : severity == GL_DEBUG_SEVERITY_NOTIFICATION ? LogLevel::Debug
-                                                                 : LogLevel::Warning;
+                                                                : LogLevel::Warning;
   std::string text = "GL debug: ";
   text.append(message, length < 0 ? std::strlen(message) : std::size_t(length));
   impl->log(level, text);
@@ -74,8 +74,7 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
   if (es || info.majorVersion < 4)
     return Error{"fdphong needs desktop OpenGL 4.0 or later with tessellation shaders; this context is " + who};
 
-  if (Status loaded = gl::loadFunctions(gl, getProcAddress); !loaded)
-    return Error{loaded.error() + " (" + who + ")"};
+  if (Status loaded = gl::loadFunctions(gl, getProcAddress); !loaded) return Error{loaded.error() + " (" + who + ")"};
   gl::ErrorScope scope(*impl, "Context::create");
 
   gl.GetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessGenLevel);
@@ -88,16 +87,18 @@ Result<Context> Context::create(const GetProcAddress& getProcAddress, ContextOpt
   int version = info.majorVersion * 10 + info.minorVersion;
   info.pipelineStatistics = version >= 46 || hasExtension(gl, "GL_ARB_pipeline_statistics_query");
   info.atomicCounters = version >= 42 || hasExtension(gl, "GL_ARB_shader_atomic_counters");
-  if (info.atomicCounters && !readLimit(*impl, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, info.maxAtomicCounterBufferBindings))
+  if (info.atomicCounters &&
+      !readLimit(*impl, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, info.maxAtomicCounterBufferBindings))
     info.atomicCounters = false;  // advertised but unreadable: treat as absent
   info.debugOutput = (version >= 43 || hasExtension(gl, "GL_KHR_debug")) && gl.DebugMessageCallback;
-  info.softwareRenderer = info.renderer.find("llvmpipe") != std::string::npos ||
-                          info.renderer.find("softpipe") != std::string::npos;
+  info.softwareRenderer =
+      info.renderer.find("llvmpipe") != std::string::npos || info.renderer.find("softpipe") != std::string::npos;
   // Mesa's gallium draw module (draw_tess.c) stores the evaluation stage's output connectivity as
   // uint16_t indices per run: more than 65536 generated vertices in one run wrap and misdraw.
   info.maxTessellatedVerticesPerRun = info.softwareRenderer ? 65536u : 0u;
   if (impl->options.tessellatedVerticesPerRun >= 0)
-    info.maxTessellatedVerticesPerRun = std::uint32_t(std::min<std::int64_t>(impl->options.tessellatedVerticesPerRun, 0xffffffff));
+    info.maxTessellatedVerticesPerRun =
+        std::uint32_t(std::min<std::int64_t>(impl->options.tessellatedVerticesPerRun, 0xffffffff));
 
   if (impl->options.debugOutput && info.debugOutput) {
     gl.Enable(GL_DEBUG_OUTPUT);

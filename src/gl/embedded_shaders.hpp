@@ -9,7 +9,7 @@
 namespace fdphong::gl {
 
 struct EmbeddedShader {
-  const char* path;   ///< relative to shaders/
+  const char* path;  ///< relative to shaders/
   const char* text;
   std::size_t size;
 };

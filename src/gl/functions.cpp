@@ -5,8 +5,8 @@ namespace fdphong::gl {
 Status loadFunctions(Functions& gl, const GetProcAddress& getProcAddress) {
   if (!getProcAddress) return Error{"no getProcAddress given"};
   std::string missing;
-#define FDPHONG_GL_LOAD_REQUIRED(type, name)                                    \
-  gl.name = reinterpret_cast<type>(getProcAddress("gl" #name));                 \
+#define FDPHONG_GL_LOAD_REQUIRED(type, name)                    \
+  gl.name = reinterpret_cast<type>(getProcAddress("gl" #name)); \
   if (!gl.name) missing += (missing.empty() ? "gl" : ", gl") + std::string(#name);
 #define FDPHONG_GL_LOAD_OPTIONAL(type, name) gl.name = reinterpret_cast<type>(getProcAddress("gl" #name));
   FDPHONG_GL_REQUIRED(FDPHONG_GL_LOAD_REQUIRED)

@@ -31,14 +31,23 @@ class Handle {
   /// Creates one new object of this kind.
   static Handle create(const Functions& gl) {
     GLuint id = 0;
-    if constexpr (Kind == ObjectKind::Buffer) gl.GenBuffers(1, &id);
-    else if constexpr (Kind == ObjectKind::VertexArray) gl.GenVertexArrays(1, &id);
-    else if constexpr (Kind == ObjectKind::Program) id = gl.CreateProgram();
-    else if constexpr (Kind == ObjectKind::Query) gl.GenQueries(1, &id);
-    else if constexpr (Kind == ObjectKind::Framebuffer) gl.GenFramebuffers(1, &id);
-    else if constexpr (Kind == ObjectKind::Renderbuffer) gl.GenRenderbuffers(1, &id);
-    else if constexpr (Kind == ObjectKind::Texture) gl.GenTextures(1, &id);
-    else static_assert(Kind != ObjectKind::Shader, "shaders are created with a stage: construct Handle(gl, gl.CreateShader(stage))");
+    if constexpr (Kind == ObjectKind::Buffer)
+      gl.GenBuffers(1, &id);
+    else if constexpr (Kind == ObjectKind::VertexArray)
+      gl.GenVertexArrays(1, &id);
+    else if constexpr (Kind == ObjectKind::Program)
+      id = gl.CreateProgram();
+    else if constexpr (Kind == ObjectKind::Query)
+      gl.GenQueries(1, &id);
+    else if constexpr (Kind == ObjectKind::Framebuffer)
+      gl.GenFramebuffers(1, &id);
+    else if constexpr (Kind == ObjectKind::Renderbuffer)
+      gl.GenRenderbuffers(1, &id);
+    else if constexpr (Kind == ObjectKind::Texture)
+      gl.GenTextures(1, &id);
+    else
+      static_assert(Kind != ObjectKind::Shader,
+                    "shaders are created with a stage: construct Handle(gl, gl.CreateShader(stage))");
     return Handle(gl, id);
   }
 
@@ -49,14 +58,22 @@ class Handle {
 
   void reset() {
     if (!id_ || !gl_) return;
-    if constexpr (Kind == ObjectKind::Buffer) gl_->DeleteBuffers(1, &id_);
-    else if constexpr (Kind == ObjectKind::VertexArray) gl_->DeleteVertexArrays(1, &id_);
-    else if constexpr (Kind == ObjectKind::Program) gl_->DeleteProgram(id_);
-    else if constexpr (Kind == ObjectKind::Shader) gl_->DeleteShader(id_);
-    else if constexpr (Kind == ObjectKind::Query) gl_->DeleteQueries(1, &id_);
-    else if constexpr (Kind == ObjectKind::Framebuffer) gl_->DeleteFramebuffers(1, &id_);
-    else if constexpr (Kind == ObjectKind::Renderbuffer) gl_->DeleteRenderbuffers(1, &id_);
-    else if constexpr (Kind == ObjectKind::Texture) gl_->DeleteTextures(1, &id_);
+    if constexpr (Kind == ObjectKind::Buffer)
+      gl_->DeleteBuffers(1, &id_);
+    else if constexpr (Kind == ObjectKind::VertexArray)
+      gl_->DeleteVertexArrays(1, &id_);
+    else if constexpr (Kind == ObjectKind::Program)
+      gl_->DeleteProgram(id_);
+    else if constexpr (Kind == ObjectKind::Shader)
+      gl_->DeleteShader(id_);
+    else if constexpr (Kind == ObjectKind::Query)
+      gl_->DeleteQueries(1, &id_);
+    else if constexpr (Kind == ObjectKind::Framebuffer)
+      gl_->DeleteFramebuffers(1, &id_);
+    else if constexpr (Kind == ObjectKind::Renderbuffer)
+      gl_->DeleteRenderbuffers(1, &id_);
+    else if constexpr (Kind == ObjectKind::Texture)
+      gl_->DeleteTextures(1, &id_);
     id_ = 0;
   }
 

@@ -90,8 +90,7 @@ Image OffscreenTarget::read() const {
   }
   Image image(impl_->width, impl_->height);
   const std::size_t row = std::size_t(impl_->width) * 4;
-  for (int y = 0; y < impl_->height; ++y)
-    std::memcpy(image.at(0, y), upsideDown.at(0, impl_->height - 1 - y), row);
+  for (int y = 0; y < impl_->height; ++y) std::memcpy(image.at(0, y), upsideDown.at(0, impl_->height - 1 - y), row);
   return image;
 }
 

@@ -28,8 +28,10 @@ std::string normalise(const std::string& path) {
   std::string part;
   while (std::getline(in, part, '/')) {
     if (part.empty() || part == ".") continue;
-    if (part == ".." && !parts.empty()) parts.pop_back();
-    else parts.push_back(part);
+    if (part == ".." && !parts.empty())
+      parts.pop_back();
+    else
+      parts.push_back(part);
   }
   std::string out;
   for (auto& p : parts) out += (out.empty() ? "" : "/") + p;
@@ -74,13 +76,17 @@ Status expand(const ShaderSources& sources, const std::string& path, AssembledSt
 
 std::string readLog(const Functions& gl, GLuint object, bool program) {
   GLint length = 0;
-  if (program) gl.GetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else gl.GetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (program)
+    gl.GetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    gl.GetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   if (length <= 1) return std::string();
   std::string log(std::size_t(length), '\0');
   GLsizei written = 0;
-  if (program) gl.GetProgramInfoLog(object, length, &written, log.data());
-  else gl.GetShaderInfoLog(object, length, &written, log.data());
+  if (program)
+    gl.GetProgramInfoLog(object, length, &written, log.data());
+  else
+    gl.GetShaderInfoLog(object, length, &written, log.data());
   log.resize(std::size_t(written));
   while (!log.empty() && (log.back() == '\n' || log.back() == '\0')) log.pop_back();
   return log;
@@ -139,15 +145,15 @@ std::string mapLog(std::string_view log, const std::vector<std::string>& files) 
                      log.compare(i >= 9 ? i - 9 : 0, 9, "WARNING: ") == 0;
     std::size_t end = 0;
     int source = lineStart ? digits(i, end) : -1;
-    if (source >= 0 && std::size_t(source) < files.size() && end < log.size() &&
-        (log[end] == ':' || log[end] == '(')) {
+    if (source >= 0 && std::size_t(source) < files.size() && end < log.size() && (log[end] == ':' || log[end] == '(')) {
       std::size_t lineEnd = 0;
       int line = digits(end + 1, lineEnd);
       if (line >= 0) {
         out += "shaders/" + files[std::size_t(source)] + ":" + std::to_string(line);
         i = lineEnd;
-        if (i < log.size() && log[end] == '(' && log[i] == ')') ++i;  // NVIDIA "0(12)"
-        else if (i < log.size() && log[i] == '(') {                   // Mesa column "(3)"
+        if (i < log.size() && log[end] == '(' && log[i] == ')')
+          ++i;  // NVIDIA "0(12)"
+        else if (i < log.size() && log[i] == '(') {  // Mesa column "(3)"
           std::size_t colEnd = 0;
           int column = digits(i + 1, colEnd);
           if (column >= 0 && colEnd < log.size() && log[colEnd] == ')') {
@@ -182,7 +188,8 @@ Result<Program> buildProgram(const Context::Impl& context, const ShaderSources& 
     if (!ok)
       return Error{description.name + ": " + stageName(stage.stage) + " shader shaders/" + stage.path +
                    " failed to compile:\n" + (log.empty() ? "(the driver gave no log)" : log)};
-    if (!log.empty()) warnings.push_back(std::string(stageName(stage.stage)) + " shader shaders/" + stage.path + ": " + log);
+    if (!log.empty())
+      warnings.push_back(std::string(stageName(stage.stage)) + " shader shaders/" + stage.path + ": " + log);
     gl.AttachShader(program.id(), shader.id());
     shaders.push_back(std::move(shader));
   }

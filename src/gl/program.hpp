@@ -34,17 +34,17 @@ class ShaderSources {
 };
 
 struct StageSource {
-  GLenum stage;        ///< GL_VERTEX_SHADER, GL_TESS_CONTROL_SHADER, ...
-  std::string path;    ///< relative to shaders/
+  GLenum stage;  ///< GL_VERTEX_SHADER, GL_TESS_CONTROL_SHADER, ...
+  std::string path;  ///< relative to shaders/
 };
 
 struct ProgramDescription {
-  std::string name;                              ///< for messages: "subdivision (native, recovery)"
+  std::string name;  ///< for messages: "subdivision (native, recovery)"
   std::vector<StageSource> stages;
-  std::vector<std::string> defines;              ///< "FDPHONG_RECOVERY" or "FDPHONG_MAX_LIGHTS 16"
-  std::vector<std::string> extensions;           ///< "GL_ARB_shader_atomic_counters"
+  std::vector<std::string> defines;  ///< "FDPHONG_RECOVERY" or "FDPHONG_MAX_LIGHTS 16"
+  std::vector<std::string> extensions;  ///< "GL_ARB_shader_atomic_counters"
   std::vector<std::pair<std::string, GLuint>> attributeLocations;
-  std::vector<std::string> feedbackVaryings;     ///< interleaved transform feedback capture
+  std::vector<std::string> feedbackVaryings;  ///< interleaved transform feedback capture
   int glslVersion = 400;
 };
 

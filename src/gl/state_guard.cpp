@@ -83,8 +83,7 @@ ScopedIndexedBuffer::~ScopedIndexedBuffer() {
 
 StateGuard::StateGuard(const Functions& gl, GLuint uniformBinding, GLuint atomicBinding, GLuint textureUnit,
                        bool atomicCounters)
-    : gl_(gl), textureUnit_(textureUnit),
-      uniformIndexed_(std::in_place, gl, GL_UNIFORM_BUFFER, uniformBinding) {
+    : gl_(gl), textureUnit_(textureUnit), uniformIndexed_(std::in_place, gl, GL_UNIFORM_BUFFER, uniformBinding) {
   gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
   gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
   gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);

@@ -65,7 +65,8 @@ Result<std::unique_ptr<HeadlessContext::Impl>> createEgl(int major, int minor) {
     impl->display = EGL_NO_DISPLAY;
     return Error{"EGL: eglInitialize failed: " + eglErrorText(eglGetError())};
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) return Error{"EGL: desktop OpenGL API not available: " + eglErrorText(eglGetError())};
+  if (!eglBindAPI(EGL_OPENGL_API))
+    return Error{"EGL: desktop OpenGL API not available: " + eglErrorText(eglGetError())};
   const char* displayExtensions = eglQueryString(impl->display, EGL_EXTENSIONS);
   bool noConfig = displayExtensions && std::strstr(displayExtensions, "EGL_KHR_no_config_context");
   EGLConfig config = nullptr;
@@ -75,8 +76,9 @@ Result<std::unique_ptr<HeadlessContext::Impl>> createEgl(int major, int minor) {
     if (!eglChooseConfig(impl->display, want, &config, 1, &found) || found < 1)
       return Error{"EGL: no config for desktop OpenGL"};
   }
-  const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           major,   EGL_CONTEXT_MINOR_VERSION, minor, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   impl->eglContext = eglCreateContext(impl->display, noConfig ? EGL_NO_CONFIG_KHR : config, EGL_NO_CONTEXT, attributes);
   if (impl->eglContext == EGL_NO_CONTEXT)
     return Error{"EGL: cannot create an OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
@@ -90,9 +92,17 @@ Result<std::unique_ptr<HeadlessContext::Impl>> createEgl(int major, int minor) {
 Result<std::unique_ptr<HeadlessContext::Impl>> createOsMesa(int major, int minor) {
   auto impl = std::make_unique<HeadlessContext::Impl>();
   impl->backend = HeadlessBackend::OsMesa;
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, major,
-                            OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            major,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            minor,
+                            0};
   impl->osmesa = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!impl->osmesa)
     return Error{"OSMesa: cannot create an OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
@@ -168,8 +178,9 @@ GetProcAddress HeadlessContext::getProcAddress() const {
 Status HeadlessContext::makeCurrent() {
 #if FDPHONG_HAVE_OSMESA
   if (impl_->backend == HeadlessBackend::OsMesa)
-    return OSMesaMakeCurrent(impl_->osmesa, impl_->pixel, GL_UNSIGNED_BYTE, 1, 1) ? Status::success()
-                                                                                  : Status(Error{"OSMesaMakeCurrent failed"});
+    return OSMesaMakeCurrent(impl_->osmesa, impl_->pixel, GL_UNSIGNED_BYTE, 1, 1)
+               ? Status::success()
+               : Status(Error{"OSMesaMakeCurrent failed"});
 #endif
   return eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->eglContext)
              ? Status::success()

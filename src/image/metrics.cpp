@@ -8,8 +8,7 @@ namespace fdphong {
 namespace {
 
 bool sameSize(const Image& a, const Image& b) {
-  return a.width == b.width && a.height == b.height && !a.empty() &&
-         a.pixels.size() == b.pixels.size();
+  return a.width == b.width && a.height == b.height && !a.empty() && a.pixels.size() == b.pixels.size();
 }
 
 bool covered(const Image& image, int x, int y) { return image.at(x, y)[3] != 0; }
@@ -82,8 +81,10 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
-      if (worst > kFlipThreshold && takesTheColourAcrossAnEdge(reference, test, x, y)) ++result.silhouetteFlips;
-      else result.maxShadingError = std::max(result.maxShadingError, worst);
+      if (worst > kFlipThreshold && takesTheColourAcrossAnEdge(reference, test, x, y))
+        ++result.silhouetteFlips;
+      else
+        result.maxShadingError = std::max(result.maxShadingError, worst);
       ++histogram[worst];
       if (worst > 2) ++result.pixelsOver2;
       if (worst > 8) ++result.pixelsOver8;

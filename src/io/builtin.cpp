@@ -63,11 +63,11 @@ MeshData makeUvSphere(int segments, int rings, float radius) {
 
 MeshData makeIcosphere(int subdivisions, float radius) {
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-  std::vector<Vec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::uint32_t> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
-                                  11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8,
-                                  3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+  std::vector<Vec3> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::uint32_t> f = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                                  4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                                  6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
   for (auto& v : p) v = normalize(v);
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
@@ -92,7 +92,8 @@ MeshData makeIcosphere(int subdivisions, float radius) {
   for (auto& v : p) {
     m.positions.push_back(v * radius);
     m.normals.push_back(v);
-    m.texCoords.push_back({0.5f + std::atan2(v.z, v.x) / (2 * kPi), std::acos(std::max(-1.0f, std::min(1.0f, v.y))) / kPi});
+    m.texCoords.push_back(
+        {0.5f + std::atan2(v.z, v.x) / (2 * kPi), std::acos(std::max(-1.0f, std::min(1.0f, v.y))) / kPi});
   }
   m.indices = std::move(f);
   return m;
@@ -118,7 +119,8 @@ MeshData makeTorus(int majorSegments, int minorSegments, float majorRadius, floa
   auto at = [&](int i, int j) { return std::uint32_t(i * (minorSegments + 1) + j); };
   for (int i = 0; i < majorSegments; ++i)
     for (int j = 0; j < minorSegments; ++j)
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      m.indices.insert(m.indices.end(),
+                       {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
   return m;
 }
 
@@ -135,13 +137,12 @@ MeshData makePlane(int cells, float size) {
   auto at = [&](int x, int z) { return std::uint32_t(z * (cells + 1) + x); };
   for (int z = 0; z < cells; ++z)
     for (int x = 0; x < cells; ++x)
-      m.indices.insert(m.indices.end(), {at(x, z), at(x, z + 1), at(x + 1, z + 1), at(x, z), at(x + 1, z + 1), at(x + 1, z)});
+      m.indices.insert(m.indices.end(),
+                       {at(x, z), at(x, z + 1), at(x + 1, z + 1), at(x, z), at(x + 1, z + 1), at(x + 1, z)});
   return m;
 }
 
-std::vector<std::string> builtinSceneNames() {
-  return {"sphere", "icosphere", "torus", "plane", "spheres", "dense"};
-}
+std::vector<std::string> builtinSceneNames() { return {"sphere", "icosphere", "torus", "plane", "spheres", "dense"}; }
 
 std::string defaultSceneName() { return "builtin:spheres"; }
 
@@ -158,8 +159,10 @@ Result<Scene> builtinScene(const std::string& name) {
     // Several objects with sharp highlights on coarse meshes: Gouraud visibly fails here.
     Scene s;
     s.objects.push_back(object("floor", makePlane(4, 5.0f), {0.3f, 0.3f, 0.34f}, 200, translation({0, -1.0f, 0})));
-    s.objects.push_back(object("red sphere", makeUvSphere(12, 6), {0.75f, 0.15f, 0.1f}, 256, translation({-1.4f, 0, 0})));
-    s.objects.push_back(object("blue icosphere", makeIcosphere(1), {0.15f, 0.35f, 0.8f}, 128, translation({1.4f, 0, 0})));
+    s.objects.push_back(
+        object("red sphere", makeUvSphere(12, 6), {0.75f, 0.15f, 0.1f}, 256, translation({-1.4f, 0, 0})));
+    s.objects.push_back(
+        object("blue icosphere", makeIcosphere(1), {0.15f, 0.35f, 0.8f}, 128, translation({1.4f, 0, 0})));
     s.objects.push_back(object("gold torus", makeTorus(16, 8), {0.8f, 0.6f, 0.15f}, 96,
                                translation({0, 0.1f, -1.6f}) * scaling({0.8f, 0.8f, 0.8f})));
     s.computeBounds();

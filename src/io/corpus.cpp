@@ -134,7 +134,8 @@ MeshData makeJitteredTorus(int majorSegments, int minorSegments, std::uint32_t s
   };
   for (int i = 0; i < majorSegments; ++i)
     for (int j = 0; j < minorSegments; ++j)
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      m.indices.insert(m.indices.end(),
+                       {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
   computeNormals(m);
   return m;
 }
@@ -174,14 +175,16 @@ MeshData makeTerrain(int cells, std::uint32_t seed) {
   return m;
 }
 
-std::vector<std::string> corpusGeneratorNames() { return {"blob", "dense-blob", "jittered-torus", "slivers", "terrain"}; }
+std::vector<std::string> corpusGeneratorNames() {
+  return {"blob", "dense-blob", "jittered-torus", "slivers", "terrain"};
+}
 
 Result<MeshData> corpusMesh(const std::string& name, std::uint32_t seed) {
-  if (name == "blob") return makeBlob(16, 8, seed);            // 224 triangles
-  if (name == "dense-blob") return makeBlob(192, 95, seed);    // 36 096 triangles
+  if (name == "blob") return makeBlob(16, 8, seed);  // 224 triangles
+  if (name == "dense-blob") return makeBlob(192, 95, seed);  // 36 096 triangles
   if (name == "jittered-torus") return makeJitteredTorus(20, 10, seed);  // 400 triangles
   if (name == "slivers") return makeSliverLathe(384, 4, seed);  // 2 304 triangles, aspect ~50-100
-  if (name == "terrain") return makeTerrain(24, seed);          // 1 152 triangles
+  if (name == "terrain") return makeTerrain(24, seed);  // 1 152 triangles
   return Error{name + ": no such corpus generator"};
 }
 

@@ -47,7 +47,8 @@ class GltfLoader {
 
   std::string run() {
     for (auto& ext : model_.extensionsRequired)
-      if (!detail::isSupportedRequiredExtension(ext)) return "requires the extension " + ext + ", which fdphong does not support";
+      if (!detail::isSupportedRequiredExtension(ext))
+        return "requires the extension " + ext + ", which fdphong does not support";
     built_.resize(model_.meshes.size());
     imageToTexture_.assign(model_.images.size(), -2);
     std::vector<int> roots;
@@ -63,7 +64,8 @@ class GltfLoader {
           if (c >= 0 && std::size_t(c) < isChild.size()) isChild[std::size_t(c)] = 1;
       for (std::size_t i = 0; i < model_.nodes.size(); ++i)
         if (!isChild[i]) roots.push_back(int(i));
-      if (!model_.nodes.empty() || !model_.meshes.empty()) scene_.warnings.push_back("the file has no scene; showing its root nodes");
+      if (!model_.nodes.empty() || !model_.meshes.empty())
+        scene_.warnings.push_back("the file has no scene; showing its root nodes");
     }
     state_.assign(model_.nodes.size(), 0);
     for (int r : roots) {
@@ -84,7 +86,8 @@ class GltfLoader {
  private:
   std::string visit(int index, const Mat4& parent, int depth) {
     if (index < 0 || std::size_t(index) >= model_.nodes.size())
-      return "node " + std::to_string(index) + " does not exist (the file has " + std::to_string(model_.nodes.size()) + ")";
+      return "node " + std::to_string(index) + " does not exist (the file has " + std::to_string(model_.nodes.size()) +
+             ")";
     if (depth > kMaxNodeDepth) return "the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth);
     auto& st = state_[std::size_t(index)];
     if (st == 1) return "node " + std::to_string(index) + " is its own ancestor (a cycle in the node hierarchy)";
@@ -181,24 +184,30 @@ class GltfLoader {
 
   std::string material(const Built& b, SceneObject& obj) {
     if (b.material < 0) return {};
-    if (std::size_t(b.material) >= model_.materials.size()) return "material " + std::to_string(b.material) + " does not exist";
+    if (std::size_t(b.material) >= model_.materials.size())
+      return "material " + std::to_string(b.material) + " does not exist";
     const auto& m = model_.materials[std::size_t(b.material)];
     obj.material = detail::phongFromPbr(m);
     int texIndex = m.pbrMetallicRoughness.baseColorTexture.index;
     if (texIndex < 0) return {};
-    if (std::size_t(texIndex) >= model_.textures.size()) return "texture " + std::to_string(texIndex) + " does not exist";
+    if (std::size_t(texIndex) >= model_.textures.size())
+      return "texture " + std::to_string(texIndex) + " does not exist";
     if (m.pbrMetallicRoughness.baseColorTexture.texCoord != 0) {
       warnOnce("material " + std::to_string(b.material) + ": base colour texture uses TEXCOORD_" +
-               std::to_string(m.pbrMetallicRoughness.baseColorTexture.texCoord) + "; only TEXCOORD_0 is read, texture ignored");
+               std::to_string(m.pbrMetallicRoughness.baseColorTexture.texCoord) +
+               "; only TEXCOORD_0 is read, texture ignored");
       return {};
     }
     if (!b.hasTexCoords) {
-      warnOnce("material " + std::to_string(b.material) + ": base colour texture on a primitive without TEXCOORD_0; ignored");
+      warnOnce("material " + std::to_string(b.material) +
+               ": base colour texture on a primitive without TEXCOORD_0; ignored");
       return {};
     }
     int source = model_.textures[std::size_t(texIndex)].source;
     if (source < 0) return {};
-    if (std::size_t(source) >= model_.images.size()) return "texture " + std::to_string(texIndex) + " names image " + std::to_string(source) + ", which does not exist";
+    if (std::size_t(source) >= model_.images.size())
+      return "texture " + std::to_string(texIndex) + " names image " + std::to_string(source) +
+             ", which does not exist";
     int& slot = imageToTexture_[std::size_t(source)];
     if (slot == -2) slot = decodeTexture(source);
     if (slot < 0) return {};
@@ -270,10 +279,11 @@ class GltfLoader {
     if (pos == prim.attributes.end()) return "has no POSITION attribute";
     std::vector<float> values;
     std::size_t count = 0;
-    std::string e = reader_.floats(pos->second, 3,
-                                   {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                    TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                   values, count);
+    std::string e = reader_.floats(
+        pos->second, 3,
+        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+         TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+        values, count);
     if (!e.empty()) return "POSITION " + e;
     if (count == 0) {
       warnOnce(where + "has no vertices; skipped");
@@ -287,11 +297,11 @@ class GltfLoader {
     auto nrm = prim.attributes.find("NORMAL");
     if (nrm != prim.attributes.end()) {
       std::size_t n = 0;
-      e = reader_.floats(nrm->second, 3, {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
+      e = reader_.floats(nrm->second, 3,
+                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
                          values, n);
       if (!e.empty()) return "NORMAL " + e;
-      if (n != count)
-        return "NORMAL has " + std::to_string(n) + " elements but POSITION has " + std::to_string(count);
+      if (n != count) return "NORMAL has " + std::to_string(n) + " elements but POSITION has " + std::to_string(count);
       mesh.normals.resize(count);
       for (std::size_t i = 0; i < count; ++i) mesh.normals[i] = {values[3 * i], values[3 * i + 1], values[3 * i + 2]};
       hasNormals = true;
@@ -299,10 +309,11 @@ class GltfLoader {
     auto uv = prim.attributes.find("TEXCOORD_0");
     if (uv != prim.attributes.end()) {
       std::size_t n = 0;
-      e = reader_.floats(uv->second, 2,
-                         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                          TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
-                         values, n);
+      e = reader_.floats(
+          uv->second, 2,
+          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+           TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
+          values, n);
       if (!e.empty()) return "TEXCOORD_0 " + e;
       if (n != count)
         return "TEXCOORD_0 has " + std::to_string(n) + " elements but POSITION has " + std::to_string(count);
@@ -324,9 +335,10 @@ class GltfLoader {
       for (std::size_t i = 0; i < count; ++i) idx[i] = std::uint32_t(i);
     }
     std::string warning;
-    mesh.indices = detail::toTriangleList(idx, mode == TINYGLTF_MODE_TRIANGLE_STRIP ? detail::Topology::Strip
-                                              : mode == TINYGLTF_MODE_TRIANGLE_FAN ? detail::Topology::Fan
-                                                                                   : detail::Topology::List,
+    mesh.indices = detail::toTriangleList(idx,
+                                          mode == TINYGLTF_MODE_TRIANGLE_STRIP ? detail::Topology::Strip
+                                          : mode == TINYGLTF_MODE_TRIANGLE_FAN ? detail::Topology::Fan
+                                                                               : detail::Topology::List,
                                           warning);
     if (!warning.empty()) warnOnce(where + warning);
     if (mesh.indices.empty()) {
@@ -369,7 +381,8 @@ Result<Scene> loadBytes(const unsigned char* bytes, std::size_t size, const std:
     if (!e.empty()) return fail(e);
   }
   const char* json = reinterpret_cast<const char*>(bytes + jsonBegin);
-  if (detail::jsonTooDeep(json, jsonSize)) return fail("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  if (detail::jsonTooDeep(json, jsonSize))
+    return fail("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   // fdphong's own reading of the JSON: required extensions, then every geometry field's type
   // (gltf_fields.cpp); the material fields are checked against it after tinygltf.
   auto doc = nlohmann::json::parse(json, json + jsonSize, nullptr, false);
@@ -401,9 +414,10 @@ Result<Scene> loadBytes(const unsigned char* bytes, std::size_t size, const std:
 }  // namespace
 
 Result<Scene> loadGltf(const std::string& path) {
-  return detail::loadModelFile(path, kMaxGltfBytes, [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
-    return loadBytes(bytes.data(), bytes.size(), path, folder, true);
-  });
+  return detail::loadModelFile(path, kMaxGltfBytes,
+                               [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
+                                 return loadBytes(bytes.data(), bytes.size(), path, folder, true);
+                               });
 }
 
 Result<Scene> loadGltfFromMemory(const void* bytes, std::size_t size, const std::string& name) {

@@ -10,7 +10,7 @@ namespace {
 
 using json = nlohmann::json;
 
-constexpr std::size_t kMaxWarnings = 100;   // as the loader's own warnOnce
+constexpr std::size_t kMaxWarnings = 100;  // as the loader's own warnOnce
 
 // A JSON value as it appears in the file, cut short when long.
 std::string show(const json& v) {
@@ -39,7 +39,8 @@ class Geometry {
   explicit Geometry(const json& doc) : doc_(doc) {}
 
   std::string run() {
-    for (const char* name : {"scenes", "nodes", "meshes", "accessors", "bufferViews", "buffers", "materials", "textures", "images"}) {
+    for (const char* name :
+         {"scenes", "nodes", "meshes", "accessors", "bufferViews", "buffers", "materials", "textures", "images"}) {
       const json* list = member(doc_, name);
       if (!list) continue;
       if (!list->is_array()) {
@@ -165,7 +166,8 @@ class Geometry {
       if (!v) continue;  // tinygltf refuses a sparse accessor without them
       const std::string vp = sp + "." + part;
       if (!v->is_object()) return bad(vp, *v, "an object");
-      if (!index(*v, vp, "bufferView", "a buffer view index") || !index(*v, vp, "byteOffset", "a byte offset")) return false;
+      if (!index(*v, vp, "bufferView", "a buffer view index") || !index(*v, vp, "byteOffset", "a byte offset"))
+        return false;
       if (std::string(part) == "indices" && !index(*v, vp, "componentType", "a component type")) return false;
     }
     return true;
@@ -240,7 +242,8 @@ class Appearance {
     index = -1;
     texCoord = 0;
     if (!t.is_object()) return warn(p, t, "an object", ignored);
-    if (const json* e = extra ? member(t, extra) : nullptr; e && !e->is_number()) warn(p + "." + extra, *e, "a number", "ignored");
+    if (const json* e = extra ? member(t, extra) : nullptr; e && !e->is_number())
+      warn(p + "." + extra, *e, "a number", "ignored");
     const json* i = member(t, "index");
     if (!i) return say(p + ": has no index; " + ignored);
     if (!isIndex(*i) || i->get<std::size_t>() >= model_.textures.size())
@@ -255,7 +258,8 @@ class Appearance {
   // metallicFactor, roughnessFactor, baseColorFactor[k]: numbers in 0..1 (`out` holds the
   // default, 0 or 1, on entry).
   void factor(const json& v, const std::string& p, double& out) {
-    if (!v.is_number()) return warn(p, v, "a number", std::string("the default ") + (out == 0 ? "0" : "1") + " is used");
+    if (!v.is_number())
+      return warn(p, v, "a number", std::string("the default ") + (out == 0 ? "0" : "1") + " is used");
     double x = v.get<double>();
     if (x < 0 || x > 1) say(p + ": " + show(v) + " is outside 0..1; clamped to " + (x < 0 ? "0" : "1"));
     out = x;
@@ -280,7 +284,8 @@ class Appearance {
     if (const json* v = member(o, "metallicFactor")) factor(*v, p + ".metallicFactor", out.metallicFactor);
     if (const json* v = member(o, "roughnessFactor")) factor(*v, p + ".roughnessFactor", out.roughnessFactor);
     if (const json* t = member(o, "baseColorTexture"))
-      textureInfo(*t, p + ".baseColorTexture", true, nullptr, out.baseColorTexture.index, out.baseColorTexture.texCoord);
+      textureInfo(*t, p + ".baseColorTexture", true, nullptr, out.baseColorTexture.index,
+                  out.baseColorTexture.texCoord);
     int unusedIndex = -1, unusedSet = 0;
     if (const json* t = member(o, "metallicRoughnessTexture"))
       textureInfo(*t, p + ".metallicRoughnessTexture", false, nullptr, unusedIndex, unusedSet);
@@ -295,8 +300,11 @@ class Appearance {
       tinygltf::Material& out = model_.materials[i];
       tinygltf::PbrMetallicRoughness used;  // the glTF defaults
       if (const json* o = member(m, "pbrMetallicRoughness")) {
-        if (o->is_object()) pbr(*o, p + ".pbrMetallicRoughness", used);
-        else warn(p + ".pbrMetallicRoughness", *o, "an object", "the glTF defaults are used (base colour 1, metallic 1, roughness 1, no texture)");
+        if (o->is_object())
+          pbr(*o, p + ".pbrMetallicRoughness", used);
+        else
+          warn(p + ".pbrMetallicRoughness", *o, "an object",
+               "the glTF defaults are used (base colour 1, metallic 1, roughness 1, no texture)");
       }
       out.pbrMetallicRoughness.baseColorFactor = used.baseColorFactor;
       out.pbrMetallicRoughness.metallicFactor = used.metallicFactor;
@@ -305,8 +313,10 @@ class Appearance {
       out.pbrMetallicRoughness.baseColorTexture.texCoord = used.baseColorTexture.texCoord;
       out.doubleSided = false;
       if (const json* d = member(m, "doubleSided")) {
-        if (d->is_boolean()) out.doubleSided = d->get<bool>();
-        else warn(p + ".doubleSided", *d, "a boolean", "false (one-sided) is used");
+        if (d->is_boolean())
+          out.doubleSided = d->get<bool>();
+        else
+          warn(p + ".doubleSided", *d, "a boolean", "false (one-sided) is used");
       }
       int unusedIndex = -1, unusedSet = 0;
       static const std::pair<const char*, const char*> others[] = {

@@ -98,12 +98,16 @@ bool jsonTooDeep(const char* text, std::size_t size) {
   for (std::size_t i = 0; i < size; ++i) {
     char c = text[i];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
+    if (c == '"')
+      inString = true;
     else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth) return true;
     } else if (c == ']' || c == '}') {

@@ -13,7 +13,7 @@
 
 namespace fdphong::io::detail {
 
-constexpr std::uint64_t kMaxGltfBytes = std::uint64_t(1) << 30;   // 1 GiB, the file and each buffer
+constexpr std::uint64_t kMaxGltfBytes = std::uint64_t(1) << 30;  // 1 GiB, the file and each buffer
 constexpr int kMaxJsonDepth = 64;
 
 /// What tinygltf's callbacks may do: read files next to the model (regular files only, no shell

@@ -24,7 +24,7 @@ Material phongFromPbr(const tinygltf::Material& m) {
   float roughness = clampf(pbr.roughnessFactor, 0, 1);
   Material out;
   out.diffuse = base * (1.0f - metallic);
-  float dielectric = 0.04f + 0.46f * (1.0f - roughness);   // 0.04 (rough) .. 0.5 (mirror-smooth)
+  float dielectric = 0.04f + 0.46f * (1.0f - roughness);  // 0.04 (rough) .. 0.5 (mirror-smooth)
   out.specular = Vec3{dielectric, dielectric, dielectric} * (1.0f - metallic) + base * metallic;
   out.ambient = base * 0.05f;
   float alpha = std::max(roughness * roughness, 1e-3f);

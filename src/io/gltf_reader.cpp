@@ -8,7 +8,7 @@
 namespace fdphong::io::detail {
 namespace {
 
-constexpr std::uint64_t kMaxElements = std::uint64_t(1) << 26;    // per accessor
+constexpr std::uint64_t kMaxElements = std::uint64_t(1) << 26;  // per accessor
 
 bool fits(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
   return offset <= size && length <= size - offset;
@@ -51,21 +51,31 @@ const char* typeName(int components) {
 
 float readComponent(const unsigned char* p, int type, bool normalized) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(p[0]) / 255.0f : float(p[0]);
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
       auto v = std::int8_t(p[0]);
       return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v; std::memcpy(&v, p, 2);
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? float(v) / 65535.0f : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v; std::memcpy(&v, p, 2);
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return float(v); }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return float(v);
+    }
     default: return 0.0f;
   }
 }
@@ -73,8 +83,16 @@ float readComponent(const unsigned char* p, int type, bool normalized) {
 std::uint32_t readIndex(const unsigned char* p, int type) {
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-    default: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    default: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
   }
 }
 
@@ -90,12 +108,11 @@ std::string Reader::window(int viewIndex, std::uint64_t offset, std::uint64_t co
     return "buffer view " + std::to_string(viewIndex) + " names buffer " + std::to_string(view.buffer) +
            ", which does not exist";
   const auto& buffer = model_.buffers[std::size_t(view.buffer)];
-  if (buffer.data.empty())
-    return "buffer " + std::to_string(view.buffer) + " has no data (missing or empty)";
+  if (buffer.data.empty()) return "buffer " + std::to_string(view.buffer) + " has no data (missing or empty)";
   if (!fits(view.byteOffset, view.byteLength, buffer.data.size()))
-    return "buffer view " + std::to_string(viewIndex) + " (offset " + std::to_string(view.byteOffset) +
-           ", length " + std::to_string(view.byteLength) + ") runs past the end of buffer " +
-           std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)";
+    return "buffer view " + std::to_string(viewIndex) + " (offset " + std::to_string(view.byteOffset) + ", length " +
+           std::to_string(view.byteLength) + ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
+           std::to_string(buffer.data.size()) + " bytes)";
   std::uint64_t stride = elementSize;
   if (strided && view.byteStride != 0) {
     if (view.byteStride < elementSize)
@@ -109,8 +126,8 @@ std::string Reader::window(int viewIndex, std::uint64_t offset, std::uint64_t co
   if (count > kMaxElements) return std::to_string(count) + " elements is more than fdphong loads";
   std::uint64_t span = count == 0 ? 0 : stride * (count - 1) + elementSize;
   if (!fits(offset, span, view.byteLength))
-    return "needs " + std::to_string(span) + " bytes at offset " + std::to_string(offset) +
-           " of buffer view " + std::to_string(viewIndex) + ", which has " + std::to_string(view.byteLength);
+    return "needs " + std::to_string(span) + " bytes at offset " + std::to_string(offset) + " of buffer view " +
+           std::to_string(viewIndex) + ", which has " + std::to_string(view.byteLength);
   out.base = buffer.data.data() + view.byteOffset + offset;
   out.stride = std::size_t(stride);
   out.count = std::size_t(count);
@@ -159,8 +176,8 @@ std::string Reader::floats(int index, int components, std::initializer_list<int>
     std::string e = window(sp.indices.bufferView, std::uint64_t(sp.indices.byteOffset), std::uint64_t(sp.count),
                            std::uint64_t(componentSize(itype)), false, 1, ri);
     if (!e.empty()) return where + "sparse indices: " + e;
-    e = window(sp.values.bufferView, std::uint64_t(sp.values.byteOffset), std::uint64_t(sp.count), elementSize,
-               false, 1, rv);
+    e = window(sp.values.bufferView, std::uint64_t(sp.values.byteOffset), std::uint64_t(sp.count), elementSize, false,
+               1, rv);
     if (!e.empty()) return where + "sparse values: " + e;
     for (std::size_t k = 0; k < ri.count; ++k) {
       std::uint32_t target = readIndex(ri.base + k * ri.stride, itype);

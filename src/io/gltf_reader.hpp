@@ -27,8 +27,8 @@ class Reader {
 
   /// Resolves a buffer view window of `count` elements of `elementSize` bytes at `offset`,
   /// with the view's stride when `strided`. Returns an error text, empty on success.
-  std::string window(int viewIndex, std::uint64_t offset, std::uint64_t count, std::uint64_t elementSize,
-                     bool strided, std::uint64_t alignment, Range& out) const;
+  std::string window(int viewIndex, std::uint64_t offset, std::uint64_t count, std::uint64_t elementSize, bool strided,
+                     std::uint64_t alignment, Range& out) const;
   /// Reads accessor `index` as floats: `components` per element, component types from `allowed`
   /// (normalised integers as the accessor says), sparse values applied, every value finite.
   std::string floats(int index, int components, std::initializer_list<int> allowed, std::vector<float>& out,

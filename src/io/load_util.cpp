@@ -41,7 +41,8 @@ bool readWholeFile(const std::string& path, std::vector<unsigned char>& out, std
   return true;
 }
 
-std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& idx, Topology topology, std::string& warning) {
+std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& idx, Topology topology,
+                                          std::string& warning) {
   std::vector<std::uint32_t> out;
   warning.clear();
   if (topology == Topology::List) {

@@ -21,7 +21,8 @@ enum class Topology { List, Strip, Fan };
 /// Triangle-list indices from a list, strip or fan. A list whose length is not a multiple of 3
 /// loses its incomplete last triangle; strips and fans drop the degenerate joining triangles
 /// (two equal indices). `warning` says what was dropped, empty when nothing was.
-std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& indices, Topology topology, std::string& warning);
+std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& indices, Topology topology,
+                                          std::string& warning);
 
 /// Makes mesh.normals usable: computes them (angle-weighted) when the file had none, otherwise
 /// normalises them and replaces zero-length ones with the computed normal. Returns a warning

@@ -100,10 +100,10 @@ Material phongFromMtl(const tinyobj::material_t& m) {
 }
 
 struct ObjectBuilder {
-  MeshData mesh;                        // positions are filled by recentre()
-  std::vector<std::uint32_t> source;    // the file's vertex of each mesh vertex
-  std::vector<std::uint32_t> corners;   // polygons (mesh vertex indices), one after another
-  std::vector<std::uint32_t> sizes;     // corners of each polygon
+  MeshData mesh;  // positions are filled by recentre()
+  std::vector<std::uint32_t> source;  // the file's vertex of each mesh vertex
+  std::vector<std::uint32_t> corners;  // polygons (mesh vertex indices), one after another
+  std::vector<std::uint32_t> sizes;  // corners of each polygon
   bool allNormals = true;
   bool anyTexCoords = false;
   std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
@@ -156,7 +156,7 @@ struct ObjFile {
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
-  std::string warnings;   // tinyobjloader's, one a line
+  std::string warnings;  // tinyobjloader's, one a line
   std::size_t vertexCount = 0, normalCount = 0, texCoordCount = 0;
 };
 
@@ -171,7 +171,8 @@ std::string parseObj(std::string& text, const std::string& file, MtlReader& mtl,
   if (std::string e = detail::readObjNumbers(text, file, out.numbers); !e.empty()) return e;
   std::string err;
   std::istringstream in(text);
-  if (!tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &out.warnings, &err, &in, &mtl, /*triangulate=*/false)) {
+  if (!tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &out.warnings, &err, &in, &mtl,
+                        /*triangulate=*/false)) {
     auto lines = splitLines(err);
     return file + ": " + (lines.empty() ? "tinyobjloader could not parse the file" : lines.front());
   }
@@ -399,14 +400,16 @@ Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl
 }  // namespace
 
 Result<Scene> loadObj(const std::string& path) {
-  return detail::loadModelFile(path, kMaxObjBytes, [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
-    const std::string base = folder.empty() ? "." : folder;
-    MtlReader mtl(base, false, {});
-    return loadText(std::string(bytes.begin(), bytes.end()), path, mtl, base);
-  });
+  return detail::loadModelFile(path, kMaxObjBytes,
+                               [&](const std::vector<unsigned char>& bytes, const std::string& folder) {
+                                 const std::string base = folder.empty() ? "." : folder;
+                                 MtlReader mtl(base, false, {});
+                                 return loadText(std::string(bytes.begin(), bytes.end()), path, mtl, base);
+                               });
 }
 
-Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::string& name, const std::string& mtlText) {
+Result<Scene> loadObjFromMemory(const void* bytes, std::size_t size, const std::string& name,
+                                const std::string& mtlText) {
   return detail::catchLoadErrors(name, [&]() -> Result<Scene> {
     if (!bytes && size) return Error{name + ": no data"};
     MtlReader mtl({}, true, mtlText);

@@ -11,7 +11,7 @@ namespace fdphong::io::detail {
 namespace {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isSpace(char c) { return c == ' ' || c == '\t'; }   // tinyobjloader's IS_SPACE
+bool isSpace(char c) { return c == ' ' || c == '\t'; }  // tinyobjloader's IS_SPACE
 
 // The decimal grammar tinyobjloader's own parser reads, with at least one digit everywhere one is
 // needed: [+-] (digits [. [digits]] | . digits) [(e|E) [+-] digits]. On success `magnitude` is the
@@ -79,7 +79,8 @@ std::string readNumber(std::string_view token, double& value) {
   if (r.ec != std::errc() || r.ptr != body.data() + body.size()) return quoted + " is not a number";
   if (!std::isfinite(value)) return quoted + " is not a finite number";
   if (std::fabs(value) > double(FLT_MAX))
-    return quoted + " is outside the float range (positions, normals and texture coordinates are floats, at most 3.4e38)";
+    return quoted +
+           " is outside the float range (positions, normals and texture coordinates are floats, at most 3.4e38)";
   return {};
 }
 
@@ -116,7 +117,8 @@ std::string checkCorner(std::string_view c) {
     }
   }
   for (int k = 0; k < count; ++k) {
-    if (values[k] == 0) return quoted + " uses index 0; OBJ indices start at 1 (negative ones count back from the last)";
+    if (values[k] == 0)
+      return quoted + " uses index 0; OBJ indices start at 1 (negative ones count back from the last)";
     if (values[k] > INT_MAX || values[k] < -INT_MAX) return quoted + " has an index out of range";
   }
   return {};
@@ -143,11 +145,16 @@ std::string readObjNumbers(const std::string& text, const std::string& file, Obj
     line.remove_prefix(s);
     enum class Kind { Position, Normal, TexCoord, Face } kind;
     std::size_t skip;
-    if (line.size() >= 2 && line[0] == 'v' && isSpace(line[1])) kind = Kind::Position, skip = 2;
-    else if (line.size() >= 3 && line[0] == 'v' && line[1] == 'n' && isSpace(line[2])) kind = Kind::Normal, skip = 3;
-    else if (line.size() >= 3 && line[0] == 'v' && line[1] == 't' && isSpace(line[2])) kind = Kind::TexCoord, skip = 3;
-    else if (line.size() >= 2 && line[0] == 'f' && isSpace(line[1])) kind = Kind::Face, skip = 2;
-    else continue;
+    if (line.size() >= 2 && line[0] == 'v' && isSpace(line[1]))
+      kind = Kind::Position, skip = 2;
+    else if (line.size() >= 3 && line[0] == 'v' && line[1] == 'n' && isSpace(line[2]))
+      kind = Kind::Normal, skip = 3;
+    else if (line.size() >= 3 && line[0] == 'v' && line[1] == 't' && isSpace(line[2]))
+      kind = Kind::TexCoord, skip = 3;
+    else if (line.size() >= 2 && line[0] == 'f' && isSpace(line[1]))
+      kind = Kind::Face, skip = 2;
+    else
+      continue;
     line.remove_prefix(skip);
 
     // Tokens are separated by spaces and tabs. On v, vn and vt lines a token starting with '#'

@@ -16,8 +16,8 @@ namespace fdphong::io::detail {
 struct ObjNumbers {
   /// x, y, z of every `v` line in file order: the i-th `v` line is tinyobjloader's vertex i.
   std::vector<double> positions;
-  std::size_t normalLines = 0;     ///< `vn` lines read (checked, values left to tinyobjloader)
-  std::size_t texCoordLines = 0;   ///< `vt` lines read
+  std::size_t normalLines = 0;  ///< `vn` lines read (checked, values left to tinyobjloader)
+  std::size_t texCoordLines = 0;  ///< `vt` lines read
 };
 
 /// Checks every `v`, `vn`, `vt` and `f` line of `text`: numbers are decimal (what tinyobjloader's

@@ -16,7 +16,8 @@ float area2(Vec3 a, Vec3 b, Vec3 c, int drop) {
 
 }  // namespace
 
-void triangulatePolygon(const std::vector<Vec3>& pos, const std::vector<std::uint32_t>& poly, std::vector<std::uint32_t>& out) {
+void triangulatePolygon(const std::vector<Vec3>& pos, const std::vector<std::uint32_t>& poly,
+                        std::vector<std::uint32_t>& out) {
   const std::size_t n = poly.size();
   if (n < 3) return;
   if (n == 3) {
@@ -52,7 +53,8 @@ void triangulatePolygon(const std::vector<Vec3>& pos, const std::vector<std::uin
         std::uint32_t ip = ring[j];
         if (ip == ia || ip == ib || ip == ic) continue;
         Vec3 p = pos[ip];
-        inside = area2(a, b, p, drop) * sign >= 0 && area2(b, c, p, drop) * sign >= 0 && area2(c, a, p, drop) * sign >= 0;
+        inside =
+            area2(a, b, p, drop) * sign >= 0 && area2(b, c, p, drop) * sign >= 0 && area2(c, a, p, drop) * sign >= 0;
       }
       if (inside) continue;
       tris.insert(tris.end(), {ia, ib, ic});

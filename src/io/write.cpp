@@ -76,8 +76,12 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   int v = addView(mesh.positions.data(), mesh.positions.size() * sizeof(Vec3), 34962);
-  accessors.push_back({{"bufferView", v}, {"componentType", 5126}, {"count", mesh.positions.size()}, {"type", "VEC3"},
-                       {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+  accessors.push_back({{"bufferView", v},
+                       {"componentType", 5126},
+                       {"count", mesh.positions.size()},
+                       {"type", "VEC3"},
+                       {"min", {lo.x, lo.y, lo.z}},
+                       {"max", {hi.x, hi.y, hi.z}}});
   attributes["POSITION"] = int(accessors.size() - 1);
   if (!mesh.normals.empty()) {
     v = addView(mesh.normals.data(), mesh.normals.size() * sizeof(Vec3), 34962);
@@ -86,7 +90,8 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
   }
   if (!mesh.texCoords.empty()) {
     v = addView(mesh.texCoords.data(), mesh.texCoords.size() * sizeof(Vec2), 34962);
-    accessors.push_back({{"bufferView", v}, {"componentType", 5126}, {"count", mesh.texCoords.size()}, {"type", "VEC2"}});
+    accessors.push_back(
+        {{"bufferView", v}, {"componentType", 5126}, {"count", mesh.texCoords.size()}, {"type", "VEC2"}});
     attributes["TEXCOORD_0"] = int(accessors.size() - 1);
   }
   v = addView(mesh.indices.data(), mesh.indices.size() * 4, 34963);
@@ -100,13 +105,15 @@ std::vector<unsigned char> encodeGltf(const MeshData& mesh, const GltfWriteOptio
       {"scene", 0},
       {"scenes", {{{"nodes", {0}}}}},
       {"nodes", {{{"mesh", 0}, {"name", options.name}}}},
-      {"meshes", {{{"name", options.name},
-                   {"primitives", {{{"attributes", attributes}, {"indices", indexAccessor}, {"material", 0}, {"mode", 4}}}}}}},
-      {"materials", {{{"name", options.name + "-material"},
-                      {"pbrMetallicRoughness",
-                       {{"baseColorFactor", {options.baseColour.x, options.baseColour.y, options.baseColour.z, 1.0}},
-                        {"metallicFactor", options.metallic},
-                        {"roughnessFactor", options.roughness}}}}}},
+      {"meshes",
+       {{{"name", options.name},
+         {"primitives", {{{"attributes", attributes}, {"indices", indexAccessor}, {"material", 0}, {"mode", 4}}}}}}},
+      {"materials",
+       {{{"name", options.name + "-material"},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {options.baseColour.x, options.baseColour.y, options.baseColour.z, 1.0}},
+           {"metallicFactor", options.metallic},
+           {"roughnessFactor", options.roughness}}}}}},
       {"buffers", {buffer}},
       {"bufferViews", views},
       {"accessors", accessors}};

@@ -10,9 +10,7 @@ namespace {
 
 int fixedFractionBits(Arithmetic format) { return format == Arithmetic::Fixed16_16 ? 16 : 8; }
 
-bool isFixed(Arithmetic format) {
-  return format == Arithmetic::Fixed16_16 || format == Arithmetic::Fixed24_8;
-}
+bool isFixed(Arithmetic format) { return format == Arithmetic::Fixed16_16 || format == Arithmetic::Fixed24_8; }
 
 constexpr std::int64_t kRawMin = -(std::int64_t(1) << 31);
 constexpr std::int64_t kRawMax = (std::int64_t(1) << 31) - 1;
@@ -28,9 +26,7 @@ std::int64_t toRaw(Arithmetic format, double value) {
   return std::int64_t(std::nearbyint(scaled));  // default rounding mode: nearest, ties to even
 }
 
-double fromRaw(Arithmetic format, std::int64_t raw) {
-  return std::ldexp(double(raw), -fixedFractionBits(format));
-}
+double fromRaw(Arithmetic format, std::int64_t raw) { return std::ldexp(double(raw), -fixedFractionBits(format)); }
 
 /// numerator / 2^shift rounded to nearest, ties to even, for shift >= 1.
 std::int64_t shiftRoundNearestEven(std::int64_t numerator, int shift) {
@@ -97,7 +93,7 @@ double formatQuantumAt(Arithmetic format, double value) {
   int exponent = 0;
   if (magnitude > 0) {
     std::frexp(magnitude, &exponent);  // magnitude = m * 2^exponent, m in [0.5, 1)
-    exponent -= 1;                     // now magnitude in [2^exponent, 2^(exponent+1))
+    exponent -= 1;  // now magnitude in [2^exponent, 2^(exponent+1))
   }
   if (magnitude == 0 || exponent < minExponent) exponent = minExponent;
   return std::ldexp(1.0, exponent - (mantissaBits - 1));

@@ -75,7 +75,8 @@ bool hTest(const std::array<SubdivisionVertex, 3>& v, const PipelineInput& input
 }
 
 /// Inverse of the screen-vertex matrix [[x0 y0 1] [x1 y1 1] [x2 y2 1]] (row-major 3x3).
-std::array<double, 9> inverseVertexMatrix(const std::array<const SubdivisionVertex*, 3>& v, OperationCounters& counters) {
+std::array<double, 9> inverseVertexMatrix(const std::array<const SubdivisionVertex*, 3>& v,
+                                          OperationCounters& counters) {
   counters.matrixInversions3x3 += 1;
   const double x0 = v[0]->screen[0], y0 = v[0]->screen[1];
   const double x1 = v[1]->screen[0], y1 = v[1]->screen[1];
@@ -141,7 +142,8 @@ PipelineInput table1Triangle(int attributeCount) {
     v.eye = eye[k];
     v.normal = normalized(normal[k]);
     v.attributeCount = attributeCount;
-    for (int a = 0; a < attributeCount; ++a) v.attributes[std::size_t(a)] = 0.1 * double(a + 1) + 0.37 * double(k) * double(a + 2);
+    for (int a = 0; a < attributeCount; ++a)
+      v.attributes[std::size_t(a)] = 0.1 * double(a + 1) + 0.37 * double(k) * double(a + 2);
   }
   return input;
 }
@@ -240,8 +242,8 @@ PipelineResult runSubdivisionPipeline(const PipelineInput& input, const Pipeline
       const auto inverse = inverseVertexMatrix(v, counters);
       for (int a = 0; a < attributeCount; ++a) {
         const std::size_t k = std::size_t(a);
-        const AttributePlane plane = planeFromValues(inverse, v[0]->attributes[k], v[1]->attributes[k],
-                                                     v[2]->attributes[k], counters);
+        const AttributePlane plane =
+            planeFromValues(inverse, v[0]->attributes[k], v[1]->attributes[k], v[2]->attributes[k], counters);
         result.attributeStartValues.push_back(plane.at(v[0]->screen[0], v[0]->screen[1]));
       }
     }
@@ -292,24 +294,26 @@ Table1Report makeTable1Report(int level, int attributeCount) {
   report.subTriangles = level * level;
   report.vertices = latticeVertexCount(level);
   const PipelineInput input = table1Triangle(attributeCount);
-  const PipelineResult conventional = runSubdivisionPipeline(input, PipelineOptions::conventional(level, attributeCount));
+  const PipelineResult conventional =
+      runSubdivisionPipeline(input, PipelineOptions::conventional(level, attributeCount));
   const PipelineResult proposed = runSubdivisionPipeline(input, PipelineOptions::proposed(level, attributeCount));
   report.conventionalCounters = conventional.counters;
   report.proposedCounters = proposed.counters;
   const OperationCounters& c = conventional.counters;
   const OperationCounters& p = proposed.counters;
 
-  Table1Row memory = makeRow("memory_accesses", "Number of memory accesses", double(c.memoryAccesses()),
-                             double(p.memoryAccesses()));
+  Table1Row memory =
+      makeRow("memory_accesses", "Number of memory accesses", double(c.memoryAccesses()), double(p.memoryAccesses()));
   memory.note = "recursive: 3 per stack push + 3 per stack pop (" + std::to_string(c.stackPushes) + " pushes, " +
                 std::to_string(c.stackPops) + " pops); forward difference: 1 parent read + 1 write per vertex (" +
                 std::to_string(p.memoryWrites) + ")";
-  Table1Row projection = makeRow("projective_transforms", "Number of the projective transforms and perspective divisions",
-                                 double(c.projectiveTransforms), double(p.projectiveTransforms));
+  Table1Row projection =
+      makeRow("projective_transforms", "Number of the projective transforms and perspective divisions",
+              double(c.projectiveTransforms), double(p.projectiveTransforms));
   projection.note = "one transform + one division per projected vertex: every distinct lattice vertex (" +
                     std::to_string(c.perspectiveDivisions) + " divisions) vs the parent's 3 (dual space)";
-  Table1Row clip = makeRow("clip_cull_tests", "Number of the clipping/culling test operations",
-                           double(c.clipCullTests), double(p.clipCullTests));
+  Table1Row clip = makeRow("clip_cull_tests", "Number of the clipping/culling test operations", double(c.clipCullTests),
+                           double(p.clipCullTests));
   clip.note = "one per sub-triangle vs one for the parent (triangle filtering)";
   Table1Row setup = makeRow("setup_3x3_multiplications", "Number of the 3x3 matrix multiplications for setup",
                             c.setupCost3x3Equivalent(), p.setupCost3x3Equivalent());
@@ -358,8 +362,8 @@ std::string formatTable1(const Table1Report& report) {
                     row.paperReductionPercent.value_or(0), row.matchesPaper() ? "match" : "MISMATCH");
       paper = p;
     }
-    std::snprintf(line, sizeof line, "%-64s %14s %14s %10s  %s\n", row.label.c_str(), formatNumber(row.conventional).c_str(),
-                  formatNumber(row.proposed).c_str(), reduction, paper.c_str());
+    std::snprintf(line, sizeof line, "%-64s %14s %14s %10s  %s\n", row.label.c_str(),
+                  formatNumber(row.conventional).c_str(), formatNumber(row.proposed).c_str(), reduction, paper.c_str());
     out += line;
     if (!counted) out += "    (source: " + row.source + ")" + (row.note.empty() ? "" : " " + row.note) + "\n";
   }
@@ -387,11 +391,12 @@ std::string formatTable1Levels(const std::vector<Table1Report>& reports) {
     const Table1Row* c = r.find("clip_cull_tests");
     const Table1Row* s = r.find("setup_3x3_multiplications");
     if (!m || !p || !c || !s) continue;
-    std::snprintf(line, sizeof line,
-                  "%3d%c %6d %6d | %8.0f %8.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %8.0f %9.2f %6.2f%%\n",
-                  r.level, (r.level & (r.level - 1)) ? '*' : ' ', r.subTriangles, r.vertices, m->conventional, m->proposed, m->reductionPercent(), p->conventional,
-                  p->proposed, p->reductionPercent(), c->conventional, c->proposed, c->reductionPercent(), s->conventional,
-                  s->proposed, s->reductionPercentExact());
+    std::snprintf(
+        line, sizeof line,
+        "%3d%c %6d %6d | %8.0f %8.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %6.0f %4.0f %6.2f%% | %8.0f %9.2f %6.2f%%\n",
+        r.level, (r.level & (r.level - 1)) ? '*' : ' ', r.subTriangles, r.vertices, m->conventional, m->proposed,
+        m->reductionPercent(), p->conventional, p->proposed, p->reductionPercent(), c->conventional, c->proposed,
+        c->reductionPercent(), s->conventional, s->proposed, s->reductionPercentExact());
     if (gpu) {
       // strip the newline, append the GPU columns
       std::string withGpu(line);
@@ -400,8 +405,8 @@ std::string formatTable1Levels(const std::vector<Table1Report>& reports) {
       const Table1Row* pr = r.find("gpu_primitives_generated");
       char cols[96];
       if (ev && pr) {
-        std::snprintf(cols, sizeof cols, " | %8.0f %8.0f %8.0f %8.0f\n", ev->conventional, pr->conventional, ev->proposed,
-                      pr->proposed);
+        std::snprintf(cols, sizeof cols, " | %8.0f %8.0f %8.0f %8.0f\n", ev->conventional, pr->conventional,
+                      ev->proposed, pr->proposed);
       } else {
         std::snprintf(cols, sizeof cols, " | %8s %8s %8s %8s\n", "-", "-", "-", "-");
       }

@@ -50,7 +50,7 @@ EdgeTriangle setup(const std::array<GridPoint, 3>& v, int orientation) {
   if (area == 0) return t;  // degenerate: no pixels
   const int own = area > 0 ? 1 : -1;
   if (orientation == 0) orientation = own;  // free setup: orient by the triangle itself
-  if (orientation != own) return t;         // turned inside out: its half-planes do not intersect
+  if (orientation != own) return t;  // turned inside out: its half-planes do not intersect
   if (orientation < 0) {
     for (auto& e : t.edges) e = e.negated();
   }

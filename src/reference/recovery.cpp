@@ -33,8 +33,10 @@ std::vector<ScreenTriangle> naiveForwardDifferenceSubTriangles(const ScreenTrian
   using Point = std::array<double, 2>;
   auto add = [&](const Point& p, const Point& d) { return Point{f.add(p[0], d[0]), f.add(p[1], d[1])}; };
   const double steps = double(level);  // exact in every format (level <= 64)
-  const Point dy{f.div(f.sub(parent.v[1][0], parent.v[0][0]), steps), f.div(f.sub(parent.v[1][1], parent.v[0][1]), steps)};
-  const Point dx{f.div(f.sub(parent.v[2][0], parent.v[1][0]), steps), f.div(f.sub(parent.v[2][1], parent.v[1][1]), steps)};
+  const Point dy{f.div(f.sub(parent.v[1][0], parent.v[0][0]), steps),
+                 f.div(f.sub(parent.v[1][1], parent.v[0][1]), steps)};
+  const Point dx{f.div(f.sub(parent.v[2][0], parent.v[1][0]), steps),
+                 f.div(f.sub(parent.v[2][1], parent.v[1][1]), steps)};
 
   std::vector<ScreenTriangle> out;
   out.reserve(std::size_t(level) * std::size_t(level));

@@ -33,7 +33,8 @@ ScreenTriangle tri(Point a, Point b, Point c) { return ScreenTriangle{{a, b, c}}
 
 /// Two triangles sharing edge a-c, with b and d on opposite sides (a conforming pair). The two
 /// parents walk the shared edge in opposite directions and from different start vertices.
-StressCase pairCase(const std::string& kind, Point a, Point c, double sideB, double alongB, double sideD, double alongD) {
+StressCase pairCase(const std::string& kind, Point a, Point c, double sideB, double alongB, double sideD,
+                    double alongD) {
   const Point d{c[0] - a[0], c[1] - a[1]};
   const Point n{-d[1], d[0]};
   const Point b{a[0] + alongB * d[0] + sideB * n[0], a[1] + alongB * d[1] + sideB * n[1]};
@@ -50,8 +51,9 @@ std::vector<StressCase> makeStressCases(const StressOptions& options, Arithmetic
   auto randomPoint = [&](double lo, double hi) { return Point{random.uniform(lo, hi), random.uniform(lo, hi)}; };
 
   for (int k = 0; k < options.randomCases; ++k) {
-    cases.push_back({"random", {tri(randomPoint(-0.25 * w, 1.25 * w), randomPoint(-0.25 * w, 1.25 * w),
-                                    randomPoint(-0.25 * w, 1.25 * w))}});
+    cases.push_back(
+        {"random",
+         {tri(randomPoint(-0.25 * w, 1.25 * w), randomPoint(-0.25 * w, 1.25 * w), randomPoint(-0.25 * w, 1.25 * w))}});
   }
   for (int k = 0; k < options.randomPairs; ++k) {
     cases.push_back(pairCase("pair", randomPoint(-0.1 * w, 1.1 * w), randomPoint(-0.1 * w, 1.1 * w),
@@ -81,7 +83,8 @@ std::vector<StressCase> makeStressCases(const StressOptions& options, Arithmetic
   for (double offset : {1e-3, 1e-6}) {
     const Point a{-0.1 * w, 0.3 * w}, c{1.1 * w, 0.7 * w};
     const double length = std::hypot(c[0] - a[0], c[1] - a[1]);
-    const Point b{0.5 * (a[0] + c[0]) - offset * (c[1] - a[1]) / length, 0.5 * (a[1] + c[1]) + offset * (c[0] - a[0]) / length};
+    const Point b{0.5 * (a[0] + c[0]) - offset * (c[1] - a[1]) / length,
+                  0.5 * (a[1] + c[1]) + offset * (c[0] - a[0]) / length};
     cases.push_back({"near-degenerate", {tri(a, b, c)}});
   }
   // Lattice points on pixel centres: the exact lattice puts vertices and edges through sample
@@ -268,8 +271,7 @@ StressReport runStress(const StressOptions& options) {
 std::string formatStressReport(const StressReport& report) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line,
-                "stress: %llu cases per arithmetic, L = %d..%d, window %dx%d, tiles %dx%d\n",
+  std::snprintf(line, sizeof line, "stress: %llu cases per arithmetic, L = %d..%d, window %dx%d, tiles %dx%d\n",
                 static_cast<unsigned long long>(report.casesPerArithmetic), report.options.minLevel,
                 report.options.maxLevel, report.options.windowSize, report.options.windowSize, report.options.tileSize,
                 report.options.tileSize);
@@ -289,8 +291,9 @@ std::string formatStressReport(const StressReport& report) {
         if (bad > worst) worst = bad, worstLevel = cell.level;
       }
       char worstText[64] = "";
-      if (worst) std::snprintf(worstText, sizeof worstText, " (worst L=%d: %llu px)", worstLevel,
-                               static_cast<unsigned long long>(worst));
+      if (worst)
+        std::snprintf(worstText, sizeof worstText, " (worst L=%d: %llu px)", worstLevel,
+                      static_cast<unsigned long long>(worst));
       char anomalous[48];
       std::snprintf(anomalous, sizeof anomalous, "%llu/%llu", static_cast<unsigned long long>(total.anomalousCases),
                     static_cast<unsigned long long>(total.cases));

@@ -27,8 +27,8 @@ std::vector<std::array<LatticeCoord, 3>> latticeTriangles(int level) {
 namespace {
 
 /// w0*a + w1*b + w2*c on every linear field; the lattice coordinate is passed in (exact ints).
-SubdivisionVertex blend(const SubdivisionVertex& a, const SubdivisionVertex& b, const SubdivisionVertex& c,
-                        double w0, double w1, double w2, LatticeCoord lattice) {
+SubdivisionVertex blend(const SubdivisionVertex& a, const SubdivisionVertex& b, const SubdivisionVertex& c, double w0,
+                        double w1, double w2, LatticeCoord lattice) {
   SubdivisionVertex v;
   for (int k = 0; k < 3; ++k) {
     v.eye[k] = w0 * a.eye[k] + w1 * b.eye[k] + w2 * c.eye[k];
@@ -38,8 +38,8 @@ SubdivisionVertex blend(const SubdivisionVertex& a, const SubdivisionVertex& b, 
   v.hasScreen = a.hasScreen && b.hasScreen && c.hasScreen;
   v.attributeCount = a.attributeCount;
   for (int k = 0; k < v.attributeCount; ++k) {
-    v.attributes[std::size_t(k)] = w0 * a.attributes[std::size_t(k)] + w1 * b.attributes[std::size_t(k)] +
-                                   w2 * c.attributes[std::size_t(k)];
+    v.attributes[std::size_t(k)] =
+        w0 * a.attributes[std::size_t(k)] + w1 * b.attributes[std::size_t(k)] + w2 * c.attributes[std::size_t(k)];
   }
   v.lattice = lattice;
   return v;
@@ -238,7 +238,7 @@ SubdivisionResult ForwardDifferenceSubdivision::run(const SubdivisionVertex& a, 
   result.level = level_;
   result.vertices.reserve(std::size_t(latticeVertexCount(level_)));
   if (counters) {
-    counters->memoryReads += 1;      // the parent triangle record
+    counters->memoryReads += 1;  // the parent triangle record
     counters->vectorAdditions += 2;  // the two difference vectors
   }
   const SubdivisionVertex dy = differenceVector(a, b, level_);

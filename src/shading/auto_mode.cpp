@@ -56,7 +56,8 @@ void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const 
     const double measuredPixels = e.pixels;
     e.pixels *= scale;
     const std::uint32_t wanted = std::uint32_t(std::ceil(e.pixels / kAutoPixelsPerSample));
-    const std::uint32_t samples = std::min({std::clamp(wanted, kAutoSamplesPerCluster, kAutoMostSamplesPerCluster), budget});
+    const std::uint32_t samples =
+        std::min({std::clamp(wanted, kAutoSamplesPerCluster, kAutoMostSamplesPerCluster), budget});
     budget -= samples;
     chosen.clear();
     double below = 0;
@@ -155,8 +156,8 @@ double AutoFramePrice::price(double aim) {
   return price_;
 }
 
-void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
-                   std::vector<ClusterKind>& kinds, AutoFramePrice* frame) {
+void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights,
+                   double errorTarget, std::vector<ClusterKind>& kinds, AutoFramePrice* frame) {
   const double target = std::max(errorTarget, 1e-3), aim = kAutoAim * target;
   if (frame) {
     // The draw's part of the frame, whatever the price: Gouraud's error and every upgrade.

@@ -37,13 +37,13 @@ namespace fdphong::shading {
 
 /// What the samples of one patch cluster estimate.
 struct ClusterEstimate {
-  double patches = 0;      ///< its triangles
-  double frontPatches = 0; ///< of them, those not back-facing beyond doubt (estimated)
-  double pixels = 0;       ///< the pixels they cover (estimated)
-  double triangles = 0;    ///< the triangles adaptive subdivision generates for them (estimated)
-  bool levelOne = false;   ///< every sampled patch at level 1: subdividing changes nothing
-  double gouraudError = 0; ///< Gouraud's mean squared error over its pixels, (1/255)^2
-  double subdividedError = 0; ///< the same, each patch subdivided at its sampled level
+  double patches = 0;  ///< its triangles
+  double frontPatches = 0;  ///< of them, those not back-facing beyond doubt (estimated)
+  double pixels = 0;  ///< the pixels they cover (estimated)
+  double triangles = 0;  ///< the triangles adaptive subdivision generates for them (estimated)
+  bool levelOne = false;  ///< every sampled patch at level 1: subdividing changes nothing
+  double gouraudError = 0;  ///< Gouraud's mean squared error over its pixels, (1/255)^2
+  double subdividedError = 0;  ///< the same, each patch subdivided at its sampled level
 };
 
 /// The share of the error target auto mode aims each cluster at (RMSE), and the share its subdivided
@@ -114,8 +114,8 @@ class AutoFramePrice {
 /// The kinds for the sampled Patch clusters of `kinds` (Plain, Phong or Patch), from their
 /// estimates, at `errorTarget` (Config::errorTarget, 1/255 units). Clusters without an estimate
 /// keep their kind. With `frame`, the draw records its part and takes the frame's price when known.
-void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights, double errorTarget,
-                   std::vector<ClusterKind>& kinds, AutoFramePrice* frame = nullptr);
+void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights,
+                   double errorTarget, std::vector<ClusterKind>& kinds, AutoFramePrice* frame = nullptr);
 
 /// estimateClusters, then allocateKinds.
 void chooseAutoKinds(const ClusterSet& set, const PatchCeilings& mirror, const CostModel& costs, int lights,

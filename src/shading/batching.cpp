@@ -14,7 +14,8 @@ std::uint32_t verticesPerPatch(const Config& config, int level) {
   // The native triangle domain's concentric rings (3h(h+1)+1 for L = 2h, 3(h+1)^2 for L = 2h+1),
   // or the quad domain's (L+1)^2 grid. Lower outer levels only remove vertices.
   std::uint32_t l = std::uint32_t(std::max(level, 1));
-  if (config.pattern == TessellationPattern::Lattice && pathOf(config) != DrawPath::Conventional) return (l + 1) * (l + 1);
+  if (config.pattern == TessellationPattern::Lattice && pathOf(config) != DrawPath::Conventional)
+    return (l + 1) * (l + 1);
   std::uint32_t h = l / 2;
   return l % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1);
 }

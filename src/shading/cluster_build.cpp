@@ -45,8 +45,10 @@ void facingCones(const MeshData& data, const std::uint32_t* local, const unsigne
     bool usable = true;
     for (int k = 0; k < 3; ++k) {
       D3 n = d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]]);
-      if (!(len(n) > 0)) usable = false;
-      else mean = mean + unit(n);
+      if (!(len(n) > 0))
+        usable = false;
+      else
+        mean = mean + unit(n);
     }
     group[t] = -1;
     if (!usable || !(len(mean) > 1e-6)) continue;  // no cone bounds it: the cluster keeps its one cone
@@ -62,7 +64,8 @@ void facingCones(const MeshData& data, const std::uint32_t* local, const unsigne
   double spread[6] = {};
   for (std::size_t t = 0; t < count; ++t)
     for (int k = 0; k < 3; ++k)
-      spread[group[t]] = std::max(spread[group[t]], angle(sum[group[t]], d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]])));
+      spread[group[t]] =
+          std::max(spread[group[t]], angle(sum[group[t]], d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]])));
   c.facingCones = 0;
   for (int g = 0; g < 6; ++g) {
     if (!any[g]) continue;
@@ -119,10 +122,9 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
   std::vector<unsigned int> meshletVertices(bound * kClusterVertices);
   std::vector<unsigned char> meshletTriangles(bound * kClusterTriangles * 3);
   const float* positions = &data.positions[0].x;
-  const std::size_t count = meshopt_buildMeshlets(meshlets.data(), meshletVertices.data(), meshletTriangles.data(),
-                                                  data.indices.data(), data.indices.size(), positions,
-                                                  data.positions.size(), sizeof(Vec3), kClusterVertices,
-                                                  kClusterTriangles, 0.25f);
+  const std::size_t count = meshopt_buildMeshlets(
+      meshlets.data(), meshletVertices.data(), meshletTriangles.data(), data.indices.data(), data.indices.size(),
+      positions, data.positions.size(), sizeof(Vec3), kClusterVertices, kClusterTriangles, 0.25f);
   indices.reserve(data.indices.size());
   for (std::size_t i = 0; i < count; ++i) {
     const meshopt_Meshlet& m = meshlets[i];

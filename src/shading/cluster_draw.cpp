@@ -23,7 +23,7 @@ struct Ranges {
   std::vector<shading::TriangleRange> patches;
   std::vector<shading::PatchRange> bounded;  // the patch clusters one by one, with their level bounds
   std::vector<shading::TriangleRange> tested;  // mixed mode's per-triangle ones
-  std::vector<shading::TriangleRange> phong;   // auto mode's per-pixel ones
+  std::vector<shading::TriangleRange> phong;  // auto mode's per-pixel ones
 };
 
 // Adjacent clusters of one kind become one range.
@@ -72,7 +72,8 @@ std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl&
   std::vector<std::pair<std::uint32_t, std::uint8_t>> patches;  // triangle, ceiling
   for (const shading::PatchRange& r : bounded)
     for (std::uint32_t t = r.first; t < r.first + r.count; ++t)
-      patches.emplace_back(t, r.level <= 1 ? std::uint8_t(1) : std::min(mirror.screenCeiling(t), std::uint8_t(r.level)));
+      patches.emplace_back(t,
+                           r.level <= 1 ? std::uint8_t(1) : std::min(mirror.screenCeiling(t), std::uint8_t(r.level)));
   std::vector<std::uint32_t> heaviest;
   for (std::uint32_t i = 0; i < patches.size(); ++i)
     if (patches[i].second > kSampleAbove) heaviest.push_back(i);
@@ -81,7 +82,8 @@ std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl&
     std::nth_element(heaviest.begin(), heaviest.begin() + kSampledPatches, heaviest.end(), weighs);
     heaviest.resize(kSampledPatches);
   }
-  for (std::uint32_t i : heaviest) patches[i].second = std::min(patches[i].second, mirror.sampledCeiling(patches[i].first));
+  for (std::uint32_t i : heaviest)
+    patches[i].second = std::min(patches[i].second, mirror.sampledCeiling(patches[i].first));
   std::vector<shading::PatchRange> ceilings;
   for (auto [t, ceiling] : patches) {
     if (!ceilings.empty() && ceilings.back().level == ceiling && ceilings.back().first + ceilings.back().count == t)
@@ -115,8 +117,8 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   const int highest = shading::highestLevel(config, context->info);
   plan.frame = packFrame(model);
   Mesh::Impl::AutoDecision& decided = mesh.autoDecision;
-  const double price = autoPrice.known() ? autoPrice.price(shading::kAutoAim * std::max(double(userConfig.errorTarget), 1e-3))
-                                         : -1;
+  const double price =
+      autoPrice.known() ? autoPrice.price(shading::kAutoAim * std::max(double(userConfig.errorTarget), 1e-3)) : -1;
   const bool repeated = autoMode() && decided.renderer == this && decided.configGeneration == configGeneration &&
                         decided.price == price && std::memcmp(&decided.frame, &plan.frame, sizeof plan.frame) == 0;
   if (repeated) {
@@ -125,12 +127,14 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     clusterLevels = decided.levels;
     autoPrice.record(decided.part);
   } else {
-    shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels, highest);
+    shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels,
+                              highest);
     if (autoMode() && !mesh.geometry.indices.empty()) {
-      const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest, config.cullBackFaces && !material.twoSided);
+      const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest,
+                                          config.cullBackFaces && !material.twoSided);
       shading::chooseAutoKinds(set, mirror, config.costs,
-                               int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))), userConfig.errorTarget,
-                               clusterKinds, clusterEstimates, &autoPrice);
+                               int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
+                               userConfig.errorTarget, clusterKinds, clusterEstimates, &autoPrice);
       decided = {this, configGeneration, price, plan.frame, clusterKinds, clusterLevels, autoPrice.lastPart()};
     } else {
       decided.renderer = nullptr;  // the plain flags below are another decision's
@@ -142,8 +146,10 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     const shading::ClusterKind kind = clusterKinds[i];
-    if (kind == shading::ClusterKind::Culled) ++known.clustersCulled;
-    else if (kind != shading::ClusterKind::Plain) ++known.clustersPatch;  // Patch, Tested, Phong
+    if (kind == shading::ClusterKind::Culled)
+      ++known.clustersCulled;
+    else if (kind != shading::ClusterKind::Plain)
+      ++known.clustersPatch;  // Patch, Tested, Phong
     if (mixed && kind == shading::ClusterKind::Patch) known.trianglesPerPixel += k.indexCount / 3;
     if (autoMode()) {
       known.clustersGouraud += kind == shading::ClusterKind::Plain;
@@ -188,15 +194,16 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     // the highest level.
     const std::vector<shading::PatchRange> bounded = patchCeilings(mesh, plan.frame, std::move(ranges.bounded));
     for (const shading::PatchRange& r : bounded) known.patches += r.count;
-    plan.steps.push_back({*patchProgram, true, false,
-                          shading::patchDraws(bounded, config, context->info, batches.budgetPatches(config, context->info))});
+    plan.steps.push_back(
+        {*patchProgram, true, false,
+         shading::patchDraws(bounded, config, context->info, batches.budgetPatches(config, context->info))});
   }
   // Steps with nothing to draw go; an empty plan draws nothing. The first program bound is the
   // first that draws (binding the patch program for nothing costs llvmpipe a state validation of its
   // tessellation stages).
-  plan.steps.erase(std::remove_if(plan.steps.begin(), plan.steps.end(),
-                                  [](const shading::DrawStep& s) { return s.ranges.empty(); }),
-                   plan.steps.end());
+  plan.steps.erase(
+      std::remove_if(plan.steps.begin(), plan.steps.end(), [](const shading::DrawStep& s) { return s.ranges.empty(); }),
+      plan.steps.end());
   if (plan.steps.empty()) plan.steps.push_back({*plain, false, cull, {}});
 
   plan.vertexArray = mesh.vao.id();

@@ -32,7 +32,7 @@ static_assert(kNoBound >= FDPHONG_WIDE_CONE, "a cone of no bound must read as on
 
 // What a draw's model-view does to lengths and angles.
 struct Similarity {
-  double scale = 0;     // bound on how much it lengthens any vector
+  double scale = 0;  // bound on how much it lengthens any vector
   bool conformal = false;  // rotation x uniform scale: angles (and so normal cones) are kept
   bool orientation = false;  // positive determinant: front faces stay front faces
 };
@@ -43,8 +43,8 @@ Similarity similarityOf(const Mat4& mv) {
   Similarity s;
   double l[3] = {len(col[0]), len(col[1]), len(col[2])};
   double most = std::max({l[0], l[1], l[2]}), least = std::min({l[0], l[1], l[2]});
-  double orthogonality = std::max({std::abs(dot(col[0], col[1])), std::abs(dot(col[1], col[2])),
-                                   std::abs(dot(col[0], col[2]))});
+  double orthogonality =
+      std::max({std::abs(dot(col[0], col[1])), std::abs(dot(col[1], col[2])), std::abs(dot(col[0], col[2]))});
   s.conformal = least > 0 && most - least <= 1e-6 * most && orthogonality <= 1e-6 * most * most;
   // The Frobenius norm bounds the largest stretch of any matrix; a conformal one stretches by its scale.
   s.scale = s.conformal ? most * (1 + 1e-6) : std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
@@ -146,11 +146,12 @@ Need regionNeed(const Region& r, const ClusterDraw& d) {
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
     // cones at most the swing of the longest edge seen from the nearest point of the sphere.
     const double nEdge = std::min(r.edgeNormal, r.n.radius);
-    const double lEdge = std::min(lc.radius, int(light.position[3] + 0.5f) == kLightDirectional
-                                                 ? FDPHONG_CONE_SLACK
-                                                 : edgeSwing(r.edgeLength, len(D3{light.position[0], light.position[1],
-                                                                                  light.position[2]} - r.centre) -
-                                                                               r.radius));
+    const double lEdge = std::min(
+        lc.radius,
+        int(light.position[3] + 0.5f) == kLightDirectional
+            ? FDPHONG_CONE_SLACK
+            : edgeSwing(r.edgeLength,
+                        len(D3{light.position[0], light.position[1], light.position[2]} - r.centre) - r.radius));
     const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius));
     // No diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's and
     // triangle's), unless two-sided; else the need over the edges' cones.
@@ -159,8 +160,9 @@ Need regionNeed(const Region& r, const ClusterDraw& d) {
     // Uniform levels hold a region without a highlight to its diffuse need scaled by L / K.
     const double diffuseScale = c.adaptive ? 1.0 : double(c.level) / FDPHONG_UNIFORM_DIFFUSE_LEVEL;
     if (!away)
-      need.segments = std::max(need.segments, diffuseScale * double(glsl::fdphongDiffuseSegmentsOver(
-                                                                 i, float(nEdge), float(lEdge), factor)));
+      need.segments =
+          std::max(need.segments,
+                   diffuseScale * double(glsl::fdphongDiffuseSegmentsOver(i, float(nEdge), float(lEdge), factor)));
     if (!c.adaptive) continue;  // a highlight puts a uniform region at the level: `highlight` says so
     const float variation = float(2 * nEdge + lEdge + vEdge);
     double lightSpecular = 0;
@@ -191,8 +193,7 @@ double screenSegments(const Region& r, double longestEdge) {
 
 // Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel). The
 // region's need, where it was computed, is left in `need` (clusterLevelBound takes it).
-bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d,
-           std::optional<Need>& need) {
+bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d, std::optional<Need>& need) {
   const Config& c = d.config;
   if (c.mode == ShadingMode::Mixed) {
     // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
@@ -282,15 +283,15 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
     r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + FDPHONG_CONE_SLACK : kNoBound};
     if (s.conformal)
       for (int g = 0; g < k.facingCones; ++g)
-        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])), double(k.facingAngle[g]) + FDPHONG_CONE_SLACK};
+        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])),
+                                     double(k.facingAngle[g]) + FDPHONG_CONE_SLACK};
     r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
     r.edgeLength = double(k.longestEdge) * s.scale;
     std::optional<Need> need;
     if (plain(k, r, k.longestEdge * s.scale, d, need)) {
       kinds[i] = ClusterKind::Plain;
     } else if (levels && c.mode == ShadingMode::Subdivision) {
-      (*levels)[i] =
-          std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, need, std::min(highestLevel, 255)));
+      (*levels)[i] = std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, need, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {
       // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).
       const double depth = std::max(-r.centre.z - r.radius, 1e-6 * (distance + r.radius));

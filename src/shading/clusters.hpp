@@ -30,12 +30,12 @@ constexpr std::size_t kClusterTriangles = 124;
 struct Cluster {
   std::uint32_t firstIndex = 0, indexCount = 0;  ///< its range of the reordered index buffer
   std::uint32_t firstVertex = 0, vertexCount = 0;  ///< its vertices, in ClusterSet::vertices
-  Vec3 centre;        ///< bounding sphere, object space
+  Vec3 centre;  ///< bounding sphere, object space
   float radius = 0;
   Vec3 coneApex, coneAxis;  ///< face normals (meshoptimizer): back-facing from every eye in the cone
-  float coneCutoff = 1;     ///< cos of the cone's half-angle; >= 1: no useful cone
-  Vec3 normalAxis;          ///< the shading (vertex) normals' cone, object space
-  float normalAngle = 4;    ///< its half-angle in radians; >= 1.5: no useful bound
+  float coneCutoff = 1;  ///< cos of the cone's half-angle; >= 1: no useful cone
+  Vec3 normalAxis;  ///< the shading (vertex) normals' cone, object space
+  float normalAngle = 4;  ///< its half-angle in radians; >= 1.5: no useful bound
   /// The same normals split by the direction each triangle faces (its mean vertex normal's
   /// dominant axis, +-x, +-y, +-z): one cone per non-empty group, holding the three vertex normals
   /// of each of its triangles and so every normal interpolated over them. The highlight bound of a
@@ -44,14 +44,14 @@ struct Cluster {
   std::uint8_t facingCones = 0;
   Vec3 facingAxis[6];
   float facingAngle[6] = {4, 4, 4, 4, 4, 4};
-  float longestEdge = 0;    ///< object space
+  float longestEdge = 0;  ///< object space
   float edgeNormalAngle = 4;  ///< the largest angle between the two normals of any of its edges (radians)
 };
 
 struct ClusterSet {
   std::vector<Cluster> clusters;
   std::vector<std::uint32_t> vertices;  ///< each cluster's vertices (mesh vertex ids), concatenated
-  std::uint32_t vertexCount = 0;        ///< of the mesh
+  std::uint32_t vertexCount = 0;  ///< of the mesh
   /// Twins: other vertices with the same position and normal bits (a texture seam splits a vertex
   /// that the control stage's level function, which reads only positions and normals, treats as
   /// one): vertex v's are twins[twinStart[v] .. twinStart[v + 1]). A plain cluster's vertices are

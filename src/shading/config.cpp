@@ -17,9 +17,9 @@ struct Named {
   const char* name;
 };
 // One table per enum: the names the CLIs and logs use, and what parse accepts.
-constexpr Named<ShadingMode> kModes[] = {
-    {ShadingMode::Phong, "phong"},     {ShadingMode::Gouraud, "gouraud"},     {ShadingMode::Subdivision, "subdiv"},
-    {ShadingMode::Mixed, "mixed"}, {ShadingMode::Quadratic, "quadratic"}, {ShadingMode::Auto, "auto"}};
+constexpr Named<ShadingMode> kModes[] = {{ShadingMode::Phong, "phong"},         {ShadingMode::Gouraud, "gouraud"},
+                                         {ShadingMode::Subdivision, "subdiv"},  {ShadingMode::Mixed, "mixed"},
+                                         {ShadingMode::Quadratic, "quadratic"}, {ShadingMode::Auto, "auto"}};
 constexpr Named<TessellationPattern> kPatterns[] = {{TessellationPattern::Native, "native"},
                                                     {TessellationPattern::Lattice, "lattice"}};
 
@@ -77,12 +77,14 @@ Status Config::validate(const ContextInfo& info) const {
     return Error{"batch triangle budget " + std::to_string(batchTriangleBudget) + " is negative (0 = automatic)"};
   auto range = [](const char* what, std::uint32_t value, int limit) -> Status {
     if (limit > 0 && value >= std::uint32_t(limit))
-      return Error{std::string(what) + " " + std::to_string(value) + " is out of range (0.." + std::to_string(limit - 1) + ")"};
+      return Error{std::string(what) + " " + std::to_string(value) + " is out of range (0.." +
+                   std::to_string(limit - 1) + ")"};
     return Status::success();
   };
   if (uniformBinding > 1000) return Error{"uniform binding " + std::to_string(uniformBinding) + " is implausible"};
   if (Status s = range("uniform binding", uniformBinding, info.maxUniformBufferBindings); !s) return s;
-  if (Status s = range("atomic counter binding", atomicCounterBinding, info.maxAtomicCounterBufferBindings); !s) return s;
+  if (Status s = range("atomic counter binding", atomicCounterBinding, info.maxAtomicCounterBufferBindings); !s)
+    return s;
   if (Status s = range("texture unit", textureUnit, info.maxCombinedTextureImageUnits); !s) return s;
   if (Status s = range("position location", locations.position, info.maxVertexAttribs); !s) return s;
   if (Status s = range("normal location", locations.normal, info.maxVertexAttribs); !s) return s;
@@ -102,15 +104,12 @@ Status Config::validate(const ContextInfo& info) const {
 
 Stats& Stats::operator+=(const Stats& s) {
   using Count = std::uint64_t Stats::*;
-  static constexpr Count kCounts[] = {&Stats::patches,           &Stats::patchesCulledBackFace,
-                                      &Stats::patchesCulledFrustum, &Stats::patchesWhole,
-                                      &Stats::patchesSubdivided,    &Stats::primitivesGenerated,
-                                      &Stats::evaluationInvocations, &Stats::drawCalls,
-                                      &Stats::programsBuilt,        &Stats::clustersCulled,
-                                      &Stats::clustersPlain,        &Stats::clustersPatch,
-                                      &Stats::trianglesPerPixel,    &Stats::trianglesPerVertex,
-                                      &Stats::clustersGouraud,      &Stats::clustersPhong,
-                                      &Stats::clustersSubdiv};
+  static constexpr Count kCounts[] = {
+      &Stats::patches,           &Stats::patchesCulledBackFace, &Stats::patchesCulledFrustum,  &Stats::patchesWhole,
+      &Stats::patchesSubdivided, &Stats::primitivesGenerated,   &Stats::evaluationInvocations, &Stats::drawCalls,
+      &Stats::programsBuilt,     &Stats::clustersCulled,        &Stats::clustersPlain,         &Stats::clustersPatch,
+      &Stats::trianglesPerPixel, &Stats::trianglesPerVertex,    &Stats::clustersGouraud,       &Stats::clustersPhong,
+      &Stats::clustersSubdiv};
   for (Count c : kCounts) this->*c += s.*c;
   programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;

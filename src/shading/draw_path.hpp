@@ -9,11 +9,11 @@
 namespace fdphong::shading {
 
 enum class DrawPath {
-  Phong,         ///< phong.vert + phong.frag
-  Gouraud,       ///< gouraud.vert + colour.frag
-  Mixed,         ///< mixed mode's two passes (per-vertex, per-pixel) with their geometry stage
-  Quadratic,     ///< quadratic.vert/.geom/.frag
-  Subdivision,   ///< the paper's control and evaluation stages (uniform or adaptive levels)
+  Phong,  ///< phong.vert + phong.frag
+  Gouraud,  ///< gouraud.vert + colour.frag
+  Mixed,  ///< mixed mode's two passes (per-vertex, per-pixel) with their geometry stage
+  Quadratic,  ///< quadratic.vert/.geom/.frag
+  Subdivision,  ///< the paper's control and evaluation stages (uniform or adaptive levels)
   Conventional,  ///< the conventional tessellation shader: no forward differences, no filtering
 };
 

@@ -34,12 +34,12 @@ struct DrawPlan {
   FrameBlock frame{};
   std::vector<DrawStep> steps;  ///< in order; empty: nothing to draw (no programs were asked for)
   Measurements measure;
-  Stats stats;                  ///< what the CPU knows before the draw (patches, clusters)
-  bool capture = false;         ///< transform feedback around the steps (Renderer::capture)
+  Stats stats;  ///< what the CPU knows before the draw (patches, clusters)
+  bool capture = false;  ///< transform feedback around the steps (Renderer::capture)
   /// Per-vertex flags to upload into `flagBuffer` first (the cluster tier's plain flags), or null.
   GLuint flagBuffer = 0;
   const std::vector<std::uint8_t>* flags = nullptr;
-  const char* what = "";        ///< names the draw in its GL error ("subdiv, clusters")
+  const char* what = "";  ///< names the draw in its GL error ("subdiv, clusters")
 };
 
 }  // namespace fdphong::shading

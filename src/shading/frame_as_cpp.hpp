@@ -12,7 +12,6 @@ thread_local ivec4 fdphongCounts{0, 1, 0, 64};
 thread_local vec4 fdphongTessParams{1.0f, 2.0f, 1.0f / 255.0f, 0};
 thread_local FdphongLight fdphongLights[FDPHONG_MAX_LIGHTS];
 
-
 inline void set(const FrameBlock& block) {
   auto set4 = [](UniformVec4& v, const float* f) { v.set(f[0], f[1], f[2], f[3]); };
   for (int c = 0; c < 4; ++c)

@@ -62,7 +62,10 @@ struct UniformVec4 {
   vec3 xyz{0.0f}, rgb{0.0f};
   float x = 0, y = 0, z = 0, w = 0, r = 0, g = 0, b = 0, a = 0;
   void set(float x0, float y0, float z0, float w0) {
-    x = r = x0; y = g = y0; z = b = z0; w = a = w0;
+    x = r = x0;
+    y = g = y0;
+    z = b = z0;
+    w = a = w0;
     xyz = rgb = vec3(x0, y0, z0);
   }
   UniformVec4() = default;

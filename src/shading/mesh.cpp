@@ -59,7 +59,8 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     gl.EnableVertexAttribArray(locations.normal);
     gl.VertexAttribPointer(locations.normal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
     gl.EnableVertexAttribArray(locations.texCoord);
-    gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+    gl.VertexAttribPointer(locations.texCoord, 2, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<void*>(6 * sizeof(float)));
     impl->plainFlags = gl::Buffer::create(gl);
     gl.BindBuffer(GL_ARRAY_BUFFER, impl->plainFlags.id());
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(impl->plainUploaded.size()), impl->plainUploaded.data(), GL_STREAM_DRAW);
@@ -94,7 +95,8 @@ Result<Texture> Texture::create(const Context& context, const Image& image) {
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Image rows run top to bottom; glTF/OBJ texture coordinates have v = 0 at the top of the
     // image, so uploading rows in order makes (u, v) sample the right texel without a flip.
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  image.pixels.data());
     gl.GenerateMipmap(GL_TEXTURE_2D);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

@@ -20,8 +20,8 @@ struct Mesh::Impl {
   gl::Buffer elements;
   std::uint32_t indexCount = 0;
   shading::ClusterSet clusters;
-  shading::MeshGeometry geometry;        ///< the CPU's copy for adaptive levels per patch (with clusters)
-  gl::Buffer plainFlags;                 ///< one byte per vertex, attribute AttributeLocations::plain
+  shading::MeshGeometry geometry;  ///< the CPU's copy for adaptive levels per patch (with clusters)
+  gl::Buffer plainFlags;  ///< one byte per vertex, attribute AttributeLocations::plain
   std::vector<std::uint8_t> plainUploaded;  ///< what plainFlags holds now
   /// Auto mode's last decision for this mesh: a draw with the same renderer, configuration, frame
   /// block and frame price repeats it instead of estimating again (a static scene, a still view).

@@ -22,7 +22,6 @@ using namespace fdphong::glsl_as_cpp;
 #undef FDPHONG_HTEST
 #undef FDPHONG_ADAPTIVE
 
-
 // subdivision.tesc's levels for one patch that is not culled (its three invocations in turn): the
 // highest of its outer levels and its inner level. Edges of plain clusters (level 1 on the GPU)
 // are taken at their own level, which is never lower.
@@ -42,7 +41,8 @@ float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
       parts[k] = vec4(need.x, need.y, 1e30f, 0.0f);
     }
   }
-  const float need = fdphongSampledInteriorNeed(parts[0], parts[1], parts[2], atCentroid[0], atCentroid[1], atCentroid[2]);
+  const float need =
+      fdphongSampledInteriorNeed(parts[0], parts[1], parts[2], atCentroid[0], atCentroid[1], atCentroid[2]);
   return std::max(level, fdphongTriangleLevelOfNeed(need, p[0], p[1], p[2]));
 }
 
@@ -117,9 +117,11 @@ float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
   float sum = 0.0f;
   for (int a = 0; a < q; ++a)
     for (int b = 0; a + b < q; ++b) {
-      sum += squaredErrorAt(lattice, textured, (float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
+      sum +=
+          squaredErrorAt(lattice, textured, (float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
       if (a + b + 2 <= q)
-        sum += squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
+        sum +=
+            squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
     }
   const float midpoint = sum / float(q * q);
   const vec3 m0 = normalize(n[0]), m1 = normalize(n[1]), m2 = normalize(n[2]);
@@ -212,14 +214,15 @@ int ceilingOf(double level, int highest) {
 
 struct PatchCeilings::Corners {
   glm::vec3 p[3], n[3];  // eye space
-  glm::vec4 c[3];        // clip space
+  glm::vec4 c[3];  // clip space
 };
 
 std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
   Corners k = corners(t);
   if (culls_ && surelyBackFacing(k.c, block_)) return 1;
   // Every level of the patch is at most its longest edge's screen cap (levels.glsl).
-  return std::uint8_t(ceilingOf(std::max(double(mirror::fdphongTriangleScreenSegments(k.p[0], k.p[1], k.p[2])), 1.0), highest_));
+  return std::uint8_t(
+      ceilingOf(std::max(double(mirror::fdphongTriangleScreenSegments(k.p[0], k.p[1], k.p[2])), 1.0), highest_));
 }
 
 double PatchCeilings::pixels(std::uint32_t t) const { return pixelsOf(corners(t)); }
@@ -228,7 +231,8 @@ double PatchCeilings::pixelsOf(const Corners& k) const {
   if (culls_ && surelyBackFacing(k.c, block_)) return 0.0;
   for (int axis = 0; axis < 3; ++axis)  // outside one clip plane: no pixel, culled or not
     for (float side : {-1.0f, 1.0f})
-      if (side * k.c[0][axis] > k.c[0].w && side * k.c[1][axis] > k.c[1].w && side * k.c[2][axis] > k.c[2].w) return 0.0;
+      if (side * k.c[0][axis] > k.c[0].w && side * k.c[1][axis] > k.c[1].w && side * k.c[2][axis] > k.c[2].w)
+        return 0.0;
   const double viewport = double(block_.viewport[2]) * double(block_.viewport[3]);
   // A patch through the eye plane has no meaningful window area: at most the viewport.
   if (!(k.c[0].w > 0.0f && k.c[1].w > 0.0f && k.c[2].w > 0.0f)) return viewport;

@@ -29,7 +29,6 @@ struct MeshGeometry {
 /// The ceiling is the CPU's level x (1 + kCeilingMargin) + 1, at most the highest level.
 constexpr double kCeilingMargin = 0.125;
 
-
 /// Whether the mirror applies to `config`: adaptive levels with the H-test (the mirror is of that
 /// variant; any other configuration draws with its clusters' bounds).
 bool mirrorsLevels(const Config& config);

@@ -25,12 +25,12 @@ namespace fdphong::shading {
 /// What one draw asks of the program.
 struct VariantRequest {
   const Config& config;
-  const Material& material;          ///< two-sided (no culling in the control stage), texture
+  const Material& material;  ///< two-sided (no culling in the control stage), texture
   const std::vector<Light>& lights;  ///< their shapes, in the packing order (frame_block.hpp)
-  bool capture = false;              ///< the transform-feedback variant of Renderer::capture
+  bool capture = false;  ///< the transform-feedback variant of Renderer::capture
   bool collectStats = false;
-  bool clusters = false;             ///< subdivision: the cluster tier's patch variant (plain flags)
-  bool perPixelPass = false;         ///< mixed mode: the per-pixel pass (else the per-vertex one)
+  bool clusters = false;  ///< subdivision: the cluster tier's patch variant (plain flags)
+  bool perPixelPass = false;  ///< mixed mode: the per-pixel pass (else the per-vertex one)
 };
 
 /// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).
@@ -68,8 +68,7 @@ class ProgramCache {
   /// returned again, logged once) until clear().
   Result<GLuint> get(const gl::ProgramDescription& description, GLuint uniformBinding, GLuint textureUnit);
   /// The program of `request`: found by its packed key (variantKey), described and built on a miss.
-  Result<GLuint> get(const VariantRequest& request, const ContextInfo& info, GLuint uniformBinding,
-                     GLuint textureUnit);
+  Result<GLuint> get(const VariantRequest& request, const ContextInfo& info, GLuint uniformBinding, GLuint textureUnit);
   void clear();
   std::size_t size() const { return programs_.size(); }
   /// Programs built so far and the wall time their compile and link took (ms), over the cache's life.

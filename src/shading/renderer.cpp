@@ -90,7 +90,8 @@ const FrameStats& Renderer::frameStats() const { return impl_->queries.frameStat
 
 Status Renderer::setLights(const std::vector<Light>& lights) {
   if (lights.size() > std::size_t(kMaxLights))
-    return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) + " are supported"};
+    return Error{std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
+                 " are supported"};
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
     // the fields three a line (kept as laid out):
@@ -126,7 +127,8 @@ Status Renderer::setMaterial(const Material& material) {
       {"specular.r", material.specular.x}, {"specular.g", material.specular.y}, {"specular.b", material.specular.z}};
   // clang-format on
   for (auto& [name, v] : values)
-    if (!std::isfinite(v)) return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
+    if (!std::isfinite(v))
+      return Error{std::string("material ") + name + " is " + std::to_string(v) + " (must be finite)"};
   impl_->material = material;
   if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();
@@ -143,9 +145,11 @@ Status Renderer::draw(const Mesh& mesh, const Mat4& model) {
   return impl.execute(impl.planIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, impl.hostDraw()));
 }
 
-Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize, const Mat4& model) {
+Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize,
+                                 const Mat4& model) {
   if (indexCount % 3 != 0)
-    return Error{"index count " + std::to_string(indexCount) + " is not a multiple of 3: fdphong draws triangle lists only"};
+    return Error{"index count " + std::to_string(indexCount) +
+                 " is not a multiple of 3: fdphong draws triangle lists only"};
   if (indexSize != 1 && indexSize != 2 && indexSize != 4)
     return Error{"index size " + std::to_string(indexSize) + " is not 1, 2 or 4 bytes"};
   if (vertexArray == 0) return Error{"vertex array 0 is not a VAO (core profile needs one)"};
@@ -164,8 +168,9 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
     }
     if (!elements) return Error{"vertex array " + std::to_string(vertexArray) + " has no element buffer"};
     if (std::uint64_t(indexCount) * std::uint64_t(indexSize) > std::uint64_t(bytes))
-      return Error{"vertex array " + std::to_string(vertexArray) + ": index count " + std::to_string(indexCount) + " x " +
-                   std::to_string(indexSize) + " bytes runs past its element buffer (" + std::to_string(bytes) + " bytes)"};
+      return Error{"vertex array " + std::to_string(vertexArray) + ": index count " + std::to_string(indexCount) +
+                   " x " + std::to_string(indexSize) + " bytes runs past its element buffer (" + std::to_string(bytes) +
+                   " bytes)"};
   }
   return impl_->drawIndexed(vertexArray, indexCount, indexSize, model, impl_->hostDraw());
 }

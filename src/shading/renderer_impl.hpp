@@ -39,7 +39,7 @@ Config drawingConfig(const Config& config);
 struct Renderer::Impl {
   const Context::Impl* context = nullptr;
   Config userConfig;  ///< as set (Renderer::config())
-  Config config;      ///< drawingConfig(userConfig): what every path below reads
+  Config config;  ///< drawingConfig(userConfig): what every path below reads
   bool autoMode() const { return userConfig.mode == ShadingMode::Auto; }
   std::vector<Light> lights;
   Material material;
@@ -125,9 +125,9 @@ struct Renderer::Impl {
 
  private:
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of planClustered
-  std::vector<std::uint8_t> clusterLevels;         ///< scratch of planClustered: patch clusters' level bounds
+  std::vector<std::uint8_t> clusterLevels;  ///< scratch of planClustered: patch clusters' level bounds
   std::vector<shading::ClusterEstimate> clusterEstimates;  ///< scratch of planClustered (auto mode)
-  std::vector<std::uint8_t> plainFlags;            ///< scratch of planClustered
+  std::vector<std::uint8_t> plainFlags;  ///< scratch of planClustered
 };
 
 }  // namespace fdphong

@@ -23,14 +23,14 @@ constexpr LightCode lightCode(LightType type) {
 }
 
 // X(GLSL name, C++ value): the one list of shared constants.
-#define FDPHONG_SHADER_CONSTANTS(X)                                 \
-  X(FDPHONG_MAX_LIGHTS, ::fdphong::kMaxLights)                      \
+#define FDPHONG_SHADER_CONSTANTS(X)                                   \
+  X(FDPHONG_MAX_LIGHTS, ::fdphong::kMaxLights)                        \
   X(FDPHONG_LIGHT_DIRECTIONAL, ::fdphong::shading::kLightDirectional) \
-  X(FDPHONG_LIGHT_POINT, ::fdphong::shading::kLightPoint)           \
-  X(FDPHONG_LIGHT_SPOT, ::fdphong::shading::kLightSpot)             \
-  X(FDPHONG_FLAG_SRGB, ::fdphong::shading::kFlagSrgb)               \
-  X(FDPHONG_FLAG_TWO_SIDED, ::fdphong::shading::kFlagTwoSided)      \
-  X(FDPHONG_FLAG_TEXTURE, ::fdphong::shading::kFlagTexture)         \
+  X(FDPHONG_LIGHT_POINT, ::fdphong::shading::kLightPoint)             \
+  X(FDPHONG_LIGHT_SPOT, ::fdphong::shading::kLightSpot)               \
+  X(FDPHONG_FLAG_SRGB, ::fdphong::shading::kFlagSrgb)                 \
+  X(FDPHONG_FLAG_TWO_SIDED, ::fdphong::shading::kFlagTwoSided)        \
+  X(FDPHONG_FLAG_TEXTURE, ::fdphong::shading::kFlagTexture)           \
   X(FDPHONG_FLAG_BLINN, ::fdphong::shading::kFlagBlinn)
 
 /// "FDPHONG_MAX_LIGHTS 16", "FDPHONG_LIGHT_DIRECTIONAL 0", ...: the defines every program gets.

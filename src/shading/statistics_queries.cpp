@@ -82,8 +82,10 @@ std::optional<MeasuredDraw> StatisticsQueries::advance() {
     // Every slot waits to be read: the oldest goes, read if the GPU has it, never waited for.
     const std::size_t oldest = unread_.front();
     unread_.pop_front();
-    if (available(slots_[oldest])) old = take(oldest);
-    else drop(oldest);
+    if (available(slots_[oldest]))
+      old = take(oldest);
+    else
+      drop(oldest);
   }
   current_ = free_.back();
   free_.pop_back();

@@ -28,9 +28,9 @@ namespace fdphong::shading {
 
 /// What one draw measures.
 struct Measurements {
-  bool queries = false;      ///< primitives generated and GPU time
+  bool queries = false;  ///< primitives generated and GPU time
   bool invocations = false;  ///< evaluation-stage invocations
-  bool counters = false;     ///< the patch counters (a variant built with FDPHONG_STATS)
+  bool counters = false;  ///< the patch counters (a variant built with FDPHONG_STATS)
   bool triangleCounters = false;  ///< mixed mode's counters (FDPHONG_MIXED_STATS), in the same buffer
   bool any() const { return queries || invocations || counters || triangleCounters; }
 };
@@ -96,9 +96,9 @@ class StatisticsQueries {
   std::deque<std::size_t> unread_;  ///< slots with pending results, in draw order
   std::size_t current_ = 0;
   bool drawing_ = false;  ///< current_ is a draw's (advance() was called)
-  bool held_ = false;     ///< current_ is in neither free_ nor unread_ (advance() without end())
+  bool held_ = false;  ///< current_ is in neither free_ nor unread_ (advance() without end())
   std::uint64_t frame_ = 0;
-  bool framed_ = false;   ///< the host calls beginFrame
+  bool framed_ = false;  ///< the host calls beginFrame
   std::deque<OpenFrame> open_;  ///< frames with unread draws, oldest first; the last is frame_
   FrameStats complete_;
 };

@@ -15,7 +15,8 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
 
 Vec4 operator*(const Mat4& a, Vec4 v) {
   double in[4] = {v.x, v.y, v.z, v.w}, out[4];
-  for (int row = 0; row < 4; ++row) out[row] = a(row, 0) * in[0] + a(row, 1) * in[1] + a(row, 2) * in[2] + a(row, 3) * in[3];
+  for (int row = 0; row < 4; ++row)
+    out[row] = a(row, 0) * in[0] + a(row, 1) * in[1] + a(row, 2) * in[2] + a(row, 3) * in[3];
   return {float(out[0]), float(out[1]), float(out[2]), float(out[3])};
 }
 

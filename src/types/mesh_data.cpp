@@ -13,7 +13,8 @@ Status MeshData::validate() const {
   if (indices.size() % 3 != 0)
     return Error{"mesh index count " + std::to_string(indices.size()) + " is not a multiple of 3 (triangles only)"};
   if (!normals.empty() && normals.size() != positions.size())
-    return Error{"mesh has " + std::to_string(normals.size()) + " normals for " + std::to_string(positions.size()) + " positions"};
+    return Error{"mesh has " + std::to_string(normals.size()) + " normals for " + std::to_string(positions.size()) +
+                 " positions"};
   if (!texCoords.empty() && texCoords.size() != positions.size())
     return Error{"mesh has " + std::to_string(texCoords.size()) + " texture coordinates for " +
                  std::to_string(positions.size()) + " positions"};

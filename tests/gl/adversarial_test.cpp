@@ -56,7 +56,8 @@ MeshData sliverDisc() {
   for (std::size_t i = 0; i < angles.size(); ++i)
     m.indices.insert(m.indices.end(), {0u, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % angles.size())});
   m.normals.assign(m.positions.size(), {0, 0, 1});
-  for (std::size_t i = 1; i < m.positions.size(); ++i) m.normals[i] = normalize(Vec3{m.positions[i].x * 0.3f, m.positions[i].y * 0.3f, 1});
+  for (std::size_t i = 1; i < m.positions.size(); ++i)
+    m.normals[i] = normalize(Vec3{m.positions[i].x * 0.3f, m.positions[i].y * 0.3f, 1});
   return m;
 }
 
@@ -117,7 +118,8 @@ std::vector<Case> cases() {
     MeshData m = io::makeUvSphere(12, 6);
     std::mt19937 rng(3);
     for (std::size_t i = 0; i < m.normals.size(); ++i)
-      m.normals[i] = i % 7 == 0 ? Vec3{0, 0, 0} : m.normals[i] * std::uniform_real_distribution<float>(1e-3f, 1e3f)(rng);
+      m.normals[i] =
+          i % 7 == 0 ? Vec3{0, 0, 0} : m.normals[i] * std::uniform_real_distribution<float>(1e-3f, 1e3f)(rng);
     out.push_back(make("non-unit and zero normals", m, standard));
   }
   for (float s : {1.0f, 1024.0f}) {
@@ -128,9 +130,9 @@ std::vector<Case> cases() {
   {
     Case c = make("lights inside", io::makeTorus(16, 8), standard);
     c.lights = testLights(3);
-    c.lights[0].position = {0, 0, 0};           // at the centre of the hole
+    c.lights[0].position = {0, 0, 0};  // at the centre of the hole
     c.lights[1].position = c.mesh.positions[5];  // exactly on a vertex
-    c.lights[2].position = {1.0f, 0, 0};         // inside the tube
+    c.lights[2].position = {1.0f, 0, 0};  // inside the tube
     out.push_back(c);
   }
   return out;

@@ -84,11 +84,11 @@ std::string describe(const Config& c) {
     std::snprintf(text, sizeof text, "%a", double(v));
     return std::string(text);
   };
-  s << "mode " << int(c.mode) << " reflection " << int(c.reflection) << " srgb " << c.srgbOutput << " level "
-    << c.level << " pattern " << int(c.pattern) << " dual " << c.dualSpace << " recovery " << c.recovery
-    << " conventional " << c.conventional << " cull " << c.cullBackFaces << " clip " << c.clip << " htest " << c.hTest
-    << " threshold " << f(c.hTestThreshold) << " adaptive " << c.adaptive << " target " << f(c.errorTarget)
-    << " ppe " << f(c.pixelsPerEdge) << " maxLevel " << c.maxLevel << " wire " << c.wireframe << " budget "
+  s << "mode " << int(c.mode) << " reflection " << int(c.reflection) << " srgb " << c.srgbOutput << " level " << c.level
+    << " pattern " << int(c.pattern) << " dual " << c.dualSpace << " recovery " << c.recovery << " conventional "
+    << c.conventional << " cull " << c.cullBackFaces << " clip " << c.clip << " htest " << c.hTest << " threshold "
+    << f(c.hTestThreshold) << " adaptive " << c.adaptive << " target " << f(c.errorTarget) << " ppe "
+    << f(c.pixelsPerEdge) << " maxLevel " << c.maxLevel << " wire " << c.wireframe << " budget "
     << c.batchTriangleBudget << " stats " << c.collectStats << " locations " << c.locations.position << ","
     << c.locations.normal << "," << c.locations.texCoord << " ubo " << c.uniformBinding << " atomic "
     << c.atomicCounterBinding << " unit " << c.textureUnit << " dir '" << c.shaderDirectory << "' defines";
@@ -116,8 +116,9 @@ std::unique_ptr<Scene> makeScene() {
     ADD_FAILURE() << "scene set-up failed: " << mesh.error() << texture.error() << target.error();
     return nullptr;
   }
-  auto out = std::unique_ptr<Scene>(new Scene{std::move(mesh).value(), std::move(texture).value(), std::move(target).value(),
-                                                       orbitCamera(25, 20, 3.2f, kSize, kSize), testLights(2), Material{}});
+  auto out =
+      std::unique_ptr<Scene>(new Scene{std::move(mesh).value(), std::move(texture).value(), std::move(target).value(),
+                                       orbitCamera(25, 20, 3.2f, kSize, kSize), testLights(2), Material{}});
   out->material.baseColourTexture = out->texture.id();
   out->material.shininess = 24;
   return out;
@@ -172,14 +173,14 @@ struct ConfigRow {
   std::string name;
   std::function<void(Config&)> edit;
   std::vector<std::string> names;  ///< empty: the config is valid and must draw
-  bool asDefault = false;          ///< valid, and must draw exactly what the default config draws
+  bool asDefault = false;  ///< valid, and must draw exactly what the default config draws
 };
 
 struct ApiRow {
   std::string name;
   std::function<Status(Renderer&)> call;
   std::vector<std::string> names;  ///< empty: the call must succeed
-  bool drawsScene = false;         ///< the call draws the scene itself: compare its image with the default's
+  bool drawsScene = false;  ///< the call draws the scene itself: compare its image with the default's
 };
 
 std::vector<ConfigRow> configRows() {
@@ -189,9 +190,10 @@ std::vector<ConfigRow> configRows() {
   const GLint maxAtomic = glInteger(GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS);
   const GLint maxUnits = glInteger(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
   const GLint maxAttribs = glInteger(GL_MAX_VERTEX_ATTRIBS);
-  std::printf("limits: GL_MAX_TESS_GEN_LEVEL %d, GL_MAX_UNIFORM_BUFFER_BINDINGS %d, "
-              "GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS %d, GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS %d, GL_MAX_VERTEX_ATTRIBS %d\n",
-              maxTess, maxUbo, maxAtomic, maxUnits, maxAttribs);
+  std::printf(
+      "limits: GL_MAX_TESS_GEN_LEVEL %d, GL_MAX_UNIFORM_BUFFER_BINDINGS %d, "
+      "GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS %d, GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS %d, GL_MAX_VERTEX_ATTRIBS %d\n",
+      maxTess, maxUbo, maxAtomic, maxUnits, maxAttribs);
   auto adaptive = [](std::function<void(Config&)> then) {
     return [then](Config& c) {
       c.adaptive = true;
@@ -206,7 +208,12 @@ std::vector<ConfigRow> configRows() {
       {"level max+1", [=](Config& c) { c.level = maxTess + 1; }, {"level " + overTess}},
       {"level -3", [](Config& c) { c.level = -3; }, {"level -3"}},
       {"level 1000", [](Config& c) { c.level = 1000; }, {"level 1000"}},
-      {"lattice level max", [=](Config& c) { c.pattern = TessellationPattern::Lattice; c.level = maxTess; }, {}},
+      {"lattice level max",
+       [=](Config& c) {
+         c.pattern = TessellationPattern::Lattice;
+         c.level = maxTess;
+       },
+       {}},
       // maxLevel: 1 .. GL_MAX_TESS_GEN_LEVEL (checked whether or not adaptive is on)
       {"maxLevel 0", [](Config& c) { c.maxLevel = 0; }, {"max level 0"}},
       {"maxLevel -1", [](Config& c) { c.maxLevel = -1; }, {"max level -1"}},
@@ -246,31 +253,40 @@ std::vector<ConfigRow> configRows() {
       {"lattice uniform", [](Config& c) { c.pattern = TessellationPattern::Lattice; }, {}},
       // batchTriangleBudget: >= 0, 0 = automatic; batching must not change a pixel
       {"batchTriangleBudget -1", [](Config& c) { c.batchTriangleBudget = -1; }, {"batch triangle budget -1"}},
-      {"batchTriangleBudget INT_MIN", [](Config& c) { c.batchTriangleBudget = INT_MIN; },
+      {"batchTriangleBudget INT_MIN",
+       [](Config& c) { c.batchTriangleBudget = INT_MIN; },
        {"batch triangle budget " + std::to_string(INT_MIN)}},
       {"batchTriangleBudget 1", [](Config& c) { c.batchTriangleBudget = 1; }, {}, true},
       {"batchTriangleBudget INT_MAX", [](Config& c) { c.batchTriangleBudget = INT_MAX; }, {}, true},
       // bindings and units: below the context's limits they must work (same pixels, same counts),
       // at the limit they must be refused before any GL call fails
       {"uniformBinding max-1", [=](Config& c) { c.uniformBinding = std::uint32_t(maxUbo - 1); }, {}, true},
-      {"uniformBinding max", [=](Config& c) { c.uniformBinding = std::uint32_t(maxUbo); },
+      {"uniformBinding max",
+       [=](Config& c) { c.uniformBinding = std::uint32_t(maxUbo); },
        {"uniform binding " + std::to_string(maxUbo)}},
       {"uniformBinding 1001", [](Config& c) { c.uniformBinding = 1001; }, {"uniform binding 1001"}},
       {"uniformBinding UINT32_MAX", [](Config& c) { c.uniformBinding = 0xffffffffu; }, {"uniform binding 4294967295"}},
       {"atomicCounterBinding 1", [](Config& c) { c.atomicCounterBinding = 1; }, {}, true},
-      {"atomicCounterBinding max-1", [=](Config& c) { c.atomicCounterBinding = std::uint32_t(maxAtomic - 1); }, {},
+      {"atomicCounterBinding max-1",
+       [=](Config& c) { c.atomicCounterBinding = std::uint32_t(maxAtomic - 1); },
+       {},
        true},
-      {"atomicCounterBinding max", [=](Config& c) { c.atomicCounterBinding = std::uint32_t(maxAtomic); },
+      {"atomicCounterBinding max",
+       [=](Config& c) { c.atomicCounterBinding = std::uint32_t(maxAtomic); },
        {"atomic counter binding " + std::to_string(maxAtomic)}},
       {"textureUnit 5", [](Config& c) { c.textureUnit = 5; }, {}, true},
       {"textureUnit max-1", [=](Config& c) { c.textureUnit = std::uint32_t(maxUnits - 1); }, {}, true},
-      {"textureUnit max", [=](Config& c) { c.textureUnit = std::uint32_t(maxUnits); },
+      {"textureUnit max",
+       [=](Config& c) { c.textureUnit = std::uint32_t(maxUnits); },
        {"texture unit " + std::to_string(maxUnits)}},
-      {"position location max", [=](Config& c) { c.locations.position = std::uint32_t(maxAttribs); },
+      {"position location max",
+       [=](Config& c) { c.locations.position = std::uint32_t(maxAttribs); },
        {"position", std::to_string(maxAttribs)}},
-      {"normal location max", [=](Config& c) { c.locations.normal = std::uint32_t(maxAttribs); },
+      {"normal location max",
+       [=](Config& c) { c.locations.normal = std::uint32_t(maxAttribs); },
        {"normal", std::to_string(maxAttribs)}},
-      {"texCoord at the plain flag's location", [](Config& c) { c.locations.texCoord = c.locations.plain; },
+      {"texCoord at the plain flag's location",
+       [](Config& c) { c.locations.texCoord = c.locations.plain; },
        {"texture coordinate and plain-flag locations are both 3"}},
       {"plain flag moved to 7", [](Config& c) { c.locations.plain = 7; }, {}, true},
   };
@@ -313,9 +329,11 @@ std::vector<ApiRow> apiRows(const HostVertexArrays& host) {
       {"17 lights", [](Renderer& r) { return r.setLights(std::vector<Light>(kMaxLights + 1)); }, {"17 lights", "16"}},
       {"16 lights", [](Renderer& r) { return r.setLights(testLights(kMaxLights)); }, {}},
       {"no lights", [](Renderer& r) { return r.setLights({}); }, {}},
-      {"light 2 position NaN", lights([](std::vector<Light>& l) { l[2].position.y = kNaN; }),
+      {"light 2 position NaN",
+       lights([](std::vector<Light>& l) { l[2].position.y = kNaN; }),
        {"light 2", "position", "nan"}},
-      {"light 0 intensity inf", lights([](std::vector<Light>& l) { l[0].intensity = kInf; }),
+      {"light 0 intensity inf",
+       lights([](std::vector<Light>& l) { l[0].intensity = kInf; }),
        {"light 0", "intensity", "inf"}},
       {"light 1 colour NaN", lights([](std::vector<Light>& l) { l[1].colour.z = kNaN; }), {"light 1", "colour", "nan"}},
       {"light 0 directional zero direction",
@@ -330,7 +348,11 @@ std::vector<ApiRow> apiRows(const HostVertexArrays& host) {
          l[1].direction = {0, 0, 0};
        }),
        {"light 1", "zero direction"}},
-      {"point light zero direction", lights([](std::vector<Light>& l) { l[2].direction = {0, 0, 0}; }), {}},
+      {"point light zero direction",
+       lights([](std::vector<Light>& l) {
+         l[2].direction = {0, 0, 0};
+       }),
+       {}},
       // setMaterial: shininess 1..1024, finite colours
       {"shininess 0", material([](Material& m) { m.shininess = 0; }), {"shininess 0", "1..1024"}},
       {"shininess 0.5", material([](Material& m) { m.shininess = 0.5f; }), {"shininess 0.5"}},
@@ -400,11 +422,14 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
         std::string consequence = "setConfig refused it";
         if (set) {
           Frame drawn = drawScene(*existing);
-          consequence = drawn.status ? "the draw after setConfig succeeded" : "the draw after setConfig failed: " + drawn.status.error();
+          consequence = drawn.status ? "the draw after setConfig succeeded"
+                                     : "the draw after setConfig failed: " + drawn.status.error();
           std::string errors = watch.take();
           if (!errors.empty()) consequence += "; GL: " + errors;
         }
-        auto verdict = [](bool ok, const std::string& error) { return ok ? std::string("accepted") : "refused (" + error + ")"; };
+        auto verdict = [](bool ok, const std::string& error) {
+          return ok ? std::string("accepted") : "refused (" + error + ")";
+        };
         ADD_FAILURE() << "a bad config got past Config::validate or disagreeing checks: validate "
                       << verdict(bool(validated), validated.error()) << ", create "
                       << verdict(bool(created), created.error()) << ", setConfig " << verdict(bool(set), set.error())
@@ -416,7 +441,8 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
         EXPECT_EQ(describe(existing->config()), defaultDescription) << "a refused setConfig changed config()";
         Frame after = drawScene(*existing);
         EXPECT_TRUE(after.status) << after.status.error();
-        EXPECT_TRUE(sameImage(after.image, reference.image)) << "the draw after a refused setConfig differs from before";
+        EXPECT_TRUE(sameImage(after.image, reference.image))
+            << "the draw after a refused setConfig differs from before";
         EXPECT_EQ(watch.take(), "");
       }
     } else {
@@ -440,8 +466,8 @@ TEST(ApiErrors, EveryFieldAndErrorPath) {
           << maxChannelDifference(fresh.image, switched.image);
       EXPECT_EQ(freshCounts, switchedCounts) << "create() and setConfig() count differently";
       if (row.asDefault) {
-        EXPECT_TRUE(sameImage(fresh.image, reference.image))
-            << "the field must not change a pixel: max difference " << maxChannelDifference(fresh.image, reference.image);
+        EXPECT_TRUE(sameImage(fresh.image, reference.image)) << "the field must not change a pixel: max difference "
+                                                             << maxChannelDifference(fresh.image, reference.image);
         EXPECT_EQ(freshCounts, referenceCounts) << "the field must not change the patch counts";
         EXPECT_TRUE(sameImage(switched.image, reference.image))
             << "through setConfig(): max difference " << maxChannelDifference(switched.image, reference.image);

@@ -53,11 +53,12 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
     ASSERT_TRUE(a.status) << name << ": " << a.status.error();
     const ImageComparison e = compareImages(reference.image, a.image);
     const Stats& st = a.stats;
-    std::printf("%s: auto %.2f dB, max error %d, %ld crack pixels, %ld silhouette flips; clusters %llu Gouraud, %llu "
-                "per pixel, %llu subdivided, %llu culled\n",
-                name.c_str(), e.psnr, e.maxError, e.crackPixels, e.silhouetteFlips,
-                static_cast<unsigned long long>(st.clustersGouraud), static_cast<unsigned long long>(st.clustersPhong),
-                static_cast<unsigned long long>(st.clustersSubdiv), static_cast<unsigned long long>(st.clustersCulled));
+    std::printf(
+        "%s: auto %.2f dB, max error %d, %ld crack pixels, %ld silhouette flips; clusters %llu Gouraud, %llu "
+        "per pixel, %llu subdivided, %llu culled\n",
+        name.c_str(), e.psnr, e.maxError, e.crackPixels, e.silhouetteFlips,
+        static_cast<unsigned long long>(st.clustersGouraud), static_cast<unsigned long long>(st.clustersPhong),
+        static_cast<unsigned long long>(st.clustersSubdiv), static_cast<unsigned long long>(st.clustersCulled));
     EXPECT_EQ(e.crackPixels, 0) << name << ": a hole where per-pixel Phong covers";
     // Auto's promise: the target, as RMSE over the covered pixels (it aims each cluster at 0.7x).
     EXPECT_LE(e.rmse, double(autoConfig().errorTarget)) << name;
@@ -140,7 +141,8 @@ TEST(AutoMode, AFrameOfManyObjectsSharesItsTarget) {
 TEST(AutoMode, TintShowsEachClustersPath) {
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
-  const float tints[3][3] = {{0.1f, 0.85f, 0.2f}, {0.15f, 0.35f, 1.0f}, {1.0f, 0.2f, 0.1f}};  // Gouraud, Phong, subdivision
+  const float tints[3][3] = {
+      {0.1f, 0.85f, 0.2f}, {0.15f, 0.35f, 1.0f}, {1.0f, 0.2f, 0.1f}};  // Gouraud, Phong, subdivision
   long seen[3] = {0, 0, 0};
   for (const char* name : {"builtin:dense-blob:1", "builtin:blob:1", "builtin:slivers:1"}) {
     auto s = loadSceneOnGpu(name, kWidth, kHeight);
@@ -167,12 +169,15 @@ TEST(AutoMode, TintShowsEachClustersPath) {
           }
           if (match) kind = k;
         }
-        if (kind < 0) ++unknown;
-        else ++count[kind];
+        if (kind < 0)
+          ++unknown;
+        else
+          ++count[kind];
       }
     std::printf("%s tinted: %ld Gouraud, %ld per-pixel, %ld subdivided pixels; clusters %llu / %llu / %llu\n", name,
                 count[0], count[1], count[2], static_cast<unsigned long long>(t.stats.clustersGouraud),
-                static_cast<unsigned long long>(t.stats.clustersPhong), static_cast<unsigned long long>(t.stats.clustersSubdiv));
+                static_cast<unsigned long long>(t.stats.clustersPhong),
+                static_cast<unsigned long long>(t.stats.clustersSubdiv));
     EXPECT_EQ(coverage, 0) << name << ": the tint must not move a pixel's coverage";
     EXPECT_EQ(unknown, 0) << name << ": covered pixels not tinted by any path";
     EXPECT_EQ(count[0] > 0, t.stats.clustersGouraud > 0) << name;

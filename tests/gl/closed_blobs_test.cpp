@@ -53,7 +53,8 @@ TEST(ClosedBlobs, NoCrackAtAnyLevelAndFewSilhouetteFlips) {
     const long silhouette = silhouettePixels(phong.image);
     ASSERT_GT(silhouette, s.size);  // the blob fills a good part of the view
     std::vector<std::pair<std::string, Config>> configs;
-    for (int level = s.firstLevel; level <= 64; ++level) configs.push_back({"L" + std::to_string(level), subdivisionConfig(level)});
+    for (int level = s.firstLevel; level <= 64; ++level)
+      configs.push_back({"L" + std::to_string(level), subdivisionConfig(level)});
     for (float errorTarget : {0.5f, 1.0f, 2.0f, 4.0f})
       configs.push_back({"adaptive " + std::to_string(errorTarget), adaptiveConfig(errorTarget)});
     for (const auto& [what, config] : configs) {
@@ -74,8 +75,9 @@ TEST(ClosedBlobs, NoCrackAtAnyLevelAndFewSilhouetteFlips) {
           << what << ": " << c.silhouetteFlips << " flips on " << silhouette << " silhouette pixels";
     }
   }
-  std::printf("closed blobs: %ld frames, %ld silhouette flips in all, at most %ld in a frame (%.2f%% of its silhouette)\n",
-              frames, flips, worstFlips, 100.0 * worstShare);
+  std::printf(
+      "closed blobs: %ld frames, %ld silhouette flips in all, at most %ld in a frame (%.2f%% of its silhouette)\n",
+      frames, flips, worstFlips, 100.0 * worstShare);
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ TEST(ClusterBuild, ClustersPartitionTheTrianglesWithTheirWinding) {
       next = c.firstIndex + c.indexCount;
       EXPECT_LE(c.indexCount / 3, shading::kClusterTriangles);
       EXPECT_LE(c.vertexCount, shading::kClusterVertices);
-      std::set<std::uint32_t> own(set.vertices.begin() + c.firstVertex, set.vertices.begin() + c.firstVertex + c.vertexCount);
+      std::set<std::uint32_t> own(set.vertices.begin() + c.firstVertex,
+                                  set.vertices.begin() + c.firstVertex + c.vertexCount);
       for (std::uint32_t i = c.firstIndex; i < c.firstIndex + c.indexCount; ++i) {
         EXPECT_TRUE(own.count(reordered[i])) << "a cluster lists every vertex of its triangles";
         float d = length(mesh.positions[reordered[i]] - c.centre);
@@ -102,7 +103,8 @@ class ClusterTier : public OffscreenTest {
     std::vector<NamedConfig> out;
     for (int level : {2, 3, 4, 8, 16}) out.push_back({"L" + std::to_string(level), subdivisionConfig(level)});
     // (At target 1 every cluster of these meshes needs level 2 by its diffuse bound: nothing plain.)
-    for (float target : {2.0f, 4.0f, 8.0f}) out.push_back({"adaptive e" + std::to_string(int(target)), adaptiveConfig(target)});
+    for (float target : {2.0f, 4.0f, 8.0f})
+      out.push_back({"adaptive e" + std::to_string(int(target)), adaptiveConfig(target)});
     return out;
   }
   std::vector<std::unique_ptr<Mesh>> meshes;
@@ -129,7 +131,8 @@ TEST_F(ClusterTier, PlainAndPatchClustersMeetWithoutCracks) {
       ASSERT_TRUE(f.status) << f.status.error();
       meeting += f.stats.clustersPlain > 0 && f.stats.clustersPatch > 0;
       long cracks = crackPixels(coverage, f.image, kOffset + 1);
-      if (cracks) (void)writePng(outputDirectory() + "/cluster-crack-" + std::to_string(m) + "-" + c.name + ".png", f.image);
+      if (cracks)
+        (void)writePng(outputDirectory() + "/cluster-crack-" + std::to_string(m) + "-" + c.name + ".png", f.image);
       EXPECT_EQ(cracks, 0) << "mesh " << m << " " << c.name << ": crack pixels where plain and patch clusters meet";
     }
     EXPECT_GT(meeting, 0) << c.name << ": the test needs a mesh with plain clusters beside patch clusters";
@@ -191,7 +194,8 @@ TEST_F(ClusterTier, HalfPlainHalfPatchMatchesItsGoldens) {
   Config one = subdivisionConfig(1);
   one.clusters = false;
   const Image coverage = renderFrame(one, v, *mesh, *target, {0, 0, 0}).image;
-  for (const NamedConfig& c : {NamedConfig{"L4", subdivisionConfig(4)}, NamedConfig{"adaptive-e1", adaptiveConfig(1)}}) {
+  for (const NamedConfig& c :
+       {NamedConfig{"L4", subdivisionConfig(4)}, NamedConfig{"adaptive-e1", adaptiveConfig(1)}}) {
     Config on = c.config, off = c.config;
     on.clusters = true;
     off.clusters = false;
@@ -199,11 +203,13 @@ TEST_F(ClusterTier, HalfPlainHalfPatchMatchesItsGoldens) {
     const Frame b = renderFrame(off, v, *mesh, *target, {0, 0, 0});
     ASSERT_TRUE(a.status && b.status) << c.name;
     const std::uint64_t drawn = std::uint64_t(a.stats.clustersPlain) + a.stats.clustersPatch;
-    EXPECT_GE(3 * std::uint64_t(a.stats.clustersPlain), drawn) << c.name << ": at least a third of the clusters drawn plain";
+    EXPECT_GE(3 * std::uint64_t(a.stats.clustersPlain), drawn)
+        << c.name << ": at least a third of the clusters drawn plain";
     EXPECT_GE(3 * std::uint64_t(a.stats.clustersPatch), drawn) << c.name << ": at least a third of them patches";
     // The golden tests' thresholds (golden_test.cpp): exact on the recording renderer.
     EXPECT_TRUE(matchesGolden("clusters-half-plain-" + c.name, a.image, GoldenTolerance{3, 0.003, 24})) << c.name;
-    EXPECT_EQ(pixelsOverTolerance(a.image, b.image, 1), 0) << c.name << ": the tier changed the image by more than 1/255";
+    EXPECT_EQ(pixelsOverTolerance(a.image, b.image, 1), 0)
+        << c.name << ": the tier changed the image by more than 1/255";
     EXPECT_GT(pixelsOverTolerance(a.image, renderFrame(gouraudConfig(), v, *mesh, *target, {0, 0, 0}).image, 8), 100)
         << c.name << ": the patch half is subdivided (not Gouraud's image)";
     Config parity = on;

@@ -59,14 +59,16 @@ TEST(CorpusLevels, AdaptiveTargetsNeedFewerTrianglesThanUniformLevelsOfTheSamePs
         if (u.psnr >= a.psnr && (cheapest == 0 || u.primitives < cheapest)) cheapest = u.primitives;
       char cell[96];
       std::snprintf(cell, sizeof cell, " | e%g %.2f dB %llu (ratio %.2f)", double(t), a.psnr,
-                    static_cast<unsigned long long>(a.primitives), cheapest ? double(a.primitives) / double(cheapest) : 0.0);
+                    static_cast<unsigned long long>(a.primitives),
+                    cheapest ? double(a.primitives) / double(cheapest) : 0.0);
       row += cell;
       if (t >= 2) {
         EXPECT_LE(a.rmse, double(t)) << name << " e" << t << ": the error target is a promise (from 2 up)";
       }
       if (cheapest == 0) continue;  // no uniform level up to 16 reaches it: nothing to compare with
       EXPECT_LE(double(a.primitives), kRatio * double(cheapest))
-          << name << " e" << t << ": " << a.primitives << " triangles at " << a.psnr << " dB, the cheapest uniform level "
+          << name << " e" << t << ": " << a.primitives << " triangles at " << a.psnr
+          << " dB, the cheapest uniform level "
           << "that reaches it " << cheapest;
     }
     std::printf("%s\n", row.c_str());

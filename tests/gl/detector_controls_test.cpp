@@ -199,8 +199,8 @@ TEST(DetectorControls, GlErrorChecksCatchProvokedErrors) {
     EXPECT_EQ(context().debugErrorCount(), before) << "the refusal raised a GL error in the host's context";
     EXPECT_EQ(context().drainErrors(), "") << "the draw drained (and reported) its own errors";
     EXPECT_EQ(coveredPixels(target->read()), 0) << "nothing can have been drawn";
-    std::printf("%s, VAO that does not exist: \"%s\", %d KHR_debug error(s)\n", modeName(c.mode),
-                bogus.error().c_str(), context().debugErrorCount() - before);
+    std::printf("%s, VAO that does not exist: \"%s\", %d KHR_debug error(s)\n", modeName(c.mode), bogus.error().c_str(),
+                context().debugErrorCount() - before);
 
     // 3. A base-colour texture name that does not exist: glBindTexture fails inside the draw.
     Material badTexture;

@@ -256,9 +256,12 @@ TEST(Embedding, MovedAttributeLocationsRelinkEveryMode) {
   auto target = OffscreenTarget::create(context(), kSize, kSize);
   ASSERT_TRUE(target);
   View view{orbitCamera(20, 15, 3.0f, kSize, kSize), testLights(2), scene->objects[0].material};
-  const std::vector<NamedConfig> modes = {{"phong", phongConfig()},       {"gouraud", gouraudConfig()},
-                                          {"subdiv 4", subdivisionConfig(4)}, {"adaptive", adaptiveConfig()},
-                                          {"mixed", mixedConfig()},       {"quadratic", quadraticConfig()},
+  const std::vector<NamedConfig> modes = {{"phong", phongConfig()},
+                                          {"gouraud", gouraudConfig()},
+                                          {"subdiv 4", subdivisionConfig(4)},
+                                          {"adaptive", adaptiveConfig()},
+                                          {"mixed", mixedConfig()},
+                                          {"quadratic", quadraticConfig()},
                                           {"conventional 4", conventionalConfig(4)}};
   for (const NamedConfig& m : modes) {
     SCOPED_TRACE(m.name);

@@ -67,7 +67,8 @@ TEST(ErrorPolicy, TheHostsPendingErrorIsNeitherSwallowedNorBlamedOnFdphong) {
       {"mesh upload", [&] { return statusOf(Mesh::create(*own, scene->objects[0].mesh)); }},
       {"texture upload", [&] { return statusOf(Texture::create(*own, Image(4, 4))); }},
       {"offscreen target creation", [&] { return statusOf(OffscreenTarget::create(*own, 8, 8)); }},
-      {"draw", [&] {
+      {"draw",
+       [&] {
          target->clear({0, 0, 0}, 0);
          return renderer->draw(*mesh);
        }},

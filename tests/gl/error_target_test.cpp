@@ -55,7 +55,8 @@ TEST(ErrorTarget, TheShadingErrorStaysUnderTheTargetOverTheSweep) {
       ASSERT_TRUE(target);
       auto loaded = io::loadScene(model);
       ASSERT_TRUE(loaded) << loaded.error();
-      for (Lighting lighting : {Lighting{8, 64}, Lighting{1, 64}, Lighting{16, 64}, Lighting{8, 16}, Lighting{8, 256}}) {
+      for (Lighting lighting :
+           {Lighting{8, 64}, Lighting{1, 64}, Lighting{16, 64}, Lighting{8, 16}, Lighting{8, 256}}) {
         io::Scene scene = *loaded;
         for (auto& o : scene.objects) o.material.shininess = lighting.shininess;
         auto s = uploadScene(std::move(scene), width, height);
@@ -80,7 +81,8 @@ TEST(ErrorTarget, TheShadingErrorStaysUnderTheTargetOverTheSweep) {
             (promised ? worstCase : worstCaseAtOne) = name;
           }
           ++runs;
-          if (getenv("FDPHONG_PRINT_RATIOS")) std::printf("ratio %.3f max %d %s\n", c.shadingRmse / errorTarget, c.maxError, name);
+          if (getenv("FDPHONG_PRINT_RATIOS"))
+            std::printf("ratio %.3f max %d %s\n", c.shadingRmse / errorTarget, c.maxError, name);
         }
       }
     }

@@ -62,14 +62,16 @@ Camera cameraAt(Vec3d at) {
 
 std::vector<Light> lightsAt(Vec3d at) {
   std::vector<Light> lights = testLights(2);
-  for (auto& l : lights) l.position = Vec3{float(at.x + l.position.x), float(at.y + l.position.y), float(at.z + l.position.z)};
+  for (auto& l : lights)
+    l.position = Vec3{float(at.x + l.position.x), float(at.y + l.position.y), float(at.z + l.position.z)};
   return lights;
 }
 
 class FarFromOrigin : public OffscreenTest {
  protected:
   FarFromOrigin() : OffscreenTest(kSize, kSize) {}
-  Image draw(const Mesh& mesh, const Config& c, const Camera& camera, const std::vector<Light>& lights, const Mat4& model) {
+  Image draw(const Mesh& mesh, const Config& c, const Camera& camera, const std::vector<Light>& lights,
+             const Mat4& model) {
     return renderFrame(c, View{camera, lights, Material{}}, mesh, *target, {0, 0, 0}, model).image;
   }
   // Renders the mesh at the origin and far away in every mode; checks IoU and cracks vs Phong.

@@ -33,7 +33,8 @@ Mesh upload(const MeshData& data) {
   return std::move(m).value();
 }
 
-Renderer renderer(const Config& c, const Camera& camera, const std::vector<Light>& lights, const Material& material = {}) {
+Renderer renderer(const Config& c, const Camera& camera, const std::vector<Light>& lights,
+                  const Material& material = {}) {
   auto r = Renderer::create(context(), c);
   EXPECT_TRUE(r) << r.error();
   applyView(*r, View{camera, lights, material});
@@ -126,7 +127,7 @@ TEST(Filtering, SphereSeenFromOutsideCullsExactlyItsBackFaces) {
 struct Case {
   const char* name;
   Vec3 a, b, c;
-  bool culled;         // by the control stage
+  bool culled;  // by the control stage
   bool drawn = !culled;  // by the rasteriser, which culls what the control stage leaves to it
 };
 
@@ -165,8 +166,10 @@ TEST(Filtering, ConstructedPatchesNearTheEyeAndTheFrustum) {
     Image image = t.target->read();
     long covered = 0;
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) covered += image.pixels[i] != 0;
-    if (k.drawn) EXPECT_GT(covered, 0) << k.name << ": kept and facing the eye, so it must draw";
-    else EXPECT_EQ(covered, 0) << k.name << ": facing away, so nothing may draw";
+    if (k.drawn)
+      EXPECT_GT(covered, 0) << k.name << ": kept and facing the eye, so it must draw";
+    else
+      EXPECT_EQ(covered, 0) << k.name << ": facing away, so nothing may draw";
   }
 }
 
@@ -202,7 +205,8 @@ double brightestSpecular(const Vec3 p[3], const Vec3 n[3], const Light& light, c
       double R[3], rv = 0;
       for (int c = 0; c < 3; ++c) R[c] = 2 * ndotl * N[c] - L[c];
       for (int c = 0; c < 3; ++c) rv += R[c] * V[c];
-      double factor = 1.0 / (light.constantAttenuation + d * (light.linearAttenuation + d * light.quadraticAttenuation));
+      double factor =
+          1.0 / (light.constantAttenuation + d * (light.linearAttenuation + d * light.quadraticAttenuation));
       best = std::max(best, strength * factor * std::pow(std::max(rv, 0.0), double(material.shininess)));
     }
   return best;
@@ -380,12 +384,14 @@ TEST(Filtering, GpuLevelsStayUnderTheCpuMirrorsBound) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
     glm::vec4 p = view * glm::vec4(lights[i].position.x, lights[i].position.y, lights[i].position.z, 1);
     m::fdphongLights[i].position = glm::vec4(glm::vec3(p), 1);
-    m::fdphongLights[i].colour = glm::vec4(lights[i].colour.x, lights[i].colour.y, lights[i].colour.z, 1) * lights[i].intensity;
-    m::fdphongLights[i].attenuation = glm::vec4(lights[i].constantAttenuation, lights[i].linearAttenuation,
-                                                lights[i].quadraticAttenuation, 0);
+    m::fdphongLights[i].colour =
+        glm::vec4(lights[i].colour.x, lights[i].colour.y, lights[i].colour.z, 1) * lights[i].intensity;
+    m::fdphongLights[i].attenuation =
+        glm::vec4(lights[i].constantAttenuation, lights[i].linearAttenuation, lights[i].quadraticAttenuation, 0);
   }
   std::map<std::array<int, 3>, std::array<float, 3>> gpu;
-  for (const auto& v : *captured) gpu[{v.corners[0], v.corners[1], v.corners[2]}] = {v.outerLevels[0], v.outerLevels[1], v.outerLevels[2]};
+  for (const auto& v : *captured)
+    gpu[{v.corners[0], v.corners[1], v.corners[2]}] = {v.outerLevels[0], v.outerLevels[1], v.outerLevels[2]};
   long edges = 0, exact = 0, below = 0, above = 0;
   for (auto& [corners, outer] : gpu) {
     glm::vec3 p[3], n[3];
@@ -403,9 +409,12 @@ TEST(Filtering, GpuLevelsStayUnderTheCpuMirrorsBound) {
       float cpu = m::adaptive::fdphongEdgeLevel(p[a[e]], p[b[e]], n[a[e]], n[b[e]], cl[a[e]], cl[b[e]]);
       ++edges;
       const float level = outer[std::size_t(e)];
-      if (cpu == level) ++exact;
-      else if (level < cpu) ++below;
-      else ++above;
+      if (cpu == level)
+        ++exact;
+      else if (level < cpu)
+        ++below;
+      else
+        ++above;
       // a tipped ceil() (float rounding of acos near an integer level) at most
       EXPECT_LE(level, cpu + 1) << "an edge above the bound";
       EXPECT_GE(level, 1.0f);

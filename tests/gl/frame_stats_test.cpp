@@ -13,7 +13,7 @@ namespace {
 
 using GetQueryObjectui64v = void (*)(unsigned, unsigned, std::uint64_t*);
 GetQueryObjectui64v realGetQueryObjectui64v = nullptr;
-std::uint64_t resultReads = 0;     // GL_QUERY_RESULT of a query not known to be available: a wait
+std::uint64_t resultReads = 0;  // GL_QUERY_RESULT of a query not known to be available: a wait
 std::uint64_t availablePolls = 0;  // GL_QUERY_RESULT_AVAILABLE: never waits
 std::set<unsigned> knownAvailable;  // queries a poll found available, until their result is read
 

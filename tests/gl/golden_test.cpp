@@ -147,7 +147,8 @@ TEST_P(Golden, CullingShowsInStatistics) {
   EXPECT_LT(culled.primitivesGenerated, unculled.primitivesGenerated);
   EXPECT_EQ(culled.primitivesGenerated, (culled.patches - culled.patchesCulledBackFace) * 24)
       << "level 4, native pattern: 24 primitives per patch that is drawn";
-  EXPECT_EQ(pixelsOverTolerance(culledFrame.image, unculledFrame.image, 0), 0) << "culling changed a closed mesh's image";
+  EXPECT_EQ(pixelsOverTolerance(culledFrame.image, unculledFrame.image, 0), 0)
+      << "culling changed a closed mesh's image";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
@@ -155,7 +156,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"),
                          [](const ::testing::TestParamInfo<std::string>& param) {
                            std::string n = goldenName(param.param);
-                           for (char& ch : n) if (ch == '-') ch = '_';
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
                            return n;
                          });
 

@@ -143,14 +143,14 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
   setUp(*r);
   Frame original = draw(*r);
   ASSERT_TRUE(original.status) << original.status.error();
-  ASSERT_EQ(original.image.pixels, reference.image.pixels) << "the copied directory must draw what the embedded shaders draw";
+  ASSERT_EQ(original.image.pixels, reference.image.pixels)
+      << "the copied directory must draw what the embedded shaders draw";
 
   // A working edit: flat green. Without a reload nothing changes; with one, the edit draws.
   {
     int at = 0;
     writeText(colourFrag, insertBefore(colourOriginal, "void main()",
-                                       "#define fdphongCombine(d, s, uv) vec4(0.0, 1.0, 0.0, 1.0)",
-                                       at));
+                                       "#define fdphongCombine(d, s, uv) vec4(0.0, 1.0, 0.0, 1.0)", at));
     Frame unreloaded = draw(*r);
     EXPECT_TRUE(unreloaded.status) << unreloaded.status.error();
     EXPECT_EQ(unreloaded.image.pixels, original.image.pixels) << "an edit took effect without reloadShaders()";
@@ -171,7 +171,7 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     fs::path file;
     std::string relative;  // as the error names it, under shaders/
     const std::string& text;
-    std::string before;    // the edit goes in front of the first line starting with this
+    std::string before;  // the edit goes in front of the first line starting with this
   };
   const Break breaks[] = {
       {"a syntax error in a stage", colourFrag, "colour.frag", colourOriginal, "void main()"},
@@ -216,8 +216,8 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     ASSERT_TRUE(fixed) << fixed.error();
     Frame again = draw(*r);
     ASSERT_TRUE(again.status) << again.status.error();
-    EXPECT_EQ(again.image.pixels, original.image.pixels) << "after the fix the image must equal the original: max "
-                                                         << maxChannelDifference(again.image, original.image);
+    EXPECT_EQ(again.image.pixels, original.image.pixels)
+        << "after the fix the image must equal the original: max " << maxChannelDifference(again.image, original.image);
     EXPECT_EQ(patchCounts(again.stats), referenceCounts) << "after the fix the patch counts must equal the original's";
   }
 
@@ -237,7 +237,8 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
     Status back = r->setConfig(config);
     EXPECT_FALSE(back) << "the broken subdivision program came back without a reload";
     EXPECT_EQ(back.error(), reloaded.error());
-    EXPECT_EQ(r->config().mode, ShadingMode::Subdivision) << "setConfig applies a valid config even when it cannot compile";
+    EXPECT_EQ(r->config().mode, ShadingMode::Subdivision)
+        << "setConfig applies a valid config even when it cannot compile";
     EXPECT_EQ(draw(*r).status.error(), reloaded.error());
     writeText(colourFrag, colourOriginal);
     ASSERT_TRUE(r->reloadShaders());
@@ -256,7 +257,8 @@ TEST(HotReload, BrokenEditIsNamedFixedEditDrawsTheOriginalAgain) {
       ++driverMessages;
       EXPECT_NE(gl().logErrors[i].find("syntax error"), std::string::npos) << gl().logErrors[i];
     }
-  EXPECT_EQ(context().debugErrorCount() - debugBefore, driverMessages) << "KHR_debug errors other than the compile errors";
+  EXPECT_EQ(context().debugErrorCount() - debugBefore, driverMessages)
+      << "KHR_debug errors other than the compile errors";
   EXPECT_LE(driverMessages, 3);
   gl().logErrors.resize(logBefore);
   std::printf("hot reload: %.2f s\n",

@@ -81,18 +81,21 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
             aboveCpu += level > cpu;
             belowCpu += level < cpu;
             mostAbove = std::max(mostAbove, level - cpu);
-            ASSERT_LE(level, float(screen)) << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
-                                            << corners[1] << "," << corners[2] << " above its screen ceiling";
-            ASSERT_LE(level, float(sampled)) << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
-                                             << corners[1] << "," << corners[2] << " above its sampled ceiling";
+            ASSERT_LE(level, float(screen))
+                << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
+                << corners[1] << "," << corners[2] << " above its screen ceiling";
+            ASSERT_LE(level, float(sampled))
+                << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
+                << corners[1] << "," << corners[2] << " above its sampled ceiling";
           }
         }
       }
     }
   }
-  std::printf("%ld subdivided patches: %ld with a sampled ceiling below the screen's, %ld at their ceiling; GPU level "
-              "above the CPU's on %ld (by %g at most), below on %ld\n",
-              patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu);
+  std::printf(
+      "%ld subdivided patches: %ld with a sampled ceiling below the screen's, %ld at their ceiling; GPU level "
+      "above the CPU's on %ld (by %g at most), below on %ld\n",
+      patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu);
   EXPECT_GT(patches, 10000) << "the sweep must subdivide patches";
   EXPECT_GT(sampledTighter, patches / 4) << "the samples must tighten the ceilings, or the draws stay many";
 }

@@ -79,7 +79,8 @@ TEST(QualityLevels, AHigherLevelGivesABetterPictureWithEveryDefaultOn) {
       if (without.psnr < kInvisible) {
         EXPECT_GE(with.psnr, without.psnr - 1.0) << k.name << " L" << level << ": the H-test costs over 1 dB";
       } else {
-        EXPECT_GE(with.psnr, kInvisible) << k.name << " L" << level << ": visible error where the path without it has none";
+        EXPECT_GE(with.psnr, kInvisible) << k.name << " L" << level
+                                         << ": visible error where the path without it has none";
       }
       if (level > 1) {
         EXPECT_LT(with.primitives, without.primitives) << k.name << " L" << level << ": the H-test saves nothing";

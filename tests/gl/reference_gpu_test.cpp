@@ -47,7 +47,7 @@
 namespace fdphong::testing {
 namespace {
 
-constexpr double kUlpBound = 10.0;          // lattice points and patch-edge points
+constexpr double kUlpBound = 10.0;  // lattice points and patch-edge points
 constexpr double kUlpBoundRecovered = 27.0;  // native interior points at recovered coordinates
 constexpr double kColourBound = 1.0 / 255.0;
 constexpr int kMaxLevel = 64;
@@ -249,7 +249,7 @@ bool onPatchEdge(double i, double j, int L) {
 struct PatchModel {
   int level = 1;
   double a[kComponents], b[kComponents], c[kComponents];  // P = a + i b + j c
-  double scale[kComponents];                               // S_c
+  double scale[kComponents];  // S_c
   D3 n0, n1, n2;
 
   PatchModel(const Triangle& t, const Vec4 clip[3], int L) : level(L) {
@@ -264,7 +264,8 @@ struct PatchModel {
       b[q] = (v[1][q] - v[0][q]) / L;
       c[q] = (v[2][q] - v[1][q]) / L;
       double corner = std::max({std::fabs(v[0][q]), std::fabs(v[1][q]), std::fabs(v[2][q])});
-      double edge = std::max({std::fabs(v[1][q] - v[0][q]), std::fabs(v[2][q] - v[1][q]), std::fabs(v[2][q] - v[0][q])});
+      double edge =
+          std::max({std::fabs(v[1][q] - v[0][q]), std::fabs(v[2][q] - v[1][q]), std::fabs(v[2][q] - v[0][q])});
       scale[q] = std::max(corner + 2 * edge, 1e-30);
     }
     n0 = toD3(t[0].normal);
@@ -295,10 +296,10 @@ struct PatchModel {
 // ---- the test --------------------------------------------------------------------------------
 
 struct Worst {
-  double ulps = 0;          // max |GPU - P| / ulp(S_c), positions
+  double ulps = 0;  // max |GPU - P| / ulp(S_c), positions
   double ulpsRecovered = 0;  // same, native interior at recovered coordinates
-  double colour = 0;        // max |GPU - CPU| of a colour channel, in 1/255 units
-  double domain = 0;        // native: max distance of recovered (i, j) from GL's domain point, over L
+  double colour = 0;  // max |GPU - CPU| of a colour channel, in 1/255 units
+  double domain = 0;  // native: max distance of recovered (i, j) from GL's domain point, over L
   std::uint64_t vertices = 0;
 };
 
@@ -316,9 +317,9 @@ class ReferenceGpu : public ::testing::Test {
     c.mode = ShadingMode::Subdivision;
     c.pattern = pattern;
     c.level = level;
-    c.hTest = false;          // every patch at the uniform level
+    c.hTest = false;  // every patch at the uniform level
     c.cullBackFaces = false;  // random windings
-    c.clip = false;           // the far triangle too
+    c.clip = false;  // the far triangle too
     return c;
   }
 
@@ -391,18 +392,20 @@ class ReferenceGpu : public ::testing::Test {
       }
     }
     const std::uint64_t h = l / 2;
-    const std::uint64_t vertices = lattice ? (l + 1) * (l + 2) / 2 : (L % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1));
+    const std::uint64_t vertices =
+        lattice ? (l + 1) * (l + 2) / 2 : (L % 2 == 0 ? 3 * h * (h + 1) + 1 : 3 * (h + 1) * (h + 1));
     ASSERT_EQ(distinct.size(), vertices) << "distinct vertices per patch";
-    if (lattice) ASSERT_EQ(proper, l * l) << "non-degenerate triangles per patch";
-    else ASSERT_EQ(proper, primitives);
+    if (lattice)
+      ASSERT_EQ(proper, l * l) << "non-degenerate triangles per patch";
+    else
+      ASSERT_EQ(proper, primitives);
 
     // The corners, bit for bit (recovery: k = 0 and k = n are the endpoints themselves).
     Vec4 clip[3];
     for (int k = 0; k < 3; ++k) {
       const Vec3& p = tri[std::size_t(k)].position;
-      auto it = std::find_if(captured.begin(), captured.end(), [&](const Renderer::CapturedVertex& v) {
-        return std::memcmp(&v.eye, &p, sizeof p) == 0;
-      });
+      auto it = std::find_if(captured.begin(), captured.end(),
+                             [&](const Renderer::CapturedVertex& v) { return std::memcmp(&v.eye, &p, sizeof p) == 0; });
       ASSERT_NE(it, captured.end()) << "corner " << k << " not generated exactly";
       clip[k] = it->clip;
     }
@@ -450,8 +453,9 @@ class ReferenceGpu : public ::testing::Test {
           }
         }
         ASSERT_LT(best, domain.size()) << "no domain point near (" << recovered[0] << ", " << recovered[1] << ")";
-        ASSERT_LE(bestDistance, tolerance) << "(" << recovered[0] << ", " << recovered[1] << ") is not GL's domain point ("
-                                           << domain[best][0] << ", " << domain[best][1] << ")";
+        ASSERT_LE(bestDistance, tolerance)
+            << "(" << recovered[0] << ", " << recovered[1] << ") is not GL's domain point (" << domain[best][0] << ", "
+            << domain[best][1] << ")";
         ASSERT_FALSE(hit[best]) << "domain point generated twice";
         hit[best] = true;
         worst.domain = std::max(worst.domain, bestDistance / L);
@@ -476,7 +480,8 @@ class ReferenceGpu : public ::testing::Test {
 
       const Lit cpu = lightCpu(lights, sceneMaterial(), model.eye(i, j), model.normal(i, j));
       const double gpu[6] = {v.diffuse.x, v.diffuse.y, v.diffuse.z, v.specular.x, v.specular.y, v.specular.z};
-      const double ref[6] = {cpu.diffuse.x, cpu.diffuse.y, cpu.diffuse.z, cpu.specular.x, cpu.specular.y, cpu.specular.z};
+      const double ref[6] = {cpu.diffuse.x,  cpu.diffuse.y,  cpu.diffuse.z,
+                             cpu.specular.x, cpu.specular.y, cpu.specular.z};
       for (int q = 0; q < 6; ++q) {
         const double err = std::fabs(gpu[q] - ref[q]);
         ASSERT_LE(err, kColourBound) << "colour channel " << q << " at (" << i << ", " << j << "): GPU " << gpu[q]
@@ -489,11 +494,12 @@ class ReferenceGpu : public ::testing::Test {
   }
 
   void report(const char* name, const Worst& w) {
-    std::printf("[reference-gpu] %s: %llu distinct vertices checked; max position error %.3f ulp(S) (bound %.0f)",
-                name, static_cast<unsigned long long>(w.vertices), w.ulps, kUlpBound);
+    std::printf("[reference-gpu] %s: %llu distinct vertices checked; max position error %.3f ulp(S) (bound %.0f)", name,
+                static_cast<unsigned long long>(w.vertices), w.ulps, kUlpBound);
     if (w.ulpsRecovered > 0 || w.domain > 0) {
-      std::printf(", interior at recovered coordinates %.3f ulp(S) (bound %.0f), max distance from GL's domain point %.3g",
-                  w.ulpsRecovered, kUlpBoundRecovered, w.domain);
+      std::printf(
+          ", interior at recovered coordinates %.3f ulp(S) (bound %.0f), max distance from GL's domain point %.3g",
+          w.ulpsRecovered, kUlpBoundRecovered, w.domain);
     }
     std::printf("; max colour error %.4f/255 (bound 1/255)\n", w.colour);
     RecordProperty(std::string(name) + "_max_ulp", std::to_string(std::max(w.ulps, w.ulpsRecovered)));

@@ -161,8 +161,8 @@ TEST_F(MixedMode, QuadraticIsContinuousAcrossEdges) {
     ASSERT_EQ(coveredPixels(phongImage), long(kSize) * kSize) << "the close-up must show no background";
     const int phong = largestStep(phongImage), gouraud = largestStep(draw(gouraudConfig()));
     const int quadratic = largestStep(draw(quadraticConfig())), mixed = largestStep(draw(mixedConfig()));
-    std::printf("azimuth %g: largest step Phong %d, Gouraud %d, quadratic %d, mixed %d (1/255)\n", double(azimuth), phong,
-                gouraud, quadratic, mixed);
+    std::printf("azimuth %g: largest step Phong %d, Gouraud %d, quadratic %d, mixed %d (1/255)\n", double(azimuth),
+                phong, gouraud, quadratic, mixed);
     // Measured: quadratic 4-5 against Phong's 4-5 (the highlight's slope); midpoints that depend
     // on which triangle samples them (a normal of 0.8 na + nb) step by 21-80 along the edges.
     // Mixed mode is printed only: its seams are as small as the H-test's threshold allows (the

@@ -29,8 +29,8 @@ ShaderProgramDescription flatColour(std::string fragment) {
 }
 
 TEST(ShaderProgram, AHostsStagesDrawWhatTheySay) {
-  Result<ShaderProgram> program =
-      ShaderProgram::build(context(), flatColour("out vec4 colour;\nvoid main() { colour = vec4(1.0, 0.0, 1.0, 1.0); }\n"));
+  Result<ShaderProgram> program = ShaderProgram::build(
+      context(), flatColour("out vec4 colour;\nvoid main() { colour = vec4(1.0, 0.0, 1.0, 1.0); }\n"));
   ASSERT_TRUE(program) << program.error();
   ASSERT_NE(program->id(), 0u);
   auto target = OffscreenTarget::create(context(), 16, 8);
@@ -57,7 +57,8 @@ TEST(ShaderProgram, ABrokenStageIsNamedByProgramStageAndLine) {
       ShaderProgram::build(context(), flatColour("out vec4 colour;\nvoid main() {\n  colour = vec4(1.0) +;\n}\n"));
   ASSERT_FALSE(program);
   const std::string& e = program.error();
-  EXPECT_NE(e.find("host flat colour: fragment shader shaders/host/flat.frag failed to compile"), std::string::npos) << e;
+  EXPECT_NE(e.find("host flat colour: fragment shader shaders/host/flat.frag failed to compile"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("shaders/host/flat.frag:3"), std::string::npos) << e;
 }
 

@@ -45,7 +45,8 @@ MeshData lathe(int rings, int segments) {
       std::uint32_t a = ring(r, s), b = ring(r, s + 1), c = ring(r + 1, s), d = ring(r + 1, s + 1);
       m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
     }
-  for (int s = 0; s < segments; ++s) m.indices.insert(m.indices.end(), {south, ring(rings - 1, s), ring(rings - 1, s + 1)});
+  for (int s = 0; s < segments; ++s)
+    m.indices.insert(m.indices.end(), {south, ring(rings - 1, s), ring(rings - 1, s + 1)});
   return m;
 }
 
@@ -99,7 +100,8 @@ TEST_F(Slivers, ClosedLathesStayClosedAtEveryLevel) {
         if (cracks) {
           failures += " L" + std::to_string(level) + ":" + std::to_string(cracks);
           (void)writePng(outputDirectory() + "/sliver-" + std::to_string(s.rings) + "x" + std::to_string(s.segments) +
-                             "-" + std::to_string(level) + (oneDraw ? "-one" : "") + ".png", image);
+                             "-" + std::to_string(level) + (oneDraw ? "-one" : "") + ".png",
+                         image);
         }
       }
       Config adaptive = subdivision(1, oneDraw);
@@ -138,7 +140,8 @@ TEST_F(Slivers, WithoutTheRunLimitTheDriverDropsTriangles) {
   Image broken = draw(*raw, *mesh, subdivision(64, true), 1);
   long withoutLimit = crackPixels(coverage, broken);
   (void)writePng(outputDirectory() + "/sliver-without-run-limit.png", broken);
-  std::printf("lathe 3x512 at level 64, one draw: %ld crack pixels with the run limit, %ld without\n", limited, withoutLimit);
+  std::printf("lathe 3x512 at level 64, one draw: %ld crack pixels with the run limit, %ld without\n", limited,
+              withoutLimit);
   EXPECT_EQ(limited, 0);
   EXPECT_GT(withoutLimit, 100) << "the driver defect the run limit avoids is no longer seen: re-measure it";
 }

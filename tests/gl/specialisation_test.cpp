@@ -32,7 +32,7 @@ const Look kLooks[] = {{"plain", false, false, false, false},
 
 std::vector<NamedConfig> modes() {
   Config lattice = subdivisionConfig(4, TessellationPattern::Lattice);
-  return {{"phong", phongConfig()},        {"gouraud", gouraudConfig()},
+  return {{"phong", phongConfig()},           {"gouraud", gouraudConfig()},
           {"subdiv-4", subdivisionConfig(4)}, {"subdiv-adaptive-2", adaptiveConfig(2)},
           {"subdiv-4-lattice", lattice},      {"subdiv-4-conventional", conventionalConfig(4)},
           {"mixed", mixedConfig()},           {"quadratic", quadraticConfig()}};
@@ -85,7 +85,8 @@ TEST_F(Specialisation, EveryVariantRendersTheGeneralProgramsImage) {
         EXPECT_TRUE(sameImage(general.image, special.image))
             << set.name << " lights, " << look.name << ", " << m.name << ": "
             << pixelsOverTolerance(general.image, special.image, 0) << " pixels differ";
-        EXPECT_EQ(patchCounts(general.stats), patchCounts(special.stats)) << set.name << " " << look.name << " " << m.name;
+        EXPECT_EQ(patchCounts(general.stats), patchCounts(special.stats))
+            << set.name << " " << look.name << " " << m.name;
       }
   EXPECT_EQ(context().debugErrorCount(), 0);
 }

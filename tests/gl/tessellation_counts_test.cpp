@@ -68,8 +68,10 @@ TEST_F(TessellationCounts, NativeTriangleDomainEveryLevel) {
     EXPECT_EQ(s.patches, 1u);
     EXPECT_EQ(s.primitivesGenerated, nativePrimitives(L)) << "level " << L;
     ASSERT_TRUE(s.invocationsMeasured) << "ARB_pipeline_statistics_query missing on " << context().info().renderer;
-    if (llvmpipe) EXPECT_EQ(s.evaluationInvocations, nativeInvocations(L)) << "level " << L;
-    else EXPECT_GE(s.evaluationInvocations, nativeInvocations(L)) << "level " << L;
+    if (llvmpipe)
+      EXPECT_EQ(s.evaluationInvocations, nativeInvocations(L)) << "level " << L;
+    else
+      EXPECT_GE(s.evaluationInvocations, nativeInvocations(L)) << "level " << L;
     EXPECT_EQ(s.patchesSubdivided + s.patchesWhole, 1u);
   }
 }
@@ -116,8 +118,10 @@ TEST_F(TessellationCounts, LatticeQuadDomainEveryLevel) {
     const Stats& s = renderer.stats();
     std::uint64_t l = std::uint64_t(L);
     EXPECT_EQ(s.primitivesGenerated, 2 * l * l) << "level " << L;
-    if (llvmpipe) EXPECT_EQ(s.evaluationInvocations, (l + 1) * (l + 1)) << "level " << L;
-    else EXPECT_GE(s.evaluationInvocations, (l + 1) * (l + 1)) << "level " << L;
+    if (llvmpipe)
+      EXPECT_EQ(s.evaluationInvocations, (l + 1) * (l + 1)) << "level " << L;
+    else
+      EXPECT_GE(s.evaluationInvocations, (l + 1) * (l + 1)) << "level " << L;
   }
 }
 

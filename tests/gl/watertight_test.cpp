@@ -20,13 +20,13 @@ struct Closed {
   const char* name;
   MeshData mesh;
   float elevation;  // degrees; the torus is seen from high above so that the background through its
-                    // hole is a wide disc: a thin sliver of background behind a fold would move with
-                    // the parity offset itself and read as a crack.
+      // hole is a wide disc: a thin sliver of background behind a fold would move with
+      // the parity offset itself and read as a crack.
 };
 
 std::vector<Closed> closedMeshes() {
-  return {{"icosphere", io::makeIcosphere(1), 20},     // welded
-          {"torus", io::makeTorus(16, 8), 70},         // unwelded seams (same positions, other indices)
+  return {{"icosphere", io::makeIcosphere(1), 20},  // welded
+          {"torus", io::makeTorus(16, 8), 70},  // unwelded seams (same positions, other indices)
           {"uvsphere", io::makeUvSphere(12, 6), 20}};  // unwelded seam and poles
 }
 
@@ -79,7 +79,8 @@ TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
         total += cracks;
         if (cracks) {
           (void)writePng(outputDirectory() + "/crack-" + closed.name + "-" + patternName(pattern) + "-" +
-                             std::to_string(level) + ".png", image);
+                             std::to_string(level) + ".png",
+                         image);
           ADD_FAILURE() << closed.name << " " << patternName(pattern) << " level " << level << ": " << cracks
                         << " crack pixels with recovery (picture in " << outputDirectory() << ")";
         }

@@ -120,8 +120,8 @@ bool PatchCounts::operator==(const PatchCounts& o) const {
 }
 
 PatchCounts patchCounts(const Stats& s) {
-  return {s.patches, s.patchesCulledBackFace, s.patchesCulledFrustum, s.patchesWhole, s.patchesSubdivided,
-          s.primitivesGenerated};
+  return {s.patches,      s.patchesCulledBackFace, s.patchesCulledFrustum,
+          s.patchesWhole, s.patchesSubdivided,     s.primitivesGenerated};
 }
 
 std::ostream& operator<<(std::ostream& out, const PatchCounts& c) {

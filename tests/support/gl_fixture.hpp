@@ -20,7 +20,7 @@ struct GlEnvironment {
   HeadlessBackend backend = HeadlessBackend::Egl;
   std::unique_ptr<HeadlessContext> headless;
   std::unique_ptr<Context> context;
-  std::vector<std::string> logErrors;    ///< LogLevel::Error messages seen (GL debug errors included)
+  std::vector<std::string> logErrors;  ///< LogLevel::Error messages seen (GL debug errors included)
 };
 GlEnvironment& gl();
 inline const Context& context() { return *gl().context; }

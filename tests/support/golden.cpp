@@ -41,17 +41,19 @@ int interiorMaxDifference(const Image& golden, const Image& actual) {
     if (!written) return ::testing::AssertionFailure() << written.error();
     std::ofstream(goldenDir + "/RENDERER") << renderer << "\n";
     std::printf("golden updated: %s\n", goldenPath.c_str());
-    return ::testing::AssertionFailure() << "FDPHONG_UPDATE_GOLDENS=1 rewrote " << goldenPath
-                                         << " instead of comparing: review the images (git diff), then rerun without it";
+    return ::testing::AssertionFailure()
+           << "FDPHONG_UPDATE_GOLDENS=1 rewrote " << goldenPath
+           << " instead of comparing: review the images (git diff), then rerun without it";
   }
   std::ifstream recorded(goldenDir + "/RENDERER");
   std::string goldenRenderer;
   std::getline(recorded, goldenRenderer);
   const bool exact = goldenRenderer == renderer;
   if (!exact) {
-    std::printf("NOTE: goldens were made with GL_RENDERER \"%s\"; this is \"%s\". Comparing by the stated "
-                "thresholds (%d/255, %.2f%% of pixels, none over %d) instead of exactly.\n",
-                goldenRenderer.c_str(), renderer.c_str(), t.tolerance, t.maxFraction * 100, t.hardLimit);
+    std::printf(
+        "NOTE: goldens were made with GL_RENDERER \"%s\"; this is \"%s\". Comparing by the stated "
+        "thresholds (%d/255, %.2f%% of pixels, none over %d) instead of exactly.\n",
+        goldenRenderer.c_str(), renderer.c_str(), t.tolerance, t.maxFraction * 100, t.hardLimit);
   } else {
     t = GoldenTolerance{0, 0.0, 0};  // the recorded renderer renders the goldens bit for bit
   }

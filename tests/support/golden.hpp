@@ -19,9 +19,9 @@
 namespace fdphong::testing {
 
 struct GoldenTolerance {
-  int tolerance = 3;          ///< per-channel difference a pixel may have and still match
-  double maxFraction = 0.001; ///< fraction of pixels allowed beyond `tolerance`
-  int hardLimit = 24;         ///< no pixel may differ by more than this, on any renderer
+  int tolerance = 3;  ///< per-channel difference a pixel may have and still match
+  double maxFraction = 0.001;  ///< fraction of pixels allowed beyond `tolerance`
+  int hardLimit = 24;  ///< no pixel may differ by more than this, on any renderer
 };
 
 /// Compares with tests/golden/<name>.png; on failure writes <name>.actual.png and <name>.diff.png

@@ -87,9 +87,18 @@ std::size_t RecursiveSubdivider::run(const InputVertex& a, const InputVertex& b,
     for (int r = 0; r <= p; ++r)
       for (int s = 0; s <= r; ++s) {
         std::size_t slot = std::size_t(latticeSlot(r, s));
-        if (r == 0) { q[slot] = t.v[0]; continue; }
-        if (r == p && s == 0) { q[slot] = t.v[1]; continue; }
-        if (r == p && s == p) { q[slot] = t.v[2]; continue; }
+        if (r == 0) {
+          q[slot] = t.v[0];
+          continue;
+        }
+        if (r == p && s == 0) {
+          q[slot] = t.v[1];
+          continue;
+        }
+        if (r == p && s == p) {
+          q[slot] = t.v[2];
+          continue;
+        }
         const InputVertex& x = scratch_[t.v[0]];
         const InputVertex& y = scratch_[t.v[1]];
         const InputVertex& z = scratch_[t.v[2]];
@@ -105,13 +114,15 @@ std::size_t RecursiveSubdivider::run(const InputVertex& a, const InputVertex& b,
     auto child = [&](int r0, int s0, int r1, int s1, int r2, int s2) {
       std::uint32_t c0 = q[std::size_t(latticeSlot(r0, s0))], c1 = q[std::size_t(latticeSlot(r1, s1))],
                     c2 = q[std::size_t(latticeSlot(r2, s2))];
-      if (leaf) indices.insert(indices.end(), {base + c0, base + c1, base + c2});
-      else stack_.push_back(Node{{c0, c1, c2}, t.depth + 1});  // push: three vertex records written
+      if (leaf)
+        indices.insert(indices.end(), {base + c0, base + c1, base + c2});
+      else
+        stack_.push_back(Node{{c0, c1, c2}, t.depth + 1});  // push: three vertex records written
     };
     for (int r = 0; r < p; ++r)
       for (int s = 0; s <= r; ++s) {
-        child(r, s, r + 1, s, r + 1, s + 1);               // upward U(r, s)
-        if (s < r) child(r, s, r + 1, s + 1, r, s + 1);    // downward D(r, s)
+        child(r, s, r + 1, s, r + 1, s + 1);  // upward U(r, s)
+        if (s < r) child(r, s, r + 1, s + 1, r, s + 1);  // downward D(r, s)
       }
   }
   return scratch_.size();
@@ -146,7 +157,8 @@ std::string checkAgainstReference(int level) {
   for (const auto& tri : expected.triangles) {
     std::array<double, 3> c{};
     for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d) c[std::size_t(d)] += expected.vertices[std::size_t(tri[std::size_t(k)])].eye[std::size_t(d)] / 3.0;
+      for (int d = 0; d < 3; ++d)
+        c[std::size_t(d)] += expected.vertices[std::size_t(tri[std::size_t(k)])].eye[std::size_t(d)] / 3.0;
     want.push_back(c);
   }
   // Every centroid must match one of the reference's (ties in any sort order make sorting unsafe).
@@ -225,7 +237,8 @@ Status CpuRecursivePeer::draw(const io::Scene& scene, const Camera& camera, cons
     }
     const auto& idx = o.mesh.indices;
     for (std::size_t t = 0; t + 2 < idx.size(); t += 3)
-      subdivider_->run(eye[idx[t]], eye[idx[t + 1]], eye[idx[t + 2]], lighting_, camera.projection, vertices_, indices_);
+      subdivider_->run(eye[idx[t]], eye[idx[t + 1]], eye[idx[t + 2]], lighting_, camera.projection, vertices_,
+                       indices_);
     stats.patches += idx.size() / 3;
   }
   times.generateMs = msSince(start);
@@ -244,8 +257,10 @@ Status CpuRecursivePeer::draw(const io::Scene& scene, const Camera& camera, cons
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   // As fdphong's Phong, Gouraud and conventional TES: back faces culled by the rasteriser.
-  if (twoSided) glDisable(GL_CULL_FACE);
-  else glEnable(GL_CULL_FACE);
+  if (twoSided)
+    glDisable(GL_CULL_FACE);
+  else
+    glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glDrawElements(GL_TRIANGLES, GLsizei(indices_.size()), GL_UNSIGNED_INT, nullptr);
   glEndQuery(GL_TIME_ELAPSED);

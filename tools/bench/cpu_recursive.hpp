@@ -56,7 +56,7 @@ std::string checkAgainstReference(int level);
 
 struct CpuFrameTimes {
   double generateMs = 0;  ///< subdivision + projection + lighting on the CPU
-  double submitMs = 0;    ///< buffer upload and draw call (before the frame's glFinish)
+  double submitMs = 0;  ///< buffer upload and draw call (before the frame's glFinish)
 };
 
 class CpuRecursivePeer {

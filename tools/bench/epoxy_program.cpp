@@ -26,8 +26,8 @@ Result<GLuint> compile(const std::string& what, GLenum stage, const std::string&
   if (ok) return shader;
   std::string log = infoLog(shader, false);
   glDeleteShader(shader);
-  return Error{what + ": the " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader does not compile: " +
-               log + "\n" + source};
+  return Error{what + ": the " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+               " shader does not compile: " + log + "\n" + source};
 }
 
 }  // namespace

@@ -131,8 +131,10 @@ Status LeanPeer::draw(const tools::GpuScene& scene, const Camera& camera, const 
     glUniform3f(p.specular, m.specular.x, m.specular.y, m.specular.z);
     glUniform1f(p.shininess, m.shininess);
     if (variant.textured) glBindTexture(GL_TEXTURE_2D, m.baseColourTexture);
-    if (m.twoSided) glDisable(GL_CULL_FACE);
-    else glEnable(GL_CULL_FACE);
+    if (m.twoSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
     glBindVertexArray(mesh.vertexArray());
     glDrawElements(GL_TRIANGLES, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
     stats.patches += mesh.indexCount() / 3;

@@ -7,16 +7,14 @@ namespace fdphong::bench::lean {
 namespace {
 
 struct KindNames {
-  const char* prefix;    // uniform prefix: uPoint -> uPointPosition, uPointColour, ...
+  const char* prefix;  // uniform prefix: uPoint -> uPointPosition, uPointColour, ...
   const char* constant;  // the compile-time count: N_POINT
   bool spot, attenuated, directional;
 };
 
 constexpr KindNames kKinds[kLightKinds] = {
-    {"uDir", "N_DIRECTIONAL", false, false, true},
-    {"uPoint", "N_POINT", false, false, false},
-    {"uPointAtt", "N_POINT_ATTENUATED", false, true, false},
-    {"uSpot", "N_SPOT", true, false, false},
+    {"uDir", "N_DIRECTIONAL", false, false, true},           {"uPoint", "N_POINT", false, false, false},
+    {"uPointAtt", "N_POINT_ATTENUATED", false, true, false}, {"uSpot", "N_SPOT", true, false, false},
     {"uSpotAtt", "N_SPOT_ATTENUATED", true, true, false},
 };
 
@@ -68,26 +66,29 @@ std::string lightingCode(const LightSet& lights, bool twoSided) {
   for (int kind = 0; kind < kLightKinds; ++kind)
     if (lights.groups[std::size_t(kind)].count > 0) declareGroup(kind, lights.groups[std::size_t(kind)].count, out);
   out += "uniform vec3 uAmbient;\nuniform vec3 uDiffuse;\nuniform vec3 uSpecular;\nuniform float uShininess;\n\n";
-  out += "void addLight(vec3 l, vec3 c, vec3 n, vec3 v, float nv, inout vec3 d, inout vec3 s) {\n"
-         "  float nl = dot(n, l);\n"
-         "  if (nl > 0.0) {\n"
-         "    d += c * nl;\n"
-         "    s += c * pow(max(2.0 * nl * nv - dot(l, v), 0.0), uShininess);\n"
-         "  }\n"
-         "}\n\n";
-  out += "// p: eye-space position, n: unit normal.\n"
-         "void shade(vec3 p, vec3 n, out vec3 diffuse, out vec3 specular) {\n"
-         "  vec3 v = -p * inversesqrt(dot(p, p));\n"
-         "  float nv = dot(n, v);\n";
+  out +=
+      "void addLight(vec3 l, vec3 c, vec3 n, vec3 v, float nv, inout vec3 d, inout vec3 s) {\n"
+      "  float nl = dot(n, l);\n"
+      "  if (nl > 0.0) {\n"
+      "    d += c * nl;\n"
+      "    s += c * pow(max(2.0 * nl * nv - dot(l, v), 0.0), uShininess);\n"
+      "  }\n"
+      "}\n\n";
+  out +=
+      "// p: eye-space position, n: unit normal.\n"
+      "void shade(vec3 p, vec3 n, out vec3 diffuse, out vec3 specular) {\n"
+      "  vec3 v = -p * inversesqrt(dot(p, p));\n"
+      "  float nv = dot(n, v);\n";
   if (twoSided) out += "  n = nv < 0.0 ? -n : n;\n  nv = abs(nv);\n";
   out += "  vec3 d = vec3(0.0), s = vec3(0.0);\n";
   for (int kind = 0; kind < kLightKinds; ++kind) {
     const LightGroup& g = lights.groups[std::size_t(kind)];
     if (g.count > 0) loopGroup(kind, g.guardAttenuation, out);
   }
-  out += "  diffuse = uAmbient + uDiffuse * d;\n"
-         "  specular = uSpecular * s;\n"
-         "}\n";
+  out +=
+      "  diffuse = uAmbient + uDiffuse * d;\n"
+      "  specular = uSpecular * s;\n"
+      "}\n";
   return out;
 }
 
@@ -189,8 +190,8 @@ LightSet packLights(const std::vector<Light>& lights, const Mat4& view) {
     push(g.colour, colour);
     if (attenuated) {
       push(g.attenuation, Vec3{l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation});
-      g.guardAttenuation = g.guardAttenuation || l.constantAttenuation < 0 || l.linearAttenuation < 0 ||
-                           l.quadraticAttenuation < 0;
+      g.guardAttenuation =
+          g.guardAttenuation || l.constantAttenuation < 0 || l.linearAttenuation < 0 || l.quadraticAttenuation < 0;
     }
     if (spot) {
       push(g.direction, direction);

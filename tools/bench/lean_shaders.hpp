@@ -25,11 +25,11 @@ struct LightGroup {
   int count = 0;
   /// 1/k needs the library's k > 0 guard only if a coefficient is negative (k > 0 otherwise).
   bool guardAttenuation = false;
-  std::vector<float> position;     ///< directional: the unit vector towards the light
-  std::vector<float> colour;       ///< colour * intensity (* the constant attenuation factor)
-  std::vector<float> direction;    ///< spot: unit, the way the light points
+  std::vector<float> position;  ///< directional: the unit vector towards the light
+  std::vector<float> colour;  ///< colour * intensity (* the constant attenuation factor)
+  std::vector<float> direction;  ///< spot: unit, the way the light points
   std::vector<float> attenuation;  ///< attenuated: constant, linear, quadratic
-  std::vector<float> cone;         ///< spot: smoothstep edges (cos outer, max(cos inner, cos outer + 1e-4))
+  std::vector<float> cone;  ///< spot: smoothstep edges (cos outer, max(cos inner, cos outer + 1e-4))
 };
 
 struct LightSet {
@@ -41,7 +41,7 @@ struct LightSet {
 LightSet packLights(const std::vector<Light>& lights, const Mat4& view);
 
 struct Variant {
-  bool perPixel = true;   ///< phong-lean: lighting per fragment; false: gouraud-lean, per vertex
+  bool perPixel = true;  ///< phong-lean: lighting per fragment; false: gouraud-lean, per vertex
   bool textured = false;  ///< the base-colour texture multiplies the diffuse part
   bool twoSided = false;  ///< the normal flips towards the eye
 };

@@ -6,13 +6,13 @@
 namespace fdphong::bench {
 
 struct MachineInfo {
-  std::string cpuModel;     ///< /proc/cpuinfo "model name"
-  int logicalCores = 0;     ///< std::thread::hardware_concurrency
-  int usableCores = 0;      ///< sched_getaffinity: the cores this process may run on
-  std::string kernel;       ///< uname -sr
+  std::string cpuModel;  ///< /proc/cpuinfo "model name"
+  int logicalCores = 0;  ///< std::thread::hardware_concurrency
+  int usableCores = 0;  ///< sched_getaffinity: the cores this process may run on
+  std::string kernel;  ///< uname -sr
   std::string buildCommit;  ///< git rev-parse HEAD when the bench was configured
-  std::string runCommit;    ///< git rev-parse HEAD of the source tree now ("" when unknown)
-  bool dirty = false;       ///< the source tree has uncommitted changes now
+  std::string runCommit;  ///< git rev-parse HEAD of the source tree now ("" when unknown)
+  bool dirty = false;  ///< the source tree has uncommitted changes now
 };
 
 MachineInfo describeMachine();

@@ -62,9 +62,10 @@ class ProgressBar {
     if (tty_) {
       const int width = 30;
       int filled = int(fraction * width);
-      std::fprintf(stderr, "\r\033[K[%s%s] %3d%% %d/%d %s  elapsed %s eta %s", std::string(std::size_t(filled), '#').c_str(),
-                   std::string(std::size_t(width - filled), '.').c_str(), int(fraction * 100), p.done, p.total,
-                   label.c_str(), duration(p.elapsedSeconds).c_str(), eta.c_str());
+      std::fprintf(stderr, "\r\033[K[%s%s] %3d%% %d/%d %s  elapsed %s eta %s",
+                   std::string(std::size_t(filled), '#').c_str(), std::string(std::size_t(width - filled), '.').c_str(),
+                   int(fraction * 100), p.done, p.total, label.c_str(), duration(p.elapsedSeconds).c_str(),
+                   eta.c_str());
       if (p.done == p.total) std::fprintf(stderr, "\n");
     } else if (p.done % 10 == 0 || p.done == p.total) {
       std::fprintf(stderr, "fdphong-bench: %d/%d (%d%%) %s, elapsed %s, eta %s\n", p.done, p.total, int(fraction * 100),
@@ -99,16 +100,21 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl; the CPU peer needs egl)");
   app.add_option("--scenes", o.scenes, "only these scenes: sphere,spheres,torus,engine,dense");
   app.add_option("--axes", o.axes, "only these axes: scene,size,lights,shininess");
-  app.add_option("--axis-scenes", o.axisScenes, "the scenes the size, lights and shininess axes run on (default: spheres)");
+  app.add_option("--axis-scenes", o.axisScenes,
+                 "the scenes the size, lights and shininess axes run on (default: spheres)");
   app.add_option("--families", o.families,
                  "only these families (per-pixel Phong, the reference, always runs): phong,gouraud,phong-lean,\n"
                  "gouraud-lean,uniform,adaptive,conventional,ablation,cpu-recursive,budget");
   app.add_option("--engine", o.plan.enginePath, "the glTF of the 'engine' scene")->capture_default_str();
-  app.add_option("--warmup", run.warmup, "untimed frames before timing")->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--warmup", run.warmup, "untimed frames before timing")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   app.add_option("--frames", run.frames, "timed frames per run at most (frame_ms is their median)")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_option("--max-run-seconds", run.maxRunSeconds, "stop timing a run after this much frame time")
-      ->capture_default_str()->check(CLI::Range(0.0, 3600.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--max-gpu-triangles", run.maxGpuTriangles, "skip GPU runs estimated to generate more triangles")
       ->capture_default_str();
   app.add_option("--max-cpu-triangles", run.maxCpuTriangles, "skip CPU recursive runs estimated to generate more")
@@ -120,7 +126,8 @@ void addOptions(CLI::App& app, BenchOptions& o) {
                "the corpus instead of the sweep: fdphong's seeded generators (blob, dense-blob, jittered-torus,\n"
                "slivers, terrain) and every model under --corpus-models that loads with at most 200k triangles,\n"
                "each at 1920x1080, 8 lights, its own shininess: uniform levels 2..16 against adaptive targets 0.5..16");
-  app.add_option("--corpus-models", o.plan.corpusModelDir, "the corpus's folder of real models (Debian's assimp-testmodels)")
+  app.add_option("--corpus-models", o.plan.corpusModelDir,
+                 "the corpus's folder of real models (Debian's assimp-testmodels)")
       ->capture_default_str();
   app.add_flag("--list", o.list, "print the planned runs and exit");
 }
@@ -153,12 +160,15 @@ std::vector<SceneSpec> loadCorpus(const std::vector<SceneSpec>& specs, std::vect
     }
     const std::size_t n = scene->triangleCount();
     char print[160];
-    std::snprintf(print, sizeof print, "%zu %zu %.6g %.6g %.6g %.6g", n, scene->objects.size(), double(scene->boundsMin.x),
-                  double(scene->boundsMin.y), double(scene->boundsMax.x), double(scene->boundsMax.z));
+    std::snprintf(print, sizeof print, "%zu %zu %.6g %.6g %.6g %.6g", n, scene->objects.size(),
+                  double(scene->boundsMin.x), double(scene->boundsMin.y), double(scene->boundsMax.x),
+                  double(scene->boundsMax.z));
     const bool repeated = std::find(fingerprints.begin(), fingerprints.end(), print) != fingerprints.end();
     if (n == 0 || n > kCorpusTriangles || repeated) {
       std::fprintf(stderr, "fdphong-bench: corpus: %s left out: %s\n", s.source.c_str(),
-                   n == 0 ? "no triangles" : repeated ? "the same mesh as an earlier file" : "over 200k triangles");
+                   n == 0     ? "no triangles"
+                   : repeated ? "the same mesh as an earlier file"
+                              : "over 200k triangles");
       continue;
     }
     fingerprints.push_back(print);
@@ -169,7 +179,8 @@ std::vector<SceneSpec> loadCorpus(const std::vector<SceneSpec>& specs, std::vect
   return kept;
 }
 
-Status loadScenes(const std::vector<SceneSpec>& specs, std::vector<io::Scene>& loaded, std::vector<std::size_t>& triangles) {
+Status loadScenes(const std::vector<SceneSpec>& specs, std::vector<io::Scene>& loaded,
+                  std::vector<std::size_t>& triangles) {
   for (const SceneSpec& s : specs) {
     Result<io::Scene> scene = io::loadScene(s.source);
     if (!scene) return Error{s.label + ": " + scene.error()};
@@ -200,7 +211,8 @@ RunMeta describeRun(const Context& context, const BenchOptions& o, HeadlessBacke
 }
 
 // Runs the plan, rewriting bench.csv and bench.json after every view and at the end.
-int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Plan& p, const std::vector<io::Scene>& loaded) {
+int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Plan& p,
+          const std::vector<io::Scene>& loaded) {
   std::fprintf(stderr, "fdphong-bench: %s (%s), %s, %d cores, commit %.12s%s -> %s\n", meta.renderer.c_str(),
                meta.backend.c_str(), meta.machine.cpuModel.c_str(), meta.machine.usableCores,
                meta.machine.runCommit.c_str(), meta.machine.dirty ? " (dirty)" : "", o.out.c_str());
@@ -215,22 +227,24 @@ int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Pl
     if (Status s = writeCsv(csv, meta, r); !s) writeStatus = s;
     if (Status s = writeJson(json, meta, r); !s) writeStatus = s;
   };
-  Status s = runPlan(context, p, loaded, o.run, [&](const Progress& pr) { bar.show(pr); }, save, results);
+  Status s = runPlan(
+      context, p, loaded, o.run, [&](const Progress& pr) { bar.show(pr); }, save, results);
   save(results);
   if (!s) return fail(s.error());
   if (!writeStatus) return fail(writeStatus.error());
-  std::fprintf(stderr, "fdphong-bench: %zu runs, %zu skipped, %s: %s, %s\n", results.rows.size(), results.skipped.size(),
-               duration(meta.seconds).c_str(), csv.c_str(), json.c_str());
+  std::fprintf(stderr, "fdphong-bench: %zu runs, %zu skipped, %s: %s, %s\n", results.rows.size(),
+               results.skipped.size(), duration(meta.seconds).c_str(), csv.c_str(), json.c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"fdphong-bench: run time against error of per-pixel Phong, Gouraud, forward-difference subdivision\n"
-               "(uniform, adaptive, each paper scheme switched off), the conventional TES, the CPU recursive\n"
-               "subdivision of the paper and lean hand-written Phong and Gouraud shaders.\n"
-               "Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
+  CLI::App app{
+      "fdphong-bench: run time against error of per-pixel Phong, Gouraud, forward-difference subdivision\n"
+      "(uniform, adaptive, each paper scheme switched off), the conventional TES, the CPU recursive\n"
+      "subdivision of the paper and lean hand-written Phong and Gouraud shaders.\n"
+      "Writes OUT/bench.csv, OUT/bench.json and OUT/images/; see docs/benchmarks.md."};
   BenchOptions o;
   addOptions(app, o);
   if (auto code = tools::parseCommandLine(app, argc, argv)) return *code;

@@ -69,7 +69,7 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["counterpart_pixels_differing"] = r.counterpartPixelsDiffering;
   tools::putClusterCounts(j, s);  // added last, like the lean peers' columns
   tools::putComparisonDetails(j, r.error);  // then the shading-only error, coverage, p99
-  j["budget_ms"] = r.budgetMs;               // budget family: the budget it ran under (else 0)
+  j["budget_ms"] = r.budgetMs;  // budget family: the budget it ran under (else 0)
   j["clusters"] = int(r.clusters);
   tools::putSilhouetteFlips(j, r.error);  // added last: silhouette flips, the shading error without them
   return j;
@@ -77,12 +77,14 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
 
 std::string csvField(const nlohmann::ordered_json& v) {
   std::string text;
-  if (v.is_string()) text = v.get<std::string>();
+  if (v.is_string())
+    text = v.get<std::string>();
   else if (v.is_number_float()) {
     char buffer[48];
     std::snprintf(buffer, sizeof buffer, "%.6g", v.get<double>());
     text = buffer;
-  } else text = v.dump();
+  } else
+    text = v.dump();
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -90,7 +92,8 @@ std::string csvField(const nlohmann::ordered_json& v) {
 }
 
 nlohmann::ordered_json machineJson(const MachineInfo& m) {
-  return {{"cpu", m.cpuModel}, {"logical_cores", m.logicalCores}, {"usable_cores", m.usableCores}, {"kernel", m.kernel}};
+  return {
+      {"cpu", m.cpuModel}, {"logical_cores", m.logicalCores}, {"usable_cores", m.usableCores}, {"kernel", m.kernel}};
 }
 
 nlohmann::ordered_json optionsJson(const RunOptions& o) {
@@ -158,7 +161,8 @@ Status writeJson(const std::string& path, const RunMeta& meta, const RunResults&
   for (const Row& r : results.rows) runs.push_back(record(meta, r));
   j["runs"] = runs;
   nlohmann::ordered_json skipped = nlohmann::ordered_json::array();
-  for (const Skipped& s : results.skipped) skipped.push_back({{"view", s.view}, {"method", s.method}, {"reason", s.reason}});
+  for (const Skipped& s : results.skipped)
+    skipped.push_back({{"view", s.view}, {"method", s.method}, {"reason", s.reason}});
   j["skipped"] = skipped;
   return writeFile(path, j.dump(1) + "\n");
 }

@@ -13,9 +13,9 @@ namespace fdphong::bench {
 struct RunMeta {
   std::string renderer, vendor, glVersion, backend;
   MachineInfo machine;
-  std::string command;     ///< the command line, as given
+  std::string command;  ///< the command line, as given
   std::string startedUtc;  ///< ISO 8601
-  double seconds = 0;      ///< wall time of the whole sweep so far
+  double seconds = 0;  ///< wall time of the whole sweep so far
   bool quick = false;
   RunOptions options;
 };

@@ -195,13 +195,17 @@ Status Sweep::prepare() {
     return Status::success();
   }
   Result<std::unique_ptr<LeanPeer>> lean = LeanPeer::create();
-  if (lean) leanPeer_ = std::move(lean).value();
-  else leanPeerError_ = lean.error();
+  if (lean)
+    leanPeer_ = std::move(lean).value();
+  else
+    leanPeerError_ = lean.error();
   for (int level : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32})
     if (std::string e = checkAgainstReference(level); !e.empty()) return Error{"CPU recursive peer: " + e};
   Result<std::unique_ptr<CpuRecursivePeer>> peer = CpuRecursivePeer::create();
-  if (peer) cpuPeer_ = std::move(peer).value();
-  else cpuPeerError_ = peer.error();
+  if (peer)
+    cpuPeer_ = std::move(peer).value();
+  else
+    cpuPeerError_ = peer.error();
   return Status::success();
 }
 
@@ -257,22 +261,29 @@ Status Sweep::time(ViewRun& v, const Method& method, Timing& t) {
     if (Status s = renderer_->setConfig(c); !s) return s;
     if (method.budgetFactor > 0)
       if (Status s = steerToBudget(v, method); !s) return s;
-    return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
-      return tools::drawScene(context_, *renderer_, *v.gpu, stats, shininess);
-    }, t);
+    return timeFrames(
+        context_, *v.target, o_,
+        [&](Stats* stats, CpuFrameTimes&) { return tools::drawScene(context_, *renderer_, *v.gpu, stats, shininess); },
+        t);
   }
   if (method.peer == Peer::LeanPhong || method.peer == Peer::LeanGouraud) {
     const bool perPixel = method.peer == Peer::LeanPhong;
     // The peers' own counts cost one query wait per frame, after its last draw.
-    return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes&) {
-      Stats scratch;
-      return leanPeer_->draw(*v.gpu, v.camera, v.lights, shininess, perPixel, stats ? *stats : scratch);
-    }, t);
+    return timeFrames(
+        context_, *v.target, o_,
+        [&](Stats* stats, CpuFrameTimes&) {
+          Stats scratch;
+          return leanPeer_->draw(*v.gpu, v.camera, v.lights, shininess, perPixel, stats ? *stats : scratch);
+        },
+        t);
   }
-  return timeFrames(context_, *v.target, o_, [&](Stats* stats, CpuFrameTimes& cpu) {
-    Stats scratch;
-    return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats ? *stats : scratch, cpu);
-  }, t);
+  return timeFrames(
+      context_, *v.target, o_,
+      [&](Stats* stats, CpuFrameTimes& cpu) {
+        Stats scratch;
+        return cpuPeer_->draw(*v.scene, v.camera, v.lights, shininess, c.level, stats ? *stats : scratch, cpu);
+      },
+      t);
 }
 
 // The budget family: FrameBudget steers the error target over kSteeringFrames frames towards

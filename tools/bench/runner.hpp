@@ -17,14 +17,14 @@
 namespace fdphong::bench {
 
 struct RunOptions {
-  int warmup = 1;             ///< untimed frames first (the first also compiles)
-  int frames = 5;             ///< timed frames at most
-  double maxRunSeconds = 2.0; ///< stop timing a run after this much frame time (at least one frame)
-  double maxGpuTriangles = 8e6;   ///< skip uniform runs estimated to generate more
-  double maxCpuTriangles = 3e6;   ///< skip CPU recursive runs estimated to generate more
-  double maxSingleDraw = 2e6;     ///< skip "batching off" when one draw would take more
-  bool images = true;             ///< write PNGs (bench/report needs them for FLIP)
-  std::string outDir;             ///< images go to outDir/images/<view>/
+  int warmup = 1;  ///< untimed frames first (the first also compiles)
+  int frames = 5;  ///< timed frames at most
+  double maxRunSeconds = 2.0;  ///< stop timing a run after this much frame time (at least one frame)
+  double maxGpuTriangles = 8e6;  ///< skip uniform runs estimated to generate more
+  double maxCpuTriangles = 3e6;  ///< skip CPU recursive runs estimated to generate more
+  double maxSingleDraw = 2e6;  ///< skip "batching off" when one draw would take more
+  bool images = true;  ///< write PNGs (bench/report needs them for FLIP)
+  std::string outDir;  ///< images go to outDir/images/<view>/
   HeadlessBackend backend = HeadlessBackend::Egl;
 };
 
@@ -38,7 +38,7 @@ struct Row {
   float errorTarget = 0;  ///< adaptive only
   bool dualSpace = false, cull = false, clip = false, hTest = false, recovery = false, batching = false;
   bool clusters = false;  ///< the cluster tier (library subdivision)
-  double budgetMs = 0;    ///< budget family: the frame-time budget it steered to (errorTarget: where it ended)
+  double budgetMs = 0;  ///< budget family: the frame-time budget it steered to (errorTarget: where it ended)
   // time
   double frameMs = -1, frameMsMin = -1, frameMsMax = -1, warmupMs = -1, gpuMs = -1;
   double cpuGenerateMs = -1, cpuSubmitMs = -1;  ///< CPU recursive peer only
@@ -51,10 +51,10 @@ struct Row {
   ImageComparison error;
   std::string image, reference;  ///< PNG paths relative to outDir ("" without images)
   // lean peers: the image against the library's run of the same mode (Method::counterpart)
-  std::string counterpart;                  ///< its method label; "" for none
-  ImageComparison counterpartError;         ///< over the pixels the counterpart covers
-  int counterpartMaxDifference = -1;        ///< largest RGBA channel difference over the whole frame (coverage too)
-  long counterpartPixelsDiffering = -1;     ///< pixels with any RGBA channel different
+  std::string counterpart;  ///< its method label; "" for none
+  ImageComparison counterpartError;  ///< over the pixels the counterpart covers
+  int counterpartMaxDifference = -1;  ///< largest RGBA channel difference over the whole frame (coverage too)
+  long counterpartPixelsDiffering = -1;  ///< pixels with any RGBA channel different
 };
 
 struct Skipped {
@@ -74,8 +74,8 @@ struct RunResults {
 
 /// Runs every view of `plan`. `onProgress` before each run; `onView` after each view with all
 /// results so far (the caller rewrites its output files, so an interrupted sweep keeps its data).
-Status runPlan(const Context& context, const Plan& plan, const std::vector<io::Scene>& scenes, const RunOptions& options,
-               const std::function<void(const Progress&)>& onProgress,
+Status runPlan(const Context& context, const Plan& plan, const std::vector<io::Scene>& scenes,
+               const RunOptions& options, const std::function<void(const Progress&)>& onProgress,
                const std::function<void(const RunResults&)>& onView, RunResults& results);
 
 }  // namespace fdphong::bench

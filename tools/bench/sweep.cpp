@@ -136,10 +136,14 @@ std::string View::id(const std::vector<SceneSpec>& scenes) const {
 }
 
 std::vector<SceneSpec> corpusGenerators() {
-  return {{"blob-1", "builtin:blob:1"},           {"blob-2", "builtin:blob:2"},
-          {"blob-3", "builtin:blob:3"},           {"dense-blob-1", "builtin:dense-blob:1"},
-          {"jittered-torus-1", "builtin:jittered-torus:1"}, {"jittered-torus-2", "builtin:jittered-torus:2"},
-          {"slivers-1", "builtin:slivers:1"},     {"slivers-2", "builtin:slivers:2"},
+  return {{"blob-1", "builtin:blob:1"},
+          {"blob-2", "builtin:blob:2"},
+          {"blob-3", "builtin:blob:3"},
+          {"dense-blob-1", "builtin:dense-blob:1"},
+          {"jittered-torus-1", "builtin:jittered-torus:1"},
+          {"jittered-torus-2", "builtin:jittered-torus:2"},
+          {"slivers-1", "builtin:slivers:1"},
+          {"slivers-2", "builtin:slivers:2"},
           {"terrain-1", "builtin:terrain:1"}};
 }
 
@@ -301,9 +305,10 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
   if (options.corpus) {
     for (int s = 0; s < int(plan.scenes.size()); ++s) {
       plan.views.push_back({"corpus", s, 1920, 1080, 8, 0});
-      std::vector<Method> m = {libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
-                               libraryMethod("mixed", ShadingMode::Mixed), libraryMethod("quadratic", ShadingMode::Quadratic),
-                               libraryMethod("auto", ShadingMode::Auto)};
+      std::vector<Method> m = {
+          libraryMethod("phong", ShadingMode::Phong), libraryMethod("gouraud", ShadingMode::Gouraud),
+          libraryMethod("mixed", ShadingMode::Mixed), libraryMethod("quadratic", ShadingMode::Quadratic),
+          libraryMethod("auto", ShadingMode::Auto)};
       for (int l : corpusLevels()) m.push_back(uniform(l, TessellationPattern::Native, patches(s)));
       for (float t : corpusTargets()) m.push_back(adaptive(t));
       plan.methods.push_back(m);

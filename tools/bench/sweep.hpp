@@ -12,13 +12,13 @@
 namespace fdphong::bench {
 
 struct SceneSpec {
-  std::string label;   ///< short name in the tables: sphere, spheres, torus, engine, dense
+  std::string label;  ///< short name in the tables: sphere, spheres, torus, engine, dense
   std::string source;  ///< for io::loadScene: builtin:NAME or a file
 };
 
 struct View {
-  std::string axis;    ///< which axis this view varies: scene (the base of each scene), size, lights, shininess
-  int scene = 0;       ///< index into Plan::scenes
+  std::string axis;  ///< which axis this view varies: scene (the base of each scene), size, lights, shininess
+  int scene = 0;  ///< index into Plan::scenes
   int width = 1920, height = 1080;
   int lights = 8;
   float shininess = 64;  ///< <= 0: every material keeps its own
@@ -34,8 +34,9 @@ struct Method {
   /// phong, gouraud, phong-lean, gouraud-lean, uniform, adaptive, conventional, ablation, cpu-recursive,
   /// budget
   std::string family;
-  Config config;           ///< the library's configuration (CpuRecursive: only `level`; lean: only `mode`)
-  std::string ablation = "none";  ///< ablation: the scheme switched off (dual_space, culling, htest, recovery, batching)
+  Config config;  ///< the library's configuration (CpuRecursive: only `level`; lean: only `mode`)
+  std::string ablation =
+      "none";  ///< ablation: the scheme switched off (dual_space, culling, htest, recovery, batching)
   /// Estimated generated triangles before any filtering (for the skip caps); <= 0 unknown.
   double estimatedTriangles = 0;
   /// batching off: the label of the run with batching on whose measured triangles this draw gets
@@ -48,16 +49,16 @@ struct Method {
   /// the run steers the adaptive error target with FrameBudget, then times the target it reached.
   double budgetFactor = 0;
 
-  int level() const;                 ///< 0 phong/gouraud, -1 adaptive, else the uniform level
-  std::string pattern() const;       ///< native, lattice or none
-  std::string label() const;         ///< unique within a view, e.g. "uniform native L8", "ablation htest L8"
+  int level() const;  ///< 0 phong/gouraud, -1 adaptive, else the uniform level
+  std::string pattern() const;  ///< native, lattice or none
+  std::string label() const;  ///< unique within a view, e.g. "uniform native L8", "ablation htest L8"
 };
 
 struct PlanOptions {
   bool quick = false;
   std::string enginePath = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   std::vector<std::string> scenes;  ///< restrict to these labels (empty: all)
-  std::vector<std::string> axes;    ///< restrict to these axes (empty: all)
+  std::vector<std::string> axes;  ///< restrict to these axes (empty: all)
   /// the scenes the size, lights and shininess axes run on (empty: spheres, the multi-object scene)
   std::vector<std::string> axisScenes;
   /// restrict to these families (empty: all); per-pixel Phong, every view's reference, always runs

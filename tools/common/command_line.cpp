@@ -13,10 +13,12 @@ struct FieldFlag {
   const char* field;  // how a Config::validate message begins
   const char* flag;
 };
-constexpr FieldFlag kFieldFlags[] = {
-    {"level ", "--level "}, {"max level ", "--max-level "}, {"error target ", "--error-target "},
-    {"pixels per edge ", "--pixels-per-edge "}, {"batch triangle budget ", "--batch-budget "},
-    {"the lattice pattern ", "--pattern lattice "}};
+constexpr FieldFlag kFieldFlags[] = {{"level ", "--level "},
+                                     {"max level ", "--max-level "},
+                                     {"error target ", "--error-target "},
+                                     {"pixels per edge ", "--pixels-per-edge "},
+                                     {"batch triangle budget ", "--batch-budget "},
+                                     {"the lattice pattern ", "--pattern lattice "}};
 
 std::string inFlagTerms(const std::string& message) {
   for (const FieldFlag& f : kFieldFlags) {

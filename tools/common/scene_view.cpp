@@ -41,8 +41,8 @@ Camera orbitCamera(const io::Scene& scene, float azimuth, float elevation, float
   float fit = std::min(std::sin(halfFov), std::sin(std::atan(std::tan(halfFov) * aspect)));
   if (distance <= 0) distance = 0.8f * radius / fit;  // bounds are a loose sphere: 0.8 still fits the objects
   Vec3 offset = Vec3{std::cos(elevation * kDegrees) * std::sin(azimuth * kDegrees), std::sin(elevation * kDegrees),
-                      std::cos(elevation * kDegrees) * std::cos(azimuth * kDegrees)} *
-                 distance;
+                     std::cos(elevation * kDegrees) * std::cos(azimuth * kDegrees)} *
+                distance;
   // Eye and centre in double: far from the origin a float eye would be off by up to 1/16 unit.
   Vec3d at = scene.boundsCentre;
   Camera c;
@@ -95,8 +95,8 @@ Status drawScene(const Context& context, Renderer& renderer, const GpuScene& sce
 }
 
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
-                               OffscreenTarget& target, Vec3 background, int warmup, int frames, float shininessOverride,
-                               FrameBudget* budget) {
+                               OffscreenTarget& target, Vec3 background, int warmup, int frames,
+                               float shininessOverride, FrameBudget* budget) {
   std::vector<double> wall;
   FrameTiming t;
   t.budgeted = budget != nullptr;

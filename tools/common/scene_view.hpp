@@ -41,8 +41,8 @@ Status drawScene(const Context& context, Renderer& renderer, const GpuScene& sce
 /// frame after the timed ones do, for the counts and the GPU time.
 struct FrameTiming {
   double medianMs = 0;
-  double gpuMs = -1;   ///< GL_TIME_ELAPSED summed over the draws of the frame after timing, -1 if unmeasured
-  Stats stats;         ///< of the frame after timing
+  double gpuMs = -1;  ///< GL_TIME_ELAPSED summed over the draws of the frame after timing, -1 if unmeasured
+  Stats stats;  ///< of the frame after timing
   /// Programs built during the warm-up frames (and their build time), and the programs the
   /// renderer gained during the timed ones (0: nothing recompiles from frame to frame).
   std::uint64_t programsBuiltWarmup = 0, programsBuiltTimed = 0;

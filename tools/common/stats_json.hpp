@@ -28,9 +28,9 @@ void putPatchCounts(Json& j, const Stats& s) {
 /// clusters_subdiv; mixed mode's (triangles its geometry stage shaded per pixel / per vertex, 0 in
 /// other modes): triangles_per_pixel, triangles_per_vertex. In that order.
 inline constexpr std::pair<const char*, std::uint64_t Stats::*> kClusterCounts[] = {
-    {"clusters_culled", &Stats::clustersCulled},         {"clusters_plain", &Stats::clustersPlain},
-    {"clusters_patch", &Stats::clustersPatch},           {"clusters_gouraud", &Stats::clustersGouraud},
-    {"clusters_phong", &Stats::clustersPhong},           {"clusters_subdiv", &Stats::clustersSubdiv},
+    {"clusters_culled", &Stats::clustersCulled},        {"clusters_plain", &Stats::clustersPlain},
+    {"clusters_patch", &Stats::clustersPatch},          {"clusters_gouraud", &Stats::clustersGouraud},
+    {"clusters_phong", &Stats::clustersPhong},          {"clusters_subdiv", &Stats::clustersSubdiv},
     {"triangles_per_pixel", &Stats::trianglesPerPixel}, {"triangles_per_vertex", &Stats::trianglesPerVertex}};
 
 /// Sets kClusterCounts' keys.

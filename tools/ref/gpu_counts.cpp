@@ -94,7 +94,8 @@ Result<GpuCounts> measureGpuCounts(HeadlessBackend backend, const std::vector<in
   for (int level : levels) {
     if (level < 1 || level > out.maxLevel) continue;
     GpuPatchCounts counts;
-    if (Status s = measureLevel(*renderer, *mesh, *target, config, level, counts, measured); !s) return Error{s.error()};
+    if (Status s = measureLevel(*renderer, *mesh, *target, config, level, counts, measured); !s)
+      return Error{s.error()};
     out.levels[level] = counts;
   }
   out.invocationsMeasured = measured;
@@ -108,7 +109,8 @@ void appendGpuRows(reference::Table1Report& report, const GpuCounts& counts) {
   const std::string columns = "columns: native pattern / lattice pattern; " + counts.backend + ", " + counts.renderer;
   const std::string invocationsNote =
       columns + "; GL_TESS_EVALUATION_SHADER_INVOCATIONS" +
-      (counts.invocationsMeasured ? (counts.exactInvocations ? "" : " (an upper bound off llvmpipe)") : " not available: 0") +
+      (counts.invocationsMeasured ? (counts.exactInvocations ? "" : " (an upper bound off llvmpipe)")
+                                  : " not available: 0") +
       "; the CPU lattice has " + std::to_string(report.vertices) + " vertices, the quad domain (L+1)^2 before folding";
   const std::string primitivesNote = columns + "; GL_PRIMITIVES_GENERATED; the CPU lattice has " +
                                      std::to_string(report.subTriangles) +

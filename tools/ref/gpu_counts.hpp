@@ -22,12 +22,12 @@ struct GpuPatchCounts {
 };
 
 struct GpuCounts {
-  std::string backend;   ///< "egl" / "osmesa"
+  std::string backend;  ///< "egl" / "osmesa"
   std::string renderer;  ///< GL_RENDERER
-  std::string version;   ///< GL_VERSION
+  std::string version;  ///< GL_VERSION
   bool invocationsMeasured = false;  ///< ARB_pipeline_statistics_query present
-  bool exactInvocations = false;     ///< software renderer: invocation counts are exact
-  int maxLevel = 0;                  ///< GL_MAX_TESS_GEN_LEVEL
+  bool exactInvocations = false;  ///< software renderer: invocation counts are exact
+  int maxLevel = 0;  ///< GL_MAX_TESS_GEN_LEVEL
   std::map<int, GpuPatchCounts> levels;
 };
 

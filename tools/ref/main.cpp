@@ -166,9 +166,13 @@ std::optional<int> addGpuRows(const Table1Args& t, ref::Table1Report& paperCase,
 }
 
 json gpuJson(const fdphong::reftool::GpuCounts& g) {
-  return {{"backend", g.backend}, {"renderer", g.renderer}, {"version", g.version},
-          {"invocations_measured", g.invocationsMeasured}, {"invocations_exact", g.exactInvocations},
-          {"max_tess_gen_level", g.maxLevel}, {"levels_measured", g.levels.size()}};
+  return {{"backend", g.backend},
+          {"renderer", g.renderer},
+          {"version", g.version},
+          {"invocations_measured", g.invocationsMeasured},
+          {"invocations_exact", g.exactInvocations},
+          {"max_tess_gen_level", g.maxLevel},
+          {"levels_measured", g.levels.size()}};
 }
 
 json table1Json(const ref::Table1Report& paperCase, bool matches, const std::vector<ref::Table1Report>& levels,
@@ -200,8 +204,8 @@ void printTable1(const ref::Table1Report& paperCase, bool matches, const std::ve
   std::cout << "\nAblation at L = 4 (memory / projections / clip-cull / 3x3-equivalent setup):\n";
   for (const auto& [name, c] : ref::ablationCounters(4, int(t.attributes))) {
     std::printf("  %-44s %5llu %5llu %5llu %8.2f\n", name.c_str(), static_cast<unsigned long long>(c.memoryAccesses()),
-                static_cast<unsigned long long>(c.projectiveTransforms), static_cast<unsigned long long>(c.clipCullTests),
-                c.setupCost3x3Equivalent());
+                static_cast<unsigned long long>(c.projectiveTransforms),
+                static_cast<unsigned long long>(c.clipCullTests), c.setupCost3x3Equivalent());
   }
   std::cout << "\nThe same table for L = 2.." << t.maxLevel << " (L*L sub-triangles, " << t.attributes
             << " attributes; 3x3.prop unrounded):\n";
@@ -222,8 +226,10 @@ int runTable1(const std::vector<std::string>& args) {
     if (row.paperConventional && !row.matchesPaper()) matches = false;
   }
   if (t.attributes == 5 && paperCase.rows.size() < 4) matches = false;
-  if (t.asJson) std::cout << table1Json(paperCase, matches, levels, int(t.attributes), gpuCounts).dump(2) << "\n";
-  else printTable1(paperCase, matches, levels, t, gpuCounts);
+  if (t.asJson)
+    std::cout << table1Json(paperCase, matches, levels, int(t.attributes), gpuCounts).dump(2) << "\n";
+  else
+    printTable1(paperCase, matches, levels, t, gpuCounts);
   return matches || t.attributes != 5 ? 0 : 1;
 }
 
@@ -274,8 +280,10 @@ bool parseStressWord(const std::vector<std::string>& args, std::size_t& i, Stres
       problem = "unknown arithmetic " + args[i];
       return false;
     }
-    if (a == "--arithmetic") s.chosen.push_back(*format);
-    else s.pngArithmetic = *format;
+    if (a == "--arithmetic")
+      s.chosen.push_back(*format);
+    else
+      s.pngArithmetic = *format;
   } else {
     problem = "unknown stress option " + a;
     return false;
@@ -319,7 +327,8 @@ json stressTotals(const StressArgs& s, const ref::StressReport& report) {
       json perLevel = json::array();
       for (const auto& cell : report.cells) {
         if (cell.arithmetic != format || cell.scheme != scheme) continue;
-        perLevel.push_back({cell.level, cell.counts.lost, cell.counts.doubleHits, cell.counts.spill, cell.anomalousCases});
+        perLevel.push_back(
+            {cell.level, cell.counts.lost, cell.counts.doubleHits, cell.counts.spill, cell.anomalousCases});
       }
       totals.push_back({{"arithmetic", ref::arithmeticName(format)},
                         {"scheme", ref::stressSchemeName(scheme)},
@@ -350,8 +359,11 @@ json stressJson(const StressArgs& s, const ref::StressReport& report, bool clean
   out["results"] = stressTotals(s, report);
   out["recovery_clean"] = clean;
   if (!s.png.empty()) {
-    out["png"] = {{"file", s.png}, {"written", figure.written}, {"level", s.pngLevel},
-                  {"arithmetic", ref::arithmeticName(s.pngArithmetic)}, {"naive_lost", figure.lost},
+    out["png"] = {{"file", s.png},
+                  {"written", figure.written},
+                  {"level", s.pngLevel},
+                  {"arithmetic", ref::arithmeticName(s.pngArithmetic)},
+                  {"naive_lost", figure.lost},
                   {"naive_double", figure.doubleHits}};
   }
   return out;
@@ -375,8 +387,9 @@ int runStress(const std::vector<std::string>& args) {
   } else {
     std::cout << ref::formatStressReport(report);
     if (!s.png.empty() && figure.written) {
-      std::cout << "wrote " << s.png << " (Fig. 3-like, " << ref::arithmeticName(s.pngArithmetic) << ", L = " << s.pngLevel
-                << "): naive " << figure.lost << " lost (green), " << figure.doubleHits << " double (red); recovery right\n";
+      std::cout << "wrote " << s.png << " (Fig. 3-like, " << ref::arithmeticName(s.pngArithmetic)
+                << ", L = " << s.pngLevel << "): naive " << figure.lost << " lost (green), " << figure.doubleHits
+                << " double (red); recovery right\n";
     }
   }
   if (!figure.written) {

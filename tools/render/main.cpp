@@ -49,33 +49,43 @@ void addOptions(CLI::App& app, Options& o) {
   Config& c = o.config;
   app.add_option("model", o.model, "glTF (.gltf/.glb), OBJ (.obj) or builtin:NAME (" + builtinNames() + ")")
       ->capture_default_str();
-  app.add_option("--mode", o.mode, "phong | gouraud | subdiv | mixed | quadratic | auto (the cheapest per cluster that meets --error-target)")
+  app.add_option(
+         "--mode", o.mode,
+         "phong | gouraud | subdiv | mixed | quadratic | auto (the cheapest per cluster that meets --error-target)")
       ->capture_default_str();
   app.add_option("--level", c.level, "uniform subdivision level, 1..64")->capture_default_str();
-  app.add_option("--pattern", o.pattern, "native (GL triangle domain) | lattice (the paper's pattern)")->capture_default_str();
+  app.add_option("--pattern", o.pattern, "native (GL triangle domain) | lattice (the paper's pattern)")
+      ->capture_default_str();
   app.add_option("--size", o.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
-  app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))->capture_default_str();
+  app.add_option("--lights", o.lights, "number of point lights, 0.." + std::to_string(kMaxLights))
+      ->capture_default_str();
   app.add_option("--shininess", o.shininess, "override every material's shininess (1..1024)");
   app.add_option("--backend", o.backendName, "egl | osmesa (default: $FDPHONG_BACKEND or egl)");
   app.add_option("--background", o.background, "R,G,B in 0..1")->capture_default_str();
-  app.add_option("--camera", o.camera, "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; distance 0 frames the scene)");
+  app.add_option("--camera", o.camera,
+                 "AZIMUTH,ELEVATION,DISTANCE (degrees, degrees, world units; distance 0 frames the scene)");
   app.add_option("--out", o.out, "write the image to FILE.png");
   app.add_option("--stats", o.stats, "write statistics to FILE.json");
   app.add_option("--compare-to", o.compareTo, "phong: also render per-pixel Phong and add error metrics");
-  app.add_option("--frames", o.frames, "timed frames after one warm-up frame (frame_ms is their median)")->capture_default_str();
-  app.add_option("--batch-budget", c.batchTriangleBudget, "generated triangles per draw call (0 = automatic)")->capture_default_str();
+  app.add_option("--frames", o.frames, "timed frames after one warm-up frame (frame_ms is their median)")
+      ->capture_default_str();
+  app.add_option("--batch-budget", c.batchTriangleBudget, "generated triangles per draw call (0 = automatic)")
+      ->capture_default_str();
   app.add_flag("--no-cull", o.noCull, "no back-face culling (pre-culling per patch in subdiv mode)");
   app.add_flag("--no-clip", o.noClip, "no pre-clipping of patches outside the frustum");
   app.add_flag("--adaptive", c.adaptive, "per-edge levels from screen size and specular need instead of --level");
-  app.add_option("--error-target", c.errorTarget, "adaptive: tolerated RMS colour error over covered pixels, in 1/255 units")
+  app.add_option("--error-target", c.errorTarget,
+                 "adaptive: tolerated RMS colour error over covered pixels, in 1/255 units")
       ->capture_default_str();
   app.add_option("--pixels-per-edge", c.pixelsPerEdge, "adaptive: shortest generated edge worth making, in pixels")
       ->capture_default_str();
   app.add_option("--max-level", c.maxLevel, "adaptive: cap on any edge's level (1..64)")->capture_default_str();
   app.add_flag("--no-htest", o.noHTest, "subdivide patches that cannot hold a highlight too (no H-test)");
-  app.add_flag("--no-recovery", o.noRecovery, "naive forward differences on shared edges (shows the paper's Fig. 3 anomaly)");
+  app.add_flag("--no-recovery", o.noRecovery,
+               "naive forward differences on shared edges (shows the paper's Fig. 3 anomaly)");
   app.add_flag("--no-dual-space", o.noDualSpace, "project every generated vertex instead of the corners only");
-  app.add_flag("--conventional", c.conventional, "conventional tessellation shader (barycentric, full transform per vertex)");
+  app.add_flag("--conventional", c.conventional,
+               "conventional tessellation shader (barycentric, full transform per vertex)");
   app.add_flag("--blinn", o.blinn, "Blinn-Phong instead of Phong reflection");
   app.add_flag("--srgb", c.srgbOutput, "sRGB-encode the output (default: linear)");
   app.add_flag("--tint-paths", c.tintByPath,
@@ -109,7 +119,8 @@ Status checkCombinations(const CLI::App& app, const Options& o) {
   if ((app.count("--error-target") || app.count("--pixels-per-edge") || app.count("--max-level")) && !adaptive)
     return Error{"--error-target, --pixels-per-edge and --max-level need --adaptive or --mode auto"};
   if (app.count("--cost-model") && o.config.mode != ShadingMode::Auto) return Error{"--cost-model needs --mode auto"};
-  if (!o.compareTo.empty() && o.compareTo != "phong") return Error{"--compare-to " + o.compareTo + ": only phong is supported"};
+  if (!o.compareTo.empty() && o.compareTo != "phong")
+    return Error{"--compare-to " + o.compareTo + ": only phong is supported"};
   return Status::success();
 }
 
@@ -118,7 +129,8 @@ Status parseGeometry(Options& o) {
   if (!tools::parseSize(o.size, 1, 16384, o.width, o.height))
     return Error{"--size " + o.size + ": expected WIDTHxHEIGHT, each 1..16384"};
   std::vector<float> bg;
-  if (!tools::parseList(o.background, ',', bg) || bg.size() != 3) return Error{"--background " + o.background + ": expected R,G,B"};
+  if (!tools::parseList(o.background, ',', bg) || bg.size() != 3)
+    return Error{"--background " + o.background + ": expected R,G,B"};
   for (float c : bg)
     if (!(c >= 0.0f && c <= 1.0f)) return Error{"--background " + o.background + ": each of R,G,B must be in 0..1"};
   o.backgroundColour = {bg[0], bg[1], bg[2]};
@@ -152,7 +164,8 @@ Status checkOptions(const CLI::App& app, Options& o) {
   if (Status s = tools::checkLightCount(o.lights); !s) return s;
   if (app.count("--shininess") && !(o.shininess >= 1 && o.shininess <= 1024))
     return Error{"--shininess " + std::to_string(o.shininess) + " is out of range (1..1024)"};
-  if (o.frames < 1 || o.frames > 1000) return Error{"--frames " + std::to_string(o.frames) + " is out of range (1..1000)"};
+  if (o.frames < 1 || o.frames > 1000)
+    return Error{"--frames " + std::to_string(o.frames) + " is out of range (1..1000)"};
   if (Status s = checkCombinations(app, o); !s) return s;
   return parseGeometry(o);
 }
@@ -207,8 +220,8 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
 }
 
 // --compare-to phong: the same frame in per-pixel Phong, and the error metrics of `image` against it.
-Status compareWithPhong(const Context& context, Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target, const Options& o,
-                        const Image& image, nlohmann::json& j) {
+Status compareWithPhong(const Context& context, Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target,
+                        const Options& o, const Image& image, nlohmann::json& j) {
   Config reference = o.config;
   reference.mode = ShadingMode::Phong;
   if (Status s = renderer.setConfig(reference); !s) return s;
@@ -282,8 +295,9 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"fdphong-render: render a scene headless with per-pixel Phong, Gouraud or the paper's\n"
-               "forward-difference subdivision, and measure it against per-pixel Phong."};
+  CLI::App app{
+      "fdphong-render: render a scene headless with per-pixel Phong, Gouraud or the paper's\n"
+      "forward-difference subdivision, and measure it against per-pixel Phong."};
   Options options;
   addOptions(app, options);
   if (auto code = tools::parseCommandLine(app, argc, argv)) return *code;

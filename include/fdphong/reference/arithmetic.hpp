@@ -31,8 +31,8 @@ namespace fdphong::reference {
 enum class Arithmetic { Float32, Float16, Fixed16_16, Fixed24_8 };
 
 /// All formats, in the order reports list them.
-inline constexpr std::array<Arithmetic, 4> kAllArithmetics = {
-    Arithmetic::Float32, Arithmetic::Float16, Arithmetic::Fixed16_16, Arithmetic::Fixed24_8};
+inline constexpr std::array<Arithmetic, 4> kAllArithmetics = {Arithmetic::Float32, Arithmetic::Float16,
+                                                              Arithmetic::Fixed16_16, Arithmetic::Fixed24_8};
 
 /// Stable lower-case name: "float32", "float16", "fixed16.16", "fixed24.8".
 const char* arithmeticName(Arithmetic format);

@@ -14,15 +14,15 @@ namespace fdphong::reference {
 /// Plain aggregate: value-initialise, pass a pointer to the code being measured, read after.
 struct OperationCounters {
   // -- Memory (Table 1 row 1). One access = one vertex record read or written. ----------------
-  std::uint64_t memoryReads = 0;   ///< vertex records read (stack pops: 3 each; FD: the parent read)
+  std::uint64_t memoryReads = 0;  ///< vertex records read (stack pops: 3 each; FD: the parent read)
   std::uint64_t memoryWrites = 0;  ///< vertex records written (stack pushes: 3 each; FD: 1 per vertex)
-  std::uint64_t stackPushes = 0;   ///< triangle pushes of the recursive scheme (3 writes each)
-  std::uint64_t stackPops = 0;     ///< triangle pops of the recursive scheme (3 reads each)
-  std::uint64_t maxStackDepth = 0; ///< deepest stack, in triangles (the recursive scheme's memory size)
+  std::uint64_t stackPushes = 0;  ///< triangle pushes of the recursive scheme (3 writes each)
+  std::uint64_t stackPops = 0;  ///< triangle pops of the recursive scheme (3 reads each)
+  std::uint64_t maxStackDepth = 0;  ///< deepest stack, in triangles (the recursive scheme's memory size)
 
   // -- Vertex generation (not in Table 1; reported for context). -------------------------------
-  std::uint64_t verticesGenerated = 0;   ///< vertices computed by subdivision, duplicates included
-  std::uint64_t vectorAdditions = 0;     ///< forward-difference accumulation steps (whole vertex records)
+  std::uint64_t verticesGenerated = 0;  ///< vertices computed by subdivision, duplicates included
+  std::uint64_t vectorAdditions = 0;  ///< forward-difference accumulation steps (whole vertex records)
   std::uint64_t attributeInterpolations = 0;  ///< scalar attributes carried through subdivision
 
   // -- Projection (Table 1 row 2). ---------------------------------------------------------------
@@ -31,10 +31,10 @@ struct OperationCounters {
 
   // -- Triangle tests (Table 1 row 3). -------------------------------------------------------------
   std::uint64_t clipCullTests = 0;  ///< back-face cull + frustum clip test of one triangle
-  std::uint64_t hTests = 0;         ///< specular H tests of triangle filtering (not in Table 1)
+  std::uint64_t hTests = 0;  ///< specular H tests of triangle filtering (not in Table 1)
 
   // -- Attribute setup (Table 1 row 4). ------------------------------------------------------------
-  std::uint64_t matrixInversions3x3 = 0;       ///< screen-vertex matrix inversions (per set-up triangle)
+  std::uint64_t matrixInversions3x3 = 0;  ///< screen-vertex matrix inversions (per set-up triangle)
   std::uint64_t matrixMultiplications3x3 = 0;  ///< plane-equation setup of one attribute: M^-1 * f
   std::uint64_t matrixMultiplications1x3 = 0;  ///< re-setup of a shared plane for one sub-triangle
 

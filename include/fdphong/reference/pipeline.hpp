@@ -37,11 +37,11 @@ const char* subdivisionSchemeName(SubdivisionScheme scheme);
 
 struct PipelineOptions {
   SubdivisionScheme scheme = SubdivisionScheme::ForwardDifference;
-  int level = 4;           ///< L: L*L sub-triangles
+  int level = 4;  ///< L: L*L sub-triangles
   int attributeCount = 5;  ///< scalar attributes set up per vertex (Table 1 uses 5)
-  bool dualSpace = true;          ///< §III-A
+  bool dualSpace = true;  ///< §III-A
   bool triangleFiltering = true;  ///< §III-B (pre-culling / pre-clipping / H test)
-  bool attributeSharing = true;   ///< §III-C
+  bool attributeSharing = true;  ///< §III-C
 
   /// The paper's "conventional subdivision algorithm": recursive, no improvements.
   static PipelineOptions conventional(int level, int attributeCount);
@@ -63,7 +63,7 @@ struct PipelineInput {
   int viewportWidth = 512;
   int viewportHeight = 512;
   Vector3 lightDirection{0, 0, 1};  ///< towards the light, eye space (H test, directional light)
-  double shininess = 32;            ///< specular exponent (H test threshold)
+  double shininess = 32;  ///< specular exponent (H test threshold)
 };
 
 /// The standard triangle for Table 1: front-facing, inside the frustum, with a highlight so it
@@ -78,9 +78,9 @@ struct AttributePlane {
 
 struct PipelineResult {
   OperationCounters counters;
-  bool culled = false;        ///< the parent failed the clip/cull test (filtering on)
-  bool subdivided = false;    ///< false when culled or when the H test failed
-  SubdivisionResult mesh;     ///< the sub-triangles (screen positions filled in)
+  bool culled = false;  ///< the parent failed the clip/cull test (filtering on)
+  bool subdivided = false;  ///< false when culled or when the H test failed
+  SubdivisionResult mesh;  ///< the sub-triangles (screen positions filled in)
   /// For each sub-triangle and attribute: the start value at its first vertex that rasterizer
   /// setup produced (from its own plane, or the shared plane re-set-up). Row-major [tri][attr].
   std::vector<double> attributeStartValues;
@@ -93,12 +93,12 @@ PipelineResult runSubdivisionPipeline(const PipelineInput& input, const Pipeline
 /// One row of the comparison. Rows come from the CPU counters; the report takes extra rows
 /// (for example GPU measurements) through Table1Report::rows.push_back with their own `source`.
 struct Table1Row {
-  std::string key;     ///< stable machine name, e.g. "memory_accesses"
-  std::string label;   ///< the paper's row title
+  std::string key;  ///< stable machine name, e.g. "memory_accesses"
+  std::string label;  ///< the paper's row title
   double conventional = 0;
   double proposed = 0;  ///< exact value (the setup row is fractional: 31.67)
   std::string source = "cpu-counters";  ///< where the numbers come from
-  std::string note;                     ///< how they arise (counter names), for the report
+  std::string note;  ///< how they arise (counter names), for the report
   std::optional<double> paperConventional;  ///< Table 1's printed value, where it has one
   std::optional<double> paperProposed;
   std::optional<double> paperReductionPercent;

@@ -127,8 +127,8 @@ struct RasterStats {
 struct CoverageGrid {
   int width = 0;
   int height = 0;
-  std::vector<std::uint16_t> hits;    ///< how many triangles covered the pixel
-  std::vector<std::int32_t> lastId;   ///< id of the last triangle that covered it, -1 if none
+  std::vector<std::uint16_t> hits;  ///< how many triangles covered the pixel
+  std::vector<std::int32_t> lastId;  ///< id of the last triangle that covered it, -1 if none
 
   CoverageGrid() = default;
   CoverageGrid(int w, int h)
@@ -139,7 +139,8 @@ struct CoverageGrid {
 /// Tiled traversal of one triangle: calls visit(x, y) for every covered pixel of the window.
 /// (Template so tests can collect pixels; the coverage helpers below use it.)
 template <class Visit>
-void traverseTiles(const EdgeTriangle& triangle, const RasterWindow& window, Visit&& visit, RasterStats* stats = nullptr);
+void traverseTiles(const EdgeTriangle& triangle, const RasterWindow& window, Visit&& visit,
+                   RasterStats* stats = nullptr);
 
 /// Adds one hit (and the id) to every pixel of `coverage` that `triangle` covers.
 void rasterizeInto(const EdgeTriangle& triangle, const RasterWindow& window, CoverageGrid& coverage, std::int32_t id,

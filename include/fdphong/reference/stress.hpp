@@ -28,8 +28,8 @@ struct StressOptions {
   int minLevel = 1;
   int maxLevel = 64;
   int randomCases = 24;  ///< random single triangles (the adversarial cases are always included)
-  int randomPairs = 8;   ///< random pairs of triangles sharing an edge
-  int windowSize = 48;   ///< square window, pixels
+  int randomPairs = 8;  ///< random pairs of triangles sharing an edge
+  int windowSize = 48;  ///< square window, pixels
   int tileSize = 8;
   std::uint64_t seed = 1;
   std::vector<Arithmetic> arithmetics{kAllArithmetics.begin(), kAllArithmetics.end()};

@@ -49,7 +49,7 @@ struct LatticeCoord {
 /// One vertex as the subdivision pipeline carries it. Everything is linear, so subdivision
 /// interpolates every field the same way.
 struct SubdivisionVertex {
-  Vector3 eye{};     ///< eye-space position (lighting needs it for point and spot lights)
+  Vector3 eye{};  ///< eye-space position (lighting needs it for point and spot lights)
   Vector3 normal{};  ///< eye-space normal, not renormalised by subdivision
   Vector3 screen{};  ///< window x, y (pixels, y down) and depth; valid when hasScreen
   bool hasScreen = false;

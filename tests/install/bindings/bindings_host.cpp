@@ -41,8 +41,8 @@ Counts draw(const fdphong::Context& context, GLuint vao, std::uint32_t atomicBin
   fdphong::Status drawn = renderer->drawVertexArray(vao, 9, 4);
   if (!drawn) std::fprintf(stderr, "%s\n", drawn.error().c_str());
   const fdphong::Stats& s = renderer->stats();
-  return {s.patches, s.patchesCulledBackFace, s.patchesCulledFrustum, s.patchesWhole, s.patchesSubdivided,
-          s.patchCountsMeasured};
+  return {s.patches,      s.patchesCulledBackFace, s.patchesCulledFrustum,
+          s.patchesWhole, s.patchesSubdivided,     s.patchCountsMeasured};
 }
 
 }  // namespace
@@ -52,8 +52,9 @@ int main() {
   EGLDisplay dpy = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   eglInitialize(dpy, nullptr, nullptr);
   eglBindAPI(EGL_OPENGL_API);
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint attribs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLContext ctx = eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
   eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx);
 
@@ -70,9 +71,9 @@ int main() {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
   glViewport(0, 0, 64, 64);
   // Three triangles: one facing the eye, one facing away, one off-screen to the right.
-  const float vertices[] = {-1, -1, 0, 0, 0, 1, 1, -1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1,
-                            -1, -1, 0.5f, 0, 0, 1, 0, 1, 0.5f, 0, 0, 1, 1, -1, 0.5f, 0, 0, 1,
-                            20, -1, 0, 0, 0, 1, 22, -1, 0, 0, 0, 1, 21, 1, 0, 0, 0, 1};
+  const float vertices[] = {-1, -1, 0,    0, 0, 1, 1,  -1, 0,    0, 0, 1, 0,  1,  0,    0, 0, 1,
+                            -1, -1, 0.5f, 0, 0, 1, 0,  1,  0.5f, 0, 0, 1, 1,  -1, 0.5f, 0, 0, 1,
+                            20, -1, 0,    0, 0, 1, 22, -1, 0,    0, 0, 1, 21, 1,  0,    0, 0, 1};
   const unsigned int indices[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
@@ -114,8 +115,9 @@ int main() {
   std::printf("bindings 3/5: %llu patches, %llu back, %llu frustum, %llu whole, %llu subdivided\n", moved.patches,
               moved.back, moved.frustum, moved.whole, moved.subdivided);
   check(defaults.measured && moved.measured, "patch counters measured in both runs");
-  check(defaults.patches == 3 && defaults.back == 1 && defaults.frustum == 1 && defaults.whole + defaults.subdivided == 1,
-        "default bindings: 1 back-facing, 1 off-screen, 1 drawn");
+  check(
+      defaults.patches == 3 && defaults.back == 1 && defaults.frustum == 1 && defaults.whole + defaults.subdivided == 1,
+      "default bindings: 1 back-facing, 1 off-screen, 1 drawn");
   check(moved.back == defaults.back && moved.frustum == defaults.frustum && moved.whole == defaults.whole &&
             moved.subdivided == defaults.subdivided,
         "atomic-counter binding 3, uniform binding 5: the same statistics");

@@ -98,7 +98,8 @@ TEST(AutoChoice, ADrawSharesItsErrorBudget) {
   ClusterEstimate far{124, 62, 1000, 9 * 62, false, 2.5 * 2.5, 1.0};
   kinds = {ClusterKind::Patch, ClusterKind::Patch};
   allocateKinds({far, under}, costs(), 8, kTarget, kinds);
-  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Phong, ClusterKind::Plain})) << "80 us per pixel, 310 subdivided";
+  EXPECT_EQ(kinds, (std::vector<ClusterKind>{ClusterKind::Phong, ClusterKind::Plain}))
+      << "80 us per pixel, 310 subdivided";
   // Two clusters over the aim, where upgrading either one suffices: one of them goes.
   ClusterEstimate big{124, 62, 20000, 62, true, 2.0 * 2.0, 4.0}, small = big;
   small.pixels = 10000;

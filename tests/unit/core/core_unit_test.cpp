@@ -64,14 +64,16 @@ TEST(ShaderLog, MesaAndNvidiaFormatsMapToFiles) {
   EXPECT_EQ(gl::mapLog("0:12(5): error: `x' undeclared", files), "shaders/phong.frag:12:5: error: `x' undeclared");
   EXPECT_EQ(gl::mapLog("1:3(1): warning: w\n0:7(2): error: e", files),
             "shaders/include/lighting.glsl:3:1: warning: w\nshaders/phong.frag:7:2: error: e");
-  EXPECT_EQ(gl::mapLog("1(40) : error C1008: undefined", files), "shaders/include/lighting.glsl:40 : error C1008: undefined");
+  EXPECT_EQ(gl::mapLog("1(40) : error C1008: undefined", files),
+            "shaders/include/lighting.glsl:40 : error C1008: undefined");
   EXPECT_EQ(gl::mapLog("ERROR: 0:9: 'x' : undeclared", files), "ERROR: shaders/phong.frag:9: 'x' : undeclared");
   EXPECT_EQ(gl::mapLog("7:1(1): error: unknown source", files), "7:1(1): error: unknown source");
 }
 
 Image solid(int w, int h, std::uint8_t v, std::uint8_t a = 255) {
   Image i(w, h);
-  for (std::size_t k = 0; k < i.pixels.size(); k += 4) i.pixels[k] = i.pixels[k + 1] = i.pixels[k + 2] = v, i.pixels[k + 3] = a;
+  for (std::size_t k = 0; k < i.pixels.size(); k += 4)
+    i.pixels[k] = i.pixels[k + 1] = i.pixels[k + 2] = v, i.pixels[k + 3] = a;
   return i;
 }
 
@@ -89,7 +91,7 @@ TEST(Metrics, PsnrRmseAndCountsOverCoveredPixelsOnly) {
   Image test = ref;
   test.at(5, 5)[0] = 110;  // one channel off by 10
   test.at(6, 6)[1] = 103;  // one off by 3
-  test.at(3, 0)[0] = 0;    // background: ignored
+  test.at(3, 0)[0] = 0;  // background: ignored
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.coveredPixels, 90);
   EXPECT_EQ(c.maxError, 10);
@@ -103,10 +105,10 @@ TEST(Metrics, PsnrRmseAndCountsOverCoveredPixelsOnly) {
 TEST(Metrics, ShadingRmseLeavesOutPixelsCoveredInOneImageOnly) {
   Image ref = solid(10, 10, 100);
   Image test = ref;
-  test.at(2, 2)[1] = 104;                   // shading: off by 4 in one channel
-  test.at(7, 7)[3] = 0;                     // silhouette moved: background in the test
+  test.at(2, 2)[1] = 104;  // shading: off by 4 in one channel
+  test.at(7, 7)[3] = 0;  // silhouette moved: background in the test
   test.at(7, 7)[0] = test.at(7, 7)[1] = 0;  // (its colour counts in rmse, not in shadingRmse)
-  ref.at(0, 9)[3] = 0;                      // and covered in the test only
+  ref.at(0, 9)[3] = 0;  // and covered in the test only
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.coveredPixels, 99);
   EXPECT_EQ(c.coverageDifferences, 2);
@@ -153,7 +155,7 @@ TEST(Metrics, SilhouetteFlipsAreToldFromShadingErrors) {
   for (int c = 0; c < 3; ++c) test.at(3, 5)[c] = 140;  // a shading error of 60 in the object's interior
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 2);
-  EXPECT_EQ(c.maxError, 200);       // every pixel counts in maxError
+  EXPECT_EQ(c.maxError, 200);  // every pixel counts in maxError
   EXPECT_EQ(c.maxShadingError, 60);  // the flips do not count in maxShadingError
   EXPECT_EQ(c.crackPixels, 0);
 

@@ -42,7 +42,8 @@ TEST(LevelsMirror, EveryEdgeDecisionIsSymmetricInItsEndpoints) {
     randomFrame(rng, 1 + frame % 8);
     for (int e = 0; e < 500; ++e) {
       vec3 pa(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-10, -1));
-      vec3 pb = pa + vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * std::pow(10.0f, rng.uniform(-4, 0));
+      vec3 pb =
+          pa + vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * std::pow(10.0f, rng.uniform(-4, 0));
       vec3 na = rng.direction(), nb = glm::normalize(na + rng.direction() * rng.uniform(0, 1.2f));
       vec4 ca = fdphongProjection * vec4(pa, 1), cb = fdphongProjection * vec4(pb, 1);
       float u1 = uniform_htest::fdphongEdgeLevel(pa, pb, na, nb, ca, cb);
@@ -72,8 +73,10 @@ double brightest(const vec3* p, const vec3* n, int corners, const FdphongLight& 
   for (int i = 0; i <= steps; ++i)
     for (int j = 0; j <= (corners == 2 ? 0 : steps - i); ++j) {
       double u = double(i) / steps, v = corners == 2 ? 1 - u : double(j) / steps, w = corners == 2 ? 0 : 1 - u - v;
-      glm::dvec3 P = u * glm::dvec3(p[0]) + v * glm::dvec3(p[1]) + (corners == 3 ? w * glm::dvec3(p[2]) : glm::dvec3(0));
-      glm::dvec3 N = glm::normalize(u * glm::dvec3(n[0]) + v * glm::dvec3(n[1]) + (corners == 3 ? w * glm::dvec3(n[2]) : glm::dvec3(0)));
+      glm::dvec3 P =
+          u * glm::dvec3(p[0]) + v * glm::dvec3(p[1]) + (corners == 3 ? w * glm::dvec3(p[2]) : glm::dvec3(0));
+      glm::dvec3 N = glm::normalize(u * glm::dvec3(n[0]) + v * glm::dvec3(n[1]) +
+                                    (corners == 3 ? w * glm::dvec3(n[2]) : glm::dvec3(0)));
       bool directional = light.position.w < 0.5f;
       glm::dvec3 toLight = directional ? -glm::dvec3(light.direction.xyz) : glm::dvec3(light.position.xyz) - P;
       double d = glm::length(toLight);
@@ -81,9 +84,11 @@ double brightest(const vec3* p, const vec3* n, int corners, const FdphongLight& 
       double ndotl = glm::dot(N, L);
       if (ndotl <= 0) continue;
       double rv = glm::dot(2 * ndotl * N - L, V);
-      double factor = directional ? 1.0 : 1.0 / (light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z));
-      double strength = std::max({double(light.colour.r) * fdphongSpecular.r, double(light.colour.g) * fdphongSpecular.g,
-                                  double(light.colour.b) * fdphongSpecular.b});
+      double factor =
+          directional ? 1.0 : 1.0 / (light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z));
+      double strength =
+          std::max({double(light.colour.r) * fdphongSpecular.r, double(light.colour.g) * fdphongSpecular.g,
+                    double(light.colour.b) * fdphongSpecular.b});
       best = std::max(best, strength * factor * std::pow(std::max(rv, 0.0), double(fdphongSpecular.a)));
     }
   return best;

@@ -148,8 +148,10 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
       r.config.clip = bits & 2;
       r.collectStats = bits & 4;
       r.perPixelPass = bits & 8;
-      if (bits == 0 || bits == 7 || bits == 15) specialised(r);
-      else emit(r);
+      if (bits == 0 || bits == 7 || bits == 15)
+        specialised(r);
+      else
+        emit(r);
     }
   // Test builds (Config::extraDefines): the parity offset of the crack tests and the NaN marker.
   Request marked;
@@ -165,8 +167,10 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
     r.capture = bits & 1;
     r.collectStats = bits & 2;
     if (bits & 4) r.config.extraDefines = {"FDPHONG_PARITY_OFFSET 3", "FDPHONG_MARK_NONFINITE"};
-    if (bits == 0) specialised(r);
-    else emit(r);
+    if (bits == 0)
+      specialised(r);
+    else
+      emit(r);
   }
   // The paper's subdivision: every combination of its switches.
   for (int bits = 0; bits < 1024; ++bits) {
@@ -185,8 +189,10 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
     r.clusters = bits & 256;
     r.capture = bits & 512;
     r.config.level = 4;
-    if (bits == 0 || bits == (1024 - 1 - 128)) specialised(r);
-    else emit(r);
+    if (bits == 0 || bits == (1024 - 1 - 128))
+      specialised(r);
+    else
+      emit(r);
   }
   // Bindings and attribute locations a host moved (they change the program, and its key).
   for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Subdivision, ShadingMode::Mixed}) {
@@ -242,9 +248,9 @@ int main(int argc, char** argv) {
       const gl::ProgramDescription d = shading::describeVariant(v, *info);
       const std::string name = request.name + (info == &older ? "-gl41" : "");
       const GLuint binding = request.config.uniformBinding, unit = request.config.textureUnit;
-      auto [known, fresh] = byKey[info == &older].emplace(shading::variantKey(v, binding, unit),
-                                                          shading::ProgramCache::keyOf(d, binding, unit));
-      if (!fresh && known->second != shading::ProgramCache::keyOf(d, binding, unit)) {
+      auto [known, newKey] = byKey[info == &older].emplace(shading::variantKey(v, binding, unit),
+                                                           shading::ProgramCache::keyOf(d, binding, unit));
+      if (!newKey && known->second != shading::ProgramCache::keyOf(d, binding, unit)) {
         std::fprintf(stderr, "%s: its packed variant key is another request's, whose description differs:\n%s\n%s\n",
                      name.c_str(), known->second.c_str(), shading::ProgramCache::keyOf(d, binding, unit).c_str());
         failed = true;

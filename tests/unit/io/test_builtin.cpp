@@ -31,9 +31,11 @@ TEST(Builtin, EverySceneLoadsAndValidates) {
 // so (every edge in exactly two triangles, in opposite directions: consistently wound), and the
 // same mesh for the same seed only.
 TEST(Builtin, CorpusGeneratorsAreValidClosedAndSeeded) {
-  const std::map<std::string, std::pair<std::size_t, bool>> expected = {
-      {"blob", {224, true}}, {"dense-blob", {36096, true}}, {"jittered-torus", {400, true}},
-      {"slivers", {2304, true}}, {"terrain", {1152, false}}};
+  const std::map<std::string, std::pair<std::size_t, bool>> expected = {{"blob", {224, true}},
+                                                                        {"dense-blob", {36096, true}},
+                                                                        {"jittered-torus", {400, true}},
+                                                                        {"slivers", {2304, true}},
+                                                                        {"terrain", {1152, false}}};
   ASSERT_EQ(corpusGeneratorNames().size(), expected.size());
   for (const std::string& name : corpusGeneratorNames()) {
     SCOPED_TRACE(name);
@@ -51,8 +53,10 @@ TEST(Builtin, CorpusGeneratorsAreValidClosedAndSeeded) {
       EXPECT_EQ(count, 1) << "an edge twice in one direction: inconsistent winding";
       if (!directed.count({edge.second, edge.first})) ++open;
     }
-    if (expected.at(name).second) EXPECT_EQ(open, 0u) << "a closed mesh with a border";
-    else EXPECT_GT(open, 0u);
+    if (expected.at(name).second)
+      EXPECT_EQ(open, 0u) << "a closed mesh with a border";
+    else
+      EXPECT_GT(open, 0u);
     auto again = loadScene("builtin:" + name + ":7");
     auto other = loadScene("builtin:" + name + ":8");
     ASSERT_TRUE(again.ok() && other.ok());

@@ -24,7 +24,8 @@ nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int compon
   doc["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", fdphong::io::dataUri(bytes)}});
   doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", bytes.size()}});
   int view = int(doc["bufferViews"].size()) - 1;
-  doc["accessors"].push_back({{"bufferView", view}, {"componentType", componentType}, {"count", indices.size()}, {"type", "SCALAR"}});
+  doc["accessors"].push_back(
+      {{"bufferView", view}, {"componentType", componentType}, {"count", indices.size()}, {"type", "SCALAR"}});
   doc["meshes"][0]["primitives"][0]["indices"] = int(doc["accessors"].size()) - 1;
   doc["meshes"][0]["primitives"][0]["mode"] = mode;
   return doc;
@@ -35,7 +36,7 @@ nlohmann::json withIndices(const std::vector<std::uint32_t>& indices, int compon
 TEST(Gltf, TwoCylinderEngineGlb) {
   auto scene = loadGltf(iotest::assimpModel("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
   ASSERT_TRUE(iotest::loadedUsable(scene));
-  EXPECT_GT(scene->objects.size(), 10u);   // many nodes and meshes, flattened
+  EXPECT_GT(scene->objects.size(), 10u);  // many nodes and meshes, flattened
   EXPECT_GT(scene->triangleCount(), 10000u);
   // The node hierarchy moves objects: not every transform is the identity.
   bool moved = false;
@@ -122,7 +123,8 @@ TEST(Gltf, DataUriIsRfc4648Base64) {
 
 TEST(Gltf, MaterialMappingDielectric) {
   auto doc = iotest::boxJson();
-  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
+  doc["materials"][0]["pbrMetallicRoughness"] = {
+      {"baseColorFactor", {0.5, 0.5, 0.5, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
   doc["materials"][0]["doubleSided"] = true;
   auto scene = loadJson(doc, "dielectric.gltf");
   ASSERT_TRUE(scene.ok()) << scene.error();
@@ -135,7 +137,8 @@ TEST(Gltf, MaterialMappingDielectric) {
 
 TEST(Gltf, AllIndexComponentTypes) {
   std::vector<std::uint32_t> idx;
-  for (std::uint32_t f = 0; f < 6; ++f) idx.insert(idx.end(), {4 * f, 4 * f + 1, 4 * f + 2, 4 * f, 4 * f + 2, 4 * f + 3});
+  for (std::uint32_t f = 0; f < 6; ++f)
+    idx.insert(idx.end(), {4 * f, 4 * f + 1, 4 * f + 2, 4 * f, 4 * f + 2, 4 * f + 3});
   for (int type : {5121, 5123, 5125}) {
     auto scene = loadJson(withIndices(idx, type), "indices" + std::to_string(type) + ".gltf");
     ASSERT_TRUE(scene.ok()) << type << ": " << scene.error();
@@ -198,12 +201,13 @@ TEST(Gltf, NodeHierarchyIsFlattened) {
 
 TEST(Gltf, ZeroNormalsAndDegenerateTrianglesGiveNoNaN) {
   auto doc = iotest::boxJson(true, false);
-  std::vector<float> data = {0, 0, 0, 1, 0, 0, 2, 0, 0,  0, 0, 0, 1, 0, 0, 0, 1, 0,   // positions (degenerate + ok)
-                             0, 0, 0, 0, 0, 0, 0, 0, 0,  0, 0, 0, 0, 0, 1, 0, 0, 0};  // normals, mostly zero
+  std::vector<float> data = {0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0,  // positions (degenerate + ok)
+                             0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0};  // normals, mostly zero
   std::vector<unsigned char> bytes(data.size() * 4);
   std::memcpy(bytes.data(), data.data(), bytes.size());
   doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", fdphong::io::dataUri(bytes)}}};
-  doc["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 72}}, {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 72}}};
+  doc["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 72}},
+                        {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 72}}};
   doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}},
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}}};
   doc["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 4}};

@@ -73,8 +73,11 @@ TEST(GltfBad, WrongTypes) {
     ASSERT_TRUE(scene.ok()) << scene.error();
     std::string all;
     for (auto& w : scene->warnings) all += w + "\n";
-    if (warning) { EXPECT_TRUE(mentions(all, warning)) << f << ":\n" << all; }
-    else { EXPECT_TRUE(scene->warnings.empty()) << f << ":\n" << all; }
+    if (warning) {
+      EXPECT_TRUE(mentions(all, warning)) << f << ":\n" << all;
+    } else {
+      EXPECT_TRUE(scene->warnings.empty()) << f << ":\n" << all;
+    }
   }
   std::string e = assimpError("glTF2/wrongTypes/badArray.gltf");
   EXPECT_TRUE(mentions(e, "meshes[0].primitives: {")) << e;
@@ -99,10 +102,10 @@ TEST(GltfBad, NoRootNodeFilesDoNotCrash) {
                         "glTF2/IncorrectVertexArrays/Cube.gltf", "glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb"}) {
     std::string path = iotest::assimpModel(f);
     auto scene = loadGltf(path);
-    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error(); }
-    else {
+    if (!scene.ok()) {
+      EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error();
+    } else {
       for (auto& o : scene->objects) EXPECT_TRUE(o.mesh.validate().ok()) << f;
-
     }
   }
 }
@@ -111,15 +114,20 @@ TEST(GltfBad, NoRootNodeFilesDoNotCrash) {
 
 TEST(GltfBad, TruncatedGlb) {
   auto glb = glbBox();
-  for (std::size_t keep : {std::size_t(0), std::size_t(3), std::size_t(11), std::size_t(19), std::size_t(40), glb.size() / 2, glb.size() - 1}) {
+  for (std::size_t keep : {std::size_t(0), std::size_t(3), std::size_t(11), std::size_t(19), std::size_t(40),
+                           glb.size() / 2, glb.size() - 1}) {
     std::vector<unsigned char> cut(glb.begin(), glb.begin() + std::ptrdiff_t(keep));
     std::string path = iotest::tempPath("truncated" + std::to_string(keep) + ".glb");
     iotest::writeFile(path, cut);
     auto scene = loadGltf(path);
     ASSERT_FALSE(scene.ok()) << keep;
     EXPECT_EQ(scene.error().rfind(path + ": ", 0), 0u) << scene.error();
-    if (keep >= 12) { EXPECT_TRUE(mentions(scene.error(), "truncated")) << scene.error(); }
-    if (keep == 0) { EXPECT_TRUE(mentions(scene.error(), "empty")) << scene.error(); }
+    if (keep >= 12) {
+      EXPECT_TRUE(mentions(scene.error(), "truncated")) << scene.error();
+    }
+    if (keep == 0) {
+      EXPECT_TRUE(mentions(scene.error(), "empty")) << scene.error();
+    }
   }
 }
 
@@ -146,7 +154,8 @@ TEST(GltfBad, NotJson) {
 }
 
 TEST(GltfBad, DeepJsonRefused) {
-  std::string text = "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(10000, '[') + std::string(10000, ']') + "}";
+  std::string text =
+      "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(10000, '[') + std::string(10000, ']') + "}";
   auto scene = loadGltfFromMemory(text.data(), text.size(), "deep.gltf");
   ASSERT_FALSE(scene.ok());
   EXPECT_TRUE(mentions(scene.error(), "deep.gltf: JSON nested deeper")) << scene.error();

@@ -41,7 +41,8 @@ Scene loadsWithWarning(const nlohmann::json& doc, const std::string& name, const
   auto scene = loadJson(doc, name);
   EXPECT_TRUE(scene.ok()) << name << ": " << (scene.ok() ? "" : scene.error());
   if (!scene.ok()) return Scene{};
-  EXPECT_TRUE(mentions(allWarnings(*scene), text)) << name << ": no warning \"" << text << "\" in:\n" << allWarnings(*scene);
+  EXPECT_TRUE(mentions(allWarnings(*scene), text)) << name << ": no warning \"" << text << "\" in:\n"
+                                                   << allWarnings(*scene);
   iotest::expectUsable(*scene);
   return std::move(scene).value();
 }
@@ -87,7 +88,8 @@ TEST(GltfFields, TheTexturedBoxIsClean) {
 TEST(GltfFields, TextureIndexMinusOne) {
   auto doc = texturedBox();
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = -1;
-  Scene s = loadsWithWarning(doc, "tex-1.gltf", kPbr + ".baseColorTexture.index: -1 is not a texture index; the texture is ignored");
+  Scene s = loadsWithWarning(doc, "tex-1.gltf",
+                             kPbr + ".baseColorTexture.index: -1 is not a texture index; the texture is ignored");
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].textureIndex, -1);
 }
@@ -100,7 +102,8 @@ TEST(GltfFields, TextureIndexOutOfRange) {
   EXPECT_EQ(s.objects[0].textureIndex, -1);
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = "0";
   loadsWithWarning(doc, "texstr.gltf", kPbr + ".baseColorTexture.index: \"0\" is not a texture index");
-  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = std::uint64_t(4294967296);  // tinygltf reads int(...) = 0
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] =
+      std::uint64_t(4294967296);  // tinygltf reads int(...) = 0
   loadsWithWarning(doc, "texbig.gltf", kPbr + ".baseColorTexture.index: ");
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = nlohmann::json::object();
   loadsWithWarning(doc, "texnoindex.gltf", kPbr + ".baseColorTexture: has no index");
@@ -111,10 +114,12 @@ TEST(GltfFields, TextureIndexOutOfRange) {
 TEST(GltfFields, TexCoordNotAnInteger) {
   auto doc = texturedBox();
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 0.5;
-  Scene s = loadsWithWarning(doc, "texcoord.gltf", kPbr + ".baseColorTexture.texCoord: 0.5 is not a texture coordinate set");
+  Scene s =
+      loadsWithWarning(doc, "texcoord.gltf", kPbr + ".baseColorTexture.texCoord: 0.5 is not a texture coordinate set");
   EXPECT_EQ(s.objects[0].textureIndex, -1);
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = "0";
-  s = loadsWithWarning(doc, "texcoordstr.gltf", kPbr + ".baseColorTexture.texCoord: \"0\" is not a texture coordinate set");
+  s = loadsWithWarning(doc, "texcoordstr.gltf",
+                       kPbr + ".baseColorTexture.texCoord: \"0\" is not a texture coordinate set");
   EXPECT_EQ(s.objects[0].textureIndex, -1);
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = -2;
   loadsWithWarning(doc, "texcoordneg.gltf", kPbr + ".baseColorTexture.texCoord: -2 is not a texture coordinate set");
@@ -149,7 +154,8 @@ TEST(GltfFields, BaseColorFactorWrongTypeOrCount) {
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1, "0", 0, 1};
   loadsWithWarning(doc, "bcf-mixed.gltf", kPbr + ".baseColorFactor: [1,\"0\",0,1] is not an array of 4 numbers");
   // Three numbers: tinygltf drops the whole pbrMetallicRoughness then; fdphong keeps the rest.
-  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {1, 0, 0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
+  doc["materials"][0]["pbrMetallicRoughness"] = {
+      {"baseColorFactor", {1, 0, 0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}};
   Scene s = loadsWithWarning(doc, "bcf-three.gltf", kPbr + ".baseColorFactor: [1,0,0] is not an array of 4 numbers");
   const Material& m = s.objects[0].material;
   EXPECT_FLOAT_EQ(m.diffuse.x, 1.0f);  // default white base, but metallic 0 still read
@@ -196,7 +202,9 @@ TEST(GltfFields, PrimitiveMaterialAndTextureSource) {
 
 TEST(GltfFields, NodeFieldsOfTheWrongType) {
   refusedEach({
-      {"/nodes/0/translation", {1, "2", 3}, "translation.gltf",
+      {"/nodes/0/translation",
+       {1, "2", 3},
+       "translation.gltf",
        "nodes[0].translation: [1,\"2\",3] is not an array of 3 numbers"},
       {"/nodes/0/matrix", "identity", "matrix.gltf", "nodes[0].matrix: \"identity\" is not an array of 16 numbers"},
       {"/nodes/0/rotation", {0, 0, 0}, "rotation.gltf", "nodes[0].rotation: [0,0,0] is not an array of 4 numbers"},
@@ -218,8 +226,7 @@ TEST(GltfFields, MeshAndAccessorFieldsOfTheWrongType) {
       {"/meshes/0/primitives/0/attributes", {0}, "attributes.gltf", primitive + ".attributes: [0] is not an object"},
       {"/accessors/1/normalized", "yes", "normalized.gltf", "accessors[1].normalized: \"yes\" is not a boolean"},
       {"/accessors/0/byteOffset", -4, "byteoffset.gltf", "accessors[0].byteOffset: -4 is not a byte offset"},
-      {"/accessors/0/bufferView", "0", "bufferview.gltf",
-       "accessors[0].bufferView: \"0\" is not a buffer view index"},
+      {"/accessors/0/bufferView", "0", "bufferview.gltf", "accessors[0].bufferView: \"0\" is not a buffer view index"},
       {"/bufferViews/0/byteStride", "12", "stride.gltf", "bufferViews[0].byteStride: \"12\" is not"},
       {"/meshes", {{"primitives", 1}}, "meshes.gltf", "meshes: "},
   });

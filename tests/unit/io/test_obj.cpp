@@ -7,8 +7,8 @@
 
 using namespace fdphong;
 using namespace fdphong::io;
-using iotest::expectUsable;
 using iotest::allWarnings;
+using iotest::expectUsable;
 using iotest::loadFailure;
 using iotest::mentions;
 
@@ -19,7 +19,9 @@ Result<Scene> fromText(const std::string& text, const std::string& name, const s
 }
 
 // The error of loading `text` as `name`; fails the test when it loads.
-std::string errorOf(const std::string& text, const std::string& name) { return loadFailure(fromText(text, name), name); }
+std::string errorOf(const std::string& text, const std::string& name) {
+  return loadFailure(fromText(text, name), name);
+}
 
 }  // namespace
 
@@ -47,7 +49,8 @@ TEST(Obj, ConcavePolygonEarClipped) {
   ASSERT_EQ(m.triangleCount(), 4u);
   float area = 0;
   for (std::size_t i = 0; i < m.indices.size(); i += 3) {
-    Vec3 c = cross(m.positions[m.indices[i + 1]] - m.positions[m.indices[i]], m.positions[m.indices[i + 2]] - m.positions[m.indices[i]]);
+    Vec3 c = cross(m.positions[m.indices[i + 1]] - m.positions[m.indices[i]],
+                   m.positions[m.indices[i + 2]] - m.positions[m.indices[i]]);
     EXPECT_GT(c.z, 0.0f);  // every triangle keeps the polygon's winding
     area += c.z * 0.5f;
   }
@@ -73,7 +76,8 @@ TEST(Obj, WithAndWithoutNormalsAndTexCoords) {
 
 TEST(Obj, MtlColoursAndShininess) {
   std::string mtl = "newmtl red\nKa 0 0 0\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 200\nnewmtl blue\nKd 0 0 1\nNs 5000\n";
-  auto scene = fromText("mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\n", "mtl.obj", mtl);
+  auto scene = fromText("mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\n",
+                        "mtl.obj", mtl);
   ASSERT_TRUE(scene.ok()) << scene.error();
   ASSERT_EQ(scene->objects.size(), 2u);  // one object per material
   const Material* red = nullptr;
@@ -140,8 +144,11 @@ TEST(ObjBad, AssimpOddFilesDoNotCrash) {
     std::string path = iotest::assimpModel(f);
     auto scene = loadObj(path);
     // "<path>: problem" or, for a bad line, "<path>:<line>: problem".
-    if (!scene.ok()) { EXPECT_EQ(scene.error().rfind(path + ":", 0), 0u) << scene.error(); }
-    else { expectUsable(*scene); }
+    if (!scene.ok()) {
+      EXPECT_EQ(scene.error().rfind(path + ":", 0), 0u) << scene.error();
+    } else {
+      expectUsable(*scene);
+    }
   }
   // number_formats.obj has "3.1+e2" on line 11, which tinyobjloader reads as 3.1.
   auto formats = loadObj(iotest::assimpModel("OBJ/number_formats.obj"));

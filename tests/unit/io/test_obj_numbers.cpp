@@ -85,8 +85,8 @@ TEST(ObjNumbers, BadNormalsAndTexCoordsToo) {
 TEST(ObjNumbers, TooFewOrTooManyComponents) {
   struct Case {
     const char* name;
-    std::string lines;                // before the face line
-    std::vector<std::string> named;   // what the error must say
+    std::string lines;  // before the face line
+    std::vector<std::string> named;  // what the error must say
   };
   const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   const Case cases[] = {
@@ -180,7 +180,12 @@ TEST(ObjRecentre, FarFromTheOriginKeepsFullPrecision) {
       std::snprintf(line, sizeof line, "f %d %d %d %d\n", b + a, b + c, b + d, b + e);
       text += line;
     };
-    face(1, 3, 4, 2); face(5, 6, 8, 7); face(1, 2, 6, 5); face(3, 7, 8, 4); face(1, 5, 7, 3); face(2, 4, 8, 6);
+    face(1, 3, 4, 2);
+    face(5, 6, 8, 7);
+    face(1, 2, 6, 5);
+    face(3, 7, 8, 4);
+    face(1, 5, 7, 3);
+    face(2, 4, 8, 6);
   }
   auto scene = fromText(text, "far.obj");
   ASSERT_TRUE(iotest::loadedUsable(scene));

@@ -16,7 +16,7 @@ TEST(Arithmetic, NamesRoundTrip) {
 
 TEST(Arithmetic, Float16RoundsToNearestEven) {
   const double q = std::ldexp(1.0, -10);  // ulp of binary16 at 1
-  EXPECT_EQ(ref::roundToFloat16(1.0 + q / 2), 1.0);            // tie to even (down)
+  EXPECT_EQ(ref::roundToFloat16(1.0 + q / 2), 1.0);  // tie to even (down)
   EXPECT_EQ(ref::roundToFloat16(1.0 + 3 * q / 2), 1.0 + 2 * q);  // tie to even (up)
   EXPECT_EQ(ref::roundToFloat16(1.0 + 0.6 * q), 1.0 + q);
   EXPECT_EQ(ref::roundToFloat16(2047.5), 2048.0);  // carry into the next binade
@@ -25,7 +25,7 @@ TEST(Arithmetic, Float16RoundsToNearestEven) {
   EXPECT_EQ(ref::roundToFloat16(65519.0), 65504.0);
   EXPECT_TRUE(std::isinf(ref::roundToFloat16(65520.0)));
   // Subnormals: quantum 2^-24.
-  EXPECT_EQ(ref::roundToFloat16(std::ldexp(1.0, -25)), 0.0);                  // tie to even: 0
+  EXPECT_EQ(ref::roundToFloat16(std::ldexp(1.0, -25)), 0.0);  // tie to even: 0
   EXPECT_EQ(ref::roundToFloat16(std::ldexp(3.0, -25)), std::ldexp(1.0, -23));  // 1.5 quanta -> 2
   EXPECT_EQ(ref::roundToFloat16(std::ldexp(5.0, -26)), std::ldexp(1.0, -24));  // 1.25 -> 1
   EXPECT_EQ(ref::formatMaxMagnitude(Arithmetic::Float16), 65504.0);
@@ -45,13 +45,13 @@ TEST(Arithmetic, Float32MatchesHardwareFloat) {
 TEST(Arithmetic, FixedPointRoundsAndSaturates) {
   const ref::FormatArithmetic q8{Arithmetic::Fixed24_8};
   const double u = 1.0 / 256;
-  EXPECT_EQ(q8.round(0.5 * u), 0.0);       // tie to even
-  EXPECT_EQ(q8.round(1.5 * u), 2 * u);     // tie to even
-  EXPECT_EQ(q8.mul(u, 0.5), 0.0);          // 0.5 quantum: tie to even
-  EXPECT_EQ(q8.mul(3 * u, 0.5), 2 * u);    // 1.5 quanta -> 2
+  EXPECT_EQ(q8.round(0.5 * u), 0.0);  // tie to even
+  EXPECT_EQ(q8.round(1.5 * u), 2 * u);  // tie to even
+  EXPECT_EQ(q8.mul(u, 0.5), 0.0);  // 0.5 quantum: tie to even
+  EXPECT_EQ(q8.mul(3 * u, 0.5), 2 * u);  // 1.5 quanta -> 2
   EXPECT_EQ(q8.mul(-3 * u, 0.5), -2 * u);
-  EXPECT_EQ(q8.div(1.0, 3.0), 85 * u);     // 85.33 quanta
-  EXPECT_EQ(q8.div(2.0, 3.0), 171 * u);    // 170.67 quanta
+  EXPECT_EQ(q8.div(1.0, 3.0), 85 * u);  // 85.33 quanta
+  EXPECT_EQ(q8.div(2.0, 3.0), 171 * u);  // 170.67 quanta
   EXPECT_EQ(q8.add(8388000.0, 8388000.0), ref::formatMaxMagnitude(Arithmetic::Fixed24_8));  // saturates
   const ref::FormatArithmetic q16{Arithmetic::Fixed16_16};
   EXPECT_EQ(q16.round(1.0 / 3), std::ldexp(21845.0, -16));

@@ -83,7 +83,12 @@ TEST(Rasterizer, TileSizeDoesNotChangeCoverage) {
   for (int tile : {2, 3, 4, 8, 16, 64}) {
     ref::RasterStats stats;
     std::set<std::pair<int, int>> s;
-    ref::traverseTiles(t, ref::RasterWindow{48, 48, tile}, [&](int x, int y) { s.insert({x, y}); }, &stats);
+    ref::traverseTiles(
+        t, ref::RasterWindow{48, 48, tile},
+        [&](int x, int y) {
+          s.insert({x, y});
+        },
+        &stats);
     EXPECT_EQ(s, reference) << tile;
     EXPECT_EQ(stats.pixelsCovered, reference.size());
     if (tile == 8) {

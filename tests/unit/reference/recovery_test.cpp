@@ -53,8 +53,10 @@ TEST(Recovery, EveryLineIsZeroOnItsLatticePoints) {
   const auto e = ref::deriveRecoveryEdges(grid, L);
   for (int i = 0; i <= L; ++i) {
     for (int j = 0; j <= i; ++j) {
-      const ref::Int128 x = ref::Int128(L) * grid[0].x + ref::Int128(i) * (grid[1].x - grid[0].x) + ref::Int128(j) * (grid[2].x - grid[1].x);
-      const ref::Int128 y = ref::Int128(L) * grid[0].y + ref::Int128(i) * (grid[1].y - grid[0].y) + ref::Int128(j) * (grid[2].y - grid[1].y);
+      const ref::Int128 x = ref::Int128(L) * grid[0].x + ref::Int128(i) * (grid[1].x - grid[0].x) +
+                            ref::Int128(j) * (grid[2].x - grid[1].x);
+      const ref::Int128 y = ref::Int128(L) * grid[0].y + ref::Int128(i) * (grid[1].y - grid[0].y) +
+                            ref::Int128(j) * (grid[2].y - grid[1].y);
       auto scaled = [&](ref::EdgeFamily family, int m) {
         const ref::EdgeFunction f = e.line(family, m);
         return f.a * x + f.b * y + ref::Int128(L) * f.c;
@@ -117,7 +119,8 @@ TEST(Recovery, LevelOneIsTheParent) {
   const auto parent = ref::roundToFormat(sample(), Arithmetic::Float32);
   const auto subs = ref::recoveredSubTriangles(parent, 1);
   ASSERT_EQ(subs.size(), 1u);
-  EXPECT_EQ(ref::coveredPixels(subs[0], w), ref::coveredPixels(ref::EdgeTriangle::fromVertices(ref::toGridPoints(parent)), w));
+  EXPECT_EQ(ref::coveredPixels(subs[0], w),
+            ref::coveredPixels(ref::EdgeTriangle::fromVertices(ref::toGridPoints(parent)), w));
 }
 
 TEST(NaiveForwardDifference, SharedVerticesDisagreeInFloat) {

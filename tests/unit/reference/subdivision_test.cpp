@@ -89,7 +89,7 @@ TEST(RecursiveSubdivision, StackTrafficAtLevel4Is30) {
   EXPECT_EQ(c.maxStackDepth, 4u);
   EXPECT_EQ(c.verticesGenerated, 15u);  // 3 + 4*3 midpoints, shared ones twice
   EXPECT_EQ(r.triangles.size(), 16u);
-  EXPECT_EQ(r.vertices.size(), 15u);    // distinct lattice points
+  EXPECT_EQ(r.vertices.size(), 15u);  // distinct lattice points
 }
 
 TEST(RecursiveSubdivision, PowerOfTwoTrafficFormula) {
@@ -132,7 +132,8 @@ TEST(ForwardDifferenceSubdivision, AccumulatedVerticesMatchTheLattice) {
   for (const auto& v : r.vertices) {
     const double i = v.lattice.i, j = v.lattice.j;
     for (std::size_t c = 0; c < 3; ++c) {
-      const double exact = t[0].eye[c] + i * (t[1].eye[c] - t[0].eye[c]) / level + j * (t[2].eye[c] - t[1].eye[c]) / level;
+      const double exact =
+          t[0].eye[c] + i * (t[1].eye[c] - t[0].eye[c]) / level + j * (t[2].eye[c] - t[1].eye[c]) / level;
       EXPECT_NEAR(v.eye[c], exact, 1e-12);
     }
     const double exactAttribute = t[0].attributes[2] + i * (t[1].attributes[2] - t[0].attributes[2]) / level +
