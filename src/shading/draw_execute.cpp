@@ -14,10 +14,15 @@ void Renderer::Impl::beginDraw() {
   stats = Stats{};
 }
 
-Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
-                                   const DrawRequest& request) {
-  beginDraw();
-  return execute(planIndexed(vao, indexCount, indexSize, model, request));
+void Renderer::Impl::learn(const shading::MeasuredDraw& draw) {
+  if (draw.read.queries && config.mode == ShadingMode::Subdivision) batches.observe(draw.stats, draw.read.counters);
+}
+
+void Renderer::Impl::resolve() {
+  if (std::optional<shading::MeasuredDraw> last = queries.resolveLast()) {
+    stats = last->stats;
+    learn(*last);
+  }
 }
 
 Status Renderer::Impl::execute(Result<shading::DrawPlan> planned) {

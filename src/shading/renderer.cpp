@@ -14,17 +14,6 @@
 
 namespace fdphong {
 
-void Renderer::Impl::learn(const shading::MeasuredDraw& draw) {
-  if (draw.read.queries && config.mode == ShadingMode::Subdivision) batches.observe(draw.stats, draw.read.counters);
-}
-
-void Renderer::Impl::resolve() {
-  if (std::optional<shading::MeasuredDraw> last = queries.resolveLast()) {
-    stats = last->stats;
-    learn(*last);
-  }
-}
-
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
@@ -175,10 +164,10 @@ Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexC
   return impl_->drawIndexed(vertexArray, indexCount, indexSize, model, impl_->hostDraw());
 }
 
-shading::FrameBlock Renderer::Impl::packFrame(const Mat4& model) const {
-  shading::FrameBlock frame;
-  shading::packFrame(frame, {camera, material, lights, config, context->info.maxTessGenLevel}, model);
-  return frame;
+Status Renderer::Impl::drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
+                                   const DrawRequest& request) {
+  beginDraw();
+  return execute(planIndexed(vao, indexCount, indexSize, model, request));
 }
 
 Result<shading::DrawPlan> Renderer::Impl::planIndexed(GLuint vao, std::uint32_t indexCount, int indexSize,

@@ -113,15 +113,20 @@ struct Renderer::Impl {
   /// The one draw skeleton (draw_execute.cpp): takes the program builds, returns the planner's
   /// error, else issues the plan under one ErrorScope and StateGuard with its queries.
   Status execute(Result<shading::DrawPlan> plan);
-  /// beginDraw, planIndexed, execute (drawVertexArray, capture).
+  /// beginDraw, planIndexed, execute (drawVertexArray, capture) (renderer.cpp).
   Status drawIndexed(GLuint vao, std::uint32_t indexCount, int indexSize, const Mat4& model,
                      const DrawRequest& request);
 
-  /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU.
+  /// Reads the last draw's results into `stats` (and the batch sizer), waiting for the GPU
+  /// (draw_execute.cpp, with learn).
   void resolve();
   /// The batch sizer learns from a draw's measured triangles.
   void learn(const shading::MeasuredDraw& draw);
-  shading::FrameBlock packFrame(const Mat4& model) const;
+  shading::FrameBlock packFrame(const Mat4& model) const {
+    shading::FrameBlock frame{};
+    shading::packFrame(frame, {camera, material, lights, config, context->info.maxTessGenLevel}, model);
+    return frame;
+  }
 
  private:
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of planClustered
