@@ -170,6 +170,42 @@ TEST_F(FarFromOrigin, VertexDataFarAwayEveryModeAgrees) {
   EXPECT_EQ(context().drainErrors(), "");
 }
 
+// Phong and Gouraud draw the same base triangles through the same clip-position expression, so
+// they cover exactly the same pixels, bit for bit: near the origin and far from it (placed by the
+// model matrix, and as vertex data at 1e6). A different expression (the model-view-projection
+// multiplied first, as a textbook vertex shader does) moves vertices by rounding and flips pixel
+// centres along the edges; a dense mesh at 512x512 has enough of them to show it.
+TEST_F(FarFromOrigin, PhongAndGouraudCoverExactlyTheSamePixels) {
+  constexpr int kLarge = 512;
+  auto big = OffscreenTarget::create(context(), kLarge, kLarge);
+  ASSERT_TRUE(big);
+  MeshData sphere = io::makeIcosphere(5);
+  auto nearMesh = Mesh::create(context(), sphere);
+  for (Vec3& p : sphere.positions) p = Vec3{float(kFar.x + p.x), float(kFar.y + p.y), float(kFar.z + p.z)};
+  auto farData = Mesh::create(context(), sphere);
+  ASSERT_TRUE(nearMesh);
+  ASSERT_TRUE(farData);
+  struct Case {
+    const char* what;
+    const Mesh& mesh;
+    Vec3d at;
+    Mat4 model;
+  };
+  const Case cases[] = {{"at the origin", *nearMesh, {0, 0, 0}, Mat4::identity()},
+                        {"placed far away", *nearMesh, kFar, translation(kFar)},
+                        {"vertex data far away", *farData, kFar, Mat4::identity()}};
+  for (const Case& c : cases) {
+    Camera camera = cameraAt(c.at);
+    camera.viewportWidth = camera.viewportHeight = kLarge;
+    const View view{camera, lightsAt(c.at), Material{}};
+    const Image phong = renderFrame(phongConfig(), view, c.mesh, *big, {0, 0, 0}, c.model).image;
+    const Image gouraud = renderFrame(gouraudConfig(), view, c.mesh, *big, {0, 0, 0}, c.model).image;
+    const ImageComparison e = compareImages(phong, gouraud);
+    EXPECT_GT(e.coveredPixels, 50000) << c.what;
+    EXPECT_EQ(e.coverageDifferences, 0) << c.what << ": pixels covered by one mode only";
+  }
+}
+
 }  // namespace
 }  // namespace fdphong::testing
 

@@ -94,6 +94,33 @@ double brightest(const vec3* p, const vec3* n, int corners, const FdphongLight& 
   return best;
 }
 
+// Specular needs add as a sum of squares (levels.glsl, fdphongSegmentsOf): where highlights
+// overlap, their interpolation errors add, so N identical lights need sqrt(N) times one light's
+// segments, on an edge and in the interior that three invocations' parts combine
+// (fdphongInteriorNeed). A largest-of rule would let coincident lights of a fraction of the
+// intensity each (docs/benchmarks.md, "Where the promise breaks") fall further under the target.
+TEST(LevelsMirror, SpecularNeedsOfOverlappingHighlightsAddAsASumOfSquares) {
+  fdphongSpecular = vec4(1, 1, 1, 64);
+  fdphongDiffuse = vec4(0, 0, 0, 1);  // the specular need alone
+  fdphongTessParams = vec4(1, 2, 1.0f / 255.0f, 0);
+  const vec3 pa(-0.3f, 0, -4), pb(0.3f, 0, -4), na = glm::normalize(vec3(-0.4f, 0, 1)),
+                                                nb = glm::normalize(vec3(0.4f, 0, 1));
+  const auto edgeNeed = [&](int lights) {
+    fdphongCounts = ivec4(lights, 1, 0, 64);
+    for (int i = 0; i < lights; ++i) {
+      fdphongLights[i].position = vec4(0, 0, 0, 1);  // at the eye: a highlight on the edge, for each
+      fdphongLights[i].colour = vec4(0.5f, 0.5f, 0.5f, 1);
+      fdphongLights[i].attenuation = vec4(1, 0, 0, 0);
+    }
+    return adaptive::fdphongSegmentsOf(adaptive::fdphongRegionNeed(adaptive::fdphongEdgeRegion(pa, pb, na, nb), false));
+  };
+  const float one = edgeNeed(1), four = edgeNeed(4);
+  ASSERT_GT(one, 1.5f) << "the edge must need its specular segments";
+  EXPECT_NEAR(four, 2.0f * one, 1e-4f * one) << "4 identical lights: sqrt(4) = 2 times one light's";
+  // The interior: parts of lights 0, 3, ... / 1, 4, ... / 2, 5, ... (x the largest, y a sum of squares).
+  EXPECT_NEAR(adaptive::fdphongInteriorNeed(vec2(1, 9), vec2(1, 16), vec2(1, 0)), 5.0f, 1e-5f);
+}
+
 TEST(LevelsMirror, HTestOfEdgesAndTrianglesHasNoFalseNegatives) {
   Rng rng;
   long skippedEdges = 0, skippedTriangles = 0, falseNegatives = 0;
