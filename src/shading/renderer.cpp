@@ -9,6 +9,7 @@
 #include "shading/frame_block.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -29,12 +30,18 @@ Config drawingConfig(const Config& config) {
   return c;
 }
 
+std::uint64_t Renderer::Impl::nextConfigGeneration() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
 Result<Renderer> Renderer::create(const Context& context, const Config& config) {
   if (Status valid = config.validate(context.info()); !valid) return Error{valid.error()};
   auto impl = std::make_unique<Impl>();
   impl->context = &context.impl();
   impl->userConfig = config;
   impl->config = drawingConfig(config);
+  impl->configGeneration = Impl::nextConfigGeneration();
   impl->programs = shading::ProgramCache(context.impl(), config.shaderDirectory);
   const gl::Functions& gl = context.impl().gl;
   impl->frameBuffer = gl::Buffer::create(gl);
@@ -50,7 +57,7 @@ Status Renderer::setConfig(const Config& config) {
   if (shading::levelsMayDiffer(impl_->config, drawingConfig(config))) impl_->batches.forget();
   impl_->userConfig = config;
   impl_->config = drawingConfig(config);
-  ++impl_->configGeneration;
+  impl_->configGeneration = Impl::nextConfigGeneration();
   if (newSources) impl_->programs.setShaderDirectory(config.shaderDirectory);
   if (Status ready = impl_->prepare(); !ready) return ready;
   return Status::success();

@@ -49,7 +49,11 @@ struct Renderer::Impl {
   shading::BatchSizer batches;
   shading::StatisticsQueries queries;
   shading::AutoFramePrice autoPrice;  ///< auto mode's error shared across a frame's draws
-  std::uint64_t configGeneration = 0;  ///< setConfig calls (auto's repeated decisions, mesh_impl.hpp)
+  /// Which configuration of which renderer (auto's repeated decisions, mesh_impl.hpp): a number no
+  /// other renderer or configuration of any renderer in the process has had (a renderer created
+  /// where a destroyed one lived must not repeat that one's decisions).
+  std::uint64_t configGeneration = 0;
+  static std::uint64_t nextConfigGeneration();
   std::uint64_t programsBuiltSeen = 0;  ///< programs.built() when the last draw took its count
   double buildMsSeen = 0;
   gl::Buffer frameBuffer;
