@@ -311,6 +311,9 @@ void App::ensureTargets(int width, int height) {
 // its frame statistics: the latest frame whose results are all in (the one before, normally).
 // Nothing waits for a draw.
 Status App::drawObjects(Renderer& renderer, Stats* total) {
+  // The statistics first, after the last frame's swap and before this frame's draws (asked later,
+  // the question would flush llvmpipe's scene mid-frame).
+  if (total) *total = renderer.frameStats().total;
   renderer.beginFrame();
   const tools::GpuScene& g = scene_->gpu;
   for (std::size_t i = 0; i < g.meshes.size(); ++i) {
@@ -324,7 +327,6 @@ Status App::drawObjects(Renderer& renderer, Stats* total) {
     if (Status s = renderer.setMaterial(m); !s) return s;
     if (Status s = renderer.draw(g.meshes[i], g.transforms[i]); !s) return s;
   }
-  if (total) *total = renderer.frameStats().total;
   return Status::success();
 }
 

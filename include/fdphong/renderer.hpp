@@ -214,16 +214,17 @@ class Renderer {
   /// Needs the GL context current, like every other call.
   const Stats& stats() const;
 
-  /// Starts the next frame: call it once per frame before its draws. For frameStats() it asks the
-  /// GPU, without waiting, which earlier draws' results are in; ask after the previous frame was
-  /// flushed (a swap or glFinish), or the question itself flushes it on some drivers (llvmpipe).
+  /// Starts the next frame: call it once per frame before its draws. It asks the GPU nothing.
   /// In auto mode the error target is then the frame's: the draws share it (from the frame before,
   /// the upgrades worth making across all of them); without frames each draw meets it alone.
   void beginFrame();
   /// The latest frame whose draws' results have all arrived, normally the one before the frame
-  /// just begun (after a glFinish, that one). Reads nothing and never waits: a host that draws
-  /// many objects a frame reads its statistics here instead of stats() after each object, which
-  /// waits for every draw in turn. stats() still works, and its reads count in the frame.
+  /// just begun (after a glFinish, that one). It asks the GPU, never waiting, which earlier draws'
+  /// results are in: ask after the previous frame was flushed (a swap or glFinish) and before the
+  /// next one's draws, or on some drivers (llvmpipe) the question itself flushes the scene. A host
+  /// that draws many objects a frame reads its statistics here instead of stats() after each
+  /// object, which waits for every draw in turn. stats() still works, and its reads count in the
+  /// frame.
   const FrameStats& frameStats() const;
 
   /// One generated vertex as the evaluation stage emitted it (transform feedback).

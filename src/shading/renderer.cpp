@@ -79,10 +79,13 @@ const Stats& Renderer::stats() const {
 
 void Renderer::beginFrame() {
   impl_->autoPrice.endFrame();
-  for (const shading::MeasuredDraw& draw : impl_->queries.beginFrame()) impl_->learn(draw);
+  impl_->queries.beginFrame();
 }
 
-const FrameStats& Renderer::frameStats() const { return impl_->queries.frameStats(); }
+const FrameStats& Renderer::frameStats() const {
+  for (const shading::MeasuredDraw& draw : impl_->queries.poll()) impl_->learn(draw);
+  return impl_->queries.frameStats();
+}
 
 Status Renderer::setLights(const std::vector<Light>& lights) {
   if (lights.size() > std::size_t(kMaxLights))

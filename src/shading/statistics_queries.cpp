@@ -139,7 +139,7 @@ std::optional<MeasuredDraw> StatisticsQueries::resolveLast() {
   return take(current_);
 }
 
-std::vector<MeasuredDraw> StatisticsQueries::beginFrame() {
+std::vector<MeasuredDraw> StatisticsQueries::poll() {
   framed_ = true;
   std::vector<MeasuredDraw> read;
   while (!unread_.empty() && available(slots_[unread_.front()])) {
@@ -147,11 +147,14 @@ std::vector<MeasuredDraw> StatisticsQueries::beginFrame() {
     unread_.pop_front();
     read.push_back(take(oldest));
   }
+  return read;
+}
+
+void StatisticsQueries::beginFrame() {
   OpenFrame& next = open_.emplace_back();
   next.stats.frame = ++frame_;
   next.stats.total.gpuMilliseconds = 0;
   closeFrames();
-  return read;
 }
 
 // Reads (waiting) what `slot` measured into `stats`, and marks it read.

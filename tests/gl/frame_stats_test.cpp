@@ -109,7 +109,10 @@ TEST_F(FrameStatistics, AFrameIsReadOnceWithoutWaitingForAnyDraw) {
     drawFrame(r, false);
     counted->finish();  // as a host's swap would flush it
   }
+  const std::uint64_t asked = availablePolls;
   r.beginFrame();  // frame 5: frame 4's results are all in after the finish
+  EXPECT_EQ(availablePolls, asked) << "beginFrame asks the GPU nothing (a question flushes llvmpipe's scene)";
+  const FrameStats& f = r.frameStats();  // asks, never waiting
   EXPECT_EQ(resultReads, 0u) << "frame statistics waited for a draw";
   EXPECT_GT(availablePolls, 0u);
   // Frames 1-4 read, each draw's queries (primitives, time, and evaluation invocations where the
@@ -117,7 +120,6 @@ TEST_F(FrameStatistics, AFrameIsReadOnceWithoutWaitingForAnyDraw) {
   const std::uint64_t queriesPerDraw = expected.invocationsMeasured ? 3 : 2;
   EXPECT_EQ(availablePolls, 4 * kObjects * queriesPerDraw) << "each draw is asked about once";
 
-  const FrameStats& f = r.frameStats();
   ASSERT_TRUE(f.complete);
   EXPECT_EQ(f.frame, 4u);
   EXPECT_EQ(f.draws, std::uint64_t(kObjects));
