@@ -87,14 +87,15 @@ float fdphongSampledSegments(float d) {
 // an edge of L pixels (its neighbourhood's area ~ L^2), and the frame's own totals set the scale,
 // which makes the levels independent of the resolution when L is taken relative to the viewport.
 // So the deviation is scaled by L / (FDPHONG_SAMPLE_LENGTH x the viewport's height) before
-// fdphongSampledSegments, at most by 1: an edge longer than that holds no more than its highlight
-// (the length chosen: docs/benchmarks.md, "Levels weighed by the pixels they cover").
+// fdphongSampledSegments, above 1 too: capped at 1, the faces of a box seen close (tens of
+// thousands of pixels each) missed the error target (docs/benchmarks.md, "Levels weighed by the
+// pixels they cover", has the length and the cap).
 #ifndef FDPHONG_SAMPLE_LENGTH
 #define FDPHONG_SAMPLE_LENGTH 0.474
 #endif
 float fdphongSampledScale(float screenSegments) {
   float pixels = max(screenSegments, 1.0) * max(fdphongTessParams.x, 0.5);
-  return min(pixels / (FDPHONG_SAMPLE_LENGTH * max(fdphongViewport.w, 1.0)), 1.0);
+  return pixels / (FDPHONG_SAMPLE_LENGTH * max(fdphongViewport.w, 1.0));
 }
 
 // Sampling is worth its cost only where the bound under the screen cap asks for more than this many

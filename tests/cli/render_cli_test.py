@@ -716,5 +716,24 @@ def input_errors():
     check(p.returncode == 0 and "--batch-budget" in p.stdout, "--help exits 0 and lists the options")
 
 
+@section
+def large_faces_hold_the_error_target():
+    # A few faces of tens of thousands of pixels each (Debian's OBJ box, with averaged normals, and a
+    # broken OBJ of ten triangles) under the corpus's 8 lights (fdphong-bench --corpus): with the
+    # sampled deviation's weight by edge length capped at 1 they were over target 2 (shading RMSE 2.04
+    # and 2.07 here; 1.33 and 1.29 now). The weight is relative to the viewport, so 384x216 gives
+    # 1080p's levels at a 25th of the pixels.
+    models = ["/usr/share/assimp/models/OBJ/box.obj", "/usr/share/assimp/models/invalid/malformed2.obj"]
+    for model in models:
+        if not check(os.path.exists(model), f"{model} is missing: install Debian's assimp-testmodels"):
+            continue
+        for target in (2, 4, 8):
+            name = f"large-faces-{os.path.basename(model)}-e{target}"
+            _, stats = render_image(name, model, "--lights", "8", "--adaptive", "--error-target", str(target),
+                                    "--compare-to", "phong", size=(384, 216))
+            check(stats["shading_rmse"] <= target,
+                  f"{name}: shading RMSE {stats['shading_rmse']:.2f} over the error target {target}")
+
+
 print(f"{checks - len(failures)} passed, {len(failures)} failed ({time.monotonic() - started:.1f} s)")
 sys.exit(1 if failures else 0)
