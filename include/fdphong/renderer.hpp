@@ -104,7 +104,7 @@ struct Config {
   /// mixed purple, quadratic yellow), so auto mode's and the cluster tier's choices show per
   /// cluster. Off, the programs are exactly the untinted ones.
   bool tintByPath = false;
-  int batchTriangleBudget = 0;  ///< generated triangles per draw call; 0 = chosen from the renderer
+  int batchTriangleBudget = 0;  ///< generated triangles per draw range (Stats::drawRanges); 0 = chosen from the renderer
   /// The cluster tier (subdivision, fdphong's own meshes): per draw, on the CPU, each cluster of
   /// ~124 triangles is culled, drawn by the Gouraud vertex path when no edge of it can need more
   /// than level 1 ("plain"), or sent to the tessellation path. Shared edges stay watertight (the
@@ -135,7 +135,10 @@ struct Stats {
   std::uint64_t patchesSubdivided = 0;
   std::uint64_t primitivesGenerated = 0;  ///< GL_PRIMITIVES_GENERATED
   std::uint64_t evaluationInvocations = 0;  ///< GL_TESS_EVALUATION_SHADER_INVOCATIONS (0 without the query)
-  std::uint64_t drawCalls = 0;  ///< after batching
+  std::uint64_t drawCalls = 0;  ///< GL draw calls (a glMultiDrawElements is one)
+  /// Index ranges drawn, after batching: the sub-draws of the multi-draw calls, which a driver may
+  /// run one by one (Mesa's software renderers do: each is a run of the evaluation stage).
+  std::uint64_t drawRanges = 0;
   /// The cluster tier (Config::clusters): clusters culled on the CPU, drawn by the plain (Gouraud)
   /// path, and sent to the patch path; `patches` counts only the triangles of the last.
   std::uint64_t clustersCulled = 0, clustersPlain = 0, clustersPatch = 0;

@@ -1,8 +1,9 @@
-// How many patches one draw call takes. Two limits: the driver's (Mesa's software renderers wrap
-// the evaluation stage's 16-bit indices past 65536 vertices in one run: ContextInfo::
-// maxTessellatedVerticesPerRun), for the worst case of every patch at the variant's highest level;
-// and a budget of generated triangles per draw, sized from what the last draw measured, because
-// llvmpipe's cost per draw grows faster than what the draw generates.
+// How many patches one draw range takes (the ranges of a patch step are drawn by one
+// glMultiDrawElements; Mesa's draw module runs each range alone). Two limits: the driver's (Mesa's
+// software renderers wrap the evaluation stage's 16-bit indices past 65536 vertices in one run:
+// ContextInfo::maxTessellatedVerticesPerRun), for the worst case of every patch at the variant's
+// highest level; and a budget of generated triangles per range, sized from what the last draw
+// measured, because llvmpipe's cost per run grows faster than what the run generates.
 #pragma once
 
 #include <fdphong/renderer.hpp>

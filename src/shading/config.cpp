@@ -107,6 +107,7 @@ Stats& Stats::operator+=(const Stats& s) {
   static constexpr Count kCounts[] = {
       &Stats::patches,           &Stats::patchesCulledBackFace, &Stats::patchesCulledFrustum,  &Stats::patchesWhole,
       &Stats::patchesSubdivided, &Stats::primitivesGenerated,   &Stats::evaluationInvocations, &Stats::drawCalls,
+      &Stats::drawRanges,
       &Stats::programsBuilt,     &Stats::clustersCulled,        &Stats::clustersPlain,         &Stats::clustersPatch,
       &Stats::trianglesPerPixel, &Stats::trianglesPerVertex,    &Stats::clustersGouraud,       &Stats::clustersPhong,
       &Stats::clustersSubdiv};

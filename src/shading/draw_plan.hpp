@@ -21,8 +21,8 @@ using TriangleRange = std::pair<std::uint32_t, std::uint32_t>;
 
 struct DrawStep {
   GLuint program = 0;
-  /// GL_PATCHES: one glDrawElements per range (the ranges are the batch sizer's draws); else
-  /// triangles, all ranges in one draw call.
+  /// GL_PATCHES (the ranges are the batch sizer's) or triangles; either way all ranges in one draw
+  /// call (glMultiDrawElements where there are several).
   bool patches = false;
   bool rasteriserCulls = false;  ///< GL_CULL_FACE for this step
   std::vector<TriangleRange> ranges;

@@ -511,25 +511,27 @@ def clip_and_cull():
 
 @section
 def batch_budget():
-    # --batch-budget caps the triangles one draw call may generate: at level 8 measured 4 draws at
-    # 100000, 36 at 1000 and 370 at 64, the same 6309 primitives and the same image in every case.
-    # Necessarily draw_calls >= primitives / budget, which alone forces more draws at 1000 (>= 7) than
-    # the 4 of 100000.
+    # --batch-budget caps the triangles one draw range may generate (a range is one sub-draw of a
+    # patch step's glMultiDrawElements, so draw_calls stays one per step): at level 8 measured 4 ranges
+    # at 100000, 36 at 1000 and 370 at 64, the same primitives and the same image in every case.
+    # Necessarily draw_ranges >= primitives / budget, which alone forces more ranges at 1000 (>= 7)
+    # than the 4 of 100000.
     runs = {b: render_image(f"budget{b}", "--level", "8", "--batch-budget", str(b)) for b in (100000, 1000, 64)}
-    calls = {b: runs[b][1]["draw_calls"] for b in runs}
+    calls = {b: runs[b][1]["draw_ranges"] for b in runs}
     prims = {b: runs[b][1]["primitives_generated"] for b in runs}
-    check(calls[100000] < calls[1000] < calls[64], f"--batch-budget: draw calls {calls}, want growing as the budget shrinks")
+    check(calls[100000] < calls[1000] < calls[64], f"--batch-budget: draw ranges {calls}, want growing as the budget shrinks")
     for b in (100000, 1000):
-        check(calls[b] >= math.ceil(prims[b] / b), f"--batch-budget {b}: {calls[b]} draws for {prims[b]} primitives")
+        check(calls[b] >= math.ceil(prims[b] / b), f"--batch-budget {b}: {calls[b]} ranges for {prims[b]} primitives")
     check(len(set(prims.values())) == 1 and prims[64] > 0, f"--batch-budget: primitives {prims}, want identical")
     for b in (1000, 64):
         n = differing(runs[100000][0], runs[b][0], f"budget {b}")
         check(n == 0, f"--batch-budget {b} changes {n} pixels, want 0")
-    # At level 6 too (the case tested before): a budget of 64 takes more draws than the automatic one.
+    check(len(set(runs[b][1]["draw_calls"] for b in runs)) == 1, "--batch-budget: the draw calls do not change")
+    # At level 6 too (the case tested before): a budget of 64 takes more ranges than the automatic one.
     _, auto6 = render_image("budget-auto6", "--level", "6")
     _, small6 = render_image("budget64-6", "--level", "6", "--batch-budget", "64")
-    check(small6["draw_calls"] > auto6["draw_calls"] and small6["primitives_generated"] == auto6["primitives_generated"],
-          f"--batch-budget 64 at level 6: {small6['draw_calls']} vs {auto6['draw_calls']} draws")
+    check(small6["draw_ranges"] > auto6["draw_ranges"] and small6["primitives_generated"] == auto6["primitives_generated"],
+          f"--batch-budget 64 at level 6: {small6['draw_ranges']} vs {auto6['draw_ranges']} ranges")
 
 
 @section

@@ -317,9 +317,9 @@ std::vector<ApiRow> apiRows(const HostVertexArrays& host) {
       c.batchTriangleBudget = 1;
       if (Status s = r.setConfig(c); !s) return s;
       Status drawn = r.drawVertexArray(vao, count, size);
-      if (drawn && r.stats().drawCalls != count / 3)
-        return Status(Error{"expected " + std::to_string(count / 3) + " draw calls, made " +
-                            std::to_string(r.stats().drawCalls)});
+      if (drawn && (r.stats().drawRanges != count / 3 || r.stats().drawCalls != 1))
+        return Status(Error{"expected " + std::to_string(count / 3) + " ranges in one draw call, made " +
+                            std::to_string(r.stats().drawRanges) + " in " + std::to_string(r.stats().drawCalls)});
       return drawn;
     };
   };

@@ -212,7 +212,7 @@ TEST(Embedding, HostVertexArraysOfEveryIndexSizeDrawAsTheMesh) {
     ASSERT_GT(coveredPixels(reference.image), kSize * kSize / 8);
     ASSERT_GT(reference.stats.primitivesGenerated, 0u);
     if (m.config.batchTriangleBudget == 1) {
-      EXPECT_EQ(reference.stats.drawCalls, host.indexCount / 3);
+      EXPECT_EQ(reference.stats.drawRanges, host.indexCount / 3);
     }
     for (int indexSize : {1, 2, 4}) {
       SCOPED_TRACE(std::to_string(indexSize) + "-byte indices");
@@ -227,7 +227,7 @@ TEST(Embedding, HostVertexArraysOfEveryIndexSizeDrawAsTheMesh) {
       EXPECT_EQ(patchCounts(frame.stats), patchCounts(reference.stats));
       // A Mesh's patch draws are sized by its clusters' level bounds; a host's vertex array has no
       // clusters, so its draws assume every patch at the highest level: never fewer.
-      EXPECT_GE(frame.stats.drawCalls, reference.stats.drawCalls);
+      EXPECT_GE(frame.stats.drawRanges, reference.stats.drawRanges);
     }
   }
   EXPECT_EQ(context().drainErrors(), "");

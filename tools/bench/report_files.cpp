@@ -71,7 +71,8 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   tools::putComparisonDetails(j, r.error);  // then the shading-only error, coverage, p99
   j["budget_ms"] = r.budgetMs;  // budget family: the budget it ran under (else 0)
   j["clusters"] = int(r.clusters);
-  tools::putSilhouetteFlips(j, r.error);  // added last: silhouette flips, the shading error without them
+  tools::putSilhouetteFlips(j, r.error);  // silhouette flips, the shading error without them
+  j["draw_ranges"] = s.drawRanges;  // added last: the index ranges of the draw calls (multi-draws)
   return j;
 }
 

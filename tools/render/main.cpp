@@ -69,7 +69,7 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_option("--compare-to", o.compareTo, "phong: also render per-pixel Phong and add error metrics");
   app.add_option("--frames", o.frames, "timed frames after one warm-up frame (frame_ms is their median)")
       ->capture_default_str();
-  app.add_option("--batch-budget", c.batchTriangleBudget, "generated triangles per draw call (0 = automatic)")
+  app.add_option("--batch-budget", c.batchTriangleBudget, "generated triangles per draw range, a sub-draw of one multi-draw call (0 = automatic)")
       ->capture_default_str();
   app.add_flag("--no-cull", o.noCull, "no back-face culling (pre-culling per patch in subdiv mode)");
   app.add_flag("--no-clip", o.noClip, "no pre-clipping of patches outside the frustum");
@@ -206,6 +206,7 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
   j["primitives_generated"] = st.primitivesGenerated;
   j["evaluation_invocations"] = st.evaluationInvocations;
   j["draw_calls"] = st.drawCalls;
+  j["draw_ranges"] = st.drawRanges;
   j["frame_ms"] = timing.medianMs;
   j["specialise"] = config.specialise;
   j["clusters"] = config.clusters;
