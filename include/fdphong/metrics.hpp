@@ -25,15 +25,19 @@ struct ImageComparison {
   long coverageDifferences = 0;  ///< pixels covered in exactly one of the two images
   int p99Error = 0;  ///< 99th percentile over covered pixels of the largest channel difference, 0..255
   long crackPixels = 0;  ///< see crackPixels()
-  /// Covered pixels of the reference that differ by more than kFlipThreshold only because an edge
-  /// moved by a pixel: the test has there (same coverage, every channel within 2 plus the
-  /// reference's own step beyond it) what the reference has at one of the 8 neighbours, across a
-  /// step of the reference (coverage, or a colour jump 4x the one on the other side). A silhouette against the background or against
-  /// another object (a sub-pixel difference in where an edge or a depth tie falls: the rasteriser
-  /// snaps generated vertices, which lie on a base edge only up to rounding, to its own grid) flips
-  /// such pixels; so does a texture or shading step moved by one pixel. A smooth gradient does not.
+  /// Covered pixels of the reference that differ by more than kFlipThreshold because an edge moved
+  /// by a pixel: the test has there (same coverage) nearly what the reference has at one of the 8
+  /// neighbours, across a step of the reference (coverage, or a colour jump 4x the one on the other
+  /// side), or the reference has a feature one pixel wide there (a dot or line narrower than a
+  /// pixel) and the test its neighbours' colour. "Nearly": the residual, the test's difference from
+  /// that colour less the surface's own step beyond it, is under half the pixel's error. A
+  /// silhouette against the background or against another object (a sub-pixel difference in where
+  /// an edge or a depth tie falls: the rasteriser snaps generated vertices, which lie on a base
+  /// edge only up to rounding, to its own grid) flips such pixels; so does a texture or shading step
+  /// moved by one pixel. A smooth gradient does not.
   long silhouetteFlips = 0;
-  /// maxError over the covered pixels that are not silhouette flips: the shading error.
+  /// The shading error: maxError over the covered pixels that are not silhouette flips, and the
+  /// flips' residuals.
   int maxShadingError = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace fdphong {
 namespace {
@@ -19,35 +20,60 @@ int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) 
   return d;
 }
 
-// Whether the test pixel (x, y) is what the reference has across an edge next to it: at one of
-// its 8 neighbours n the reference has the test's coverage and colour (every channel within 2 plus
-// the reference's step from n to the pixel beyond it),
-// and between (x, y) and n the reference steps: a change of coverage, or a colour jump more than
-// 4 times the ones on either side, from (x, y) away from n and from n on (a smooth gradient, however steep, steps alike on
-// both sides, so a shading error there is not taken for a moved edge).
-bool takesTheColourAcrossAnEdge(const Image& reference, const Image& test, int x, int y) {
+// Silhouette flips. A test pixel flips when it shows what the reference has across a step next to
+// it: at one of its 8 neighbours n the reference has the test's coverage, and between (x, y) and n
+// the reference steps (a change of coverage, or a colour jump more than 4 times the ones on either
+// side, from (x, y) away from n and from n on: a smooth gradient, however steep, steps alike on both
+// sides, so a shading error there is not taken for a moved edge); or when the reference has a
+// feature one pixel wide at (x, y) (along one of the four directions through it both neighbours
+// have the test's coverage, agree within 2, and the reference pixel jumps from both by more than
+// kFlipThreshold and 4 times their disagreement: a line or dot narrower than a pixel, hit by one
+// image's sample and missed by the other's) and the test has the neighbours' colour.
+// The flip's residual is the test's difference from the colour across the step (the neighbour's,
+// less that surface's own step from n onwards, or the one-pixel feature's neighbours' less their
+// disagreement): the shading error left once the edge is put back. Returns -1 where the pixel does
+// not flip, or where the residual is not under half the pixel's own error `worst` (then its error
+// is a shading error).
+int flipResidual(const Image& reference, const Image& test, int x, int y, int worst) {
   const std::uint8_t* t = test.at(x, y);
   const std::uint8_t* r = reference.at(x, y);
   const bool inTest = covered(test, x, y);
   auto inside = [&](int px, int py) { return px >= 0 && py >= 0 && px < reference.width && py < reference.height; };
+  int best = -1;
+  const auto take = [&](int residual) { best = best < 0 ? residual : std::min(best, residual); };
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = x + dx, ny = y + dy;
       if ((dx == 0 && dy == 0) || !inside(nx, ny) || covered(reference, nx, ny) != inTest) continue;
       const std::uint8_t* n = reference.at(nx, ny);
-      // The surface across the edge, shaded at (x, y) rather than at n: within 2 of n plus that
-      // surface's own step from n onwards.
+      // The surface across the edge, shaded at (x, y) rather than at n: n plus that surface's own
+      // step from n onwards.
       const int fx = nx + dx, fy = ny + dy;
       const bool further = inside(fx, fy) && covered(reference, fx, fy) == inTest;
       const int slope = further ? pixelDifference(n, reference.at(fx, fy), 3) : 0;
-      if (inTest && pixelDifference(t, n, 3) > 2 + slope) continue;
-      if (covered(reference, nx, ny) != covered(reference, x, y)) return true;  // a silhouette
+      const int residual = inTest ? std::max(0, pixelDifference(t, n, 3) - slope) : 0;
+      if (covered(reference, nx, ny) != covered(reference, x, y)) {  // a silhouette
+        take(residual);
+        continue;
+      }
       const int ox = x - dx, oy = y - dy;
       const int other = inside(ox, oy) ? pixelDifference(r, reference.at(ox, oy), 3) : 0;
       const int jump = pixelDifference(r, n, 3);
-      if (jump > 4 * other && jump > 4 * slope) return true;
+      if (jump > 4 * other && jump > 4 * slope) take(residual);
     }
-  return false;
+  if (inTest)
+    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+      const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
+      if (!inside(ax, ay) || !inside(bx, by) || !covered(reference, ax, ay) || !covered(reference, bx, by)) continue;
+      const std::uint8_t* a = reference.at(ax, ay);
+      const std::uint8_t* b = reference.at(bx, by);
+      const int apart = pixelDifference(a, b, 3);
+      if (apart > 2) continue;
+      const int jump = std::min(pixelDifference(r, a, 3), pixelDifference(r, b, 3));
+      if (jump <= kFlipThreshold || jump <= 4 * apart) continue;
+      take(std::max(0, std::min(pixelDifference(t, a, 3), pixelDifference(t, b, 3)) - apart));
+    }
+  return best >= 0 && 2 * best < worst ? best : -1;
 }
 
 }  // namespace
@@ -81,10 +107,9 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
-      if (worst > kFlipThreshold && takesTheColourAcrossAnEdge(reference, test, x, y))
-        ++result.silhouetteFlips;
-      else
-        result.maxShadingError = std::max(result.maxShadingError, worst);
+      const int residual = worst > kFlipThreshold ? flipResidual(reference, test, x, y, worst) : -1;
+      if (residual >= 0) ++result.silhouetteFlips;
+      result.maxShadingError = std::max(result.maxShadingError, residual >= 0 ? residual : worst);
       ++histogram[worst];
       if (worst > 2) ++result.pixelsOver2;
       if (worst > 8) ++result.pixelsOver8;

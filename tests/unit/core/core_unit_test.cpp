@@ -175,6 +175,35 @@ TEST(Metrics, SilhouetteFlipsAreToldFromShadingErrors) {
   EXPECT_EQ(g.maxShadingError, 12);
 }
 
+// What a flip leaves: its residual, the test's difference from the colour across the step, counts
+// in maxShadingError; a feature of the reference one pixel wide that the test misses is a flip; a
+// colour no neighbour has is a shading error at its full size.
+TEST(Metrics, FlipsCountTheirResidualAndOnePixelFeatures) {
+  // Object A (100) left, object B (200) right of x = 8; a dark dot of 20 inside B at (12, 4).
+  Image ref = solid(16, 8, 200);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 100;
+  for (int c = 0; c < 3; ++c) ref.at(12, 4)[c] = 20;
+  Image test = ref;
+  for (int c = 0; c < 3; ++c) test.at(7, 2)[c] = 190;  // the edge moved left, B shaded 10 darker
+  for (int c = 0; c < 3; ++c) test.at(12, 4)[c] = 200;  // the dot missed: B's colour
+  for (int c = 0; c < 3; ++c) test.at(3, 5)[c] = 255;  // a sparkle in A that no neighbour has
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 2);
+  EXPECT_EQ(c.maxError, 180);
+  EXPECT_EQ(c.maxShadingError, 155);  // the sparkle; the moved edge's residual is 10, the dot's 0
+  for (int k = 0; k < 3; ++k) test.at(3, 5)[k] = 100;
+  c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 2);
+  EXPECT_EQ(c.maxShadingError, 10);
+  // A residual not under half the pixel's own error is a shading error: 150 at (7, 2) is 50 from A
+  // and 50 from B.
+  for (int k = 0; k < 3; ++k) test.at(7, 2)[k] = 150;
+  c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 1);
+  EXPECT_EQ(c.maxShadingError, 50);
+}
+
 TEST(Math, InverseAndProjection) {
   Mat4 m = translation({1, 2, 3}) * scaling({2, 4, 8});
   Mat4 i = inverse(m) * m;
