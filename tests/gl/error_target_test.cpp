@@ -35,6 +35,9 @@ const char* const kModels[] = {
     "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
     "/usr/share/assimp/models/OBJ/spider.obj",
     "/usr/share/assimp/models/OBJ/WusonOBJ.obj",
+    // Not box.obj: under one light its faces' narrow highlight stays at 1.5-2.2x target 2 (a known
+    // break of the promise, docs/benchmarks.md "Where the promise breaks"); the CLI test holds it
+    // and malformed2.obj to the target under the corpus's 8 lights.
 };
 
 struct Lighting {
