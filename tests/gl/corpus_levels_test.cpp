@@ -2,7 +2,8 @@
 // fdphong-bench --corpus, docs/benchmarks.md "The corpus"): per mesh, the PSNR against per-pixel
 // Phong and the generated triangles (exact counts, never times) of uniform levels 2..16 and of
 // adaptive targets 1, 2, 4. Each adaptive target must generate at most kRatio of the triangles of
-// the cheapest uniform level that reaches its PSNR, and hold its error target (shading RMSE).
+// the cheapest uniform level that reaches its PSNR, hold its error target (shading RMSE), and issue
+// at most twice uniform L8's draw calls plus two.
 //
 // 640x360, 8 point lights, the meshes' own shininess: the corpus's setting at a ninth of the pixels.
 // kRatio is what the sampled levels reach here with a margin (measured 0.39-0.82 on these meshes,
@@ -24,14 +25,14 @@ constexpr double kRatio = 0.9;
 
 struct Measured {
   double psnr, rmse;
-  std::uint64_t primitives;
+  std::uint64_t primitives, drawCalls;
 };
 
 Measured measure(SceneOnGpu& s, const Config& c, const Image& reference, OffscreenTarget& target) {
   const Frame f = renderScene(s, c, target, lightsFor(s, 8));
   EXPECT_TRUE(f.status) << f.status.error();
   const ImageComparison e = compareImages(reference, f.image);
-  return {e.psnr, e.shadingRmse, f.stats.primitivesGenerated};
+  return {e.psnr, e.shadingRmse, f.stats.primitivesGenerated, f.stats.drawCalls};
 }
 
 TEST(CorpusLevels, AdaptiveTargetsNeedFewerTrianglesThanUniformLevelsOfTheSamePsnr) {
@@ -44,9 +45,11 @@ TEST(CorpusLevels, AdaptiveTargetsNeedFewerTrianglesThanUniformLevelsOfTheSamePs
     ASSERT_TRUE(s) << name;
     const Image reference = renderScene(*s, phongConfig(), *target, lightsFor(*s, 8)).image;
     std::vector<Measured> uniform;
+    std::uint64_t drawsAtL8 = 0;
     std::string row = std::string(name) + ":";
     for (int level : {2, 3, 4, 5, 6, 8, 10, 12, 16}) {
       uniform.push_back(measure(*s, subdivisionConfig(level), reference, *target));
+      if (level == 8) drawsAtL8 = uniform.back().drawCalls;
       char cell[64];
       std::snprintf(cell, sizeof cell, " L%d %.2f dB %llu", level, uniform.back().psnr,
                     static_cast<unsigned long long>(uniform.back().primitives));
@@ -65,6 +68,9 @@ TEST(CorpusLevels, AdaptiveTargetsNeedFewerTrianglesThanUniformLevelsOfTheSamePs
       if (t >= 2) {
         EXPECT_LE(a.rmse, double(t)) << name << " e" << t << ": the error target is a promise (from 2 up)";
       }
+      // The draws of uniform L8 at most twice, plus two (a patch step is one multi-draw call).
+      EXPECT_LE(a.drawCalls, 2 * drawsAtL8 + 2) << name << " e" << t << ": " << a.drawCalls << " draw calls, L8 "
+                                                << drawsAtL8;
       if (cheapest == 0) continue;  // no uniform level up to 16 reaches it: nothing to compare with
       EXPECT_LE(double(a.primitives), kRatio * double(cheapest))
           << name << " e" << t << ": " << a.primitives << " triangles at " << a.psnr
