@@ -109,8 +109,8 @@ void App::drawStats() {
                 thousands(s.patchesCulledBackFace).c_str(), thousands(s.patchesCulledFrustum).c_str());
     ImGui::Text("  whole %s, subdivided %s", thousands(s.patchesWhole).c_str(), thousands(s.patchesSubdivided).c_str());
   }
-  ImGui::Text("triangles generated %s (%s draw calls)", thousands(s.primitivesGenerated).c_str(),
-              thousands(s.drawCalls).c_str());
+  ImGui::Text("triangles generated %s (%s draw calls, %s ranges)", thousands(s.primitivesGenerated).c_str(),
+              thousands(s.drawCalls).c_str(), thousands(s.drawRanges).c_str());
   if (comparison_ && view_ != View::Shaded)
     ImGui::Text("vs Phong: PSNR %.1f dB, max %d, >2: %ld px", comparison_->psnr >= 999 ? 999.0 : comparison_->psnr,
                 comparison_->maxError, comparison_->pixelsOver2);
