@@ -167,8 +167,8 @@ struct Stats {
 struct FrameStats {
   std::uint64_t frame = 0;  ///< beginFrame() calls before its draws (0: the draws before the first)
   std::uint64_t draws = 0;  ///< draw() and drawVertexArray() calls that drew something
-  /// Draws whose GPU results were lost (more draws in flight than the renderer keeps slots for):
-  /// `total` has only what the CPU knew of them.
+  /// Draws whose GPU results were lost (more draws in flight than the renderer keeps slots for:
+  /// 4096 from the first beginFrame() on, 64 before it): `total` has only what the CPU knew of them.
   std::uint64_t drawsUnmeasured = 0;
   /// Every draw's Stats added up (Stats::operator+=); gpuMilliseconds is their sum while all
   /// measured it.

@@ -151,6 +151,7 @@ std::vector<MeasuredDraw> StatisticsQueries::poll() {
 }
 
 void StatisticsQueries::beginFrame() {
+  framed_ = true;  // a host that groups its draws in frames reads them as frames: keep them all
   OpenFrame& next = open_.emplace_back();
   next.stats.frame = ++frame_;
   next.stats.total.gpuMilliseconds = 0;

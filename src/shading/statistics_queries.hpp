@@ -66,8 +66,8 @@ class StatisticsQueries {
   /// scene, which at the start of a frame holds the host's clear (a whole framebuffer pass more).
   void beginFrame();
   /// Asks, in draw order and never waiting, for the results of earlier draws; each one read counts
-  /// in its frame and is returned (for the batch sizer). From the first call on, the pool keeps up
-  /// to kMostSlots draws unread.
+  /// in its frame and is returned (for the batch sizer). From the first call on (or the first
+  /// beginFrame), the pool keeps up to kMostSlots draws unread.
   std::vector<MeasuredDraw> poll();
   /// The latest frame whose draws' results are all in.
   const FrameStats& frameStats() const { return complete_; }
@@ -102,7 +102,7 @@ class StatisticsQueries {
   bool drawing_ = false;  ///< current_ is a draw's (advance() was called)
   bool held_ = false;  ///< current_ is in neither free_ nor unread_ (advance() without end())
   std::uint64_t frame_ = 0;
-  bool framed_ = false;  ///< the host reads frame statistics (poll)
+  bool framed_ = false;  ///< the host reads frame statistics (beginFrame, poll)
   std::deque<OpenFrame> open_;  ///< frames with unread draws, oldest first; the last is frame_
   FrameStats complete_;
 };

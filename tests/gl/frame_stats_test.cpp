@@ -56,11 +56,11 @@ class FrameStatistics : public ::testing::Test {
     ASSERT_TRUE(t) << t.error();
     target = std::make_unique<OffscreenTarget>(std::move(t).value());
   }
-  Renderer makeRenderer(bool collectStats = true) {
+  Renderer makeRenderer(bool collectStats = true, ShadingMode mode = ShadingMode::Subdivision) {
     Config config;
     config.collectStats = collectStats;
-    config.mode = ShadingMode::Subdivision;
-    config.adaptive = true;
+    config.mode = mode;
+    config.adaptive = mode == ShadingMode::Subdivision;
     config.errorTarget = 1.0f;  // patches of several levels, and patch counters
     auto r = Renderer::create(*counted, config);
     EXPECT_TRUE(r) << r.error();
@@ -188,6 +188,27 @@ TEST_F(FrameStatistics, UnmeasuredDrawsCountAndHoldNoSlot) {
   EXPECT_EQ(f.draws, std::uint64_t(4 * kObjects));
   EXPECT_GT(f.total.patches, 0u);
   EXPECT_EQ(f.total.primitivesGenerated, 0u) << "nothing measured";
+}
+
+// A host's first frame of more measured draws than the pool keeps without frames (kSlots, 64): the
+// frame is complete, every draw measured. (fdphong-render failed on 2CylinderEngine's 115 objects:
+// "51 of 115 draws unmeasured", the pool having grown only once the frame statistics were polled.)
+// Gouraud too: its draws never poll for the batch sizer, which adaptive subdivision's do.
+TEST_F(FrameStatistics, AFirstFrameOfManyDrawsIsMeasuredWhole) {
+  for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Subdivision}) {
+    SCOPED_TRACE(mode == ShadingMode::Gouraud ? "Gouraud" : "adaptive subdivision");
+    Renderer r = makeRenderer(true, mode);
+    r.beginFrame();
+    for (int repeat = 0; repeat < 5; ++repeat) drawFrame(r, false);  // 120 draws
+    counted->finish();
+    r.beginFrame();
+    const FrameStats& f = r.frameStats();
+    ASSERT_TRUE(f.complete);
+    EXPECT_EQ(f.frame, 1u);
+    EXPECT_EQ(f.draws, std::uint64_t(5 * kObjects));
+    EXPECT_EQ(f.drawsUnmeasured, 0u);
+    EXPECT_GT(f.total.primitivesGenerated, 0u);
+  }
 }
 
 }  // namespace
