@@ -75,35 +75,25 @@ Status Renderer::Impl::execute(Result<shading::DrawPlan> planned) {
     if (step.ranges.empty()) continue;
     if (step.program != bound) g.UseProgram(bound = step.program);
     step.rasteriserCulls ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
-    if (step.patches) {
-      if (!patchSize) g.PatchParameteri(GL_PATCH_VERTICES, 3);
-      patchSize = true;
-      counts.clear();
-      offsets.clear();
-      for (auto [first, count] : step.ranges) {
-        counts.push_back(GLsizei(count * 3));
-        offsets.push_back(offset(first));
-      }
-      // One call; Mesa's draw module still runs each range alone, under its vertices-per-run limit
-      // (the sliver tests: 0 crack pixels at level 64 with every range of a draw in one call).
-      g.MultiDrawElements(GL_PATCHES, counts.data(), type, offsets.data(), GLsizei(counts.size()));
-      ++stats.drawCalls;
-      stats.drawRanges += step.ranges.size();
-    } else if (step.ranges.size() == 1) {
-      g.DrawElements(GL_TRIANGLES, GLsizei(step.ranges[0].second * 3), type, offset(step.ranges[0].first));
-      ++stats.drawCalls;
-      ++stats.drawRanges;
+    if (step.patches && !patchSize) g.PatchParameteri(GL_PATCH_VERTICES, 3);
+    patchSize = patchSize || step.patches;
+    const GLenum mode = step.patches ? GL_PATCHES : GL_TRIANGLES;
+    if (step.ranges.size() == 1) {
+      g.DrawElements(mode, GLsizei(step.ranges[0].second * 3), type, offset(step.ranges[0].first));
     } else {
+      // One call for every range; Mesa's draw module still runs each range of patches alone, under
+      // its vertices-per-run limit (the sliver tests: 0 crack pixels at level 64 with every range
+      // of a draw in one call).
       counts.clear();
       offsets.clear();
       for (auto [first, count] : step.ranges) {
         counts.push_back(GLsizei(count * 3));
         offsets.push_back(offset(first));
       }
-      g.MultiDrawElements(GL_TRIANGLES, counts.data(), type, offsets.data(), GLsizei(counts.size()));
-      ++stats.drawCalls;
-      stats.drawRanges += step.ranges.size();
+      g.MultiDrawElements(mode, counts.data(), type, offsets.data(), GLsizei(counts.size()));
     }
+    ++stats.drawCalls;
+    stats.drawRanges += step.ranges.size();
   }
   if (plan.capture) g.EndTransformFeedback();
   queries.end(stats);
