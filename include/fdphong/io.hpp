@@ -61,6 +61,11 @@ std::string defaultSceneName();
 /// Angle-weighted vertex normals from the triangles (Thuermer & Wuethrich); zero-area triangles
 /// contribute nothing and a vertex with no usable triangle gets (0, 0, 1).
 void computeNormals(MeshData& mesh);
+/// Marks in MeshData::seams the vertices of every edge that two objects of `scene` share: the same
+/// two positions, bit for bit, under the same transform. (Objects drawn apart meet without a crack
+/// only where both draw the edge alike.) The OBJ and glTF loaders call it; objects without such an
+/// edge keep `seams` empty.
+void markSharedEdges(Scene& scene);
 
 // Writers (used by fdphong-assetgen and the tests): one mesh, one material.
 struct GltfWriteOptions {

@@ -12,12 +12,18 @@
 
 namespace fdphong {
 
-/// An indexed triangle list. `normals` and `texCoords` are either empty or one per position.
+/// An indexed triangle list. `normals`, `texCoords` and `seams` are either empty or one per position.
 struct MeshData {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
   std::vector<Vec2> texCoords;
   std::vector<std::uint32_t> indices;  ///< three per triangle
+  /// Nonzero on the vertices of an edge this mesh shares with another mesh (io::markSharedEdges
+  /// marks them across a scene's objects). Two meshes are two draws, often with two materials, so
+  /// their patches can ask a shared edge for different levels; the cluster tier keeps an edge
+  /// between two marked vertices at level 1 in every mode, as a plain cluster's, and the meshes meet
+  /// without a crack. (Not kept with Config::clusters off or in capture(), which have no clusters.)
+  std::vector<std::uint8_t> seams;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
   /// Checks sizes, index range and finiteness; the error names the first problem found.

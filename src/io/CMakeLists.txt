@@ -27,6 +27,7 @@ fdphong_add_library(fdphong_io EXPORT_NAME io
     gltf_input.cpp
     gltf_reader.cpp
     obj.cpp
+    obj_centres.cpp
     obj_numbers.cpp
     polygon.cpp
     tinygltf_impl.cpp

@@ -79,6 +79,7 @@ class GltfLoader {
       }
     }
     if (scene_.objects.empty()) return "contains no triangles to show";
+    markSharedEdges(scene_);
     scene_.computeBounds();
     return {};
   }

@@ -7,12 +7,14 @@
 #include <fdphong/io.hpp>
 
 #include "load_util.hpp"
+#include "obj_centres.hpp"
 #include "obj_numbers.hpp"
 #include "polygon.hpp"
 
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
@@ -109,21 +111,13 @@ struct ObjectBuilder {
   std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
 };
 
-// Re-centres one object on its bounds, in double: the centre c is rounded to float once, the
-// positions become float(p - c), subtracted in double, and translation(c) is the transform. So a
-// mesh 1e6 units out keeps float precision relative to its own size, and transform * position
-// is the file's position up to float rounding. Returns an error text, empty on success.
-std::string recentre(ObjectBuilder& b, const std::vector<double>& filePositions, Mat4& transform) {
-  double lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX};
-  for (std::uint32_t v : b.source)
-    for (int a = 0; a < 3; ++a) {
-      double x = filePositions[3 * std::size_t(v) + std::size_t(a)];
-      lo[a] = std::min(lo[a], x);
-      hi[a] = std::max(hi[a], x);
-    }
-  float centre[3] = {0, 0, 0};
-  if (!b.source.empty())
-    for (int a = 0; a < 3; ++a) centre[a] = float(0.5 * lo[a] + 0.5 * hi[a]);  // |p| <= FLT_MAX: no overflow
+// Re-centres one object on `centre`, its group's (obj_centres.hpp), in double: the positions
+// become float(p - c), subtracted in double, and translation(c) is the transform. So a mesh 1e6
+// units out keeps float precision relative to its group's size, transform * position is the file's
+// position up to float rounding, and objects that share a position round it alike. Returns an
+// error text, empty on success.
+std::string recentre(ObjectBuilder& b, const std::vector<double>& filePositions, const std::array<float, 3>& centre,
+                     Mat4& transform) {
   b.mesh.positions.resize(b.source.size());
   for (std::size_t i = 0; i < b.source.size(); ++i) {
     double d[3];
@@ -334,9 +328,9 @@ std::string groupFaces(const ObjFile& f, const tinyobj::shape_t& shape, std::map
 
 // Turns one builder into a SceneObject: re-centred, triangulated, normals finished, validated.
 // Returns an error text; `obj.mesh` is left without indices when the object has no triangles.
-std::string buildObject(ObjectBuilder& b, const ObjFile& f, const std::string& shapeName, SceneObject& obj,
-                        WarnOnce& warn) {
-  if (std::string e = recentre(b, f.numbers.positions, obj.transform); !e.empty())
+std::string buildObject(ObjectBuilder& b, const ObjFile& f, const std::string& shapeName,
+                        const std::array<float, 3>& centre, SceneObject& obj, WarnOnce& warn) {
+  if (std::string e = recentre(b, f.numbers.positions, centre, obj.transform); !e.empty())
     return "shape '" + shapeName + "': " + e;
   // Triangulated relative to the centre, where float resolves the polygon's own size.
   std::vector<std::uint32_t> poly;
@@ -354,13 +348,14 @@ std::string buildObject(ObjectBuilder& b, const ObjFile& f, const std::string& s
 }
 
 // The objects of one shape (one per material its faces use), appended to the scene.
-std::string addShape(const ObjFile& f, std::size_t s, Scene& scene, MaterialTextures& textures, WarnOnce& warn) {
+std::string addShape(const ObjFile& f, std::size_t s, const std::array<float, 3>& centre, Scene& scene,
+                     MaterialTextures& textures, WarnOnce& warn) {
   const tinyobj::shape_t& shape = f.shapes[s];
   std::map<int, ObjectBuilder> byMaterial;
   if (std::string e = groupFaces(f, shape, byMaterial, warn); !e.empty()) return e;
   for (auto& [materialId, b] : byMaterial) {
     SceneObject obj;
-    if (std::string e = buildObject(b, f, shape.name, obj, warn); !e.empty()) return e;
+    if (std::string e = buildObject(b, f, shape.name, centre, obj, warn); !e.empty()) return e;
     if (obj.mesh.indices.empty()) continue;
     obj.name = shape.name.empty() ? "shape " + std::to_string(s) : shape.name;
     if (materialId >= 0) {
@@ -385,14 +380,20 @@ Result<Scene> loadText(std::string text, const std::string& file, MtlReader& mtl
   if (std::string e = checkVertexData(f); !e.empty()) return Error{file + ": " + e};
   MaterialTextures textures(f.materials, baseDir, scene, warn);
   std::size_t lineShapes = 0, pointShapes = 0;
+  std::vector<std::vector<std::uint32_t>> shapeVertices(f.shapes.size());
+  for (std::size_t s = 0; s < f.shapes.size(); ++s)
+    for (const tinyobj::index_t& ix : f.shapes[s].mesh.indices)
+      if (ix.vertex_index >= 0) shapeVertices[s].push_back(std::uint32_t(ix.vertex_index));
+  const std::vector<std::array<float, 3>> centres = detail::sharedCentres(f.numbers.positions, shapeVertices);
   for (std::size_t s = 0; s < f.shapes.size(); ++s) {
     if (!f.shapes[s].lines.indices.empty()) ++lineShapes;
     if (!f.shapes[s].points.indices.empty()) ++pointShapes;
-    if (std::string e = addShape(f, s, scene, textures, warn); !e.empty()) return Error{file + ": " + e};
+    if (std::string e = addShape(f, s, centres[s], scene, textures, warn); !e.empty()) return Error{file + ": " + e};
   }
   if (lineShapes) warn("lines are skipped (fdphong draws triangles)");
   if (pointShapes) warn("points are skipped (fdphong draws triangles)");
   if (scene.objects.empty()) return Error{file + ": contains no faces to show"};
+  markSharedEdges(scene);
   scene.computeBounds();
   return scene;
 }

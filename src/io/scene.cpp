@@ -1,8 +1,11 @@
 #include <fdphong/io.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <unordered_map>
 
 namespace fdphong::io {
 
@@ -50,6 +53,69 @@ void computeNormals(MeshData& mesh) {
   for (auto& n : mesh.normals) {
     float l = length(n);
     n = l > 0 && std::isfinite(l) ? n * (1.0f / l) : Vec3{0, 0, 1};
+  }
+}
+
+namespace {
+// An edge as its two endpoints' bits (the lesser first) and its objects' transform.
+struct EdgeKey {
+  std::array<std::uint32_t, 6> bits;
+  std::size_t transform;
+  bool operator==(const EdgeKey& o) const { return bits == o.bits && transform == o.transform; }
+};
+struct EdgeKeyHash {
+  std::size_t operator()(const EdgeKey& k) const {
+    std::uint64_t h = 1469598103934665603ull ^ k.transform;
+    for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+    return std::size_t(h);
+  }
+};
+
+EdgeKey edgeKey(const Vec3& a, const Vec3& b, std::size_t transform) {
+  std::array<std::uint32_t, 3> x, y;
+  std::memcpy(x.data(), &a, sizeof x);
+  std::memcpy(y.data(), &b, sizeof y);
+  if (y < x) std::swap(x, y);
+  return {{x[0], x[1], x[2], y[0], y[1], y[2]}, transform};
+}
+}  // namespace
+
+void markSharedEdges(Scene& scene) {
+  // Objects with the same transform, bit for bit, share a group: only their positions are
+  // compared (under different transforms equal positions land apart anyway).
+  std::vector<std::size_t> group(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    group[i] = i;
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::memcmp(scene.objects[j].transform.m, scene.objects[i].transform.m, sizeof(Mat4::m)) == 0) {
+        group[i] = group[j];
+        break;
+      }
+  }
+  constexpr std::size_t kShared = std::numeric_limits<std::size_t>::max();
+  std::unordered_map<EdgeKey, std::size_t, EdgeKeyHash> owner;  // the first object, or kShared
+  const auto forEachEdge = [&](std::size_t object, auto&& f) {
+    const MeshData& m = scene.objects[object].mesh;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = m.indices[t + e], b = m.indices[t + (e + 1) % 3];
+        if (a < m.positions.size() && b < m.positions.size())
+          f(a, b, edgeKey(m.positions[a], m.positions[b], group[object]));
+      }
+  };
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    forEachEdge(i, [&](std::uint32_t, std::uint32_t, const EdgeKey& k) {
+      auto [at, inserted] = owner.emplace(k, i);
+      if (!inserted && at->second != i) at->second = kShared;
+    });
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    MeshData& m = scene.objects[i].mesh;
+    m.seams.clear();
+    forEachEdge(i, [&](std::uint32_t a, std::uint32_t b, const EdgeKey& k) {
+      if (owner.find(k)->second != kShared) return;
+      if (m.seams.empty()) m.seams.assign(m.positions.size(), 0);
+      m.seams[a] = m.seams[b] = 1;
+    });
   }
 }
 

@@ -30,7 +30,12 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     impl->clusters = shading::ClusterSet{};
   }
   if (!impl->clusters.clusters.empty()) impl->geometry = {data.positions, data.normals, indices};
-  impl->plainUploaded.assign(data.positions.size(), 0);
+  if (!data.seams.empty()) {
+    impl->seams.resize(data.seams.size());
+    for (std::size_t i = 0; i < data.seams.size(); ++i) impl->seams[i] = data.seams[i] ? 255 : 0;
+  }
+  impl->plainUploaded = impl->seams;
+  impl->plainUploaded.resize(data.positions.size(), 0);
   // Interleaved: position, normal, texcoord (8 floats).
   std::vector<float> interleaved;
   interleaved.reserve(data.positions.size() * 8);

@@ -18,6 +18,9 @@ Status MeshData::validate() const {
   if (!texCoords.empty() && texCoords.size() != positions.size())
     return Error{"mesh has " + std::to_string(texCoords.size()) + " texture coordinates for " +
                  std::to_string(positions.size()) + " positions"};
+  if (!seams.empty() && seams.size() != positions.size())
+    return Error{"mesh has " + std::to_string(seams.size()) + " seam flags for " + std::to_string(positions.size()) +
+                 " positions"};
   for (std::size_t i = 0; i < indices.size(); ++i)
     if (indices[i] >= positions.size())
       return Error{"mesh index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", out of range (" +

@@ -105,6 +105,95 @@ TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
   }
 }
 
+// Two objects of one closed sphere, split along a ring of its edges, each with its own vertices
+// (as a file's two objects have them) and its own material: a shiny one, whose patches ask the
+// ring for the uniform level, and a matte one, whose patches ask for less. The two draws meet
+// without a crack only because io::markSharedEdges marks the ring (MeshData::seams) and both keep
+// it at level 1; the same meshes unmarked must crack, or the test could not see it.
+MeshData half(const MeshData& whole, bool upper) {
+  MeshData out;
+  std::vector<std::uint32_t> remap(whole.positions.size(), ~0u);
+  for (std::size_t t = 0; t + 2 < whole.indices.size(); t += 3) {
+    float y = 0;
+    for (int c = 0; c < 3; ++c) y += whole.positions[whole.indices[t + std::size_t(c)]].y;
+    if ((y > 0.1f) != upper) continue;
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t v = whole.indices[t + std::size_t(c)];
+      if (remap[v] == ~0u) {
+        remap[v] = std::uint32_t(out.positions.size());
+        out.positions.push_back(whole.positions[v]);
+        out.normals.push_back(whole.normals[v]);
+      }
+      out.indices.push_back(remap[v]);
+    }
+  }
+  return out;
+}
+
+TEST_F(Watertight, ObjectsThatShareEdgesMeetWithoutACrack) {
+  io::Scene scene;
+  const MeshData sphere = io::makeIcosphere(2);
+  for (bool upper : {true, false}) {
+    io::SceneObject o;
+    o.mesh = half(sphere, upper);
+    o.material.specular = upper ? Vec3{1, 1, 1} : Vec3{0, 0, 0};
+    o.material.shininess = 64;
+    o.material.diffuse = upper ? Vec3{0.8f, 0.8f, 0.8f} : Vec3{0.3f, 0.5f, 0.9f};
+    scene.objects.push_back(std::move(o));
+  }
+  io::markSharedEdges(scene);
+  ASSERT_FALSE(scene.objects[0].mesh.seams.empty());
+  ASSERT_FALSE(scene.objects[1].mesh.seams.empty());
+  struct Pair {
+    std::vector<Mesh> meshes;
+  } marked, unmarked;
+  for (const io::SceneObject& o : scene.objects) {
+    MeshData plain = o.mesh;
+    plain.seams.clear();
+    auto a = Mesh::create(context(), o.mesh);
+    auto b = Mesh::create(context(), plain);
+    ASSERT_TRUE(a && b);
+    marked.meshes.push_back(std::move(a).value());
+    unmarked.meshes.push_back(std::move(b).value());
+  }
+  const Camera camera = orbitCamera(30, 10, 3.0f, kSize, kSize);  // the ring crosses the view
+  const auto draw = [&](const Pair& pair, Config c, bool parity) {
+    if (parity) c.extraDefines = {"FDPHONG_PARITY_OFFSET " + std::to_string(kOffset)};
+    auto renderer = Renderer::create(context(), c);
+    EXPECT_TRUE(renderer) << renderer.error();
+    if (!renderer) return Image();
+    renderer->setCamera(camera);
+    EXPECT_TRUE(renderer->setLights(testLights(2)));
+    target->clear({0, 0, 0}, 0.0f);
+    for (std::size_t i = 0; i < pair.meshes.size(); ++i) {
+      EXPECT_TRUE(renderer->setMaterial(scene.objects[i].material));
+      Status s = renderer->draw(pair.meshes[i]);
+      EXPECT_TRUE(s) << s.error();
+    }
+    return target->read();
+  };
+  const Image coverage = draw(marked, uniform(1, TessellationPattern::Native, true), false);
+  std::vector<NamedConfig> configs;
+  for (int level : {2, 5, 8, 16, 33, 64}) {
+    Config c = uniform(level, TessellationPattern::Native, true);
+    c.hTest = true;
+    configs.push_back({"L" + std::to_string(level) + " with the H-test", c});
+  }
+  for (float errorTarget : {0.5f, 2.0f, 8.0f})
+    configs.push_back({"adaptive e" + std::to_string(int(errorTarget * 10)) + "/10", adaptiveConfig(errorTarget)});
+  int unmarkedCracked = 0;
+  std::string counts;
+  for (const NamedConfig& c : configs) {
+    EXPECT_EQ(crackPixels(coverage, draw(marked, c.config, true), kOffset + 1), 0) << c.name;
+    const long cracks = crackPixels(coverage, draw(unmarked, c.config, true), kOffset + 1);
+    counts += " " + c.name + ": " + std::to_string(cracks);
+    unmarkedCracked += cracks > 0;
+  }
+  std::printf("two objects, seams unmarked: crack pixels%s\n", counts.c_str());
+  // Unmarked, the two materials' levels differ on the ring at most settings (seen: 8 of 9 crack).
+  EXPECT_GE(unmarkedCracked, 5) << counts;
+}
+
 TEST_F(Watertight, NaiveForwardDifferencesCrackAndTheDetectorSeesIt) {
   for (const Uploaded& m : uploaded()) {
     const Closed& closed = m.closed;

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 using namespace fdphong;
 using namespace fdphong::io;
@@ -154,4 +156,46 @@ TEST(ObjBad, AssimpOddFilesDoNotCrash) {
   auto formats = loadObj(iotest::assimpModel("OBJ/number_formats.obj"));
   ASSERT_FALSE(formats.ok());
   EXPECT_TRUE(mentions(formats.error(), "number_formats.obj:11: \"3.1+e2\" is not a number")) << formats.error();
+}
+
+// Two objects meeting along an edge are two draws: io marks the edge's vertices in both, so the
+// cluster tier keeps it at level 1 on both sides (MeshData::seams). A third object that only
+// touches them at a corner, and an edge used twice within one object, are not seams.
+TEST(Obj, EdgesTwoObjectsShareAreMarkedInBoth) {
+  const std::string text =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nv 3 1 0\n"
+      "g left\nf 1 2 3\nf 1 3 4\n"  // the edge 2-3 is shared with "right"; 1-3 twice within "left"
+      "g right\nf 2 5 6\nf 2 6 3\n"
+      "g corner\nf 6 5 7\n";  // shares 5-6 with "right": a seam there too
+  auto scene = fromText(text, "seams.obj");
+  ASSERT_TRUE(scene) << scene.error();
+  ASSERT_EQ(scene->objects.size(), 3u);
+  // The marked vertices in world space; the three objects share one centre (they share positions).
+  auto marked = [&](std::size_t object) {
+    const SceneObject& o = scene->objects[object];
+    EXPECT_EQ(std::memcmp(o.transform.m, scene->objects[0].transform.m, sizeof o.transform.m), 0) << object;
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < o.mesh.seams.size(); ++i)
+      if (o.mesh.seams[i])
+        out.push_back({o.mesh.positions[i].x + o.transform(0, 3), o.mesh.positions[i].y + o.transform(1, 3)});
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  using P = std::vector<std::vector<double>>;
+  EXPECT_EQ(marked(0), (P{{1, 0}, {1, 1}}));
+  EXPECT_EQ(marked(1), (P{{1, 0}, {1, 1}, {2, 0}, {2, 1}}));
+  EXPECT_EQ(marked(2), (P{{2, 0}, {2, 1}}));
+
+  // Under another transform the same positions are not one edge.
+  scene->objects[1].transform = scene->objects[1].transform * translation(Vec3{0, 0, 1});
+  markSharedEdges(*scene);
+  for (const SceneObject& o : scene->objects) EXPECT_TRUE(o.mesh.seams.empty()) << o.name;
+}
+
+TEST(Obj, SpiderMarksTheEdgesTwoOfItsPartsShare) {
+  auto scene = loadObj(iotest::assimpModel("OBJ/spider.obj"));
+  ASSERT_TRUE(iotest::loadedUsable(scene));
+  std::size_t objectsWithSeams = 0;
+  for (auto& o : scene->objects) objectsWithSeams += !o.mesh.seams.empty();
+  EXPECT_EQ(objectsWithSeams, 2u);  // "Brust" and "OK" share 12 edges; no other two objects share one
 }
