@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 namespace fdphong::io {
@@ -84,13 +85,11 @@ void markSharedEdges(Scene& scene) {
   // Objects with the same transform, bit for bit, share a group: only their positions are
   // compared (under different transforms equal positions land apart anyway).
   std::vector<std::size_t> group(scene.objects.size());
+  std::map<std::array<std::uint64_t, 16>, std::size_t> groups;  // by the transform's bits
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    group[i] = i;
-    for (std::size_t j = 0; j < i; ++j)
-      if (std::memcmp(scene.objects[j].transform.m, scene.objects[i].transform.m, sizeof(Mat4::m)) == 0) {
-        group[i] = group[j];
-        break;
-      }
+    std::array<std::uint64_t, 16> bits;
+    std::memcpy(bits.data(), scene.objects[i].transform.m, sizeof bits);
+    group[i] = groups.emplace(bits, groups.size()).first->second;
   }
   constexpr std::size_t kShared = std::numeric_limits<std::size_t>::max();
   std::unordered_map<EdgeKey, std::size_t, EdgeKeyHash> owner;  // the first object, or kShared

@@ -143,8 +143,10 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   // Mixed mode has no shared levels to keep; a repeated decision's flags are uploaded already.
   const bool flagged = !mixed && !repeated;
   // Seams (edges shared with another mesh) start flagged: level 1 on both sides, every frame.
-  plainFlags.assign(flagged ? set.vertexCount : 0, 0);
-  if (flagged && !mesh.seams.empty()) plainFlags = mesh.seams;
+  if (flagged && !mesh.seams.empty())
+    plainFlags = mesh.seams;
+  else
+    plainFlags.assign(flagged ? set.vertexCount : 0, 0);
   for (std::size_t i = 0; i < set.clusters.size(); ++i) {
     const shading::Cluster& k = set.clusters[i];
     const shading::ClusterKind kind = clusterKinds[i];
