@@ -43,14 +43,29 @@ void main() {
   int a = k == 2 ? 0 : k + 1;
   int b = k == 0 ? 2 : k - 1;
 #ifdef FDPHONG_CLUSTERS
+  // Flag bytes (src/shading/clusters.hpp): 0x80 the vertex of a cluster drawn whole, 0x40 a side
+  // of the crease opposite the corner is drawn whole.
   bool plain = corner[a].plain > 0.5 && corner[b].plain > 0.5;
+  bool wholeCrease = (int(corner[k].plain * 255.0 + 0.5) & 0x40) != 0;
 #else
   bool plain = false;
+  bool wholeCrease = false;
+#endif
+#ifdef FDPHONG_CREASES
+  // A crease: both sides take the larger of their two levels, computed by each from the same
+  // values; with three or more sides, or a side drawn whole, level 1.
+  int crease = int(corner[k].crease + 0.5);
+  plain = plain || wholeCrease || crease == 2;
 #endif
   float edge = cullKind != FDPHONG_PATCH_SUBDIVIDED
                    ? 0.0
                    : fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[a].normal,
                                            corner[b].normal, corner[a].clip, corner[b].clip, plain);
+#ifdef FDPHONG_CREASES
+  if (crease == 1 && cullKind == FDPHONG_PATCH_SUBDIVIDED && !plain)
+    edge = max(edge, fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[k].creaseA,
+                                           corner[k].creaseB, corner[a].clip, corner[b].clip, false));
+#endif
   fdEdgeLevels[k] = edge;
 #ifdef FDPHONG_ADAPTIVE
   vec4 parts = vec4(0.0);

@@ -13,6 +13,10 @@ out FDPHONG_VERTEX_CORNER corner;
 // (src/shading/clusters.hpp): the control stage keeps such a cluster's edges at level 1.
 in float fdphongPlain;
 #endif
+#ifdef FDPHONG_CREASES
+in vec4 fdphongCreaseA;  // xyz: the other side's normal at the opposite edge's first end; w: kind
+in vec3 fdphongCreaseB;  // its normal at the second end
+#endif
 
 void main() {
   corner.position = fdphongEyePosition(fdphongPosition);
@@ -26,5 +30,10 @@ void main() {
 #endif
 #ifdef FDPHONG_CLUSTERS
   corner.plain = fdphongPlain;
+#endif
+#ifdef FDPHONG_CREASES
+  corner.creaseA = fdphongEyeNormalOf(fdphongCreaseA.xyz);
+  corner.creaseB = fdphongEyeNormalOf(fdphongCreaseB);
+  corner.crease = fdphongCreaseA.w;
 #endif
 }

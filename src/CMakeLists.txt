@@ -59,6 +59,7 @@ fdphong_add_library(fdphong EXPORT_NAME fdphong
   shading/draw_programs.cpp
   shading/cluster_draw.cpp
   shading/cluster_build.cpp
+  shading/creases.cpp
   shading/clusters.cpp
   shading/config.cpp
   shading/frame_budget.cpp

@@ -23,6 +23,8 @@ struct MeshData {
   /// their patches can ask a shared edge for different levels; the cluster tier keeps an edge
   /// between two marked vertices at level 1 in every mode, as a plain cluster's, and the meshes meet
   /// without a crack. (Not kept with Config::clusters off or in capture(), which have no clusters.)
+  /// Creases (edges whose two sides have their own vertices with other normals) need no marks:
+  /// Mesh::create finds them and keeps them watertight in every subdivision mode.
   std::vector<std::uint8_t> seams;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
@@ -36,6 +38,10 @@ struct AttributeLocations {
   std::uint32_t normal = 1;  ///< vec3
   std::uint32_t texCoord = 2;  ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
   std::uint32_t plain = 3;  ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
+  /// vec4 and vec3, fdphong's own meshes with creases only: the other side's normals of the crease
+  /// opposite the vertex, and its kind (src/shading/creases.hpp).
+  std::uint32_t creaseA = 4;
+  std::uint32_t creaseB = 5;
 };
 
 /// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.

@@ -4,7 +4,8 @@
 //   subdivision.tese  in FDPHONG_PATCH_CORNER patchCorner[];
 // Eye-space position and normal (the normal not normalised), clip position, and the texture
 // coordinate where a texture is read; the vertex stage also hands the control stage the cluster
-// tier's flag and, for capture, its vertex id, which the evaluation stage does not read.
+// tier's flag, the crease opposite it and, for capture, its vertex id, which the evaluation stage
+// does not read.
 #ifdef FDPHONG_CARRIES_TEXCOORD
 #define FDPHONG_CORNER_TEXCOORD vec2 texCoord;
 #else
@@ -15,6 +16,13 @@
 #else
 #define FDPHONG_CORNER_PLAIN
 #endif
+#ifdef FDPHONG_CREASES
+// The crease opposite the corner (src/shading/creases.hpp): the other side's eye-space normals at
+// the edge's ends (corner k + 1, then k - 1) and the crease's kind (0 none, 1 partner, 2 whole).
+#define FDPHONG_CORNER_CREASE vec3 creaseA; vec3 creaseB; float crease;
+#else
+#define FDPHONG_CORNER_CREASE
+#endif
 #ifdef FDPHONG_CAPTURE
 #define FDPHONG_CORNER_ID flat int vertexId;
 #else
@@ -22,5 +30,5 @@
 #endif
 
 #define FDPHONG_CORNER_MEMBERS vec3 position; vec3 normal; vec4 clip; FDPHONG_CORNER_TEXCOORD
-#define FDPHONG_VERTEX_CORNER FdphongVertexCorner { FDPHONG_CORNER_MEMBERS FDPHONG_CORNER_PLAIN FDPHONG_CORNER_ID }
+#define FDPHONG_VERTEX_CORNER FdphongVertexCorner { FDPHONG_CORNER_MEMBERS FDPHONG_CORNER_PLAIN FDPHONG_CORNER_CREASE FDPHONG_CORNER_ID }
 #define FDPHONG_PATCH_CORNER FdphongPatchCorner { FDPHONG_CORNER_MEMBERS }

@@ -17,7 +17,9 @@ Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh
   gl::ScopedCapability keptDiscard(g, GL_RASTERIZER_DISCARD);
   g.Enable(GL_RASTERIZER_DISCARD);
 
-  Status counted = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, {true, false});
+  // Creases as a draw has them; no cluster tier (so no plain flags, and no seams).
+  const bool creased = mesh.impl_->creased;
+  Status counted = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, {true, false, false, creased});
   if (!counted) return Error{counted.error()};
   impl.resolve();
   std::uint64_t triangles = impl.stats.primitivesGenerated;
@@ -30,7 +32,7 @@ Result<std::vector<Renderer::CapturedVertex>> Renderer::capture(const Mesh& mesh
   g.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
   g.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, impl.captureBuffer.id());
   // The capture variant; drawIndexed brackets its draws with Begin/EndTransformFeedback.
-  Status drawn = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, {true, true});
+  Status drawn = impl.drawIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, {true, true, false, creased});
   if (!drawn) return Error{drawn.error()};
   impl.resolve();
   if (impl.stats.primitivesGenerated != triangles)

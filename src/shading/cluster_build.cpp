@@ -4,6 +4,7 @@
 #include "shading/clusters.hpp"
 
 #include "shading/cluster_math.hpp"
+#include "shading/creases.hpp"
 
 #include <meshoptimizer.h>
 
@@ -15,66 +16,108 @@ namespace {
 
 using namespace cluster_math;
 
-// The cone of the shading normals of a cluster's vertices (zero normals light nothing: left out).
-void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, Cluster& c) {
-  D3 sum;
-  for (std::size_t i = 0; i < count; ++i) {
-    D3 n = d3(data.normals[vertices[i]]);
-    if (len(n) > 0) sum = sum + unit(n);
+// The normals a cluster's bounds must hold, in groups that are interpolated together: its
+// triangles' three vertex normals, and for each crease of one of them the other side's two normals
+// at the crease's ends (the crease edge takes that side's level too, creases.hpp).
+struct NormalGroups {
+  std::vector<D3> normals;
+  std::vector<std::size_t> start;  // group g is normals[start[g] .. start[g + 1])
+};
+
+NormalGroups normalGroups(const MeshData& data, const std::uint32_t* local, const unsigned char* triangles,
+                          std::size_t count, const CreaseSplit* creases) {
+  NormalGroups out;
+  for (std::size_t t = 0; t < count; ++t) {
+    out.start.push_back(out.normals.size());
+    for (int k = 0; k < 3; ++k) out.normals.push_back(d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]]));
+    if (!creases) continue;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = local[triangles[t * 3 + std::size_t(k)]];
+      if (creases->kind[v] != CreaseKind::Partner) continue;
+      out.start.push_back(out.normals.size());
+      out.normals.push_back(d3(creases->partnerA[v]));
+      out.normals.push_back(d3(creases->partnerB[v]));
+    }
   }
+  out.start.push_back(out.normals.size());
+  return out;
+}
+
+// The cone of the shading normals of a cluster's vertices and of the other sides of its creases
+// (zero normals light nothing: left out).
+void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, const CreaseSplit* creases,
+                Cluster& c) {
+  std::vector<D3> normals;
+  for (std::size_t i = 0; i < count; ++i) {
+    normals.push_back(d3(data.normals[vertices[i]]));
+    if (creases && creases->kind[vertices[i]] == CreaseKind::Partner) {
+      normals.push_back(d3(creases->partnerA[vertices[i]]));
+      normals.push_back(d3(creases->partnerB[vertices[i]]));
+    }
+  }
+  D3 sum;
+  for (const D3& n : normals)
+    if (len(n) > 0) sum = sum + unit(n);
   if (!(len(sum) > 1e-6)) return;  // no useful cone (normalAngle stays kNoBound)
   D3 axis = unit(sum);
   double spread = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    D3 n = d3(data.normals[vertices[i]]);
+  for (const D3& n : normals)
     if (len(n) > 0) spread = std::max(spread, angle(axis, n));
-  }
   c.normalAxis = {float(axis.x), float(axis.y), float(axis.z)};
   c.normalAngle = float(spread + 1e-4);  // + rounding of the float axis
 }
 
-// The cones of the cluster's triangles grouped by the axis they face (Cluster::facingAxis).
-void facingCones(const MeshData& data, const std::uint32_t* local, const unsigned char* triangles, std::size_t count,
-                 Cluster& c) {
-  static_assert(kClusterTriangles <= 256, "a cluster's triangles are indexed by a byte (meshoptimizer)");
+// The cones of the groups by the axis they face (Cluster::facingAxis).
+void facingCones(const NormalGroups& groups, Cluster& c) {
+  const std::size_t count = groups.start.size() - 1;
   D3 sum[6];
-  int group[kClusterTriangles];
+  std::vector<int> facing(count, -1);
   bool any[6] = {};
-  for (std::size_t t = 0; t < count; ++t) {
+  for (std::size_t g = 0; g < count; ++g) {
     D3 mean;
     bool usable = true;
-    for (int k = 0; k < 3; ++k) {
-      D3 n = d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]]);
+    for (std::size_t i = groups.start[g]; i < groups.start[g + 1]; ++i) {
+      const D3& n = groups.normals[i];
       if (!(len(n) > 0))
         usable = false;
       else
         mean = mean + unit(n);
     }
-    group[t] = -1;
-    if (!usable || !(len(mean) > 1e-6)) continue;  // no cone bounds it: the cluster keeps its one cone
+    if (!usable || !(len(mean) > 1e-6)) return;  // no cone bounds it: the cluster keeps its one cone
     const double ax = std::abs(mean.x), ay = std::abs(mean.y), az = std::abs(mean.z);
     const int axis = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
     const double v = axis == 0 ? mean.x : axis == 1 ? mean.y : mean.z;
-    group[t] = axis * 2 + (v < 0 ? 1 : 0);
-    sum[group[t]] = sum[group[t]] + unit(mean);
-    any[group[t]] = true;
+    facing[g] = axis * 2 + (v < 0 ? 1 : 0);
+    sum[facing[g]] = sum[facing[g]] + unit(mean);
+    any[facing[g]] = true;
   }
-  for (std::size_t t = 0; t < count; ++t)
-    if (group[t] < 0) return;  // a triangle no group holds: only the one cone is conservative
   double spread[6] = {};
-  for (std::size_t t = 0; t < count; ++t)
-    for (int k = 0; k < 3; ++k)
-      spread[group[t]] =
-          std::max(spread[group[t]], angle(sum[group[t]], d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]])));
+  for (std::size_t g = 0; g < count; ++g)
+    for (std::size_t i = groups.start[g]; i < groups.start[g + 1]; ++i)
+      spread[facing[g]] = std::max(spread[facing[g]], angle(sum[facing[g]], groups.normals[i]));
   c.facingCones = 0;
-  for (int g = 0; g < 6; ++g) {
-    if (!any[g]) continue;
-    const D3 axis = unit(sum[g]);
+  for (int f = 0; f < 6; ++f) {
+    if (!any[f]) continue;
+    const D3 axis = unit(sum[f]);
     c.facingAxis[c.facingCones] = {float(axis.x), float(axis.y), float(axis.z)};
-    c.facingAngle[c.facingCones] = float(spread[g] + 1e-4);  // + rounding of the float axis
+    c.facingAngle[c.facingCones] = float(spread[f] + 1e-4);  // + rounding of the float axis
     ++c.facingCones;
   }
 }
+
+// The largest angle between the two normals of an edge of any group (a zero normal: no bound).
+double edgeNormalAngle(const NormalGroups& groups) {
+  double largest = 0;
+  for (std::size_t g = 0; g + 1 < groups.start.size(); ++g) {
+    const std::size_t first = groups.start[g], count = groups.start[g + 1] - first;
+    for (std::size_t i = 0; i < count; ++i) {
+      const D3 &na = groups.normals[first + i], &nb = groups.normals[first + (i + 1) % count];
+      largest = std::max(largest, len(na) > 0 && len(nb) > 0 ? angle(na, nb) : kNoBound);
+    }
+  }
+  return largest;
+}
+
 // ClusterSet::twins: vertices grouped by the bits of their position and normal.
 void findTwins(const MeshData& data, ClusterSet& set) {
   struct Key {
@@ -111,7 +154,7 @@ void findTwins(const MeshData& data, ClusterSet& set) {
 
 }  // namespace
 
-ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices) {
+ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices, const CreaseSplit* creases) {
   static_assert(sizeof(Vec3) == 3 * sizeof(float), "meshoptimizer reads positions as packed float triples");
   ClusterSet set;
   set.vertexCount = std::uint32_t(data.positions.size());
@@ -133,19 +176,16 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     Cluster c;
     c.firstIndex = std::uint32_t(indices.size());
     c.indexCount = m.triangle_count * 3;
-    double longest = 0, edgeNormals = 0;
+    double longest = 0;
     for (std::size_t t = 0; t < m.triangle_count; ++t) {
       std::uint32_t v[3];
       for (int k = 0; k < 3; ++k) indices.push_back(v[k] = local[triangles[t * 3 + std::size_t(k)]]);
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = v[k], b = v[(k + 1) % 3];
-        longest = std::max(longest, len(d3(data.positions[a]) - d3(data.positions[b])));
-        D3 na = d3(data.normals[a]), nb = d3(data.normals[b]);
-        edgeNormals = std::max(edgeNormals, len(na) > 0 && len(nb) > 0 ? angle(na, nb) : kNoBound);
-      }
+      for (int k = 0; k < 3; ++k)
+        longest = std::max(longest, len(d3(data.positions[v[k]]) - d3(data.positions[v[(k + 1) % 3]])));
     }
+    const NormalGroups groups = normalGroups(data, local, triangles, m.triangle_count, creases);
     c.longestEdge = float(longest * (1 + 1e-6));
-    c.edgeNormalAngle = float(edgeNormals + 1e-4);
+    c.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
     meshopt_Bounds b = meshopt_computeMeshletBounds(local, triangles, m.triangle_count, positions,
                                                     data.positions.size(), sizeof(Vec3));
     c.centre = {b.center[0], b.center[1], b.center[2]};
@@ -156,12 +196,26 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     c.firstVertex = std::uint32_t(set.vertices.size());
     c.vertexCount = m.vertex_count;
     set.vertices.insert(set.vertices.end(), local, local + m.vertex_count);
-    normalCone(data, local, m.vertex_count, c);
-    facingCones(data, local, triangles, m.triangle_count, c);
+    normalCone(data, local, m.vertex_count, creases, c);
+    facingCones(groups, c);
     set.clusters.push_back(c);
   }
   findTwins(data, set);
   return set;
+}
+
+std::vector<CreaseSides> creaseSidesByCluster(const ClusterSet& set, const std::vector<std::uint32_t>& indices,
+                                              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& sides) {
+  // A crease side's vertex belongs to its triangle alone (creases.hpp), so to one cluster.
+  std::vector<std::uint32_t> clusterOf(set.vertexCount, 0);
+  for (std::size_t i = 0; i < set.clusters.size(); ++i) {
+    const Cluster& k = set.clusters[i];
+    for (std::uint32_t j = k.firstIndex; j < k.firstIndex + k.indexCount; ++j) clusterOf[indices[j]] = std::uint32_t(i);
+  }
+  std::vector<CreaseSides> out;
+  out.reserve(sides.size());
+  for (auto [v, w] : sides) out.push_back({{v, w}, {clusterOf[v], clusterOf[w]}});
+  return out;
 }
 
 }  // namespace fdphong::shading

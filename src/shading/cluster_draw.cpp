@@ -95,10 +95,10 @@ std::vector<shading::PatchRange> Renderer::Impl::patchCeilings(const Mesh::Impl&
 }
 
 Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const Mat4& model) {
-  const DrawRequest request = clusterDraw();
+  const DrawRequest request = clusterDraw(mesh.creased);
   // In prepare()'s order, stopping at the first failure: a draw after a failed build reports the
   // same error and builds nothing more.
-  Result<GLuint> patchProgram = tierPatchProgram();
+  Result<GLuint> patchProgram = tierPatchProgram(mesh.creased);
   if (!patchProgram) return Error{patchProgram.error()};
   Result<GLuint> plain = plainProgram();
   if (!plain) return Error{plain.error()};
@@ -164,13 +164,23 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     if (kind == shading::ClusterKind::Plain) ++known.clustersPlain;
     if (mixed) known.trianglesPerVertex += k.indexCount / 3;
     if (!flagged) continue;
-    // 255: the attribute is a normalised unsigned byte, read as 1.0
     for (std::uint32_t v = 0; v < k.vertexCount; ++v) {
       const std::uint32_t id = set.vertices[k.firstVertex + v];
-      plainFlags[id] = 255;
-      for (std::uint32_t t = set.twinStart[id]; t < set.twinStart[id + 1]; ++t) plainFlags[set.twins[t]] = 255;
+      plainFlags[id] |= shading::kPlainVertex;
+      for (std::uint32_t t = set.twinStart[id]; t < set.twinStart[id + 1]; ++t)
+        plainFlags[set.twins[t]] |= shading::kPlainVertex;
     }
   }
+  // A crease with a side drawn whole keeps level 1 on the other side too.
+  if (flagged)
+    for (const shading::CreaseSides& c : mesh.creaseSides) {
+      const auto whole = [&](std::uint32_t cluster) {
+        return clusterKinds[cluster] == shading::ClusterKind::Plain || clusterKinds[cluster] == shading::ClusterKind::Phong;
+      };
+      if (!whole(c.cluster[0]) && !whole(c.cluster[1])) continue;
+      plainFlags[c.vertex[0]] |= shading::kWholeOpposite;
+      plainFlags[c.vertex[1]] |= shading::kWholeOpposite;
+    }
   Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
   if (flagged && plainFlags != mesh.plainUploaded) {
     mesh.plainUploaded = plainFlags;

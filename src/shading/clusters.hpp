@@ -60,9 +60,28 @@ struct ClusterSet {
   std::vector<std::uint32_t> twinStart, twins;
 };
 
+struct CreaseSplit;
+
 /// Splits `data` into clusters; `indices` becomes the index buffer with each cluster's triangles
-/// contiguous (the same triangles, the same winding).
-ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices);
+/// contiguous (the same triangles, the same winding). With `creases` (data is its mesh) a cluster's
+/// normal cones and edge angles also hold the other side's normals of its creases, whose levels its
+/// edges take (creases.hpp): its bounds hold for them too.
+ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices,
+                         const CreaseSplit* creases = nullptr);
+
+/// The per-vertex flag byte the control stage reads (AttributeLocations::plain, a normalised byte):
+/// kPlainVertex, the vertex of a cluster drawn whole (an edge between two such vertices stays at
+/// level 1); kWholeOpposite, the crease opposite the vertex has a side drawn whole (level 1).
+constexpr std::uint8_t kPlainVertex = 0x80;
+constexpr std::uint8_t kWholeOpposite = 0x40;
+
+/// The two sides of a crease (CreaseSplit::sides) with the clusters that hold them.
+struct CreaseSides {
+  std::uint32_t vertex[2];
+  std::uint32_t cluster[2];
+};
+std::vector<CreaseSides> creaseSidesByCluster(const ClusterSet& set, const std::vector<std::uint32_t>& indices,
+                                              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& sides);
 
 /// Mixed mode: Plain is Gouraud for the whole cluster, Patch per-pixel Phong for the whole cluster,
 /// Tested the geometry stage's per-triangle choice (clusters of triangles large enough on screen

@@ -90,12 +90,14 @@ Status Config::validate(const ContextInfo& info) const {
   if (Status s = range("normal location", locations.normal, info.maxVertexAttribs); !s) return s;
   if (Status s = range("texture coordinate location", locations.texCoord, info.maxVertexAttribs); !s) return s;
   if (Status s = range("plain-flag location", locations.plain, info.maxVertexAttribs); !s) return s;
-  const std::pair<const char*, std::uint32_t> named[] = {{"position", locations.position},
-                                                         {"normal", locations.normal},
-                                                         {"texture coordinate", locations.texCoord},
-                                                         {"plain-flag", locations.plain}};
-  for (std::size_t a = 0; a < 4; ++a)
-    for (std::size_t b = a + 1; b < 4; ++b)
+  if (Status s = range("crease location", locations.creaseA, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("second crease location", locations.creaseB, info.maxVertexAttribs); !s) return s;
+  const std::pair<const char*, std::uint32_t> named[] = {
+      {"position", locations.position}, {"normal", locations.normal},  {"texture coordinate", locations.texCoord},
+      {"plain-flag", locations.plain},  {"crease", locations.creaseA}, {"second crease", locations.creaseB}};
+  constexpr std::size_t kNamed = sizeof named / sizeof named[0];
+  for (std::size_t a = 0; a < kNamed; ++a)
+    for (std::size_t b = a + 1; b < kNamed; ++b)
       if (named[a].second == named[b].second)
         return Error{std::string(named[a].first) + " and " + named[b].first + " locations are both " +
                      std::to_string(named[a].second) + " (each attribute needs its own)"};

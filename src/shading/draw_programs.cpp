@@ -58,8 +58,8 @@ Result<GLuint> Renderer::Impl::phongProgram() {
                       config.textureUnit);
 }
 
-Result<GLuint> Renderer::Impl::tierPatchProgram() {
-  return config.mode == ShadingMode::Mixed ? phongProgram() : program(clusterDraw());
+Result<GLuint> Renderer::Impl::tierPatchProgram(bool creases) {
+  return config.mode == ShadingMode::Mixed ? phongProgram() : program(clusterDraw(creases));
 }
 
 }  // namespace fdphong

@@ -3,6 +3,7 @@
 #include "gl/context_impl.hpp"
 #include "gl/handle.hpp"
 #include "gl/state_guard.hpp"
+#include "shading/creases.hpp"
 #include "shading/mesh_impl.hpp"
 
 #include <string>
@@ -21,29 +22,51 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
   if (data.normals.empty()) return Error{"mesh has no normals (fdphong::io computes them when a file lacks them)"};
   const gl::Functions& gl = context.impl().gl;
   auto impl = std::make_unique<Impl>();
-  impl->indexCount = std::uint32_t(data.indices.size());
+  // Creases get their triangles' own vertices, with the other side's normals (creases.hpp).
+  shading::CreaseSplit split;
+  impl->creased = shading::splitAtCreases(data, split);
+  const MeshData& mesh = impl->creased ? split.mesh : data;
+  impl->indexCount = std::uint32_t(mesh.indices.size());
   // Clusters of the cluster tier; the index buffer holds each cluster's triangles contiguously.
   std::vector<std::uint32_t> indices;
-  impl->clusters = shading::buildClusters(data, indices);
-  if (indices.size() != data.indices.size()) {  // never seen: meshoptimizer keeps every triangle
-    indices = data.indices;
+  impl->clusters = shading::buildClusters(mesh, indices, impl->creased ? &split : nullptr);
+  if (indices.size() != mesh.indices.size()) {  // never seen: meshoptimizer keeps every triangle
+    indices = mesh.indices;
     impl->clusters = shading::ClusterSet{};
   }
-  if (!impl->clusters.clusters.empty()) impl->geometry = {data.positions, data.normals, indices};
-  if (!data.seams.empty()) {
-    impl->seams.resize(data.seams.size());
-    for (std::size_t i = 0; i < data.seams.size(); ++i) impl->seams[i] = data.seams[i] ? 255 : 0;
+  if (!impl->clusters.clusters.empty()) {
+    impl->geometry = {mesh.positions, mesh.normals, indices, {}, {}, {}};
+    if (impl->creased) {
+      impl->geometry.creaseKind = split.kind;
+      impl->geometry.partnerA = split.partnerA;
+      impl->geometry.partnerB = split.partnerB;
+      impl->creaseSides = shading::creaseSidesByCluster(impl->clusters, indices, split.sides);
+    }
+  }
+  if (!mesh.seams.empty()) {
+    impl->seams.resize(mesh.seams.size());
+    for (std::size_t i = 0; i < mesh.seams.size(); ++i) impl->seams[i] = mesh.seams[i] ? shading::kPlainVertex : 0;
   }
   impl->plainUploaded = impl->seams;
-  impl->plainUploaded.resize(data.positions.size(), 0);
+  impl->plainUploaded.resize(mesh.positions.size(), 0);
   // Interleaved: position, normal, texcoord (8 floats).
   std::vector<float> interleaved;
-  interleaved.reserve(data.positions.size() * 8);
-  for (std::size_t i = 0; i < data.positions.size(); ++i) {
-    const Vec3& p = data.positions[i];
-    const Vec3& n = data.normals[i];
-    Vec2 t = data.texCoords.empty() ? Vec2{} : data.texCoords[i];
+  interleaved.reserve(mesh.positions.size() * 8);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Vec3& p = mesh.positions[i];
+    const Vec3& n = mesh.normals[i];
+    Vec2 t = mesh.texCoords.empty() ? Vec2{} : mesh.texCoords[i];
     interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
+  }
+  // The creases' attributes: the other side's normal at the opposite edge's first end and the
+  // crease kind, then its normal at the second end (7 floats).
+  std::vector<float> creases;
+  if (impl->creased) {
+    creases.reserve(mesh.positions.size() * 7);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Vec3 &a = split.partnerA[i], &b = split.partnerB[i];
+      creases.insert(creases.end(), {a.x, a.y, a.z, float(split.kind[i]), b.x, b.y, b.z});
+    }
   }
   gl::ErrorScope errors(context.impl(), "mesh upload");
   {
@@ -71,6 +94,17 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(impl->plainUploaded.size()), impl->plainUploaded.data(), GL_STREAM_DRAW);
     gl.EnableVertexAttribArray(locations.plain);
     gl.VertexAttribPointer(locations.plain, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
+    if (impl->creased) {
+      impl->creases = gl::Buffer::create(gl);
+      gl.BindBuffer(GL_ARRAY_BUFFER, impl->creases.id());
+      gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(creases.size() * sizeof(float)), creases.data(), GL_STATIC_DRAW);
+      const GLsizei creaseStride = 7 * sizeof(float);
+      gl.EnableVertexAttribArray(locations.creaseA);
+      gl.VertexAttribPointer(locations.creaseA, 4, GL_FLOAT, GL_FALSE, creaseStride, nullptr);
+      gl.EnableVertexAttribArray(locations.creaseB);
+      gl.VertexAttribPointer(locations.creaseB, 3, GL_FLOAT, GL_FALSE, creaseStride,
+                             reinterpret_cast<void*>(4 * sizeof(float)));
+    }
   }
   if (std::string raised = errors.raised(); !raised.empty()) return Error{"mesh upload failed: " + raised};
   return Mesh(std::move(impl));

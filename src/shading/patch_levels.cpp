@@ -24,8 +24,11 @@ using namespace fdphong::glsl_as_cpp;
 
 // subdivision.tesc's levels for one patch that is not culled (its three invocations in turn): the
 // highest of its outer levels and its inner level. Edges of plain clusters (level 1 on the GPU)
-// are taken at their own level, which is never lower.
-float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
+// are taken at their own level, which is never lower. A crease edge with a partner (`partner[k]`,
+// the other side's normals `pa[k]`, `pb[k]`) also takes that side's level; one with three or more
+// sides gets 1 on the GPU, under its own level here.
+float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3], const bool partner[3], const vec3 pa[3],
+                 const vec3 pb[3]) {
   float level = 1.0f;
   vec4 parts[3];
   vec3 atCentroid[3];
@@ -33,6 +36,7 @@ float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3]) {
   for (int k = 0; k < 3; ++k) {
     const int a = k == 2 ? 0 : k + 1, b = k == 0 ? 2 : k - 1;
     level = std::max(level, fdphongEdgeLevel(p[a], p[b], n[a], n[b], c[a], c[b]));
+    if (partner[k]) level = std::max(level, fdphongEdgeLevel(p[a], p[b], pa[k], pb[k], c[a], c[b]));
     atCentroid[k] = vec3(0.0f);
     if (sampled) {
       fdphongSampledTriangleNeed(p[0], p[1], p[2], n[0], n[1], n[2], k, 3, parts[k], atCentroid[k]);
@@ -215,6 +219,8 @@ int ceilingOf(double level, int highest) {
 struct PatchCeilings::Corners {
   glm::vec3 p[3], n[3];  // eye space
   glm::vec4 c[3];  // clip space
+  bool partner[3] = {};  // the edge opposite the corner is a crease of two sides, whose other side's
+  glm::vec3 pa[3], pb[3];  // normals are these (eye space; creases.hpp)
 };
 
 std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
@@ -249,14 +255,14 @@ float PatchCeilings::gouraudError(std::uint32_t t) const {
 PatchCeilings::Subdivided PatchCeilings::subdivided(std::uint32_t t) const {
   const Corners k = corners(t);
   Subdivided s;
-  s.level = mirror::patchLevel(k.p, k.n, k.c);
+  s.level = mirror::patchLevel(k.p, k.n, k.c, k.partner, k.pa, k.pb);
   s.error = mirror::squaredError(k.p, k.n, int(std::ceil(s.level)), pixelsOf(k));
   return s;
 }
 
 float PatchCeilings::sampledLevel(std::uint32_t t) const {
   Corners k = corners(t);
-  return mirror::patchLevel(k.p, k.n, k.c);
+  return mirror::patchLevel(k.p, k.n, k.c, k.partner, k.pa, k.pb);
 }
 
 std::uint8_t PatchCeilings::sampledCeiling(std::uint32_t t) const {
@@ -284,6 +290,11 @@ PatchCeilings::Corners PatchCeilings::corners(std::uint32_t t) const {
     k.p[i] = glm::vec3(modelView * glm::vec4(position.x, position.y, position.z, 1.0f));
     k.n[i] = normals * glm::vec3(normal.x, normal.y, normal.z);
     k.c[i] = mirror::fdphongProjection * glm::vec4(k.p[i], 1.0f);
+    if (mesh_.creaseKind.empty() || mesh_.creaseKind[v] != CreaseKind::Partner) continue;
+    k.partner[i] = true;
+    const Vec3 &a = mesh_.partnerA[v], &b = mesh_.partnerB[v];
+    k.pa[i] = normals * glm::vec3(a.x, a.y, a.z);
+    k.pb[i] = normals * glm::vec3(b.x, b.y, b.z);
   }
   return k;
 }

@@ -12,6 +12,7 @@
 #include <fdphong/renderer.hpp>
 
 #include "shading/batching.hpp"
+#include "shading/creases.hpp"
 #include "shading/frame_block.hpp"
 
 #include <cstdint>
@@ -24,6 +25,10 @@ namespace fdphong::shading {
 struct MeshGeometry {
   std::vector<Vec3> positions, normals;
   std::vector<std::uint32_t> indices;
+  /// Creases (creases.hpp; empty without): per vertex, the kind of the edge opposite it and the
+  /// other side's normals at its ends, whose level the edge also takes.
+  std::vector<CreaseKind> creaseKind;
+  std::vector<Vec3> partnerA, partnerB;
 };
 
 /// The ceiling is the CPU's level x (1 + kCeilingMargin) + 1, at most the highest level.

@@ -102,7 +102,9 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   d.attributeLocations = {{"fdphongPosition", c.locations.position},
                           {"fdphongNormal", c.locations.normal},
                           {"fdphongTexCoord", c.locations.texCoord},
-                          {"fdphongPlain", c.locations.plain}};
+                          {"fdphongPlain", c.locations.plain},
+                          {"fdphongCreaseA", c.locations.creaseA},
+                          {"fdphongCreaseB", c.locations.creaseB}};
   d.defines = interfaceDefines();
   if (c.specialise) {
     std::vector<std::string> special = specialisationDefines(c, r.material, r.lights);
@@ -144,6 +146,10 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
     d.defines.push_back("FDPHONG_CLUSTERS");
     d.name += " (clusters)";
   }
+  if (r.creases) {
+    d.defines.push_back("FDPHONG_CREASES");
+    d.name += " (creases)";
+  }
   return d;
 }
 
@@ -173,7 +179,10 @@ VariantKey variantKey(const VariantRequest& r, GLuint uniformBinding, GLuint tex
   put(r.clusters, 1);
   put(r.perPixelPass, 1);
   put(c.specialise ? std::uint64_t(frameFlags(c, r.material)) : 0, 4);
-  put(c.atomicCounterBinding & 0xffffu, 16);  // 38 bits
+  put(c.atomicCounterBinding & 0xffffu, 16);
+  put(r.creases, 1);
+  put(c.locations.creaseA & 0xffu, 8);
+  put(c.locations.creaseB & 0xffu, 8);  // 55 bits
   k.packed[0] = bits;
   k.packed[1] = std::uint64_t(c.locations.position & 0xffu) | std::uint64_t(c.locations.normal & 0xffu) << 8 |
                 std::uint64_t(c.locations.texCoord & 0xffu) << 16 | std::uint64_t(c.locations.plain & 0xffu) << 24 |

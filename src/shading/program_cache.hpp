@@ -31,6 +31,7 @@ struct VariantRequest {
   bool collectStats = false;
   bool clusters = false;  ///< subdivision: the cluster tier's patch variant (plain flags)
   bool perPixelPass = false;  ///< mixed mode: the per-pixel pass (else the per-vertex one)
+  bool creases = false;  ///< subdivision: the mesh's crease attributes (creases.hpp)
 };
 
 /// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).

@@ -141,7 +141,9 @@ Status Renderer::draw(const Mesh& mesh, const Mat4& model) {
   Impl& impl = *impl_;
   impl.beginDraw();
   if (impl.clustered(*mesh.impl_)) return impl.execute(impl.planClustered(*mesh.impl_, model));
-  return impl.execute(impl.planIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, impl.hostDraw()));
+  DrawRequest request = impl.hostDraw();
+  request.creases = mesh.impl_->creased;
+  return impl.execute(impl.planIndexed(mesh.vertexArray(), mesh.indexCount(), 4, model, request));
 }
 
 Status Renderer::drawVertexArray(std::uint32_t vertexArray, std::uint32_t indexCount, int indexSize,

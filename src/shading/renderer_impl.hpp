@@ -26,6 +26,7 @@ struct DrawRequest {
   bool collectStats = true;
   bool capture = false;
   bool clusters = false;  ///< the patch variant of the cluster tier (reads the plain flags)
+  bool creases = false;  ///< subdivision of a mesh with creases (reads their attributes, creases.hpp)
 };
 
 inline GLenum indexType(int indexSize) {
@@ -64,7 +65,9 @@ struct Renderer::Impl {
   /// A draw of the host's: statistics as configured, no capture.
   DrawRequest hostDraw() const { return {config.collectStats, false}; }
   shading::VariantRequest variant(const DrawRequest& request) const {
-    return {config, material, lights, request.capture, request.collectStats, request.clusters};
+    shading::VariantRequest v{config, material, lights, request.capture, request.collectStats, request.clusters};
+    v.creases = request.creases && shading::pathOf(config) == shading::DrawPath::Subdivision;
+    return v;
   }
   // The programs a configuration draws with (draw_programs.cpp).
   Result<GLuint> program(const DrawRequest& request);
@@ -77,14 +80,14 @@ struct Renderer::Impl {
     const shading::DrawPath path = shading::pathOf(config);
     return config.clusters && (path == shading::DrawPath::Subdivision || path == shading::DrawPath::Mixed);
   }
-  DrawRequest clusterDraw() const { return {config.collectStats, false, true}; }
+  DrawRequest clusterDraw(bool creases = false) const { return {config.collectStats, false, true, creases}; }
   /// The cluster tier's plain path: this configuration's Gouraud program.
   Result<GLuint> plainProgram();
   /// The cluster tier's other path: subdivision's patch program, or in mixed mode this
   /// configuration's Phong program (a cluster that may hold a highlight is shaded per pixel whole:
   /// on llvmpipe a branch in the fragment stage runs both of its sides, and the per-triangle
   /// geometry stage costs more than it saves, docs/benchmarks.md).
-  Result<GLuint> tierPatchProgram();
+  Result<GLuint> tierPatchProgram(bool creases = false);
   /// This configuration's per-pixel Phong program (mixed and auto mode's per-pixel clusters).
   Result<GLuint> phongProgram();
   /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that

@@ -72,7 +72,10 @@ class ClusterTier : public OffscreenTest {
     // Two closed curved meshes and a flat floor: at uniform levels 8 and 16 every visible cluster
     // of the spheres needs more than level 1 for its diffuse term; the floor under a directional
     // light (view(), kFloor) needs none, and only its clusters around the highlight are patches.
-    for (MeshData data : {io::makeIcosphere(3), io::makeUvSphere(48, 24), io::makePlane(48, 3.0f)}) {
+    // And a faceted sphere, whose every edge is a crease (creases.hpp): where a plain cluster meets
+    // a patch cluster at a crease, only the crease flags keep the patch side at level 1.
+    for (MeshData data : {io::makeIcosphere(3), io::makeUvSphere(48, 24), io::makePlane(48, 3.0f),
+                          facetedMesh(io::makeIcosphere(3))}) {
       auto m = Mesh::create(context(), data);
       ASSERT_TRUE(m) << m.error();
       triangles.push_back(data.indices.size() / 3);

@@ -8,6 +8,7 @@
 #include "gl_fixture.hpp"
 #include "scene_on_gpu.hpp"
 
+#include "shading/creases.hpp"
 #include "shading/frame_block.hpp"
 #include "shading/patch_levels.hpp"
 
@@ -33,7 +34,7 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
     meshes.emplace_back(wuson);
   else
     std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", wuson);
-  long patches = 0, sampledTighter = 0, atCeiling = 0, aboveCpu = 0, belowCpu = 0;
+  long patches = 0, sampledTighter = 0, atCeiling = 0, aboveCpu = 0, belowCpu = 0, creasedMeshes = 0;
   float mostAbove = 0;
   for (const std::string& name : meshes) {
     auto s = loadSceneOnGpu(name, kWidth, kHeight);
@@ -62,7 +63,14 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
             float& kept = levels[{v.corners[0], v.corners[1], v.corners[2]}];
             kept = std::max(kept, level);
           }
-          shading::MeshGeometry geometry{object.mesh.positions, object.mesh.normals, {}};
+          // The mesh as Mesh::create uploads it: the vertex ids are its, and creases' levels also
+          // come from the other side's normals (creases.hpp).
+          shading::CreaseSplit split;
+          const bool creased = shading::splitAtCreases(object.mesh, split);
+          creasedMeshes += creased && cull && errorTarget == 0.5f;
+          const MeshData& uploaded = creased ? split.mesh : object.mesh;
+          shading::MeshGeometry geometry{uploaded.positions, uploaded.normals, {}, split.kind,
+                                         split.partnerA,     split.partnerB};
           for (const auto& [corners, level] : levels)
             for (std::int32_t c : corners) geometry.indices.push_back(std::uint32_t(c));
           shading::FrameBlock block;
@@ -94,8 +102,8 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
   }
   std::printf(
       "%ld subdivided patches: %ld with a sampled ceiling below the screen's, %ld at their ceiling; GPU level "
-      "above the CPU's on %ld (by %g at most), below on %ld\n",
-      patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu);
+      "above the CPU's on %ld (by %g at most), below on %ld; %ld meshes with creases\n",
+      patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu, creasedMeshes);
   EXPECT_GT(patches, 10000) << "the sweep must subdivide patches";
   EXPECT_GT(sampledTighter, patches / 4) << "the samples must tighten the ceilings, or the draws stay many";
 }

@@ -27,7 +27,9 @@ struct Closed {
 std::vector<Closed> closedMeshes() {
   return {{"icosphere", io::makeIcosphere(1), 20},  // welded
           {"torus", io::makeTorus(16, 8), 70},  // unwelded seams (same positions, other indices)
-          {"uvsphere", io::makeUvSphere(12, 6), 20}};  // unwelded seam and poles
+          {"uvsphere", io::makeUvSphere(12, 6), 20},  // unwelded seam and poles
+          {"faceted icosphere", facetedMesh(io::makeIcosphere(1)), 20},  // every edge a crease
+          {"capped cylinder", cappedCylinder(12), 35}};  // creased rims
 }
 
 class Watertight : public OffscreenTest {

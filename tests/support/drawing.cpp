@@ -1,5 +1,7 @@
 #include "drawing.hpp"
 
+#include <cmath>
+
 #include <functional>
 
 namespace fdphong::testing {
@@ -133,6 +135,51 @@ void OffscreenTest::SetUp() {
   auto made = OffscreenTarget::create(context(), width_, height_);
   ASSERT_TRUE(made) << made.error();
   target = std::make_unique<OffscreenTarget>(std::move(made).value());
+}
+
+// Every triangle with its own three vertices and its face normal: every edge a crease, whose two
+// sides have the same positions and other normals (flat shading).
+MeshData facetedMesh(const MeshData& smooth) {
+  MeshData out;
+  for (std::size_t t = 0; t + 2 < smooth.indices.size(); t += 3) {
+    const Vec3 a = smooth.positions[smooth.indices[t]], b = smooth.positions[smooth.indices[t + 1]],
+               c = smooth.positions[smooth.indices[t + 2]];
+    const Vec3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
+    const Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+    for (const Vec3& p : {a, b, c}) {
+      out.indices.push_back(std::uint32_t(out.positions.size()));
+      out.positions.push_back(p);
+      out.normals.push_back(n);
+    }
+  }
+  return out;
+}
+
+// A cylinder with a smooth side and flat caps (hard edges): its rims are creases between welded
+// side vertices and the caps' own, and the side's long edges run from rim to rim.
+MeshData cappedCylinder(int segments) {
+  MeshData m;
+  const auto vertex = [&](float x, float y, float z, Vec3 n) {
+    m.positions.push_back({x, y, z});
+    m.normals.push_back(n);
+    return std::uint32_t(m.positions.size() - 1);
+  };
+  std::vector<std::uint32_t> side, top, bottom;
+  for (int i = 0; i < segments; ++i) {
+    const float a = 6.2831853f * float(i) / float(segments), x = std::cos(a), z = std::sin(a);
+    side.push_back(vertex(x, -0.8f, z, {x, 0, z}));
+    side.push_back(vertex(x, 0.8f, z, {x, 0, z}));
+    top.push_back(vertex(x, 0.8f, z, {0, 1, 0}));
+    bottom.push_back(vertex(x, -0.8f, z, {0, -1, 0}));
+  }
+  const std::uint32_t topCentre = vertex(0, 0.8f, 0, {0, 1, 0}), bottomCentre = vertex(0, -0.8f, 0, {0, -1, 0});
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    const std::uint32_t b0 = side[2 * i], t0 = side[2 * i + 1], b1 = side[2 * j], t1 = side[2 * j + 1];
+    m.indices.insert(m.indices.end(), {b0, t0, t1, b0, t1, b1});  // counter-clockwise from outside
+    m.indices.insert(m.indices.end(), {topCentre, top[j], top[i], bottomCentre, bottom[i], bottom[j]});
+  }
+  return m;
 }
 
 }  // namespace fdphong::testing

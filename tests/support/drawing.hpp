@@ -63,6 +63,13 @@ Frame renderFrame(const Config& config, const View& view, const Mesh& mesh, Offs
 /// Uploads the first object of builtin scene `name` (io::builtinScene).
 Result<Mesh> builtinMesh(const std::string& name);
 
+/// Every triangle of `smooth` with its own three vertices and its face normal: every edge a crease,
+/// whose two sides have the same positions and other normals (flat shading).
+MeshData facetedMesh(const MeshData& smooth);
+/// A closed cylinder (radius 1, height 1.6) with a smooth side and flat caps: its rims are creases
+/// between the side's welded vertices and the caps' own.
+MeshData cappedCylinder(int segments);
+
 /// A two-colour checker (orange and blue squares of `square` texels), opaque: the tests' base-colour texture.
 Image checkerTexture(int width, int height, int square);
 
