@@ -39,9 +39,10 @@ struct AttributeLocations {
   std::uint32_t texCoord = 2;  ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
   std::uint32_t plain = 3;  ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
   /// vec4 and vec3, fdphong's own meshes with creases only: the other side's normals of the crease
-  /// opposite the vertex, and its kind (src/shading/creases.hpp).
-  std::uint32_t creaseA = 4;
-  std::uint32_t creaseB = 5;
+  /// opposite the vertex, and its kind (src/shading/creases.hpp). At the top of the 16 locations
+  /// every GL 4 context has, out of the way of a host's own.
+  std::uint32_t creaseA = 14;
+  std::uint32_t creaseB = 15;
 };
 
 /// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.

@@ -8,7 +8,10 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 namespace fdphong::shading {
@@ -24,15 +27,15 @@ struct NormalGroups {
   std::vector<std::size_t> start;  // group g is normals[start[g] .. start[g + 1])
 };
 
-NormalGroups normalGroups(const MeshData& data, const std::uint32_t* local, const unsigned char* triangles,
-                          std::size_t count, const CreaseSplit* creases) {
+NormalGroups normalGroups(const MeshData& data, const std::uint32_t* triangles, std::size_t count,
+                          const CreaseSplit* creases) {
   NormalGroups out;
   for (std::size_t t = 0; t < count; ++t) {
     out.start.push_back(out.normals.size());
-    for (int k = 0; k < 3; ++k) out.normals.push_back(d3(data.normals[local[triangles[t * 3 + std::size_t(k)]]]));
+    for (int k = 0; k < 3; ++k) out.normals.push_back(d3(data.normals[triangles[t * 3 + std::size_t(k)]]));
     if (!creases) continue;
     for (int k = 0; k < 3; ++k) {
-      const std::uint32_t v = local[triangles[t * 3 + std::size_t(k)]];
+      const std::uint32_t v = triangles[t * 3 + std::size_t(k)];
       if (creases->kind[v] != CreaseKind::Partner) continue;
       out.start.push_back(out.normals.size());
       out.normals.push_back(d3(creases->partnerA[v]));
@@ -42,6 +45,41 @@ NormalGroups normalGroups(const MeshData& data, const std::uint32_t* local, cons
   out.start.push_back(out.normals.size());
   return out;
 }
+
+// Where meshoptimizer's triangles are in the index buffer it was given: it keeps each triangle and
+// its winding, not always its first corner. Each triangle is found once.
+class CornerFinder {
+ public:
+  explicit CornerFinder(const std::vector<std::uint32_t>& indices) {
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+      byKey_[canonical(&indices[t])].push_back(std::uint32_t(t));
+    indices_ = &indices;
+  }
+  // The positions in the index buffer of the corners holding v[0], v[1], v[2] in this order.
+  void take(const std::uint32_t v[3], std::size_t corners[3]) {
+    std::vector<std::uint32_t>& found = byKey_[canonical(v)];
+    const std::uint32_t t = found.back();
+    found.pop_back();
+    const std::uint32_t* c = &(*indices_)[t];
+    const int r = c[0] == v[0] && c[1] == v[1] ? 0 : c[1] == v[0] && c[2] == v[1] ? 1 : 2;
+    for (int k = 0; k < 3; ++k) corners[k] = t + std::size_t((r + k) % 3);
+  }
+
+ private:
+  static std::array<std::uint32_t, 3> canonical(const std::uint32_t* v) {
+    const int r = v[1] < v[0] && v[1] <= v[2] ? 1 : v[2] < v[0] && v[2] < v[1] ? 2 : 0;
+    return {v[r], v[(r + 1) % 3], v[(r + 2) % 3]};
+  }
+  struct Hash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+      std::size_t h = 1469598103934665603ull;
+      for (std::uint32_t b : k) h = (h ^ b) * 1099511628211ull;
+      return h;
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 3>, std::vector<std::uint32_t>, Hash> byKey_;
+  const std::vector<std::uint32_t>* indices_ = nullptr;
+};
 
 // The cone of the shading normals of a cluster's vertices and of the other sides of its creases
 // (zero normals light nothing: left out).
@@ -156,8 +194,12 @@ void findTwins(const MeshData& data, ClusterSet& set) {
 
 ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices, const CreaseSplit* creases) {
   static_assert(sizeof(Vec3) == 3 * sizeof(float), "meshoptimizer reads positions as packed float triples");
+  // With creases the clusters are cut from the mesh as it came (the creases' own vertices would
+  // fill meshlets' vertex tables and cut them into many small clusters), and hold the triangles of
+  // the mesh as uploaded: the same triangles, in the same order, with the creases' vertices.
+  const MeshData& uploaded = creases ? creases->mesh : data;
   ClusterSet set;
-  set.vertexCount = std::uint32_t(data.positions.size());
+  set.vertexCount = std::uint32_t(uploaded.positions.size());
   indices.clear();
   if (data.indices.empty()) return set;
   const std::size_t bound = meshopt_buildMeshletsBound(data.indices.size(), kClusterVertices, kClusterTriangles);
@@ -168,7 +210,10 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
   const std::size_t count = meshopt_buildMeshlets(
       meshlets.data(), meshletVertices.data(), meshletTriangles.data(), data.indices.data(), data.indices.size(),
       positions, data.positions.size(), sizeof(Vec3), kClusterVertices, kClusterTriangles, 0.25f);
+  std::optional<CornerFinder> corners;
+  if (creases) corners.emplace(data.indices);
   indices.reserve(data.indices.size());
+  std::vector<std::uint32_t> vertices;
   for (std::size_t i = 0; i < count; ++i) {
     const meshopt_Meshlet& m = meshlets[i];
     const unsigned int* local = &meshletVertices[m.vertex_offset];
@@ -179,11 +224,18 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     double longest = 0;
     for (std::size_t t = 0; t < m.triangle_count; ++t) {
       std::uint32_t v[3];
-      for (int k = 0; k < 3; ++k) indices.push_back(v[k] = local[triangles[t * 3 + std::size_t(k)]]);
+      for (int k = 0; k < 3; ++k) v[k] = local[triangles[t * 3 + std::size_t(k)]];
+      if (corners) {
+        std::size_t at[3];
+        corners->take(v, at);
+        for (int k = 0; k < 3; ++k) v[k] = uploaded.indices[at[k]];
+      }
+      for (int k = 0; k < 3; ++k) indices.push_back(v[k]);
       for (int k = 0; k < 3; ++k)
-        longest = std::max(longest, len(d3(data.positions[v[k]]) - d3(data.positions[v[(k + 1) % 3]])));
+        longest = std::max(longest, len(d3(uploaded.positions[v[k]]) - d3(uploaded.positions[v[(k + 1) % 3]])));
     }
-    const NormalGroups groups = normalGroups(data, local, triangles, m.triangle_count, creases);
+    const std::uint32_t* own = &indices[c.firstIndex];
+    const NormalGroups groups = normalGroups(uploaded, own, m.triangle_count, creases);
     c.longestEdge = float(longest * (1 + 1e-6));
     c.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
     meshopt_Bounds b = meshopt_computeMeshletBounds(local, triangles, m.triangle_count, positions,
@@ -193,14 +245,21 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     c.coneApex = {b.cone_apex[0], b.cone_apex[1], b.cone_apex[2]};
     c.coneAxis = {b.cone_axis[0], b.cone_axis[1], b.cone_axis[2]};
     c.coneCutoff = b.cone_cutoff;
+    if (creases) {  // the meshlet's vertices, with the creases' own
+      vertices.assign(own, own + c.indexCount);
+      std::sort(vertices.begin(), vertices.end());
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    } else {
+      vertices.assign(local, local + m.vertex_count);
+    }
     c.firstVertex = std::uint32_t(set.vertices.size());
-    c.vertexCount = m.vertex_count;
-    set.vertices.insert(set.vertices.end(), local, local + m.vertex_count);
-    normalCone(data, local, m.vertex_count, creases, c);
+    c.vertexCount = std::uint32_t(vertices.size());
+    set.vertices.insert(set.vertices.end(), vertices.begin(), vertices.end());
+    normalCone(uploaded, vertices.data(), vertices.size(), creases, c);
     facingCones(groups, c);
     set.clusters.push_back(c);
   }
-  findTwins(data, set);
+  findTwins(uploaded, set);
   return set;
 }
 

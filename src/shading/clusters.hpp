@@ -63,9 +63,10 @@ struct ClusterSet {
 struct CreaseSplit;
 
 /// Splits `data` into clusters; `indices` becomes the index buffer with each cluster's triangles
-/// contiguous (the same triangles, the same winding). With `creases` (data is its mesh) a cluster's
-/// normal cones and edge angles also hold the other side's normals of its creases, whose levels its
-/// edges take (creases.hpp): its bounds hold for them too.
+/// contiguous (the same triangles, the same winding). With `creases` (split from `data`) the
+/// clusters are cut from `data` and hold the split mesh's triangles and vertices (`indices` is the
+/// split mesh's), and a cluster's normal cones and edge angles also hold the other side's normals
+/// of its creases, whose levels its edges take (creases.hpp): its bounds hold for them too.
 ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indices,
                          const CreaseSplit* creases = nullptr);
 

@@ -88,27 +88,21 @@ bool splitAtCreases(const MeshData& data, CreaseSplit& out) {
   }
   if (!any) return false;
 
-  // The crease triangles' own vertices, appended; the other triangles keep the shared ones.
+  // A vertex of its own for each corner opposite a crease; the other corners keep the shared ones
+  // (their opposite edges are no creases in any triangle that uses them).
   CreaseSplit split;
   split.mesh = data;
   MeshData& m = split.mesh;
-  std::vector<std::uint32_t> cornerVertex(data.indices.size());
-  for (std::size_t t = 0; t < triangles; ++t) {
-    const bool creased = kind[t * 3] != CreaseKind::None || kind[t * 3 + 1] != CreaseKind::None ||
-                         kind[t * 3 + 2] != CreaseKind::None;
-    for (std::size_t c = t * 3; c < t * 3 + 3; ++c) {
-      const std::uint32_t v = data.indices[c];
-      if (!creased) {
-        cornerVertex[c] = v;
-        continue;
-      }
-      cornerVertex[c] = std::uint32_t(m.positions.size());
-      m.positions.push_back(data.positions[v]);
-      m.normals.push_back(data.normals[v]);
-      if (!data.texCoords.empty()) m.texCoords.push_back(data.texCoords[v]);
-      if (!data.seams.empty()) m.seams.push_back(data.seams[v]);
-      m.indices[c] = cornerVertex[c];
-    }
+  std::vector<std::uint32_t> cornerVertex(data.indices.begin(), data.indices.end());
+  for (std::size_t c = 0; c < data.indices.size(); ++c) {
+    if (kind[c] == CreaseKind::None) continue;
+    const std::uint32_t v = data.indices[c];
+    cornerVertex[c] = std::uint32_t(m.positions.size());
+    m.positions.push_back(data.positions[v]);
+    m.normals.push_back(data.normals[v]);
+    if (!data.texCoords.empty()) m.texCoords.push_back(data.texCoords[v]);
+    if (!data.seams.empty()) m.seams.push_back(data.seams[v]);
+    m.indices[c] = cornerVertex[c];
   }
   split.kind.assign(m.positions.size(), CreaseKind::None);
   split.partnerA.assign(m.positions.size(), Vec3{});

@@ -1,8 +1,8 @@
 // Creases at upload. A crease is an edge whose sides have their own vertices at its ends, with other
 // normals (flat shading, hard edges): the two patches would ask it for different levels, because
-// the levels read the normals (levels.glsl), and open a crack. Every triangle with a crease edge
-// gets its own three vertices, and each of them carries the other side's normals at the ends of
-// the edge opposite it (the edge gl_TessLevelOuter[k] of corner k). The control stage gives a
+// the levels read the normals (levels.glsl), and open a crack. The corner opposite each side of a
+// crease (the edge gl_TessLevelOuter[k] of corner k) gets a vertex of its own, which carries the
+// other side's normals at the ends of that edge. The control stage gives a
 // crease edge the larger of the two sides' levels, which both sides compute from the same values
 // (subdivision.tesc). An edge with three or more sides of different normals stays at level 1.
 // Per draw, where one side is drawn whole (a plain or per-pixel cluster), the other is flagged to
@@ -23,9 +23,10 @@ enum class CreaseKind : std::uint8_t {
 };
 
 struct CreaseSplit {
-  MeshData mesh;  ///< the input with the crease triangles' own vertices (seams and texture kept)
+  MeshData mesh;  ///< the input with the creases' own vertices appended (seams and texture kept)
   /// Per vertex of `mesh`, for the edge opposite it in its triangle (from the next corner, A, to
-  /// the previous one, B): its kind, and the other side's normals at A and B.
+  /// the previous one, B; a vertex with a crease belongs to one triangle): its kind, and the other
+  /// side's normals at A and B.
   std::vector<CreaseKind> kind;
   std::vector<Vec3> partnerA, partnerB;
   /// The two sides of each Partner crease, each as the vertex opposite the edge.

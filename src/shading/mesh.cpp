@@ -29,7 +29,7 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
   impl->indexCount = std::uint32_t(mesh.indices.size());
   // Clusters of the cluster tier; the index buffer holds each cluster's triangles contiguously.
   std::vector<std::uint32_t> indices;
-  impl->clusters = shading::buildClusters(mesh, indices, impl->creased ? &split : nullptr);
+  impl->clusters = shading::buildClusters(data, indices, impl->creased ? &split : nullptr);
   if (indices.size() != mesh.indices.size()) {  // never seen: meshoptimizer keeps every triangle
     indices = mesh.indices;
     impl->clusters = shading::ClusterSet{};

@@ -2,7 +2,7 @@
 // draws under Mesa's 65536 tessellated vertices per run, against the levels the GPU really gave
 // every patch (capture()): a ceiling below a patch's level would let a draw wrap the driver's
 // 16-bit indices and drop triangles. Meshes nobody tuned for (the corpus generators and a real
-// model from Debian's assimp test models), 1920x1080 as the corpus runs them, 8 lights, every
+// models from Debian's assimp test models, one with creases), 1920x1080 as the corpus runs them, 8 lights, every
 // error target of the corpus (adaptive levels have the native pattern only).
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
@@ -29,11 +29,14 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
   target->clear({0.1f, 0.1f, 0.12f});  // binds it: capture() needs a complete framebuffer
   std::vector<std::string> meshes = {"builtin:blob:1", "builtin:blob:2", "builtin:jittered-torus:1",
                                      "builtin:slivers:1", "builtin:terrain:1"};
-  const char* wuson = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
-  if (std::filesystem::exists(wuson))
-    meshes.emplace_back(wuson);
-  else
-    std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", wuson);
+  // spider.obj has creases (hard edges between its parts' faces), whose levels also come from the
+  // other side's normals.
+  for (const char* model : {"/usr/share/assimp/models/OBJ/WusonOBJ.obj", "/usr/share/assimp/models/OBJ/spider.obj"}) {
+    if (std::filesystem::exists(model))
+      meshes.emplace_back(model);
+    else
+      std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", model);
+  }
   long patches = 0, sampledTighter = 0, atCeiling = 0, aboveCpu = 0, belowCpu = 0, creasedMeshes = 0;
   float mostAbove = 0;
   for (const std::string& name : meshes) {
@@ -105,6 +108,8 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
       "above the CPU's on %ld (by %g at most), below on %ld; %ld meshes with creases\n",
       patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu, creasedMeshes);
   EXPECT_GT(patches, 10000) << "the sweep must subdivide patches";
+  if (std::filesystem::exists("/usr/share/assimp/models/OBJ/spider.obj"))
+    EXPECT_GT(creasedMeshes, 0) << "the sweep must hold creases";
   EXPECT_GT(sampledTighter, patches / 4) << "the samples must tighten the ceilings, or the draws stay many";
 }
 
