@@ -55,14 +55,17 @@ class CornerFinder {
       byKey_[canonical(&indices[t])].push_back(std::uint32_t(t));
     indices_ = &indices;
   }
-  // The positions in the index buffer of the corners holding v[0], v[1], v[2] in this order.
-  void take(const std::uint32_t v[3], std::size_t corners[3]) {
+  // The positions in the index buffer of the corners holding v[0], v[1], v[2] in this order; false
+  // where no such triangle is left.
+  bool take(const std::uint32_t v[3], std::size_t corners[3]) {
     std::vector<std::uint32_t>& found = byKey_[canonical(v)];
+    if (found.empty()) return false;
     const std::uint32_t t = found.back();
     found.pop_back();
     const std::uint32_t* c = &(*indices_)[t];
     const int r = c[0] == v[0] && c[1] == v[1] ? 0 : c[1] == v[0] && c[2] == v[1] ? 1 : 2;
     for (int k = 0; k < 3; ++k) corners[k] = t + std::size_t((r + k) % 3);
+    return true;
   }
 
  private:
@@ -227,7 +230,10 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
       for (int k = 0; k < 3; ++k) v[k] = local[triangles[t * 3 + std::size_t(k)]];
       if (corners) {
         std::size_t at[3];
-        corners->take(v, at);
+        if (!corners->take(v, at)) {  // never seen: meshoptimizer keeps every triangle
+          indices.clear();
+          return ClusterSet{};
+        }
         for (int k = 0; k < 3; ++k) v[k] = uploaded.indices[at[k]];
       }
       for (int k = 0; k < 3; ++k) indices.push_back(v[k]);
