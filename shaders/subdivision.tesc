@@ -46,16 +46,17 @@ void main() {
   // Flag bytes (src/shading/clusters.hpp): 0x80 the vertex of a cluster drawn whole, 0x40 a side
   // of the crease opposite the corner is drawn whole.
   bool plain = corner[a].plain > 0.5 && corner[b].plain > 0.5;
-  bool wholeCrease = (int(corner[k].plain * 255.0 + 0.5) & 0x40) != 0;
 #else
   bool plain = false;
-  bool wholeCrease = false;
 #endif
 #ifdef FDPHONG_CREASES
   // A crease: both sides take the larger of their two levels, computed by each from the same
   // values; with three or more sides, or a side drawn whole, level 1.
   int crease = int(corner[k].crease + 0.5);
-  plain = plain || wholeCrease || crease == 2;
+  plain = plain || crease == 2;
+#ifdef FDPHONG_CLUSTERS
+  plain = plain || (int(corner[k].plain * 255.0 + 0.5) & 0x40) != 0;
+#endif
 #endif
   float edge = cullKind != FDPHONG_PATCH_SUBDIVIDED
                    ? 0.0

@@ -74,11 +74,7 @@ class CornerFinder {
     return {v[r], v[(r + 1) % 3], v[(r + 2) % 3]};
   }
   struct Hash {
-    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
-      std::size_t h = 1469598103934665603ull;
-      for (std::uint32_t b : k) h = (h ^ b) * 1099511628211ull;
-      return h;
-    }
+    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const { return hashWords(k.data(), k.size()); }
   };
   std::unordered_map<std::array<std::uint32_t, 3>, std::vector<std::uint32_t>, Hash> byKey_;
   const std::vector<std::uint32_t>* indices_ = nullptr;
@@ -166,11 +162,7 @@ void findTwins(const MeshData& data, ClusterSet& set) {
     bool operator==(const Key& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
   };
   struct Hash {
-    std::size_t operator()(const Key& k) const {
-      std::size_t h = 1469598103934665603ull;
-      for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
-      return h;
-    }
+    std::size_t operator()(const Key& k) const { return hashWords(k.bits, 6); }
   };
   const std::size_t n = data.positions.size();
   std::unordered_map<Key, std::vector<std::uint32_t>, Hash> groups;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 namespace fdphong::shading::cluster_math {
 
@@ -33,6 +35,14 @@ inline D3 transformPoint(const Mat4& m, D3 p) {
 inline D3 transformVector(const Mat4& m, D3 v) {
   return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
           m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
+}
+
+// FNV-1a over 32-bit words: the hash of the bit-exact keys the upload steps group by (positions,
+// normals, vertex triples).
+inline std::size_t hashWords(const std::uint32_t* words, std::size_t count) {
+  std::size_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < count; ++i) h = (h ^ words[i]) * 1099511628211ull;
+  return h;
 }
 
 }  // namespace fdphong::shading::cluster_math

@@ -1,5 +1,7 @@
 #include "shading/creases.hpp"
 
+#include "shading/cluster_math.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <unordered_map>
@@ -12,11 +14,7 @@ struct PositionKey {
   bool operator==(const PositionKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
 };
 struct PositionHash {
-  std::size_t operator()(const PositionKey& k) const {
-    std::size_t h = 1469598103934665603ull;
-    for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
-    return h;
-  }
+  std::size_t operator()(const PositionKey& k) const { return cluster_math::hashWords(k.bits, 3); }
 };
 
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof(Vec3)) == 0; }
