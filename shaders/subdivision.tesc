@@ -22,6 +22,17 @@ patch out vec2 fdInteriorNeed[3];      // invocation k's part of the interior's 
 patch out ivec3 fdCaptureCorners;
 #endif
 
+#ifdef FDPHONG_CREASES
+// The kind of the entry among e0, e1 toward the position `key` (0 none, 1 a crease of two sides,
+// 2 of three or more), and its partner normal (`own` where none).
+int fdphongCreaseToward(vec4 e0, vec4 e1, float key, vec3 own, out vec3 partner) {
+  partner = own;
+  if (abs(e0.w) == key + 1.0) { partner = e0.xyz; return e0.w > 0.0 ? 1 : 2; }
+  if (abs(e1.w) == key + 1.0) { partner = e1.xyz; return e1.w > 0.0 ? 1 : 2; }
+  return 0;
+}
+#endif
+
 void main() {
   int k = gl_InvocationID;
   patchCorner[gl_InvocationID].position = corner[k].position;
@@ -43,29 +54,35 @@ void main() {
   int a = k == 2 ? 0 : k + 1;
   int b = k == 0 ? 2 : k - 1;
 #ifdef FDPHONG_CLUSTERS
-  // Flag bytes (src/shading/clusters.hpp): 0x80 the vertex of a cluster drawn whole, 0x40 a side
-  // of the crease opposite the corner is drawn whole.
+  // The flag byte (src/shading/clusters.hpp): 0x80 the vertex of a cluster drawn whole.
   bool plain = corner[a].plain > 0.5 && corner[b].plain > 0.5;
 #else
   bool plain = false;
 #endif
 #ifdef FDPHONG_CREASES
-  // A crease: both sides take the larger of their two levels, computed by each from the same
-  // values; with three or more sides, or a side drawn whole, level 1.
-  int crease = int(corner[k].crease + 0.5);
-  plain = plain || crease == 2;
-#ifdef FDPHONG_CLUSTERS
-  plain = plain || (int(corner[k].plain * 255.0 + 0.5) & 0x40) != 0;
-#endif
+  // A crease (each end holds an entry toward the other): both sides take the larger of their two
+  // levels, computed by each from the same values; with three or more sides level 1. (A side drawn
+  // whole flags the other side's vertices too: cluster_draw.cpp.)
+  vec3 partnerA, partnerB;
+  int kindA = fdphongCreaseToward(corner[a].creaseA, corner[a].creaseB, corner[b].creaseKey, corner[a].normal, partnerA);
+  int kindB = fdphongCreaseToward(corner[b].creaseA, corner[b].creaseB, corner[a].creaseKey, corner[b].normal, partnerB);
+  bool crease = kindA > 0 && kindB > 0;
+  plain = plain || (crease && (kindA == 2 || kindB == 2));
 #endif
   float edge = cullKind != FDPHONG_PATCH_SUBDIVIDED
                    ? 0.0
                    : fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[a].normal,
                                            corner[b].normal, corner[a].clip, corner[b].clip, plain);
 #ifdef FDPHONG_CREASES
-  if (crease == 1 && cullKind == FDPHONG_PATCH_SUBDIVIDED && !plain)
-    edge = max(edge, fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[k].creaseA,
-                                           corner[k].creaseB, corner[a].clip, corner[b].clip, false));
+  // (Skipped where the own level already is the highest any normals give the edge: the partner's
+  // side then computes the same maximum, as its own level is at most that ceiling.)
+  // (Not where the own level already reaches the partner's ceiling: the partner's side then
+  // computes the same maximum, its own level being at most that ceiling.)
+  if (crease && cullKind == FDPHONG_PATCH_SUBDIVIDED && !plain &&
+      edge < fdphongEdgeLevelCeiling(corner[a].position, corner[b].position, partnerA, partnerB, corner[a].clip,
+                                     corner[b].clip))
+    edge = max(edge, fdphongPatchEdgeLevel(corner[a].position, corner[b].position, partnerA, partnerB,
+                                           corner[a].clip, corner[b].clip, false));
 #endif
   fdEdgeLevels[k] = edge;
 #ifdef FDPHONG_ADAPTIVE

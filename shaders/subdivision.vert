@@ -14,8 +14,11 @@ out FDPHONG_VERTEX_CORNER corner;
 in float fdphongPlain;
 #endif
 #ifdef FDPHONG_CREASES
-in vec4 fdphongCreaseA;  // xyz: the other side's normal at the opposite edge's first end; w: kind
-in vec3 fdphongCreaseB;  // its normal at the second end
+// The vertex's crease entries (src/shading/creases.hpp): xyz the other side's normal here, w the
+// other end's position key + 1 (negative: three or more sides; 0: no entry); its position's key.
+in vec4 fdphongCreaseA;
+in vec4 fdphongCreaseB;
+in float fdphongCreaseKey;
 #endif
 
 void main() {
@@ -32,8 +35,8 @@ void main() {
   corner.plain = fdphongPlain;
 #endif
 #ifdef FDPHONG_CREASES
-  corner.creaseA = fdphongEyeNormalOf(fdphongCreaseA.xyz);
-  corner.creaseB = fdphongEyeNormalOf(fdphongCreaseB);
-  corner.crease = fdphongCreaseA.w;
+  corner.creaseA = vec4(fdphongEyeNormalOf(fdphongCreaseA.xyz), fdphongCreaseA.w);
+  corner.creaseB = vec4(fdphongEyeNormalOf(fdphongCreaseB.xyz), fdphongCreaseB.w);
+  corner.creaseKey = fdphongCreaseKey;
 #endif
 }

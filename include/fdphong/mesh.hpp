@@ -38,11 +38,13 @@ struct AttributeLocations {
   std::uint32_t normal = 1;  ///< vec3
   std::uint32_t texCoord = 2;  ///< vec2 (optional in a host VAO: a disabled array reads (0, 0))
   std::uint32_t plain = 3;  ///< float, fdphong's own meshes only: the cluster tier's per-vertex flag
-  /// vec4 and vec3, fdphong's own meshes with creases only: the other side's normals of the crease
-  /// opposite the vertex, and its kind (src/shading/creases.hpp). At the top of the 16 locations
-  /// every GL 4 context has, out of the way of a host's own.
+  /// vec4 each, fdphong's own meshes with creases only: the vertex's two crease entries (the other
+  /// end's position key, the kind, the other side's normal; src/shading/creases.hpp). At the top of
+  /// the 16 locations every GL 4 context has, out of the way of a host's own.
   std::uint32_t creaseA = 14;
   std::uint32_t creaseB = 15;
+  /// float, fdphong's own meshes with creases only: the key of the vertex's position.
+  std::uint32_t creaseKey = 13;
 };
 
 /// A mesh fdphong uploaded: a VAO with positions, normals, texture coordinates and 32-bit indices.

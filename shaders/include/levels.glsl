@@ -310,6 +310,28 @@ float fdphongEdgeLevelOf(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
 #endif
 }
 
+// No level fdphongEdgeLevel gives the edge is above this: adaptive levels the bound's (no samples
+// lower it), uniform ones the level. A crease side whose own level reaches its partner's ceiling
+// need not sample the partner (subdivision.tesc). Taken 1/1000 above the bound: the bound is also
+// computed inside fdphongSampledEdgeNeed, by other code that may round otherwise.
+float fdphongEdgeLevelCeiling(vec3 pa, vec3 pb, vec3 na, vec3 nb, vec4 ca, vec4 cb) {
+  if (fdphongBefore(cb, ca)) {  // the canonical order, as fdphongEdgeLevelOf
+    vec3 t = pa; pa = pb; pb = t;
+    t = na; na = nb; nb = t;
+  }
+#ifdef FDPHONG_ADAPTIVE
+  float screen = fdphongScreenSegments(pa, pb) * (1.0 + 1e-3);
+  float need = screen <= 1.0 ? 1.0 : min(fdphongSegmentsOf(fdphongRegionNeed(fdphongEdgeRegion(pa, pb, na, nb), false)), screen);
+  float level = clamp(ceil(need * (1.0 + 1e-3)), 1.0, float(fdphongCounts.w));
+#else
+  float level = float(fdphongCounts.y);
+#endif
+#ifdef FDPHONG_TEST_MIN_EDGE_LEVEL
+  level = max(level, float(FDPHONG_TEST_MIN_EDGE_LEVEL));
+#endif
+  return level;
+}
+
 // What the lights first, first + step, ... ask of the triangle's interior (its interior may swing
 // further than any edge, or hold a highlight that touches none), in two parts that the parts of
 // other lights combine with (fdphongInteriorNeed): x, a need whose largest counts; y, a sum of

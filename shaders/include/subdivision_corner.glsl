@@ -4,7 +4,7 @@
 //   subdivision.tese  in FDPHONG_PATCH_CORNER patchCorner[];
 // Eye-space position and normal (the normal not normalised), clip position, and the texture
 // coordinate where a texture is read; the vertex stage also hands the control stage the cluster
-// tier's flag, the crease opposite it and, for capture, its vertex id, which the evaluation stage
+// tier's flag, the creases that leave it and, for capture, its vertex id, which the evaluation stage
 // does not read.
 #ifdef FDPHONG_CARRIES_TEXCOORD
 #define FDPHONG_CORNER_TEXCOORD vec2 texCoord;
@@ -17,9 +17,9 @@
 #define FDPHONG_CORNER_PLAIN
 #endif
 #ifdef FDPHONG_CREASES
-// The crease opposite the corner (src/shading/creases.hpp): the other side's eye-space normals at
-// the edge's ends (corner k + 1, then k - 1) and the crease's kind (0 none, 1 partner, 2 whole).
-#define FDPHONG_CORNER_CREASE vec3 creaseA; vec3 creaseB; float crease;
+// The corner's crease entries (src/shading/creases.hpp; xyz the other side's eye-space normal) and
+// its position's key.
+#define FDPHONG_CORNER_CREASE vec4 creaseA; vec4 creaseB; float creaseKey;
 #else
 #define FDPHONG_CORNER_CREASE
 #endif

@@ -20,8 +20,8 @@ namespace {
 using namespace cluster_math;
 
 // The normals a cluster's bounds must hold, in groups that are interpolated together: its
-// triangles' three vertex normals, and for each crease of one of them the other side's two normals
-// at the crease's ends (the crease edge takes that side's level too, creases.hpp).
+// triangles' three vertex normals, and for each crease of one of them the other side's normals at
+// its ends (the crease takes that side's level too, creases.hpp).
 struct NormalGroups {
   std::vector<D3> normals;
   std::vector<std::size_t> start;  // group g is normals[start[g] .. start[g + 1])
@@ -31,15 +31,18 @@ NormalGroups normalGroups(const MeshData& data, const std::uint32_t* triangles, 
                           const CreaseSplit* creases) {
   NormalGroups out;
   for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t* v = &triangles[t * 3];
     out.start.push_back(out.normals.size());
-    for (int k = 0; k < 3; ++k) out.normals.push_back(d3(data.normals[triangles[t * 3 + std::size_t(k)]]));
+    for (int k = 0; k < 3; ++k) out.normals.push_back(d3(data.normals[v[k]]));
     if (!creases) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t v = triangles[t * 3 + std::size_t(k)];
-      if (creases->kind[v] != CreaseKind::Partner) continue;
+    for (int k = 0; k < 3; ++k) {  // the edge opposite corner k, from a to b
+      const std::uint32_t a = v[(k + 1) % 3], b = v[(k + 2) % 3];
+      const CreaseEntry* atA = creaseToward(creases->entries[a], creases->key[b]);
+      const CreaseEntry* atB = creaseToward(creases->entries[b], creases->key[a]);
+      if (!atA || !atB || atA->kind != CreaseKind::Partner || atB->kind != CreaseKind::Partner) continue;
       out.start.push_back(out.normals.size());
-      out.normals.push_back(d3(creases->partnerA[v]));
-      out.normals.push_back(d3(creases->partnerB[v]));
+      out.normals.push_back(d3(atA->partner));
+      out.normals.push_back(d3(atB->partner));
     }
   }
   out.start.push_back(out.normals.size());
@@ -80,32 +83,36 @@ class CornerFinder {
   const std::vector<std::uint32_t>* indices_ = nullptr;
 };
 
-// The cone of the shading normals of a cluster's vertices and of the other sides of its creases
-// (zero normals light nothing: left out).
-void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, const CreaseSplit* creases,
-                Cluster& c) {
-  std::vector<D3> normals;
-  for (std::size_t i = 0; i < count; ++i) {
-    normals.push_back(d3(data.normals[vertices[i]]));
-    if (creases && creases->kind[vertices[i]] == CreaseKind::Partner) {
-      normals.push_back(d3(creases->partnerA[vertices[i]]));
-      normals.push_back(d3(creases->partnerB[vertices[i]]));
-    }
-  }
+// The cone of `normals` (zero normals light nothing: left out); the angle stays as it was (no
+// useful bound) where they cancel out.
+void coneOf(const std::vector<D3>& normals, Vec3& axisOut, float& angleOut) {
   D3 sum;
   for (const D3& n : normals)
     if (len(n) > 0) sum = sum + unit(n);
-  if (!(len(sum) > 1e-6)) return;  // no useful cone (normalAngle stays kNoBound)
+  if (!(len(sum) > 1e-6)) return;
   D3 axis = unit(sum);
   double spread = 0;
   for (const D3& n : normals)
     if (len(n) > 0) spread = std::max(spread, angle(axis, n));
-  c.normalAxis = {float(axis.x), float(axis.y), float(axis.z)};
-  c.normalAngle = float(spread + 1e-4);  // + rounding of the float axis
+  axisOut = {float(axis.x), float(axis.y), float(axis.z)};
+  angleOut = float(spread + 1e-4);  // + rounding of the float axis
 }
 
-// The cones of the groups by the axis they face (Cluster::facingAxis).
-void facingCones(const NormalGroups& groups, Cluster& c) {
+// The cone of the shading normals of a cluster's vertices, with their crease partners' where
+// `creases` is given (creases.hpp).
+void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, const CreaseSplit* creases,
+                NormalBounds& c) {
+  std::vector<D3> normals;
+  for (std::size_t i = 0; i < count; ++i) normals.push_back(d3(data.normals[vertices[i]]));
+  if (creases)
+    for (std::size_t i = 0; i < count; ++i)
+      for (const CreaseEntry& e : creases->entries[vertices[i]])
+        if (e.kind == CreaseKind::Partner) normals.push_back(d3(e.partner));
+  coneOf(normals, c.axis, c.angle);
+}
+
+// The cones of the groups by the axis they face (NormalBounds::facingAxis).
+void facingCones(const NormalGroups& groups, NormalBounds& c) {
   const std::size_t count = groups.start.size() - 1;
   D3 sum[6];
   std::vector<int> facing(count, -1);
@@ -155,8 +162,9 @@ double edgeNormalAngle(const NormalGroups& groups) {
   return largest;
 }
 
-// ClusterSet::twins: vertices grouped by the bits of their position and normal.
-void findTwins(const MeshData& data, ClusterSet& set) {
+// ClusterSet::twins: vertices grouped by the bits of their position and normal, or of their
+// position alone in a mesh with creases (a side drawn whole flags the other side's vertices too).
+void findTwins(const MeshData& data, bool creased, ClusterSet& set) {
   struct Key {
     std::uint32_t bits[6];
     bool operator==(const Key& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
@@ -169,8 +177,8 @@ void findTwins(const MeshData& data, ClusterSet& set) {
   std::vector<const std::vector<std::uint32_t>*> groupOf(n);
   for (std::size_t v = 0; v < n; ++v) {
     Key k;
-    const float values[6] = {data.positions[v].x, data.positions[v].y, data.positions[v].z,
-                             data.normals[v].x,   data.normals[v].y,   data.normals[v].z};
+    const Vec3 n = creased ? Vec3{} : data.normals[v];
+    const float values[6] = {data.positions[v].x, data.positions[v].y, data.positions[v].z, n.x, n.y, n.z};
     std::memcpy(k.bits, values, sizeof k.bits);
     groups[k].push_back(std::uint32_t(v));
   }
@@ -233,9 +241,7 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
         longest = std::max(longest, len(d3(uploaded.positions[v[k]]) - d3(uploaded.positions[v[(k + 1) % 3]])));
     }
     const std::uint32_t* own = &indices[c.firstIndex];
-    const NormalGroups groups = normalGroups(uploaded, own, m.triangle_count, creases);
     c.longestEdge = float(longest * (1 + 1e-6));
-    c.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
     meshopt_Bounds b = meshopt_computeMeshletBounds(local, triangles, m.triangle_count, positions,
                                                     data.positions.size(), sizeof(Vec3));
     c.centre = {b.center[0], b.center[1], b.center[2]};
@@ -253,26 +259,21 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     c.firstVertex = std::uint32_t(set.vertices.size());
     c.vertexCount = std::uint32_t(vertices.size());
     set.vertices.insert(set.vertices.end(), vertices.begin(), vertices.end());
-    normalCone(uploaded, vertices.data(), vertices.size(), creases, c);
-    facingCones(groups, c);
+    // The normals' bounds with the crease partners, and (where they add any) without.
+    const auto bounds = [&](const CreaseSplit* partners, NormalBounds& b) {
+      const NormalGroups groups = normalGroups(uploaded, own, m.triangle_count, partners);
+      b.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
+      normalCone(uploaded, vertices.data(), vertices.size(), partners, b);
+      facingCones(groups, b);
+      return groups.normals.size();
+    };
+    const std::size_t held = bounds(creases, c.normals);
+    c.own = c.normals;
+    c.partners = creases && bounds(nullptr, c.own) != held;
     set.clusters.push_back(c);
   }
-  findTwins(uploaded, set);
+  findTwins(uploaded, creases != nullptr, set);
   return set;
-}
-
-std::vector<CreaseSides> creaseSidesByCluster(const ClusterSet& set, const std::vector<std::uint32_t>& indices,
-                                              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& sides) {
-  // A crease side's vertex belongs to its triangle alone (creases.hpp), so to one cluster.
-  std::vector<std::uint32_t> clusterOf(set.vertexCount, 0);
-  for (std::size_t i = 0; i < set.clusters.size(); ++i) {
-    const Cluster& k = set.clusters[i];
-    for (std::uint32_t j = k.firstIndex; j < k.firstIndex + k.indexCount; ++j) clusterOf[indices[j]] = std::uint32_t(i);
-  }
-  std::vector<CreaseSides> out;
-  out.reserve(sides.size());
-  for (auto [v, w] : sides) out.push_back({{v, w}, {clusterOf[v], clusterOf[w]}});
-  return out;
 }
 
 }  // namespace fdphong::shading

@@ -171,16 +171,6 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
         plainFlags[set.twins[t]] |= shading::kPlainVertex;
     }
   }
-  // A crease with a side drawn whole keeps level 1 on the other side too.
-  if (flagged)
-    for (const shading::CreaseSides& c : mesh.creaseSides) {
-      const auto whole = [&](std::uint32_t cluster) {
-        return clusterKinds[cluster] == shading::ClusterKind::Plain || clusterKinds[cluster] == shading::ClusterKind::Phong;
-      };
-      if (!whole(c.cluster[0]) && !whole(c.cluster[1])) continue;
-      plainFlags[c.vertex[0]] |= shading::kWholeOpposite;
-      plainFlags[c.vertex[1]] |= shading::kWholeOpposite;
-    }
   Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
   if (flagged && plainFlags != mesh.plainUploaded) {
     mesh.plainUploaded = plainFlags;

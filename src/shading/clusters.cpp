@@ -218,7 +218,7 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   // Uniform levels: plain only without a possible highlight, which a wide normal cone cannot rule
   // out. Adaptive levels ask per edge: a wide cluster (a part's several faces) can still have only
   // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
-  if (!c.adaptive && (k.normalAngle >= FDPHONG_WIDE_CONE || r.n.radius >= FDPHONG_WIDE_CONE)) return false;
+  if (!c.adaptive && (k.own.angle >= FDPHONG_WIDE_CONE || r.n.radius >= FDPHONG_WIDE_CONE)) return false;
   need = regionNeed(r, d);
   if (!c.adaptive) return c.hTest && !need->highlight && (screenCapped || need->segments <= 1.0);
   return need->segments <= 1.0;  // starts at 1: no light asked for more
@@ -280,17 +280,27 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
     }
     const double distance = len(r.centre);
     r.v = {r.centre * -1.0, distance > r.radius ? std::asin(r.radius / distance) + FDPHONG_CONE_SLACK : kNoBound};
-    r.n = {transformVector(mv, d3(k.normalAxis)), s.conformal ? double(k.normalAngle) + FDPHONG_CONE_SLACK : kNoBound};
-    if (s.conformal)
-      for (int g = 0; g < k.facingCones; ++g)
-        r.facing[r.facingCount++] = {transformVector(mv, d3(k.facingAxis[g])),
-                                     double(k.facingAngle[g]) + FDPHONG_CONE_SLACK};
-    r.edgeNormal = s.conformal ? 0.6 * double(k.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
+    // Plain or not from the vertex normals alone; a patch cluster's level bound with the crease
+    // partners' normals (their levels are its crease edges' too).
+    const auto normals = [&](const NormalBounds& b) {
+      r.n = {transformVector(mv, d3(b.axis)), s.conformal ? double(b.angle) + FDPHONG_CONE_SLACK : kNoBound};
+      r.facingCount = 0;
+      if (s.conformal)
+        for (int g = 0; g < b.facingCones; ++g)
+          r.facing[r.facingCount++] = {transformVector(mv, d3(b.facingAxis[g])),
+                                       double(b.facingAngle[g]) + FDPHONG_CONE_SLACK};
+      r.edgeNormal = s.conformal ? 0.6 * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
+    };
+    normals(k.own);
     r.edgeLength = double(k.longestEdge) * s.scale;
     std::optional<Need> need;
     if (plain(k, r, k.longestEdge * s.scale, d, need)) {
       kinds[i] = ClusterKind::Plain;
     } else if (levels && c.mode == ShadingMode::Subdivision) {
+      if (k.partners) {
+        normals(k.normals);
+        need.reset();
+      }
       (*levels)[i] = std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, need, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {
       // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).

@@ -27,15 +27,10 @@ namespace fdphong::shading {
 constexpr std::size_t kClusterVertices = 64;
 constexpr std::size_t kClusterTriangles = 124;
 
-struct Cluster {
-  std::uint32_t firstIndex = 0, indexCount = 0;  ///< its range of the reordered index buffer
-  std::uint32_t firstVertex = 0, vertexCount = 0;  ///< its vertices, in ClusterSet::vertices
-  Vec3 centre;  ///< bounding sphere, object space
-  float radius = 0;
-  Vec3 coneApex, coneAxis;  ///< face normals (meshoptimizer): back-facing from every eye in the cone
-  float coneCutoff = 1;  ///< cos of the cone's half-angle; >= 1: no useful cone
-  Vec3 normalAxis;  ///< the shading (vertex) normals' cone, object space
-  float normalAngle = 4;  ///< its half-angle in radians; >= 1.5: no useful bound
+/// Bounds of a cluster's shading normals (Cluster::normals, Cluster::own).
+struct NormalBounds {
+  Vec3 axis;  ///< their cone, object space
+  float angle = 4;  ///< its half-angle in radians; >= 1.5: no useful bound
   /// The same normals split by the direction each triangle faces (its mean vertex normal's
   /// dominant axis, +-x, +-y, +-z): one cone per non-empty group, holding the three vertex normals
   /// of each of its triangles and so every normal interpolated over them. The highlight bound of a
@@ -44,8 +39,24 @@ struct Cluster {
   std::uint8_t facingCones = 0;
   Vec3 facingAxis[6];
   float facingAngle[6] = {4, 4, 4, 4, 4, 4};
-  float longestEdge = 0;  ///< object space
   float edgeNormalAngle = 4;  ///< the largest angle between the two normals of any of its edges (radians)
+};
+
+struct Cluster {
+  std::uint32_t firstIndex = 0, indexCount = 0;  ///< its range of the reordered index buffer
+  std::uint32_t firstVertex = 0, vertexCount = 0;  ///< its vertices, in ClusterSet::vertices
+  Vec3 centre;  ///< bounding sphere, object space
+  float radius = 0;
+  Vec3 coneApex, coneAxis;  ///< face normals (meshoptimizer): back-facing from every eye in the cone
+  float coneCutoff = 1;  ///< cos of the cone's half-angle; >= 1: no useful cone
+  /// The vertex normals with their crease partners' (creases.hpp): a crease takes the other side's
+  /// level too, so these bound a patch cluster's levels.
+  NormalBounds normals;
+  /// The vertex normals alone: whether the cluster is drawn plain (its creases then stay at level 1
+  /// on the other side too). The same as `normals` where `partners` is false.
+  NormalBounds own;
+  bool partners = false;
+  float longestEdge = 0;  ///< object space
 };
 
 struct ClusterSet {
@@ -72,17 +83,8 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
 
 /// The per-vertex flag byte the control stage reads (AttributeLocations::plain, a normalised byte):
 /// kPlainVertex, the vertex of a cluster drawn whole (an edge between two such vertices stays at
-/// level 1); kWholeOpposite, the crease opposite the vertex has a side drawn whole (level 1).
+/// level 1).
 constexpr std::uint8_t kPlainVertex = 0x80;
-constexpr std::uint8_t kWholeOpposite = 0x40;
-
-/// The two sides of a crease (CreaseSplit::sides) with the clusters that hold them.
-struct CreaseSides {
-  std::uint32_t vertex[2];
-  std::uint32_t cluster[2];
-};
-std::vector<CreaseSides> creaseSidesByCluster(const ClusterSet& set, const std::vector<std::uint32_t>& indices,
-                                              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& sides);
 
 /// Mixed mode: Plain is Gouraud for the whole cluster, Patch per-pixel Phong for the whole cluster,
 /// Tested the geometry stage's per-triangle choice (clusters of triangles large enough on screen

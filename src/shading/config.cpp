@@ -92,9 +92,11 @@ Status Config::validate(const ContextInfo& info) const {
   if (Status s = range("plain-flag location", locations.plain, info.maxVertexAttribs); !s) return s;
   if (Status s = range("crease location", locations.creaseA, info.maxVertexAttribs); !s) return s;
   if (Status s = range("second crease location", locations.creaseB, info.maxVertexAttribs); !s) return s;
+  if (Status s = range("crease key location", locations.creaseKey, info.maxVertexAttribs); !s) return s;
   const std::pair<const char*, std::uint32_t> named[] = {
       {"position", locations.position}, {"normal", locations.normal},  {"texture coordinate", locations.texCoord},
-      {"plain-flag", locations.plain},  {"crease", locations.creaseA}, {"second crease", locations.creaseB}};
+      {"plain-flag", locations.plain},  {"crease", locations.creaseA}, {"second crease", locations.creaseB},
+      {"crease key", locations.creaseKey}};
   constexpr std::size_t kNamed = sizeof named / sizeof named[0];
   for (std::size_t a = 0; a < kNamed; ++a)
     for (std::size_t b = a + 1; b < kNamed; ++b)

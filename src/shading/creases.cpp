@@ -40,6 +40,7 @@ bool splitAtCreases(const MeshData& data, CreaseSplit& out) {
     std::memcpy(key.bits, &data.positions[v], sizeof key.bits);
     position[v] = ids.emplace(key, std::uint32_t(ids.size())).first->second;
   }
+  if (ids.size() > kMaxCreasePositions) return false;
   const std::size_t triangles = data.indices.size() / 3;
   std::vector<Side> sides;
   sides.reserve(data.indices.size());
@@ -53,72 +54,101 @@ bool splitAtCreases(const MeshData& data, CreaseSplit& out) {
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
     return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.t != y.t ? x.t < y.t : x.k < y.k;
   });
-  // Per triangle corner: the kind of the edge opposite it and, for a crease of two sides, the
-  // other side (as its index in `sides`).
-  std::vector<CreaseKind> kind(data.indices.size(), CreaseKind::None);
-  std::vector<std::uint32_t> other(data.indices.size(), 0);
+  // Per triangle corner: the entries of the crease to its next corner (0) and to its previous one (1).
+  std::vector<CreaseEntries> corner(data.indices.size());
   bool any = false;
-  for (std::size_t first = 0; first < sides.size();) {
-    std::size_t end = first + 1;
-    while (end < sides.size() && sides[end].lo == sides[first].lo && sides[end].hi == sides[first].hi) ++end;
+  for (std::size_t begin = 0; begin < sides.size();) {
+    std::size_t end = begin + 1;
+    while (end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi) ++end;
     // The distinct normal pairs among the sides; one pair: every side computes the same level.
-    std::size_t second = end;
+    std::size_t other = end;
     bool third = false;
-    for (std::size_t s = first + 1; s < end; ++s) {
-      const bool likeFirst = sameBits(sides[s].nLo, sides[first].nLo) && sameBits(sides[s].nHi, sides[first].nHi);
-      if (likeFirst) continue;
-      if (second == end)
-        second = s;
-      else if (!sameBits(sides[s].nLo, sides[second].nLo) || !sameBits(sides[s].nHi, sides[second].nHi))
+    for (std::size_t s = begin + 1; s < end; ++s) {
+      if (sameBits(sides[s].nLo, sides[begin].nLo) && sameBits(sides[s].nHi, sides[begin].nHi)) continue;
+      if (other == end)
+        other = s;
+      else if (!sameBits(sides[s].nLo, sides[other].nLo) || !sameBits(sides[s].nHi, sides[other].nHi))
         third = true;
     }
-    if (second != end) {
+    if (other != end) {
       any = true;
       // Two sides: partners. More sides (a fin, a duplicated face): level 1 on all of them.
-      const bool pair = end - first == 2 && !third;
-      for (std::size_t s = first; s < end; ++s) {
-        const std::size_t corner = std::size_t(sides[s].t) * 3 + std::size_t(sides[s].k);
-        kind[corner] = pair ? CreaseKind::Partner : CreaseKind::Whole;
-        other[corner] = std::uint32_t(s == first ? first + 1 : first);
+      const bool pair = end - begin == 2 && !third;
+      for (std::size_t s = begin; s < end; ++s) {
+        const Side& side = sides[s];
+        const Side& o = sides[s == begin ? begin + 1 : begin];
+        const std::size_t a = side.t * 3 + std::size_t((side.k + 1) % 3), b = side.t * 3 + std::size_t((side.k + 2) % 3);
+        const bool aIsLo = position[data.indices[a]] == side.lo;
+        const CreaseKind kind = pair ? CreaseKind::Partner : CreaseKind::Whole;
+        corner[a][0] = {side.lo + side.hi - position[data.indices[a]], kind, pair ? (aIsLo ? o.nLo : o.nHi) : Vec3{}};
+        corner[b][1] = {side.lo + side.hi - position[data.indices[b]], kind, pair ? (aIsLo ? o.nHi : o.nLo) : Vec3{}};
       }
     }
-    first = end;
+    begin = end;
   }
   if (!any) return false;
 
-  // A vertex of its own for each corner opposite a crease; the other corners keep the shared ones
-  // (their opposite edges are no creases in any triangle that uses them).
+  // Per vertex, the distinct entries of the corners that use it; two at most keep it shared.
+  const std::size_t n = data.positions.size();
+  const auto same = [](const CreaseEntry& x, const CreaseEntry& y) {
+    return x.toward == y.toward && x.kind == y.kind && sameBits(x.partner, y.partner);
+  };
+  std::vector<CreaseEntries> entries(n);
+  std::vector<std::uint8_t> crowded(n, 0);
+  for (std::size_t c = 0; c < data.indices.size(); ++c)
+    for (const CreaseEntry& e : corner[c]) {
+      if (e.kind == CreaseKind::None) continue;
+      CreaseEntries& held = entries[data.indices[c]];
+      if ((held[0].kind != CreaseKind::None && same(held[0], e)) || (held[1].kind != CreaseKind::None && same(held[1], e)))
+        continue;
+      const bool taken = held[0].kind != CreaseKind::None && held[0].toward == e.toward;  // the same crease, otherwise
+      if (held[0].kind == CreaseKind::None)
+        held[0] = e;
+      else if (held[1].kind == CreaseKind::None && !taken && held[1].toward != e.toward)
+        held[1] = e;
+      else
+        crowded[data.indices[c]] = 1;
+    }
+
   CreaseSplit split;
   split.mesh = data;
   MeshData& m = split.mesh;
-  std::vector<std::uint32_t> cornerVertex(data.indices.begin(), data.indices.end());
+  split.key.assign(position.begin(), position.end());
+  split.entries = entries;
+  // A crowded vertex: one copy per distinct pair of entries among its corners (a corner's two edges
+  // hold two creases at most); its first corner keeps the vertex.
+  std::vector<std::uint8_t> claimed(n, 0);
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> copies;
+  const auto sameEntries = [&](const CreaseEntries& x, const CreaseEntries& y) {
+    return same(x[0], y[0]) && same(x[1], y[1]);
+  };
   for (std::size_t c = 0; c < data.indices.size(); ++c) {
-    if (kind[c] == CreaseKind::None) continue;
     const std::uint32_t v = data.indices[c];
-    cornerVertex[c] = std::uint32_t(m.positions.size());
+    if (!crowded[v]) continue;
+    CreaseEntries e = corner[c];
+    if (e[0].kind == CreaseKind::None) std::swap(e[0], e[1]);
+    if (!claimed[v]) {
+      claimed[v] = 1;
+      split.entries[v] = e;
+      continue;
+    }
+    if (sameEntries(e, split.entries[v])) continue;
+    std::vector<std::uint32_t>& made = copies[v];
+    const auto found =
+        std::find_if(made.begin(), made.end(), [&](std::uint32_t copy) { return sameEntries(e, split.entries[copy]); });
+    if (found != made.end()) {
+      m.indices[c] = *found;
+      continue;
+    }
+    const std::uint32_t copy = std::uint32_t(m.positions.size());
     m.positions.push_back(data.positions[v]);
     m.normals.push_back(data.normals[v]);
     if (!data.texCoords.empty()) m.texCoords.push_back(data.texCoords[v]);
     if (!data.seams.empty()) m.seams.push_back(data.seams[v]);
-    m.indices[c] = cornerVertex[c];
-  }
-  split.kind.assign(m.positions.size(), CreaseKind::None);
-  split.partnerA.assign(m.positions.size(), Vec3{});
-  split.partnerB.assign(m.positions.size(), Vec3{});
-  for (std::size_t c = 0; c < data.indices.size(); ++c) {
-    if (kind[c] == CreaseKind::None) continue;
-    const std::uint32_t v = cornerVertex[c];
-    split.kind[v] = kind[c];
-    if (kind[c] != CreaseKind::Partner) continue;
-    // The other side's normals, in this side's order: A is the corner after c, B the one before.
-    const std::size_t t = c / 3;
-    const std::uint32_t a = data.indices[t * 3 + (c % 3 + 1) % 3];
-    const Side& o = sides[other[c]];
-    const bool loFirst = position[a] == o.lo;
-    split.partnerA[v] = loFirst ? o.nLo : o.nHi;
-    split.partnerB[v] = loFirst ? o.nHi : o.nLo;
-    const std::uint32_t w = cornerVertex[std::size_t(o.t) * 3 + std::size_t(o.k)];
-    if (v < w) split.sides.push_back({v, w});
+    split.key.push_back(position[v]);
+    split.entries.push_back(e);
+    made.push_back(copy);
+    m.indices[c] = copy;
   }
   out = std::move(split);
   return true;

@@ -22,7 +22,7 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
   if (data.normals.empty()) return Error{"mesh has no normals (fdphong::io computes them when a file lacks them)"};
   const gl::Functions& gl = context.impl().gl;
   auto impl = std::make_unique<Impl>();
-  // Creases get their triangles' own vertices, with the other side's normals (creases.hpp).
+  // Creases: the partners' normals, and copies of the vertices that need them (creases.hpp).
   shading::CreaseSplit split;
   impl->creased = shading::splitAtCreases(data, split);
   const MeshData& mesh = impl->creased ? split.mesh : data;
@@ -35,12 +35,10 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     impl->clusters = shading::ClusterSet{};
   }
   if (!impl->clusters.clusters.empty()) {
-    impl->geometry = {mesh.positions, mesh.normals, indices, {}, {}, {}};
+    impl->geometry = {mesh.positions, mesh.normals, indices, {}, {}};
     if (impl->creased) {
-      impl->geometry.creaseKind = split.kind;
-      impl->geometry.partnerA = split.partnerA;
-      impl->geometry.partnerB = split.partnerB;
-      impl->creaseSides = shading::creaseSidesByCluster(impl->clusters, indices, split.sides);
+      impl->geometry.creaseKey = split.key;
+      impl->geometry.creaseEntries = split.entries;
     }
   }
   if (!mesh.seams.empty()) {
@@ -58,14 +56,19 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
     Vec2 t = mesh.texCoords.empty() ? Vec2{} : mesh.texCoords[i];
     interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
   }
-  // The creases' attributes: the other side's normal at the opposite edge's first end and the
-  // crease kind, then its normal at the second end (7 floats).
+  // The creases' attributes (subdivision.vert): two entries, each the partner normal and the other
+  // end's key + 1 (negative for three or more sides, 0 for none), and the position's key (9 floats,
+  // exact: the keys are under 2^24).
   std::vector<float> creases;
   if (impl->creased) {
-    creases.reserve(mesh.positions.size() * 7);
+    creases.reserve(mesh.positions.size() * 9);
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      const Vec3 &a = split.partnerA[i], &b = split.partnerB[i];
-      creases.insert(creases.end(), {a.x, a.y, a.z, float(split.kind[i]), b.x, b.y, b.z});
+      for (const shading::CreaseEntry& e : split.entries[i]) {
+        const float toward = e.kind == shading::CreaseKind::None ? 0.0f : float(e.toward + 1);
+        creases.insert(creases.end(), {e.partner.x, e.partner.y, e.partner.z,
+                                       e.kind == shading::CreaseKind::Whole ? -toward : toward});
+      }
+      creases.push_back(float(split.key[i]));
     }
   }
   gl::ErrorScope errors(context.impl(), "mesh upload");
@@ -98,12 +101,15 @@ Result<Mesh> Mesh::create(const Context& context, const MeshData& data, Attribut
       impl->creases = gl::Buffer::create(gl);
       gl.BindBuffer(GL_ARRAY_BUFFER, impl->creases.id());
       gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(creases.size() * sizeof(float)), creases.data(), GL_STATIC_DRAW);
-      const GLsizei creaseStride = 7 * sizeof(float);
+      const GLsizei creaseStride = 9 * sizeof(float);
       gl.EnableVertexAttribArray(locations.creaseA);
       gl.VertexAttribPointer(locations.creaseA, 4, GL_FLOAT, GL_FALSE, creaseStride, nullptr);
       gl.EnableVertexAttribArray(locations.creaseB);
-      gl.VertexAttribPointer(locations.creaseB, 3, GL_FLOAT, GL_FALSE, creaseStride,
+      gl.VertexAttribPointer(locations.creaseB, 4, GL_FLOAT, GL_FALSE, creaseStride,
                              reinterpret_cast<void*>(4 * sizeof(float)));
+      gl.EnableVertexAttribArray(locations.creaseKey);
+      gl.VertexAttribPointer(locations.creaseKey, 1, GL_FLOAT, GL_FALSE, creaseStride,
+                             reinterpret_cast<void*>(8 * sizeof(float)));
     }
   }
   if (std::string raised = errors.raised(); !raised.empty()) return Error{"mesh upload failed: " + raised};

@@ -26,10 +26,9 @@ struct Mesh::Impl {
   /// kPlainVertex on MeshData::seams' vertices, 0 elsewhere (empty without seams): flagged as if plain in
   /// every frame, so shared edges stay at level 1 whatever the clusters around them are.
   std::vector<std::uint8_t> seams;
-  /// Creases (creases.hpp): their attributes, and their sides with the clusters that hold them.
+  /// Creases (creases.hpp): their attributes.
   bool creased = false;
   gl::Buffer creases;
-  std::vector<shading::CreaseSides> creaseSides;
   /// Auto mode's last decision for this mesh: a draw with the same renderer, configuration, frame
   /// block and frame price repeats it instead of estimating again (a static scene, a still view).
   struct AutoDecision {

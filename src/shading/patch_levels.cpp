@@ -24,8 +24,8 @@ using namespace fdphong::glsl_as_cpp;
 
 // subdivision.tesc's levels for one patch that is not culled (its three invocations in turn): the
 // highest of its outer levels and its inner level. Edges of plain clusters (level 1 on the GPU)
-// are taken at their own level, which is never lower. A crease edge with a partner (`partner[k]`,
-// the other side's normals `pa[k]`, `pb[k]`) also takes that side's level; one with three or more
+// are taken at their own level, which is never lower. A crease of two sides (`partner[k]`, the
+// other side's normals `pa[k]`, `pb[k]`) also takes that side's level; one with three or more
 // sides gets 1 on the GPU, under its own level here.
 float patchLevel(const vec3 p[3], const vec3 n[3], const vec4 c[3], const bool partner[3], const vec3 pa[3],
                  const vec3 pb[3]) {
@@ -219,8 +219,8 @@ int ceilingOf(double level, int highest) {
 struct PatchCeilings::Corners {
   glm::vec3 p[3], n[3];  // eye space
   glm::vec4 c[3];  // clip space
-  bool partner[3] = {};  // the edge opposite the corner is a crease of two sides, whose other side's
-  glm::vec3 pa[3], pb[3];  // normals are these (eye space; creases.hpp)
+  bool partner[3] = {};  // the edge opposite the corner has a partner, whose normals at its ends
+  glm::vec3 pa[3], pb[3];  // are these (eye space; creases.hpp)
 };
 
 std::uint8_t PatchCeilings::screenCeiling(std::uint32_t t) const {
@@ -290,11 +290,17 @@ PatchCeilings::Corners PatchCeilings::corners(std::uint32_t t) const {
     k.p[i] = glm::vec3(modelView * glm::vec4(position.x, position.y, position.z, 1.0f));
     k.n[i] = normals * glm::vec3(normal.x, normal.y, normal.z);
     k.c[i] = mirror::fdphongProjection * glm::vec4(k.p[i], 1.0f);
-    if (mesh_.creaseKind.empty() || mesh_.creaseKind[v] != CreaseKind::Partner) continue;
+  }
+  if (mesh_.creaseKey.empty()) return k;
+  for (int i = 0; i < 3; ++i) {  // the edge opposite corner i, from a to b (subdivision.tesc)
+    const std::uint32_t a = mesh_.indices[3 * std::size_t(t) + std::size_t((i + 1) % 3)];
+    const std::uint32_t b = mesh_.indices[3 * std::size_t(t) + std::size_t((i + 2) % 3)];
+    const CreaseEntry* atA = creaseToward(mesh_.creaseEntries[a], mesh_.creaseKey[b]);
+    const CreaseEntry* atB = creaseToward(mesh_.creaseEntries[b], mesh_.creaseKey[a]);
+    if (!atA || !atB || atA->kind != CreaseKind::Partner || atB->kind != CreaseKind::Partner) continue;
     k.partner[i] = true;
-    const Vec3 &a = mesh_.partnerA[v], &b = mesh_.partnerB[v];
-    k.pa[i] = normals * glm::vec3(a.x, a.y, a.z);
-    k.pb[i] = normals * glm::vec3(b.x, b.y, b.z);
+    k.pa[i] = normals * glm::vec3(atA->partner.x, atA->partner.y, atA->partner.z);
+    k.pb[i] = normals * glm::vec3(atB->partner.x, atB->partner.y, atB->partner.z);
   }
   return k;
 }

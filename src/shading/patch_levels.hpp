@@ -25,10 +25,10 @@ namespace fdphong::shading {
 struct MeshGeometry {
   std::vector<Vec3> positions, normals;
   std::vector<std::uint32_t> indices;
-  /// Creases (creases.hpp; empty without): per vertex, the kind of the edge opposite it and the
-  /// other side's normals at its ends, whose level the edge also takes.
-  std::vector<CreaseKind> creaseKind;
-  std::vector<Vec3> partnerA, partnerB;
+  /// Creases (creases.hpp; empty without): per vertex, its position's key and its crease entries;
+  /// a crease also takes the other side's level.
+  std::vector<std::uint32_t> creaseKey;
+  std::vector<CreaseEntries> creaseEntries;
 };
 
 /// The ceiling is the CPU's level x (1 + kCeilingMargin) + 1, at most the highest level.

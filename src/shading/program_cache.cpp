@@ -104,7 +104,8 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
                           {"fdphongTexCoord", c.locations.texCoord},
                           {"fdphongPlain", c.locations.plain},
                           {"fdphongCreaseA", c.locations.creaseA},
-                          {"fdphongCreaseB", c.locations.creaseB}};
+                          {"fdphongCreaseB", c.locations.creaseB},
+                          {"fdphongCreaseKey", c.locations.creaseKey}};
   d.defines = interfaceDefines();
   if (c.specialise) {
     std::vector<std::string> special = specialisationDefines(c, r.material, r.lights);
@@ -182,7 +183,8 @@ VariantKey variantKey(const VariantRequest& r, GLuint uniformBinding, GLuint tex
   put(c.atomicCounterBinding & 0xffffu, 16);
   put(r.creases, 1);
   put(c.locations.creaseA & 0xffu, 8);
-  put(c.locations.creaseB & 0xffu, 8);  // 55 bits
+  put(c.locations.creaseB & 0xffu, 8);
+  put(c.locations.creaseKey & 0xffu, 8);  // 63 bits
   k.packed[0] = bits;
   k.packed[1] = std::uint64_t(c.locations.position & 0xffu) | std::uint64_t(c.locations.normal & 0xffu) << 8 |
                 std::uint64_t(c.locations.texCoord & 0xffu) << 16 | std::uint64_t(c.locations.plain & 0xffu) << 24 |

@@ -55,8 +55,10 @@ TEST(ClusterBuild, ClustersPartitionTheTrianglesWithTheirWinding) {
         float d = length(mesh.positions[reordered[i]] - c.centre);
         EXPECT_LE(d, c.radius * 1.0001f) << "the bounding sphere holds every vertex";
         Vec3 n = normalize(mesh.normals[reordered[i]]);
-        EXPECT_LE(std::acos(std::clamp(dot(n, c.normalAxis), -1.0f, 1.0f)), c.normalAngle + 1e-4f)
+        EXPECT_LE(std::acos(std::clamp(dot(n, c.normals.axis), -1.0f, 1.0f)), c.normals.angle + 1e-4f)
             << "the normal cone holds every shading normal";
+        EXPECT_LE(std::acos(std::clamp(dot(n, c.own.axis), -1.0f, 1.0f)), c.own.angle + 1e-4f)
+            << "the cone of the vertex normals alone holds every shading normal";
       }
     }
     EXPECT_EQ(next, mesh.indices.size());

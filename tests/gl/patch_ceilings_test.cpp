@@ -72,8 +72,7 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
           const bool creased = shading::splitAtCreases(object.mesh, split);
           creasedMeshes += creased && cull && errorTarget == 0.5f;
           const MeshData& uploaded = creased ? split.mesh : object.mesh;
-          shading::MeshGeometry geometry{uploaded.positions, uploaded.normals, {}, split.kind,
-                                         split.partnerA,     split.partnerB};
+          shading::MeshGeometry geometry{uploaded.positions, uploaded.normals, {}, split.key, split.entries};
           for (const auto& [corners, level] : levels)
             for (std::int32_t c : corners) geometry.indices.push_back(std::uint32_t(c));
           shading::FrameBlock block;

@@ -6,9 +6,15 @@
 // anomaly) the detector must find cracks.
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
+#include "shading/creases.hpp"
 
 #include <fdphong/image_io.hpp>
 #include <fdphong/metrics.hpp>
+
+#include <array>
+#include <map>
+#include <set>
+#include <string>
 
 namespace fdphong::testing {
 namespace {
@@ -29,7 +35,8 @@ std::vector<Closed> closedMeshes() {
           {"torus", io::makeTorus(16, 8), 70},  // unwelded seams (same positions, other indices)
           {"uvsphere", io::makeUvSphere(12, 6), 20},  // unwelded seam and poles
           {"faceted icosphere", facetedMesh(io::makeIcosphere(1)), 20},  // every edge a crease
-          {"capped cylinder", cappedCylinder(12), 35}};  // creased rims
+          {"capped cylinder", cappedCylinder(12), 35},  // creased rims
+          {"octant-creased sphere", octantCreasedSphere(16, 8), 20}};  // four creases at a vertex
 }
 
 class Watertight : public OffscreenTest {
@@ -69,6 +76,45 @@ class Watertight : public OffscreenTest {
 };
 
 constexpr TessellationPattern kPatterns[] = {TessellationPattern::Native, TessellationPattern::Lattice};
+
+// Every crease of the creased closed meshes is found from both of its ends, in every triangle on
+// either side, and no other edge is (the control stage's test, subdivision.tesc); the octant-creased
+// sphere's vertices with four creases get copies, so the crack checks below cover that path.
+TEST(Creases, EachCreaseIsSeenFromBothEndsAndNoOtherEdgeIs) {
+  for (const Closed& closed : closedMeshes()) {
+    shading::CreaseSplit split;
+    const bool creased = shading::splitAtCreases(closed.mesh, split);
+    const bool expected = std::string(closed.name).find("crease") != std::string::npos ||
+                          std::string(closed.name) == "faceted icosphere" ||
+                          std::string(closed.name) == "capped cylinder";
+    ASSERT_EQ(creased, expected) << closed.name;
+    if (!creased) continue;
+    const MeshData& m = split.mesh;
+    // Each edge's normal pairs by its positions (as in creases.cpp, by the bits).
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::set<std::array<float, 6>>> pairs;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t a = m.indices[t + std::size_t(k)], b = m.indices[t + std::size_t((k + 1) % 3)];
+        if (split.key[a] > split.key[b]) std::swap(a, b);
+        const Vec3 &na = m.normals[a], &nb = m.normals[b];
+        pairs[{split.key[a], split.key[b]}].insert({na.x, na.y, na.z, nb.x, nb.y, nb.z});
+      }
+    std::size_t creases = 0;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = m.indices[t + std::size_t(k)], b = m.indices[t + std::size_t((k + 1) % 3)];
+        const bool crease = pairs[{std::min(split.key[a], split.key[b]), std::max(split.key[a], split.key[b])}].size() > 1;
+        const shading::CreaseEntry* atA = shading::creaseToward(split.entries[a], split.key[b]);
+        const shading::CreaseEntry* atB = shading::creaseToward(split.entries[b], split.key[a]);
+        EXPECT_EQ(atA != nullptr, crease) << closed.name << ", triangle " << t / 3;
+        EXPECT_EQ(atB != nullptr, crease) << closed.name << ", triangle " << t / 3;
+        creases += crease;
+      }
+    EXPECT_GT(creases, 0u) << closed.name;
+    if (std::string(closed.name) == "octant-creased sphere")
+      EXPECT_GT(m.positions.size(), closed.mesh.positions.size()) << "vertices with four creases get copies";
+  }
+}
 
 TEST_F(Watertight, RecoveryIsCrackFreeAtEveryLevel) {
   for (const Uploaded& m : uploaded()) {

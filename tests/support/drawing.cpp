@@ -1,8 +1,10 @@
 #include "drawing.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <functional>
+#include <map>
 
 namespace fdphong::testing {
 
@@ -179,6 +181,41 @@ MeshData cappedCylinder(int segments) {
     m.indices.insert(m.indices.end(), {b0, t0, t1, b0, t1, b1});  // counter-clockwise from outside
     m.indices.insert(m.indices.end(), {topCentre, top[j], top[i], bottomCentre, bottom[i], bottom[j]});
   }
+  return m;
+}
+
+MeshData octantCreasedSphere(int segments, int rings) {
+  MeshData m;
+  std::map<std::array<int, 3>, std::uint32_t> made;  // (ring, segment, field) -> vertex
+  const auto vertex = [&](int i, int j, int field) {
+    j = (i == 0 || i == rings) ? 0 : j % segments;  // one position at each pole
+    const auto [at, fresh] = made.emplace(std::array<int, 3>{i, j, field}, std::uint32_t(m.positions.size()));
+    if (!fresh) return at->second;
+    const float theta = 3.14159265f * float(i) / float(rings), phi = 6.2831853f * float(j) / float(segments);
+    const Vec3 p{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
+    Vec3 n = p;
+    if (field == 1) {  // the second field: the position's normal tilted towards one direction
+      n = {p.x + 0.3f, p.y + 0.2f, p.z + 0.25f};
+      const float l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+      n = {n.x / l, n.y / l, n.z / l};
+    }
+    m.positions.push_back(p);
+    m.normals.push_back(n);
+    return at->second;
+  };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      // The quad's field from its middle's octant (sign of x y z): the octants' borders run along
+      // the grid (the equator, the meridians at multiples of 90 degrees).
+      const float theta = 3.14159265f * (float(i) + 0.5f) / float(rings);
+      const float phi = 6.2831853f * (float(j) + 0.5f) / float(segments);
+      const float xyz = std::sin(theta) * std::cos(phi) * std::cos(theta) * std::sin(theta) * std::sin(phi);
+      const int field = xyz > 0 ? 0 : 1;
+      const std::uint32_t a = vertex(i, j, field), b = vertex(i + 1, j, field), c = vertex(i, j + 1, field),
+                          d = vertex(i + 1, j + 1, field);
+      if (i > 0) m.indices.insert(m.indices.end(), {a, c, b});  // counter-clockwise from outside
+      if (i + 1 < rings) m.indices.insert(m.indices.end(), {c, d, b});
+    }
   return m;
 }
 

@@ -69,6 +69,11 @@ MeshData facetedMesh(const MeshData& smooth);
 /// A closed cylinder (radius 1, height 1.6) with a smooth side and flat caps: its rims are creases
 /// between the side's welded vertices and the caps' own.
 MeshData cappedCylinder(int segments);
+/// A unit sphere (`segments` a multiple of 4, `rings` even) whose octants alternate between two
+/// smooth normal fields, each welded within itself: every edge between octants is a crease, and
+/// where four octants meet (the poles, the equator at 0, 90, 180 and 270 degrees) a vertex of each
+/// field has four creases, more than one vertex carries (creases.hpp: its corners get copies).
+MeshData octantCreasedSphere(int segments, int rings);
 
 /// A two-colour checker (orange and blue squares of `square` texels), opaque: the tests' base-colour texture.
 Image checkerTexture(int width, int height, int square);
