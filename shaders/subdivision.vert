@@ -22,9 +22,10 @@ in float fdphongCreaseKey;
 #endif
 
 void main() {
-  corner.position = fdphongEyePosition(fdphongPosition);
-  corner.normal = fdphongEyeNormal();
-  corner.clip = fdphongClipPosition(corner.position);
+  vec3 eye = fdphongEyePosition(fdphongPosition);
+  corner.position = vec4(eye, 0.0);
+  corner.normal = vec4(fdphongEyeNormal(), 0.0);
+  corner.clip = fdphongClipPosition(eye);
 #ifdef FDPHONG_CARRIES_TEXCOORD
   corner.texCoord = fdphongTexCoord;
 #endif
@@ -32,11 +33,11 @@ void main() {
   corner.vertexId = gl_VertexID;
 #endif
 #ifdef FDPHONG_CLUSTERS
-  corner.plain = fdphongPlain;
+  corner.position.w = fdphongPlain;
 #endif
 #ifdef FDPHONG_CREASES
   corner.creaseA = vec4(fdphongEyeNormalOf(fdphongCreaseA.xyz), fdphongCreaseA.w);
   corner.creaseB = vec4(fdphongEyeNormalOf(fdphongCreaseB.xyz), fdphongCreaseB.w);
-  corner.creaseKey = fdphongCreaseKey;
+  corner.normal.w = fdphongCreaseKey;
 #endif
 }
