@@ -35,8 +35,8 @@ int fdphongCreaseToward(vec4 e0, vec4 e1, float key, vec3 own, out vec3 partner)
 
 void main() {
   int k = gl_InvocationID;
-  patchCorner[gl_InvocationID].position = corner[k].position.xyz;
-  patchCorner[gl_InvocationID].normal = corner[k].normal.xyz;
+  patchCorner[gl_InvocationID].position = corner[k].position;
+  patchCorner[gl_InvocationID].normal = corner[k].normal;
   patchCorner[gl_InvocationID].clip = corner[k].clip;
 #ifdef FDPHONG_CARRIES_TEXCOORD
   patchCorner[gl_InvocationID].texCoord = corner[k].texCoord;
@@ -48,15 +48,14 @@ void main() {
   // (gl_TessLevelOuter[k]: edge 1-2, 2-0, 0-1) and what lights k, k + 3, ... ask of the interior,
   // and invocation 0 combines them once they are written. (Measured on llvmpipe 22.3: exchanging
   // them through gl_TessLevelOuter itself gave wrong levels; patch outputs of fdphong's own work.)
-  vec3 p0 = corner[0].position.xyz, p1 = corner[1].position.xyz, p2 = corner[2].position.xyz;
-  vec3 n0 = corner[0].normal.xyz, n1 = corner[1].normal.xyz, n2 = corner[2].normal.xyz;
+  vec3 p0 = corner[0].position, p1 = corner[1].position, p2 = corner[2].position;
+  vec3 n0 = corner[0].normal, n1 = corner[1].normal, n2 = corner[2].normal;
   int cullKind = fdphongCullKind(corner[0].clip, corner[1].clip, corner[2].clip);
   int a = k == 2 ? 0 : k + 1;
   int b = k == 0 ? 2 : k - 1;
 #ifdef FDPHONG_CLUSTERS
-  // The flag byte (src/shading/clusters.hpp), in the positions' w: 0x80 the vertex of a cluster
-  // drawn whole.
-  bool plain = corner[a].position.w > 0.5 && corner[b].position.w > 0.5;
+  // The flag byte (src/shading/clusters.hpp): 0x80 the vertex of a cluster drawn whole.
+  bool plain = corner[a].plain > 0.5 && corner[b].plain > 0.5;
 #else
   bool plain = false;
 #endif
@@ -65,25 +64,24 @@ void main() {
   // levels, computed by each from the same values; with three or more sides level 1. (A side drawn
   // whole flags the other side's vertices too: cluster_draw.cpp.)
   vec3 partnerA, partnerB;
-  // (The normals' w: the corners' position keys.)
-  int kindA =
-      fdphongCreaseToward(corner[a].creaseA, corner[a].creaseB, corner[b].normal.w, corner[a].normal.xyz, partnerA);
-  int kindB =
-      fdphongCreaseToward(corner[b].creaseA, corner[b].creaseB, corner[a].normal.w, corner[b].normal.xyz, partnerB);
+  int kindA = fdphongCreaseToward(corner[a].creaseA, corner[a].creaseB, corner[b].creaseKey, corner[a].normal, partnerA);
+  int kindB = fdphongCreaseToward(corner[b].creaseA, corner[b].creaseB, corner[a].creaseKey, corner[b].normal, partnerB);
   bool crease = kindA > 0 && kindB > 0;
   plain = plain || (crease && (kindA == 2 || kindB == 2));
 #endif
   float edge = cullKind != FDPHONG_PATCH_SUBDIVIDED
                    ? 0.0
-                   : fdphongPatchEdgeLevel(corner[a].position.xyz, corner[b].position.xyz, corner[a].normal.xyz,
-                                           corner[b].normal.xyz, corner[a].clip, corner[b].clip, plain);
+                   : fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[a].normal,
+                                           corner[b].normal, corner[a].clip, corner[b].clip, plain);
 #ifdef FDPHONG_CREASES
+  // (Skipped where the own level already is the highest any normals give the edge: the partner's
+  // side then computes the same maximum, as its own level is at most that ceiling.)
   // (Not where the own level already reaches the partner's ceiling: the partner's side then
   // computes the same maximum, its own level being at most that ceiling.)
   if (crease && cullKind == FDPHONG_PATCH_SUBDIVIDED && !plain &&
-      edge < fdphongEdgeLevelCeiling(corner[a].position.xyz, corner[b].position.xyz, partnerA, partnerB,
-                                     corner[a].clip, corner[b].clip))
-    edge = max(edge, fdphongPatchEdgeLevel(corner[a].position.xyz, corner[b].position.xyz, partnerA, partnerB,
+      edge < fdphongEdgeLevelCeiling(corner[a].position, corner[b].position, partnerA, partnerB, corner[a].clip,
+                                     corner[b].clip))
+    edge = max(edge, fdphongPatchEdgeLevel(corner[a].position, corner[b].position, partnerA, partnerB,
                                            corner[a].clip, corner[b].clip, false));
 #endif
   fdEdgeLevels[k] = edge;

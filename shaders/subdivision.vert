@@ -22,10 +22,9 @@ in float fdphongCreaseKey;
 #endif
 
 void main() {
-  vec3 eye = fdphongEyePosition(fdphongPosition);
-  corner.position = vec4(eye, 0.0);
-  corner.normal = vec4(fdphongEyeNormal(), 0.0);
-  corner.clip = fdphongClipPosition(eye);
+  corner.position = fdphongEyePosition(fdphongPosition);
+  corner.normal = fdphongEyeNormal();
+  corner.clip = fdphongClipPosition(corner.position);
 #ifdef FDPHONG_CARRIES_TEXCOORD
   corner.texCoord = fdphongTexCoord;
 #endif
@@ -33,11 +32,11 @@ void main() {
   corner.vertexId = gl_VertexID;
 #endif
 #ifdef FDPHONG_CLUSTERS
-  corner.position.w = fdphongPlain;
+  corner.plain = fdphongPlain;
 #endif
 #ifdef FDPHONG_CREASES
   corner.creaseA = vec4(fdphongEyeNormalOf(fdphongCreaseA.xyz), fdphongCreaseA.w);
   corner.creaseB = vec4(fdphongEyeNormalOf(fdphongCreaseB.xyz), fdphongCreaseB.w);
-  corner.normal.w = fdphongCreaseKey;
+  corner.creaseKey = fdphongCreaseKey;
 #endif
 }
