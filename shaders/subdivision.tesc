@@ -74,8 +74,6 @@ void main() {
                    : fdphongPatchEdgeLevel(corner[a].position, corner[b].position, corner[a].normal,
                                            corner[b].normal, corner[a].clip, corner[b].clip, plain);
 #ifdef FDPHONG_CREASES
-  // (Skipped where the own level already is the highest any normals give the edge: the partner's
-  // side then computes the same maximum, as its own level is at most that ceiling.)
   // (Not where the own level already reaches the partner's ceiling: the partner's side then
   // computes the same maximum, its own level being at most that ceiling.)
   if (crease && cullKind == FDPHONG_PATCH_SUBDIVIDED && !plain &&
