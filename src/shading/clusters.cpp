@@ -68,16 +68,26 @@ struct Region {
   Cone facing[6];  // Cluster::facingAxis in eye space (none unless the model-view keeps angles)
   int facingCount = 0;
   // The largest cones of any one edge or triangle of the cluster (the adaptive need is per edge and
-  // per triangle): an edge's cone is half the angle between its normals, a triangle's at most
-  // 1/sqrt(3) of its largest (the circumradius of the triangle its normals span), so 0.6 x the
-  // largest edge angle bounds both; likewise the directions to a light or the eye swing by at most
-  // 0.6 x the longest edge seen from the nearest point of the sphere.
-  double edgeNormal = kNoBound, edgeLength = 0;
+  // per triangle): an edge's cone is half the angle between its normals, so 0.6 x the largest edge
+  // angle bounds it (`edgeNormal`); a triangle's up to 2/3 of it (`triangleNormal`, kTriangleCone),
+  // and "any direction" (kNoBound) where its normals may cancel out (fdphongCone3). Likewise the
+  // directions to a light or the eye swing by at most 0.6 (an edge) or 2/3 (a triangle) x the
+  // longest edge seen from the nearest point of the sphere.
+  double edgeNormal = kNoBound, triangleNormal = kNoBound, edgeLength = 0;
 };
 
-// The half-angle, seen from `distance` or further, of a segment of length `length`.
-double edgeSwing(double length, double distance) {
-  return distance > length ? std::asin(0.6 * length / distance) * 1.0001 + FDPHONG_CONE_SLACK : kNoBound;
+// A triangle's cone (levels.glsl's fdphongCone3: its axis the normalised sum of the three directions)
+// reaches at most 2/3 of its longest side from the axis: the centroid is 2/3 of a median from each
+// corner, and a median is no longer than the longer side beside it. Its three normals cancel out
+// (radius 4, no bound) only with two of them at least 2/3 pi apart. (With 0.6, and without the
+// cancelling, spider.obj's needle triangles, normals up to 2.99 radians apart, got interior levels
+// up to 28 under cluster bounds of 17-20: tests/gl/patch_ceilings_test.cpp.)
+constexpr double kEdgeCone = 0.6, kTriangleCone = 2.0 / 3.0 * 1.001, kCancellingAngle = 2.0;
+
+// The half-angle, seen from `distance` or further, of the directions to an edge's (kEdgeCone) or a
+// triangle's (kTriangleCone) corners, its sides up to `length` long.
+double edgeSwing(double length, double distance, double cone) {
+  return distance > length ? std::asin(cone * length / distance) * 1.0001 + FDPHONG_CONE_SLACK : kNoBound;
 }
 
 Cone lightCone(const FrameLight& light, const Region& r) {
@@ -107,7 +117,9 @@ struct Need {
 };
 
 // levels.glsl's fdphongRegionNeed over the cluster's region (glsl::set() has this draw's block).
-Need regionNeed(const Region& r, const ClusterDraw& d) {
+// `interiors`: bound the triangles' interiors too (a patch cluster's level bound), not only its edges
+// (whether it is plain).
+Need regionNeed(const Region& r, const ClusterDraw& d, bool interiors) {
   const Config& c = d.config;
   const FrameBlock& frame = d.frame;
   const float threshold = glsl::fdphongTessParams.z;
@@ -145,14 +157,17 @@ Need regionNeed(const Region& r, const ClusterDraw& d) {
       if (peak[g] >= threshold) need.highlight = true;
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
     // cones at most the swing of the longest edge seen from the nearest point of the sphere.
-    const double nEdge = std::min(r.edgeNormal, r.n.radius);
+    const double nEdge = !interiors                  ? std::min(r.edgeNormal, r.n.radius)
+                         : r.triangleNormal >= kNoBound ? r.triangleNormal
+                                                        : std::min(r.triangleNormal, r.n.radius);
+    const double cone = interiors ? kTriangleCone : kEdgeCone;
     const double lEdge = std::min(
         lc.radius,
         int(light.position[3] + 0.5f) == kLightDirectional
             ? FDPHONG_CONE_SLACK
             : edgeSwing(r.edgeLength,
-                        len(D3{light.position[0], light.position[1], light.position[2]} - r.centre) - r.radius));
-    const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius));
+                        len(D3{light.position[0], light.position[1], light.position[2]} - r.centre) - r.radius, cone));
+    const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius, cone));
     // No diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's and
     // triangle's), unless two-sided; else the need over the edges' cones.
     // (Its cones widened by 1e-5: the test runs in float, and per edge on the GPU in float too.)
@@ -191,15 +206,15 @@ double screenSegments(const Region& r, double longestEdge) {
   return double(glsl::fdphongScreenSegments(glm::vec3(-half, 0.0f, z), glm::vec3(half, 0.0f, z)));
 }
 
-// Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel). The
-// region's need, where it was computed, is left in `need` (clusterLevelBound takes it).
-bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d, std::optional<Need>& need) {
+// Whether no edge of the cluster can get a level above 1 (levels.glsl's fdphongEdgeLevel).
+bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterDraw& d) {
+  std::optional<Need> need;
   const Config& c = d.config;
   if (c.mode == ShadingMode::Mixed) {
     // Mixed mode: Gouraud for the whole cluster when no point of it can show a highlight (the
     // per-triangle test in mixed.geom would clear every triangle of it). A cone too wide to bound
     // the normals bounds the specular term by its strength alone (fdphongBoundSpecular).
-    need = regionNeed(r, d);
+    need = regionNeed(r, d, false);
     return !need->highlight;
   }
   if (c.pattern == TessellationPattern::Lattice) return !c.adaptive && c.level <= 1;  // one level everywhere
@@ -219,7 +234,7 @@ bool plain(const Cluster& k, const Region& r, double longestEdge, const ClusterD
   // out. Adaptive levels ask per edge: a wide cluster (a part's several faces) can still have only
   // short, flat edges, whose needs the edge-sized cones bound (the highlight bound is then "any").
   if (!c.adaptive && (k.own.angle >= FDPHONG_WIDE_CONE || r.n.radius >= FDPHONG_WIDE_CONE)) return false;
-  need = regionNeed(r, d);
+  need = regionNeed(r, d, false);
   if (!c.adaptive) return c.hTest && !need->highlight && (screenCapped || need->segments <= 1.0);
   return need->segments <= 1.0;  // starts at 1: no light asked for more
 }
@@ -238,14 +253,12 @@ bool outsideFrustum(const Mat4& p, D3 c, double radius) {
 
 }  // namespace
 
-// The highest level any edge or interior of a patch cluster can get (classifyClusters' `levels`);
-// `known`: its region's need, if plain() computed it.
-int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d, const std::optional<Need>& known,
-                      int highest) {
+// The highest level any edge or interior of a patch cluster can get (classifyClusters' `levels`).
+int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d, int highest) {
   const Config& c = d.config;
   // Test builds' defines may raise any level (FDPHONG_TEST_MIN_EDGE_LEVEL): no bound.
   if (!c.adaptive || c.mode != ShadingMode::Subdivision || !c.extraDefines.empty()) return highest;
-  double need = known ? known->summed : regionNeed(r, d).summed;
+  double need = regionNeed(r, d, true).summed;
   if (const double screen = screenSegments(r, longestEdge); screen >= 0) need = std::min(need, std::max(screen, 1.0));
   // + 1: the control stage rounds in float what this bounds in double
   return int(std::clamp(std::ceil(need * (1 + 1e-4)) + 1, 1.0, double(highest)));
@@ -289,19 +302,18 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
         for (int g = 0; g < b.facingCones; ++g)
           r.facing[r.facingCount++] = {transformVector(mv, d3(b.facingAxis[g])),
                                        double(b.facingAngle[g]) + FDPHONG_CONE_SLACK};
-      r.edgeNormal = s.conformal ? 0.6 * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
+      r.edgeNormal = s.conformal ? kEdgeCone * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
+      r.triangleNormal = !s.conformal || double(b.edgeNormalAngle) >= kCancellingAngle
+                             ? kNoBound + FDPHONG_CONE_SLACK
+                             : kTriangleCone * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK;
     };
     normals(k.own);
     r.edgeLength = double(k.longestEdge) * s.scale;
-    std::optional<Need> need;
-    if (plain(k, r, k.longestEdge * s.scale, d, need)) {
+    if (plain(k, r, k.longestEdge * s.scale, d)) {
       kinds[i] = ClusterKind::Plain;
     } else if (levels && c.mode == ShadingMode::Subdivision) {
-      if (k.partners) {
-        normals(k.normals);
-        need.reset();
-      }
-      (*levels)[i] = std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, need, std::min(highestLevel, 255)));
+      if (k.partners) normals(k.normals);
+      (*levels)[i] = std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {
       // Large triangles on screen: worth the per-triangle test (kMixedTestPixels).
       const double depth = std::max(-r.centre.z - r.radius, 1e-6 * (distance + r.radius));

@@ -8,6 +8,7 @@
 #include "gl_fixture.hpp"
 #include "scene_on_gpu.hpp"
 
+#include "shading/clusters.hpp"
 #include "shading/creases.hpp"
 #include "shading/frame_block.hpp"
 #include "shading/patch_levels.hpp"
@@ -107,9 +108,92 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
       "above the CPU's on %ld (by %g at most), below on %ld; %ld meshes with creases\n",
       patches, sampledTighter, atCeiling, aboveCpu, double(mostAbove), belowCpu, creasedMeshes);
   EXPECT_GT(patches, 10000) << "the sweep must subdivide patches";
-  if (std::filesystem::exists("/usr/share/assimp/models/OBJ/spider.obj"))
+  if (std::filesystem::exists("/usr/share/assimp/models/OBJ/spider.obj")) {
     EXPECT_GT(creasedMeshes, 0) << "the sweep must hold creases";
+  }
   EXPECT_GT(sampledTighter, patches / 4) << "the samples must tighten the ceilings, or the draws stay many";
+}
+
+// The cluster tier's level bound of a patch cluster (classifyClusters' `levels`) sizes its draws
+// where the per-patch ceilings are not asked: no patch of the cluster may get a level above it. With
+// creases a patch cluster's edges also take the other side's level, so its bound holds the partners'
+// normals (Cluster::normals), while its plain test reads its own (Cluster::own). capture() draws
+// without the tier (no plain flags), so its levels are at least those of the tier's draw.
+TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  target->clear({0.1f, 0.1f, 0.12f});
+  std::vector<std::string> meshes = {"builtin:blob:1", "builtin:jittered-torus:1"};
+  for (const char* model : {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/regr01.obj"}) {
+    if (std::filesystem::exists(model))
+      meshes.emplace_back(model);
+    else
+      std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", model);
+  }
+  long checked = 0, creased = 0;
+  for (const std::string& name : meshes) {
+    auto s = loadSceneOnGpu(name, kWidth, kHeight);
+    ASSERT_TRUE(s) << name;
+    const std::vector<Light> lights = lightsFor(*s, 8);
+    for (float errorTarget : {0.5f, 2.0f, 8.0f}) {
+      const Config config = adaptiveConfig(errorTarget);
+      auto r = Renderer::create(context(), config);
+      ASSERT_TRUE(r) << r.error();
+      r->setCamera(s->camera);
+      ASSERT_TRUE(r->setLights(lights));
+      for (std::size_t o = 0; o < s->meshes.size(); ++o) {
+        const io::SceneObject& object = s->scene.objects[o];
+        ASSERT_TRUE(r->setMaterial(object.material));
+        auto captured = r->capture(s->meshes[o], object.transform);
+        ASSERT_TRUE(captured) << captured.error();
+        // The clusters as Mesh::create builds them, and this draw's bounds.
+        shading::CreaseSplit split;
+        const bool hasCreases = shading::splitAtCreases(object.mesh, split);
+        creased += hasCreases && errorTarget == 2.0f;
+        std::vector<std::uint32_t> indices;
+        const shading::ClusterSet set = shading::buildClusters(object.mesh, indices, hasCreases ? &split : nullptr);
+        ASSERT_FALSE(set.clusters.empty()) << name;
+        shading::FrameBlock block;
+        shading::packFrame(block, {s->camera, object.material, lights, config, context().info().maxTessGenLevel},
+                           object.transform);
+        std::vector<shading::ClusterKind> kinds;
+        std::vector<std::uint8_t> bounds;
+        shading::classifyClusters(set, {config, object.material, s->camera, object.transform, block}, kinds, &bounds,
+                                  config.maxLevel);
+        // Each captured patch's triangle in the uploaded index buffer, and its cluster.
+        std::map<std::array<std::uint32_t, 3>, std::size_t> clusterOf;
+        for (std::size_t c = 0; c < set.clusters.size(); ++c)
+          for (std::uint32_t i = set.clusters[c].firstIndex; i < set.clusters[c].firstIndex + set.clusters[c].indexCount;
+               i += 3)
+            clusterOf[{indices[i], indices[i + 1], indices[i + 2]}] = c;
+        std::map<std::array<std::uint32_t, 3>, float> levels;
+        std::map<std::array<std::uint32_t, 3>, std::array<float, 4>> parts;
+        for (const Renderer::CapturedVertex& v : *captured) {
+          float& kept = levels[{std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])}];
+          kept = std::max({kept, v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel});
+          parts[{std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])}] = {
+              v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel};
+        }
+        for (const auto& [corners, level] : levels) {
+          const auto found = clusterOf.find(corners);
+          ASSERT_NE(found, clusterOf.end()) << name << ": a captured patch that is no triangle of the clusters";
+          if (kinds[found->second] != shading::ClusterKind::Patch) continue;
+          ++checked;
+          EXPECT_LE(level, float(bounds[found->second]))
+              << name << " e" << errorTarget << ": patch " << corners[0] << "," << corners[1] << "," << corners[2]
+              << " above its cluster's bound (object " << o << (hasCreases ? ", with creases" : "") << ", cluster "
+              << found->second << (set.clusters[found->second].partners ? " with partners" : "") << "): outer "
+              << parts[corners][0] << ", " << parts[corners][1] << ", " << parts[corners][2] << ", inner "
+              << parts[corners][3];
+        }
+      }
+    }
+  }
+  std::printf("%ld patches of patch clusters checked, %ld meshes with creases\n", checked, creased);
+  EXPECT_GT(checked, 1000);
+  if (std::filesystem::exists("/usr/share/assimp/models/OBJ/spider.obj")) {
+    EXPECT_GT(creased, 0) << "the sweep must hold creases";
+  }
 }
 
 }  // namespace
