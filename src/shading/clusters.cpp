@@ -69,25 +69,32 @@ struct Region {
   int facingCount = 0;
   // The largest cones of any one edge or triangle of the cluster (the adaptive need is per edge and
   // per triangle): an edge's cone is half the angle between its normals, so 0.6 x the largest edge
-  // angle bounds it (`edgeNormal`); a triangle's up to 2/3 of it (`triangleNormal`, kTriangleCone),
-  // and "any direction" (kNoBound) where its normals may cancel out (fdphongCone3). Likewise the
-  // directions to a light or the eye swing by at most 0.6 (an edge) or 2/3 (a triangle) x the
-  // longest edge seen from the nearest point of the sphere.
+  // angle bounds it (`edgeNormal`); a triangle's is triangleCone of it (`triangleNormal`), "any
+  // direction" where its normals may cancel out. Likewise the directions to a light or the eye, for
+  // the longest edge seen from the nearest point of the sphere (edgeSwing).
   double edgeNormal = kNoBound, triangleNormal = kNoBound, edgeLength = 0;
 };
 
-// A triangle's cone (levels.glsl's fdphongCone3: its axis the normalised sum of the three directions)
-// reaches at most 2/3 of its longest side from the axis: the centroid is 2/3 of a median from each
-// corner, and a median is no longer than the longer side beside it. Its three normals cancel out
-// (radius 4, no bound) only with two of them at least 2/3 pi apart. (With 0.6, and without the
-// cancelling, spider.obj's needle triangles, normals up to 2.99 radians apart, got interior levels
-// up to 28 under cluster bounds of 17-20: tests/gl/patch_ceilings_test.cpp.)
-constexpr double kEdgeCone = 0.6, kTriangleCone = 2.0 / 3.0 * 1.001, kCancellingAngle = 2.0;
+// An edge's cone (fdphongCone2) is half the angle between its ends' directions; 0.6 x that angle
+// bounds it. A triangle's (fdphongCone3: its axis the normalised sum of the three directions) reaches
+// farthest from the axis when two of its directions coincide: for sides up to `theta` apart, at most
+// theta - atan2(sin theta, 2 + cos theta), 2/3 theta for small angles and 0.74 theta at 2 radians
+// (checked on 200 000 random triples below 2 radians). Its three directions cancel out (radius 4,
+// no bound) only with two of them at least 2/3 pi apart: from kCancellingAngle on, no bound. (With
+// 0.6 x theta and without the cancelling, spider.obj's needle triangles, normals up to 2.99 radians
+// apart, got interior levels up to 28 under cluster bounds of 17-20: tests/gl/patch_ceilings_test.cpp.)
+constexpr double kEdgeCone = 0.6, kCancellingAngle = 2.0;
+double triangleCone(double theta) {
+  return theta >= kCancellingAngle ? kNoBound : (theta - std::atan2(std::sin(theta), 2 + std::cos(theta))) * 1.001;
+}
 
-// The half-angle, seen from `distance` or further, of the directions to an edge's (kEdgeCone) or a
-// triangle's (kTriangleCone) corners, its sides up to `length` long.
-double edgeSwing(double length, double distance, double cone) {
-  return distance > length ? std::asin(cone * length / distance) * 1.0001 + FDPHONG_CONE_SLACK : kNoBound;
+// The cone, seen from `distance` or further, of the directions to an edge's or (`triangle`) a
+// triangle's corners, its sides up to `length` long.
+double edgeSwing(double length, double distance, bool triangle) {
+  if (!(distance > length)) return kNoBound;
+  const double cone =
+      triangle ? triangleCone(2 * std::asin(0.5 * length / distance)) : std::asin(kEdgeCone * length / distance);
+  return cone * 1.0001 + FDPHONG_CONE_SLACK;
 }
 
 Cone lightCone(const FrameLight& light, const Region& r) {
@@ -160,14 +167,13 @@ Need regionNeed(const Region& r, const ClusterDraw& d, bool interiors) {
     const double nEdge = !interiors                  ? std::min(r.edgeNormal, r.n.radius)
                          : r.triangleNormal >= kNoBound ? r.triangleNormal
                                                         : std::min(r.triangleNormal, r.n.radius);
-    const double cone = interiors ? kTriangleCone : kEdgeCone;
     const double lEdge = std::min(
         lc.radius,
         int(light.position[3] + 0.5f) == kLightDirectional
             ? FDPHONG_CONE_SLACK
             : edgeSwing(r.edgeLength,
-                        len(D3{light.position[0], light.position[1], light.position[2]} - r.centre) - r.radius, cone));
-    const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius, cone));
+                        len(D3{light.position[0], light.position[1], light.position[2]} - r.centre) - r.radius, interiors));
+    const double vEdge = std::min(r.v.radius, edgeSwing(r.edgeLength, len(r.centre) - r.radius, interiors));
     // No diffuse need where N.L <= 0 throughout (the cluster's cones hold every edge's and
     // triangle's), unless two-sided; else the need over the edges' cones.
     // (Its cones widened by 1e-5: the test runs in float, and per edge on the GPU in float too.)
@@ -303,9 +309,8 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
           r.facing[r.facingCount++] = {transformVector(mv, d3(b.facingAxis[g])),
                                        double(b.facingAngle[g]) + FDPHONG_CONE_SLACK};
       r.edgeNormal = s.conformal ? kEdgeCone * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK : kNoBound;
-      r.triangleNormal = !s.conformal || double(b.edgeNormalAngle) >= kCancellingAngle
-                             ? kNoBound + FDPHONG_CONE_SLACK
-                             : kTriangleCone * double(b.edgeNormalAngle) + FDPHONG_CONE_SLACK;
+      r.triangleNormal =
+          s.conformal ? triangleCone(double(b.edgeNormalAngle)) + FDPHONG_CONE_SLACK : kNoBound + FDPHONG_CONE_SLACK;
     };
     normals(k.own);
     r.edgeLength = double(k.longestEdge) * s.scale;
