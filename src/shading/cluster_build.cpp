@@ -98,19 +98,6 @@ void coneOf(const std::vector<D3>& normals, Vec3& axisOut, float& angleOut) {
   angleOut = float(spread + 1e-4);  // + rounding of the float axis
 }
 
-// The cone of the shading normals of a cluster's vertices, with their crease partners' where
-// `creases` is given (creases.hpp).
-void normalCone(const MeshData& data, const std::uint32_t* vertices, std::size_t count, const CreaseSplit* creases,
-                NormalBounds& c) {
-  std::vector<D3> normals;
-  for (std::size_t i = 0; i < count; ++i) normals.push_back(d3(data.normals[vertices[i]]));
-  if (creases)
-    for (std::size_t i = 0; i < count; ++i)
-      for (const CreaseEntry& e : creases->entries[vertices[i]])
-        if (e.kind == CreaseKind::Partner) normals.push_back(d3(e.partner));
-  coneOf(normals, c.axis, c.angle);
-}
-
 // The cones of the groups by the axis they face (NormalBounds::facingAxis).
 void facingCones(const NormalGroups& groups, NormalBounds& c) {
   const std::size_t count = groups.start.size() - 1;
@@ -177,8 +164,9 @@ void findTwins(const MeshData& data, bool creased, ClusterSet& set) {
   std::vector<const std::vector<std::uint32_t>*> groupOf(n);
   for (std::size_t v = 0; v < n; ++v) {
     Key k;
-    const Vec3 n = creased ? Vec3{} : data.normals[v];
-    const float values[6] = {data.positions[v].x, data.positions[v].y, data.positions[v].z, n.x, n.y, n.z};
+    const Vec3 normal = creased ? Vec3{} : data.normals[v];
+    const float values[6] = {data.positions[v].x, data.positions[v].y, data.positions[v].z,
+                             normal.x,            normal.y,            normal.z};
     std::memcpy(k.bits, values, sizeof k.bits);
     groups[k].push_back(std::uint32_t(v));
   }
@@ -259,17 +247,18 @@ ClusterSet buildClusters(const MeshData& data, std::vector<std::uint32_t>& indic
     c.firstVertex = std::uint32_t(set.vertices.size());
     c.vertexCount = std::uint32_t(vertices.size());
     set.vertices.insert(set.vertices.end(), vertices.begin(), vertices.end());
-    // The normals' bounds with the crease partners, and (where they add any) without.
-    const auto bounds = [&](const CreaseSplit* partners, NormalBounds& b) {
+    // The normals' bounds with the crease partners (their triangles' normals and the partner pairs
+    // of their creases), and without them where there are any.
+    const auto bounds = [&](const CreaseSplit* partners, NormalBounds& out) {
       const NormalGroups groups = normalGroups(uploaded, own, m.triangle_count, partners);
-      b.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
-      normalCone(uploaded, vertices.data(), vertices.size(), partners, b);
-      facingCones(groups, b);
+      out.edgeNormalAngle = float(edgeNormalAngle(groups) + 1e-4);
+      coneOf(groups.normals, out.axis, out.angle);
+      facingCones(groups, out);
       return groups.normals.size();
     };
-    const std::size_t held = bounds(creases, c.normals);
+    c.partners = bounds(creases, c.normals) > 3 * std::size_t(m.triangle_count);
     c.own = c.normals;
-    c.partners = creases && bounds(nullptr, c.own) != held;
+    if (c.partners) bounds(nullptr, c.own);
     set.clusters.push_back(c);
   }
   findTwins(uploaded, creases != nullptr, set);

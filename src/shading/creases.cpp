@@ -93,28 +93,28 @@ bool splitAtCreases(const MeshData& data, CreaseSplit& out) {
   const auto same = [](const CreaseEntry& x, const CreaseEntry& y) {
     return x.toward == y.toward && x.kind == y.kind && sameBits(x.partner, y.partner);
   };
-  std::vector<CreaseEntries> entries(n);
+  // Adds `e` to a vertex's entries (once); false where they have no room for it: a third crease, or
+  // another entry toward the same end.
+  const auto hold = [&](CreaseEntries& held, const CreaseEntry& e) {
+    for (CreaseEntry& h : held) {
+      if (h.kind == CreaseKind::None) {
+        h = e;
+        return true;
+      }
+      if (h.toward == e.toward) return same(h, e);
+    }
+    return false;
+  };
+  CreaseSplit split;
+  split.entries.assign(n, CreaseEntries{});
   std::vector<std::uint8_t> crowded(n, 0);
   for (std::size_t c = 0; c < data.indices.size(); ++c)
-    for (const CreaseEntry& e : corner[c]) {
-      if (e.kind == CreaseKind::None) continue;
-      CreaseEntries& held = entries[data.indices[c]];
-      if ((held[0].kind != CreaseKind::None && same(held[0], e)) || (held[1].kind != CreaseKind::None && same(held[1], e)))
-        continue;
-      const bool taken = held[0].kind != CreaseKind::None && held[0].toward == e.toward;  // the same crease, otherwise
-      if (held[0].kind == CreaseKind::None)
-        held[0] = e;
-      else if (held[1].kind == CreaseKind::None && !taken && held[1].toward != e.toward)
-        held[1] = e;
-      else
-        crowded[data.indices[c]] = 1;
-    }
+    for (const CreaseEntry& e : corner[c])
+      if (e.kind != CreaseKind::None && !hold(split.entries[data.indices[c]], e)) crowded[data.indices[c]] = 1;
 
-  CreaseSplit split;
   split.mesh = data;
   MeshData& m = split.mesh;
   split.key.assign(position.begin(), position.end());
-  split.entries = entries;
   // A crowded vertex: one copy per distinct pair of entries among its corners (a corner's two edges
   // hold two creases at most); its first corner keeps the vertex.
   std::vector<std::uint8_t> claimed(n, 0);

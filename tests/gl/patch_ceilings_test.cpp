@@ -24,20 +24,42 @@ namespace {
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
-TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
-  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
-  ASSERT_TRUE(target);
-  target->clear({0.1f, 0.1f, 0.12f});  // binds it: capture() needs a complete framebuffer
-  std::vector<std::string> meshes = {"builtin:blob:1", "builtin:blob:2", "builtin:jittered-torus:1",
-                                     "builtin:slivers:1", "builtin:terrain:1"};
-  // spider.obj has creases (hard edges between its parts' faces), whose levels also come from the
-  // other side's normals.
-  for (const char* model : {"/usr/share/assimp/models/OBJ/WusonOBJ.obj", "/usr/share/assimp/models/OBJ/spider.obj"}) {
+// `meshes` and those of Debian's assimp test models (scripts/deps installs them) that are there.
+std::vector<std::string> withModels(std::vector<std::string> meshes, std::initializer_list<const char*> models) {
+  for (const char* model : models) {
     if (std::filesystem::exists(model))
       meshes.emplace_back(model);
     else
       std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", model);
   }
+  return meshes;
+}
+
+// The levels the tessellator used for each captured patch (by its corners' vertex ids): outer 0-2 and
+// inner, the highest over its generated vertices.
+using PatchLevels = std::map<std::array<std::uint32_t, 3>, std::array<float, 4>>;
+PatchLevels patchLevels(const std::vector<Renderer::CapturedVertex>& captured) {
+  PatchLevels out;
+  for (const Renderer::CapturedVertex& v : captured) {
+    std::array<float, 4>& kept =
+        out[{std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])}];
+    const float levels[4] = {v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel};
+    for (int i = 0; i < 4; ++i) kept[std::size_t(i)] = std::max(kept[std::size_t(i)], levels[i]);
+  }
+  return out;
+}
+float highest(const std::array<float, 4>& levels) { return *std::max_element(levels.begin(), levels.end()); }
+
+TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
+  auto target = OffscreenTarget::create(context(), kWidth, kHeight);
+  ASSERT_TRUE(target);
+  target->clear({0.1f, 0.1f, 0.12f});  // binds it: capture() needs a complete framebuffer
+  // spider.obj has creases (hard edges between its parts' faces), whose levels also come from the
+  // other side's normals.
+  const std::vector<std::string> meshes =
+      withModels({"builtin:blob:1", "builtin:blob:2", "builtin:jittered-torus:1", "builtin:slivers:1",
+                  "builtin:terrain:1"},
+                 {"/usr/share/assimp/models/OBJ/WusonOBJ.obj", "/usr/share/assimp/models/OBJ/spider.obj"});
   long patches = 0, sampledTighter = 0, atCeiling = 0, aboveCpu = 0, belowCpu = 0, creasedMeshes = 0;
   float mostAbove = 0;
   for (const std::string& name : meshes) {
@@ -60,13 +82,7 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
           ASSERT_TRUE(r->setMaterial(object.material));
           auto captured = r->capture(s->meshes[o], object.transform);
           ASSERT_TRUE(captured) << captured.error();
-          // One patch per distinct corner triple, with the highest level the tessellator used.
-          std::map<std::array<std::int32_t, 3>, float> levels;
-          for (const Renderer::CapturedVertex& v : *captured) {
-            float level = std::max({v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel});
-            float& kept = levels[{v.corners[0], v.corners[1], v.corners[2]}];
-            kept = std::max(kept, level);
-          }
+          const PatchLevels levels = patchLevels(*captured);
           // The mesh as Mesh::create uploads it: the vertex ids are its, and creases' levels also
           // come from the other side's normals (creases.hpp).
           shading::CreaseSplit split;
@@ -75,14 +91,15 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
           const MeshData& uploaded = creased ? split.mesh : object.mesh;
           shading::MeshGeometry geometry{uploaded.positions, uploaded.normals, {}, split.key, split.entries};
           for (const auto& [corners, level] : levels)
-            for (std::int32_t c : corners) geometry.indices.push_back(std::uint32_t(c));
+            for (std::uint32_t c : corners) geometry.indices.push_back(c);
           shading::FrameBlock block;
           shading::packFrame(block, {s->camera, object.material, lights, config, context().info().maxTessGenLevel},
                              object.transform);
           const shading::PatchCeilings ceilings(geometry, block, config.maxLevel,
                                                 config.cullBackFaces && !object.material.twoSided);
           std::uint32_t t = 0;
-          for (const auto& [corners, level] : levels) {
+          for (const auto& [corners, parts] : levels) {
+            const float level = highest(parts);
             const int screen = ceilings.screenCeiling(t), sampled = ceilings.sampledCeiling(t);
             ++t;
             ++patches;
@@ -123,13 +140,9 @@ TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
   target->clear({0.1f, 0.1f, 0.12f});
-  std::vector<std::string> meshes = {"builtin:blob:1", "builtin:jittered-torus:1"};
-  for (const char* model : {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/regr01.obj"}) {
-    if (std::filesystem::exists(model))
-      meshes.emplace_back(model);
-    else
-      std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", model);
-  }
+  const std::vector<std::string> meshes =
+      withModels({"builtin:blob:1", "builtin:jittered-torus:1"},
+                 {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/regr01.obj"});
   long checked = 0, creased = 0;
   for (const std::string& name : meshes) {
     auto s = loadSceneOnGpu(name, kWidth, kHeight);
@@ -166,25 +179,16 @@ TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
           for (std::uint32_t i = set.clusters[c].firstIndex; i < set.clusters[c].firstIndex + set.clusters[c].indexCount;
                i += 3)
             clusterOf[{indices[i], indices[i + 1], indices[i + 2]}] = c;
-        std::map<std::array<std::uint32_t, 3>, float> levels;
-        std::map<std::array<std::uint32_t, 3>, std::array<float, 4>> parts;
-        for (const Renderer::CapturedVertex& v : *captured) {
-          float& kept = levels[{std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])}];
-          kept = std::max({kept, v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel});
-          parts[{std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])}] = {
-              v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel};
-        }
-        for (const auto& [corners, level] : levels) {
+        for (const auto& [corners, parts] : patchLevels(*captured)) {
           const auto found = clusterOf.find(corners);
           ASSERT_NE(found, clusterOf.end()) << name << ": a captured patch that is no triangle of the clusters";
           if (kinds[found->second] != shading::ClusterKind::Patch) continue;
           ++checked;
-          EXPECT_LE(level, float(bounds[found->second]))
+          EXPECT_LE(highest(parts), float(bounds[found->second]))
               << name << " e" << errorTarget << ": patch " << corners[0] << "," << corners[1] << "," << corners[2]
               << " above its cluster's bound (object " << o << (hasCreases ? ", with creases" : "") << ", cluster "
               << found->second << (set.clusters[found->second].partners ? " with partners" : "") << "): outer "
-              << parts[corners][0] << ", " << parts[corners][1] << ", " << parts[corners][2] << ", inner "
-              << parts[corners][3];
+              << parts[0] << ", " << parts[1] << ", " << parts[2] << ", inner " << parts[3];
         }
       }
     }
