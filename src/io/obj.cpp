@@ -109,6 +109,7 @@ struct ObjectBuilder {
   bool allNormals = true;
   bool anyTexCoords = false;
   std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
+  std::unordered_map<std::uint64_t, std::uint32_t> smoothRemap;  // corners without vn, key: (v, vt, group) packed
 };
 
 // Re-centres one object on `centre`, its group's (obj_centres.hpp), in double: the positions
@@ -268,16 +269,24 @@ std::string checkFace(const ObjFile& f, const tinyobj::shape_t& shape, std::size
   return {};
 }
 
-// The object's vertex for one (v, vt, vn) corner: an existing one when the same triple was seen,
-// else a new vertex with the file's normal and texture coordinate.
-std::uint32_t addCorner(ObjectBuilder& b, const tinyobj::index_t& ix, const tinyobj::attrib_t& attrib) {
+// The object's vertex for one (v, vt, vn) corner of a face in smoothing group `smoothing`: an
+// existing one when the same triple was seen, else a new vertex with the file's normal and texture
+// coordinate. A corner without `vn` gets its normal computed (detail::finishNormals) from the faces
+// that share its vertex, so the smoothing group decides which faces those are, as the format
+// defines it: in group 0 (no `s`, `s 0`, `s off`) none, the face is flat and its corners are its own;
+// in group g > 0 the faces of g at that (v, vt).
+std::uint32_t addCorner(ObjectBuilder& b, const tinyobj::index_t& ix, unsigned smoothing,
+                        const tinyobj::attrib_t& attrib) {
+  const bool computed = ix.normal_index < 0;
   std::uint64_t key = (std::uint64_t(std::uint32_t(ix.vertex_index)) << 40) ^
                       (std::uint64_t(std::uint32_t(ix.texcoord_index + 1)) << 20) ^
-                      std::uint64_t(std::uint32_t(ix.normal_index + 1));
-  // The packing is exact below 2^20 normals/texcoords and 2^24 vertices; beyond that a full
+                      std::uint64_t(computed ? smoothing : std::uint32_t(ix.normal_index + 1));
+  // The packing is exact below 2^20 normals/texcoords/groups and 2^24 vertices; beyond that a full
   // comparison would be needed, so fall back to never merging.
-  bool exact = ix.texcoord_index + 1 < (1 << 20) && ix.normal_index + 1 < (1 << 20) && ix.vertex_index < (1 << 24);
-  if (auto it = exact ? b.remap.find(key) : b.remap.end(); it != b.remap.end()) return it->second;
+  bool exact = ix.texcoord_index + 1 < (1 << 20) && ix.vertex_index < (1 << 24) &&
+               (computed ? smoothing > 0 && smoothing < (1u << 20) : ix.normal_index + 1 < (1 << 20));
+  auto& remap = computed ? b.smoothRemap : b.remap;
+  if (auto it = exact ? remap.find(key) : remap.end(); it != remap.end()) return it->second;
   const std::uint32_t vi = std::uint32_t(b.source.size());
   b.source.push_back(std::uint32_t(ix.vertex_index));
   if (ix.normal_index >= 0) {
@@ -295,7 +304,7 @@ std::uint32_t addCorner(ObjectBuilder& b, const tinyobj::index_t& ix, const tiny
   } else {
     b.mesh.texCoords.push_back({0, 0});
   }
-  if (exact) b.remap.emplace(key, vi);
+  if (exact) remap.emplace(key, vi);
   return vi;
 }
 
@@ -308,6 +317,9 @@ std::string groupFaces(const ObjFile& f, const tinyobj::shape_t& shape, std::map
   for (unsigned char k : m.num_face_vertices) total += k;
   if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size())
     return "shape " + shape.name + ": a face has more than 255 vertices";
+  if (m.smoothing_group_ids.size() != m.num_face_vertices.size())
+    return "shape " + shape.name + ": tinyobjloader gave " + std::to_string(m.smoothing_group_ids.size()) +
+           " smoothing groups for " + std::to_string(m.num_face_vertices.size()) + " faces";
   std::size_t corner = 0;
   for (std::size_t face = 0; face < m.num_face_vertices.size(); ++face) {
     const std::size_t k = m.num_face_vertices[face];
@@ -320,7 +332,8 @@ std::string groupFaces(const ObjFile& f, const tinyobj::shape_t& shape, std::map
     int materialId = m.material_ids[face];
     if (materialId < -1 || materialId >= int(f.materials.size())) materialId = -1;
     ObjectBuilder& b = byMaterial[materialId];
-    for (std::size_t c = 0; c < k; ++c, ++corner) b.corners.push_back(addCorner(b, m.indices[corner], f.attrib));
+    for (std::size_t c = 0; c < k; ++c, ++corner)
+      b.corners.push_back(addCorner(b, m.indices[corner], m.smoothing_group_ids[face], f.attrib));
     b.sizes.push_back(std::uint32_t(k));
   }
   return {};

@@ -3,7 +3,8 @@
 //   - every boundary between the kinds is watertight: 0 crack pixels against per-pixel Phong's
 //     coverage (a silhouette flip is no crack, ImageComparison::silhouetteFlips);
 //   - each of Gouraud, per-pixel Phong and subdivision is chosen somewhere, and at least one mesh
-//     has all three meeting (so the boundaries above are really crossed);
+//     has all three meeting (so the boundaries above are really crossed: regr01.obj read as one
+//     smoothing group);
 //   - the counts add up (clusters_gouraud + clusters_phong + clusters_subdiv = the drawn clusters);
 //   - a dense mesh whose Gouraud shading already meets the target is drawn by Gouraud alone: no
 //     patch, no more triangles than the Gouraud mode, and its image.
@@ -18,6 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace fdphong::testing {
 namespace {
@@ -35,17 +38,33 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   ASSERT_TRUE(target);
   std::vector<std::string> meshes = {"builtin:slivers:1", "builtin:blob:1", "builtin:jittered-torus:2",
                                      "builtin:dense-blob:1"};
-  for (const char* model : {"/usr/share/assimp/models/OBJ/spider.obj", "/usr/share/assimp/models/OBJ/WusonOBJ.obj",
-                            "/usr/share/assimp/models/OBJ/regr01.obj"}) {
-    if (std::filesystem::exists(model))
-      meshes.emplace_back(model);
+  // regr01.obj has neither normals nor smoothing groups: flat, as the format defines it, it is
+  // Gouraud's almost everywhere. Read as one smoothing group (its normals averaged round every
+  // corner of the house) it is the corpus's mesh where all three kinds meet.
+  const std::string regr01 = "/usr/share/assimp/models/OBJ/regr01.obj", smoothed = " read as one smoothing group";
+  for (const std::string& model : {std::string("/usr/share/assimp/models/OBJ/spider.obj"),
+                                   std::string("/usr/share/assimp/models/OBJ/WusonOBJ.obj"), regr01, regr01 + smoothed}) {
+    const std::string file = model.substr(0, model.find(' '));
+    if (std::filesystem::exists(file))
+      meshes.push_back(model);
     else
-      std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n", model);
+      std::printf("NOTE: %s is missing (Debian's assimp-testmodels, which scripts/deps installs): left out\n",
+                  file.c_str());
   }
+  const auto load = [&](const std::string& name) -> std::unique_ptr<SceneOnGpu> {
+    if (name != regr01 + smoothed) return loadSceneOnGpu(name, kWidth, kHeight);
+    std::ifstream file(regr01, std::ios::binary);
+    std::stringstream text;
+    text << "s 1\n" << file.rdbuf();
+    const std::string obj = text.str();
+    auto scene = io::loadObjFromMemory(obj.data(), obj.size(), regr01);
+    EXPECT_TRUE(scene) << name << ": " << scene.error();
+    return scene ? uploadScene(std::move(scene).value(), kWidth, kHeight) : nullptr;
+  };
   std::uint64_t gouraud = 0, phong = 0, subdiv = 0;
   int allThree = 0;
   for (const std::string& name : meshes) {
-    auto s = loadSceneOnGpu(name, kWidth, kHeight);
+    auto s = load(name);
     ASSERT_TRUE(s) << name;
     const std::vector<Light> lights = lightsFor(*s, 8);
     const Frame reference = renderScene(*s, phongConfig(), *target, lights);

@@ -111,8 +111,9 @@ TEST(Creases, EachCreaseIsSeenFromBothEndsAndNoOtherEdgeIs) {
         creases += crease;
       }
     EXPECT_GT(creases, 0u) << closed.name;
-    if (std::string(closed.name) == "octant-creased sphere")
+    if (std::string(closed.name) == "octant-creased sphere") {
       EXPECT_GT(m.positions.size(), closed.mesh.positions.size()) << "vertices with four creases get copies";
+    }
   }
 }
 

@@ -76,6 +76,53 @@ TEST(Obj, WithAndWithoutNormalsAndTexCoords) {
   EXPECT_EQ(n->objects[0].mesh.triangleCount(), 1u);
 }
 
+// Without `vn`, the smoothing groups decide the normals, as the format defines them: faces in group
+// 0 (no `s` line, `s 0`, `s off`) are flat, each with its own vertices and its face normal; faces of
+// one group g > 0 share their vertices' normals, averaged over the group's faces only.
+TEST(Obj, NormalsWithoutVnFollowTheSmoothingGroups) {
+  const std::string cube =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  const std::string faces =
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const auto faceNormalsOnly = [](const MeshData& m) {
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+      Vec3 face = normalize(cross(m.positions[m.indices[t + 1]] - m.positions[m.indices[t]],
+                                  m.positions[m.indices[t + 2]] - m.positions[m.indices[t]]));
+      for (int c = 0; c < 3; ++c)
+        if (dot(m.normals[m.indices[t + std::size_t(c)]], face) < 1.0f - 1e-6f) return false;
+    }
+    return true;
+  };
+  for (const char* off : {"", "s off\n", "s 0\n"}) {
+    auto flat = fromText(cube + off + faces, "flat.obj");
+    ASSERT_TRUE(iotest::loadedUsable(flat)) << off;
+    const MeshData& m = flat->objects[0].mesh;
+    EXPECT_EQ(m.positions.size(), 24u) << off;  // four corners a face
+    EXPECT_TRUE(faceNormalsOnly(m)) << off;
+  }
+  auto smooth = fromText(cube + "s 1\n" + faces, "smooth.obj");
+  ASSERT_TRUE(iotest::loadedUsable(smooth));
+  const MeshData& m = smooth->objects[0].mesh;
+  ASSERT_EQ(m.positions.size(), 8u);
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {  // the corner's diagonal, out of the cube
+    Vec3 out = normalize(m.positions[i] - Vec3{0, 0, 0});
+    EXPECT_GT(dot(m.normals[i], out), 0.99f) << i;
+  }
+  // Two groups: the top and the bottom smooth among themselves (each a single face: flat), the sides
+  // in a group of their own; the top's corners are not shared with the sides.
+  auto two = fromText(cube + "s 2\nf 1 4 3 2\nf 5 6 7 8\ns 1\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n",
+                      "two.obj");
+  ASSERT_TRUE(iotest::loadedUsable(two));
+  const MeshData& t = two->objects[0].mesh;
+  EXPECT_EQ(t.positions.size(), 16u);
+  for (std::size_t i = 0; i < t.positions.size(); ++i) {
+    const Vec3& n = t.normals[i];
+    const bool capCorner = std::abs(std::abs(n.z) - 1.0f) < 1e-6f;  // a cap's own corner: its face normal
+    const bool sideCorner = std::abs(n.z) < 1e-6f && std::abs(std::abs(n.x) - std::abs(n.y)) < 1e-6f;
+    EXPECT_TRUE(capCorner || sideCorner) << i << ": " << n.x << " " << n.y << " " << n.z;
+  }
+}
+
 TEST(Obj, MtlColoursAndShininess) {
   std::string mtl = "newmtl red\nKa 0 0 0\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 200\nnewmtl blue\nKd 0 0 1\nNs 5000\n";
   auto scene = fromText("mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\n",

@@ -169,7 +169,7 @@ TEST(ObjRecentre, FarFromTheOriginKeepsFullPrecision) {
   std::string text;
   char line[160];
   for (int o = 0; o < 2; ++o) {
-    text += "o cube" + std::to_string(o) + "\n";
+    text += "o cube" + std::to_string(o) + "\ns 1\n";  // smooth: one vertex a corner
     for (int k = 0; k < 8; ++k) {
       std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", offset[o][0] + (k & 1), offset[o][1] + ((k >> 1) & 1),
                     offset[o][2] + ((k >> 2) & 1));
