@@ -28,7 +28,8 @@ int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) 
 // feature one pixel wide at (x, y) (along one of the four directions through it both neighbours
 // have the test's coverage, agree within 2, and the reference pixel jumps from both by more than
 // kFlipThreshold and 4 times their disagreement: a line or dot narrower than a pixel, hit by one
-// image's sample and missed by the other's) and the test has the neighbours' colour.
+// image's sample and missed by the other's) and the test has the neighbours' colour, or the mirror:
+// the test has such a feature, and the reference has it one pixel along it.
 // The flip's residual is the test's difference from the colour across the step (the neighbour's,
 // less that surface's own step from n onwards, or the one-pixel feature's neighbours' less their
 // disagreement): the shading error left once the edge is put back. Returns -1 where the pixel does
@@ -72,6 +73,37 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
       const int jump = std::min(pixelDifference(r, a, 3), pixelDifference(r, b, 3));
       if (jump <= kFlipThreshold || jump <= 4 * apart) continue;
       take(std::max(0, std::min(pixelDifference(t, a, 3), pixelDifference(t, b, 3)) - apart));
+    }
+  // The mirror of the rule above: the test has a feature one pixel wide at (x, y), and the reference
+  // has it one pixel along it (the feature's end, or a step of its colour along it, moved by a pixel:
+  // a face seen edge-on is a line whose colour varies with where the pixel centres cross it). The
+  // residual: the test's difference from the reference's feature there, less the feature's own step
+  // along it from there on.
+  if (inTest)
+    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+      const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
+      if (!inside(ax, ay) || !inside(bx, by) || !covered(test, ax, ay) || !covered(test, bx, by)) continue;
+      const std::uint8_t* a = test.at(ax, ay);
+      const std::uint8_t* b = test.at(bx, by);
+      const int apart = pixelDifference(a, b, 3);
+      if (apart > 2) continue;
+      const int jump = std::min(pixelDifference(t, a, 3), pixelDifference(t, b, 3));
+      if (jump <= kFlipThreshold || jump <= 4 * apart) continue;
+      for (int side : {-1, 1}) {  // along the feature: perpendicular to (dx, dy)
+        const int ex = x - side * dy, ey = y + side * dx;
+        if (!inside(ex, ey) || !covered(reference, ex, ey) || !inside(ex - dx, ey - dy) ||
+            !inside(ex + dx, ey + dy) || !covered(reference, ex - dx, ey - dy) || !covered(reference, ex + dx, ey + dy))
+          continue;
+        const std::uint8_t* e = reference.at(ex, ey);
+        const std::uint8_t* ea = reference.at(ex - dx, ey - dy);
+        const std::uint8_t* eb = reference.at(ex + dx, ey + dy);
+        const int eApart = pixelDifference(ea, eb, 3);
+        const int eJump = std::min(pixelDifference(e, ea, 3), pixelDifference(e, eb, 3));
+        if (eApart > 2 || eJump <= kFlipThreshold || eJump <= 4 * eApart) continue;
+        const int fx = ex - side * dy, fy = ey + side * dx;
+        const int slope = inside(fx, fy) && covered(reference, fx, fy) ? pixelDifference(e, reference.at(fx, fy), 3) : 0;
+        take(std::max(0, pixelDifference(t, e, 3) - slope));
+      }
     }
   return best >= 0 && 2 * best < worst ? best : -1;
 }

@@ -204,6 +204,27 @@ TEST(Metrics, FlipsCountTheirResidualAndOnePixelFeatures) {
   EXPECT_EQ(c.maxShadingError, 50);
 }
 
+// A feature one pixel wide whose end moved: the test carries the reference's line one pixel further
+// along it (the line's own shading steep along it, so no colour-step rule sees a moved edge). That is
+// a flip; a line of the test's own that the reference has nowhere near is a shading error.
+TEST(Metrics, AOnePixelLineEndingAPixelFurtherIsAFlip) {
+  // White (255) with a line one pixel high at y = 4 from x = 8 on, darkening by 24 a pixel.
+  Image ref = solid(20, 9, 255);
+  for (int x = 8; x < 20; ++x)
+    for (int c = 0; c < 3; ++c) ref.at(x, 4)[c] = std::uint8_t(228 - 24 * (x - 8) / 2);
+  Image test = ref;
+  for (int c = 0; c < 3; ++c) test.at(7, 4)[c] = 226;  // the line begins a pixel earlier
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 1);
+  EXPECT_EQ(c.maxShadingError, 0);  // 226 is the line's 228 less its own step of 12 along it
+  // The same colour on a line the reference does not have: a shading error at its full size.
+  Image other = ref;
+  for (int k = 0; k < 3; ++k) other.at(3, 2)[k] = 226;
+  c = compareImages(ref, other);
+  EXPECT_EQ(c.silhouetteFlips, 0);
+  EXPECT_EQ(c.maxShadingError, 29);
+}
+
 TEST(Math, InverseAndProjection) {
   Mat4 m = translation({1, 2, 3}) * scaling({2, 4, 8});
   Mat4 i = inverse(m) * m;
