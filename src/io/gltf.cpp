@@ -346,6 +346,10 @@ class GltfLoader {
       warnOnce(where + "has no complete triangle; skipped");
       return {};
     }
+    // A primitive without NORMAL is flat: "client implementations MUST calculate flat normals"
+    // (glTF 2.0, 3.7.2.1), so each triangle gets corners of its own and their computed normal is
+    // its face normal, also where the file shares a vertex between faces.
+    if (!hasNormals) detail::unweldTriangles(mesh);
     std::string fixed = detail::finishNormals(mesh, hasNormals);
     if (!fixed.empty()) warnOnce(where + fixed);
     Status valid = mesh.validate();

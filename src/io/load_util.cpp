@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 namespace fdphong::io::detail {
 
@@ -101,6 +102,22 @@ std::string finishNormals(MeshData& mesh, bool hadNormals) {
   }
   if (replaced == 0) return {};
   return std::to_string(replaced) + " zero-length normals replaced by computed ones";
+}
+
+void unweldTriangles(MeshData& mesh) {
+  MeshData flat;
+  flat.positions.reserve(mesh.indices.size());
+  if (!mesh.texCoords.empty()) flat.texCoords.reserve(mesh.indices.size());
+  flat.indices.reserve(mesh.indices.size());
+  for (std::uint32_t i : mesh.indices) {
+    flat.indices.push_back(std::uint32_t(flat.positions.size()));
+    flat.positions.push_back(mesh.positions[i]);
+    if (!mesh.texCoords.empty()) flat.texCoords.push_back(mesh.texCoords[i]);
+  }
+  mesh.positions = std::move(flat.positions);
+  mesh.texCoords = std::move(flat.texCoords);
+  mesh.indices = std::move(flat.indices);
+  mesh.normals.clear();
 }
 
 }  // namespace fdphong::io::detail

@@ -29,6 +29,10 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& indi
 /// text when normals were replaced, else empty. Never leaves a NaN.
 std::string finishNormals(MeshData& mesh, bool hadNormals);
 
+/// Gives every triangle corners of its own (positions and texture coordinates copied, normals
+/// dropped), so that normals computed afterwards are each triangle's own: flat shading.
+void unweldTriangles(MeshData& mesh);
+
 /// Runs `load` (a loader's whole work); an exception it lets out (out of memory, a parser's
 /// throw) becomes an Error naming `name`, so no loader throws into the host.
 template <class Load>

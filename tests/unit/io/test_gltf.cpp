@@ -170,16 +170,42 @@ TEST(Gltf, PointsAndLinesSkippedWithWarning) {
   EXPECT_TRUE(mentions(all, "points are skipped")) << all;
 }
 
-TEST(Gltf, MissingNormalsComputedAngleWeighted) {
-  auto scene = loadJson(iotest::boxJson(false, false), "nonormals.gltf");
+// A primitive without NORMAL is flat, as glTF 2.0 requires (3.7.2.1): each triangle its own corners
+// with its face normal, also where the file shares one vertex between faces.
+TEST(Gltf, MissingNormalsAreFlat) {
+  auto doc = iotest::boxJson(false, false);
+  std::vector<float> corners;
+  for (int k = 0; k < 8; ++k) corners.insert(corners.end(), {float(k & 1), float((k >> 1) & 1), float((k >> 2) & 1)});
+  const std::vector<std::uint16_t> idx = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                          2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  std::vector<unsigned char> bytes(corners.size() * 4 + idx.size() * 2);
+  std::memcpy(bytes.data(), corners.data(), corners.size() * 4);
+  std::memcpy(bytes.data() + corners.size() * 4, idx.data(), idx.size() * 2);
+  doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", fdphong::io::dataUri(bytes)}}};
+  doc["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 96}},
+                        {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 72}}};
+  doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 8}, {"type", "VEC3"}},
+                      {{"bufferView", 1}, {"componentType", 5123}, {"count", 36}, {"type", "SCALAR"}}};
+  doc["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"mode", 4}};
+  auto scene = loadJson(doc, "welded-nonormals.gltf");
   ASSERT_TRUE(iotest::loadedUsable(scene));
-  // Flat faces of 4 separate vertices each: the computed normal is the face normal.
-  const auto& m = scene->objects[0].mesh;
-  for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    Vec3 n = m.normals[i], p = m.positions[i];
-    float dominant = std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});
+  const MeshData& m = scene->objects[0].mesh;
+  ASSERT_EQ(m.triangleCount(), 12u);
+  EXPECT_EQ(m.positions.size(), 36u);  // three corners a triangle
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const Vec3 face = normalize(cross(b - a, c - a));
+    EXPECT_GT(dot(face, (a + b + c) * (1.0f / 3.0f) - Vec3{0.5f, 0.5f, 0.5f}), 0.0f) << t / 3;  // outward
+    for (int k = 0; k < 3; ++k) EXPECT_GT(dot(m.normals[m.indices[t + std::size_t(k)]], face), 1.0f - 1e-6f) << t / 3;
+  }
+  // The file's own four vertices a face (no vertex shared between faces) come out the same way.
+  auto separate = loadJson(iotest::boxJson(false, false), "nonormals.gltf");
+  ASSERT_TRUE(iotest::loadedUsable(separate));
+  const auto& s = separate->objects[0].mesh;
+  for (std::size_t i = 0; i < s.positions.size(); ++i) {
+    float dominant = std::max({std::fabs(s.normals[i].x), std::fabs(s.normals[i].y), std::fabs(s.normals[i].z)});
     EXPECT_NEAR(dominant, 1.0f, 1e-5f);
-    EXPECT_GT(dot(n, p), 0.0f);  // outward
+    EXPECT_GT(dot(s.normals[i], s.positions[i]), 0.0f);  // outward
   }
 }
 

@@ -26,7 +26,10 @@ nlohmann::json texturedBox() {
   auto doc = iotest::boxJson();
   Image image(2, 2);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t(60 * i);
-  std::string png = iotest::tempPath("fields-texture.png");
+  // One file per test: ctest runs this binary's tests in parallel, and a test reading the PNG while
+  // another rewrote it got a truncated image ("Failed to decode 'uri' for image[0]").
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string png = iotest::tempPath("fields-texture-" + test + ".png");
   EXPECT_TRUE(writePng(png, image));
   std::ifstream in(png, std::ios::binary);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
