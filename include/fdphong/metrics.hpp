@@ -30,12 +30,12 @@ struct ImageComparison {
   /// neighbours, across a step of the reference (coverage, or a colour jump 4x the one on the other
   /// side), or the reference has a feature one pixel wide there (a dot or line narrower than a
   /// pixel) and the test its neighbours' colour, or the mirror (the test has such a feature and the
-  /// reference has it one pixel along it: a line's end, or a step of its colour, moved). "Nearly": the residual, the test's difference from
-  /// that colour less the surface's own step beyond it, is under half the pixel's error. A
-  /// silhouette against the background or against another object (a sub-pixel difference in where
-  /// an edge or a depth tie falls: the rasteriser snaps generated vertices, which lie on a base
-  /// edge only up to rounding, to its own grid) flips such pixels; so does a texture or shading step
-  /// moved by one pixel. A smooth gradient does not.
+  /// reference has it one pixel along it: a line's end, or a step of its colour, moved).
+  /// "Nearly": the residual, the test's difference from that colour less the surface's own step
+  /// beyond it, is under half the pixel's error. A silhouette against the background or against
+  /// another object (a sub-pixel difference in where an edge or a depth tie falls: the rasteriser
+  /// snaps generated vertices, which lie on a base edge only up to rounding, to its own grid) flips
+  /// such pixels; so does a texture or shading step moved by one pixel. A smooth gradient does not.
   long silhouetteFlips = 0;
   /// The shading error: maxError over the covered pixels that are not silhouette flips, and the
   /// flips' residuals.

@@ -101,7 +101,8 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
         const int eJump = std::min(pixelDifference(e, ea, 3), pixelDifference(e, eb, 3));
         if (eApart > 2 || eJump <= kFlipThreshold || eJump <= 4 * eApart) continue;
         const int fx = ex - side * dy, fy = ey + side * dx;
-        const int slope = inside(fx, fy) && covered(reference, fx, fy) ? pixelDifference(e, reference.at(fx, fy), 3) : 0;
+        const bool further = inside(fx, fy) && covered(reference, fx, fy);
+        const int slope = further ? pixelDifference(e, reference.at(fx, fy), 3) : 0;
         take(std::max(0, pixelDifference(t, e, 3) - slope));
       }
     }

@@ -41,9 +41,10 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   // regr01.obj has neither normals nor smoothing groups: flat, as the format defines it, it is
   // Gouraud's almost everywhere. Read as one smoothing group (its normals averaged round every
   // corner of the house) it is the corpus's mesh where all three kinds meet.
-  const std::string regr01 = "/usr/share/assimp/models/OBJ/regr01.obj", smoothed = " read as one smoothing group";
-  for (const std::string& model : {std::string("/usr/share/assimp/models/OBJ/spider.obj"),
-                                   std::string("/usr/share/assimp/models/OBJ/WusonOBJ.obj"), regr01, regr01 + smoothed}) {
+  const std::string models = "/usr/share/assimp/models/OBJ/";
+  const std::string spider = models + "spider.obj", wuson = models + "WusonOBJ.obj", regr01 = models + "regr01.obj";
+  const std::string smoothed = " read as one smoothing group";
+  for (const std::string& model : {spider, wuson, regr01, regr01 + smoothed}) {
     const std::string file = model.substr(0, model.find(' '));
     if (std::filesystem::exists(file))
       meshes.push_back(model);
