@@ -19,7 +19,9 @@ namespace fdphong::io {
 
 struct SceneObject {
   std::string name;
-  MeshData mesh;  ///< always has normals (computed, angle-weighted, when the file has none)
+  /// Always has normals. Where the file has none they are computed as its format defines them:
+  /// OBJ faces per smoothing group (group 0, no `s`, flat), glTF primitives flat.
+  MeshData mesh;
   Material material;  ///< baseColourTexture is 0 here; see textureIndex
   Mat4 transform;  ///< object -> world, in double: glTF node hierarchy flattened; OBJ objects
       ///< are re-centred on their bounds and the offset is this translation
