@@ -78,7 +78,15 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& idx,
   return out;
 }
 
-std::string finishNormals(MeshData& mesh, bool hadNormals) {
+namespace {
+// Whether finishNormals keeps `n` (normalised): a finite length above 1e-20.
+bool usableNormal(const Vec3& n) {
+  const float l = length(n);
+  return l > 1e-20f && std::isfinite(l);
+}
+}  // namespace
+
+std::string finishNormals(MeshData& mesh, bool hadNormals, const std::vector<std::uint8_t>* fromFile) {
   if (!hadNormals || mesh.normals.size() != mesh.positions.size()) {
     computeNormals(mesh);
     return {};
@@ -87,9 +95,8 @@ std::string finishNormals(MeshData& mesh, bool hadNormals) {
   MeshData computed;
   for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
     Vec3& n = mesh.normals[i];
-    float l = length(n);
-    if (l > 1e-20f && std::isfinite(l)) {
-      n = n * (1.0f / l);
+    if (usableNormal(n)) {
+      n = n * (1.0f / length(n));
       continue;
     }
     if (computed.normals.empty()) {
@@ -98,7 +105,7 @@ std::string finishNormals(MeshData& mesh, bool hadNormals) {
       computeNormals(computed);
     }
     n = computed.normals[i];
-    ++replaced;
+    replaced += !fromFile || (*fromFile)[i];
   }
   if (replaced == 0) return {};
   return std::to_string(replaced) + " zero-length normals replaced by computed ones";

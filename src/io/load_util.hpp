@@ -27,7 +27,9 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& indi
 /// Makes mesh.normals usable: computes them (angle-weighted) when the file had none, otherwise
 /// normalises them and replaces zero-length ones with the computed normal. Returns a warning
 /// text when normals were replaced, else empty. Never leaves a NaN.
-std::string finishNormals(MeshData& mesh, bool hadNormals);
+/// With `fromFile` (1 per vertex whose normal the file gave), the others are computed without a
+/// warning: a format whose corners may each have a normal or not (OBJ).
+std::string finishNormals(MeshData& mesh, bool hadNormals, const std::vector<std::uint8_t>* fromFile = nullptr);
 
 /// Gives every triangle corners of its own (positions and texture coordinates copied, normals
 /// dropped), so that normals computed afterwards are each triangle's own: flat shading.

@@ -123,6 +123,27 @@ TEST(Obj, NormalsWithoutVnFollowTheSmoothingGroups) {
   }
 }
 
+// Corners with `vn` keep the file's normal where other corners of the object have none; those get
+// the computed one, and no warning (only a zero-length `vn` is worth one).
+TEST(Obj, CornersWithVnKeepTheirsBesideCornersWithout) {
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nvn 0 0.6 0.8\n";
+  auto scene = fromText(v + "f 1//1 2//1 3//1 4//1\nf 2 5 6 3\n", "mixed.obj");
+  ASSERT_TRUE(iotest::loadedUsable(scene));
+  EXPECT_TRUE(allWarnings(*scene).empty()) << allWarnings(*scene);
+  const MeshData& m = scene->objects[0].mesh;
+  ASSERT_EQ(m.positions.size(), 8u);  // the second face's corners are its own (no vn, no s: flat)
+  int kept = 0, computed = 0;
+  for (const Vec3& n : m.normals) {
+    kept += std::abs(n.y - 0.6f) < 1e-6f && std::abs(n.z - 0.8f) < 1e-6f;
+    computed += std::abs(n.z - 1.0f) < 1e-6f;
+  }
+  EXPECT_EQ(kept, 4);
+  EXPECT_EQ(computed, 4);
+  auto zero = fromText(v + "vn 0 0 0\nf 1//2 2//2 3//2 4//2\nf 2 5 6 3\n", "zero.obj");
+  ASSERT_TRUE(iotest::loadedUsable(zero));
+  EXPECT_TRUE(mentions(allWarnings(*zero), "4 zero-length normals replaced")) << allWarnings(*zero);
+}
+
 TEST(Obj, MtlColoursAndShininess) {
   std::string mtl = "newmtl red\nKa 0 0 0\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 200\nnewmtl blue\nKd 0 0 1\nNs 5000\n";
   auto scene = fromText("mtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 1 3 4\n",
