@@ -20,6 +20,30 @@ int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) 
   return d;
 }
 
+// A feature one pixel wide at (x, y) of `image` across direction (dx, dy): both neighbours along it
+// are covered, agree within 2 (`apart`), and the pixel jumps from both by more than kFlipThreshold
+// and 4 times their disagreement (a line or dot narrower than a pixel). `a` and `b` are the
+// neighbours; null when there is no such feature.
+struct OnePixelFeature {
+  const std::uint8_t* a = nullptr;
+  const std::uint8_t* b = nullptr;
+  int apart = 0;
+};
+OnePixelFeature onePixelFeature(const Image& image, int x, int y, int dx, int dy) {
+  const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
+  const auto usable = [&](int px, int py) {
+    return px >= 0 && py >= 0 && px < image.width && py < image.height && covered(image, px, py);
+  };
+  if (!usable(ax, ay) || !usable(bx, by)) return {};
+  const std::uint8_t* a = image.at(ax, ay);
+  const std::uint8_t* b = image.at(bx, by);
+  const std::uint8_t* p = image.at(x, y);
+  const int apart = pixelDifference(a, b, 3);
+  const int jump = std::min(pixelDifference(p, a, 3), pixelDifference(p, b, 3));
+  if (apart > 2 || jump <= kFlipThreshold || jump <= 4 * apart) return {};
+  return {a, b, apart};
+}
+
 // Silhouette flips. A test pixel flips when it shows what the reference has across a step next to
 // it: at one of its 8 neighbours n the reference has the test's coverage, and between (x, y) and n
 // the reference steps (a change of coverage, or a colour jump more than 4 times the ones on either
@@ -64,15 +88,8 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
     }
   if (inTest)
     for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
-      const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
-      if (!inside(ax, ay) || !inside(bx, by) || !covered(reference, ax, ay) || !covered(reference, bx, by)) continue;
-      const std::uint8_t* a = reference.at(ax, ay);
-      const std::uint8_t* b = reference.at(bx, by);
-      const int apart = pixelDifference(a, b, 3);
-      if (apart > 2) continue;
-      const int jump = std::min(pixelDifference(r, a, 3), pixelDifference(r, b, 3));
-      if (jump <= kFlipThreshold || jump <= 4 * apart) continue;
-      take(std::max(0, std::min(pixelDifference(t, a, 3), pixelDifference(t, b, 3)) - apart));
+      const OnePixelFeature f = onePixelFeature(reference, x, y, dx, dy);
+      if (f.a) take(std::max(0, std::min(pixelDifference(t, f.a, 3), pixelDifference(t, f.b, 3)) - f.apart));
     }
   // The mirror of the rule above: the test has a feature one pixel wide at (x, y), and the reference
   // has it one pixel along it (the feature's end, or a step of its colour along it, moved by a pixel:
@@ -81,25 +98,11 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
   // along it from there on.
   if (inTest)
     for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
-      const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
-      if (!inside(ax, ay) || !inside(bx, by) || !covered(test, ax, ay) || !covered(test, bx, by)) continue;
-      const std::uint8_t* a = test.at(ax, ay);
-      const std::uint8_t* b = test.at(bx, by);
-      const int apart = pixelDifference(a, b, 3);
-      if (apart > 2) continue;
-      const int jump = std::min(pixelDifference(t, a, 3), pixelDifference(t, b, 3));
-      if (jump <= kFlipThreshold || jump <= 4 * apart) continue;
+      if (!onePixelFeature(test, x, y, dx, dy).a) continue;
       for (int side : {-1, 1}) {  // along the feature: perpendicular to (dx, dy)
         const int ex = x - side * dy, ey = y + side * dx;
-        if (!inside(ex, ey) || !covered(reference, ex, ey) || !inside(ex - dx, ey - dy) ||
-            !inside(ex + dx, ey + dy) || !covered(reference, ex - dx, ey - dy) || !covered(reference, ex + dx, ey + dy))
-          continue;
+        if (!inside(ex, ey) || !covered(reference, ex, ey) || !onePixelFeature(reference, ex, ey, dx, dy).a) continue;
         const std::uint8_t* e = reference.at(ex, ey);
-        const std::uint8_t* ea = reference.at(ex - dx, ey - dy);
-        const std::uint8_t* eb = reference.at(ex + dx, ey + dy);
-        const int eApart = pixelDifference(ea, eb, 3);
-        const int eJump = std::min(pixelDifference(e, ea, 3), pixelDifference(e, eb, 3));
-        if (eApart > 2 || eJump <= kFlipThreshold || eJump <= 4 * eApart) continue;
         const int fx = ex - side * dy, fy = ey + side * dx;
         const bool further = inside(fx, fy) && covered(reference, fx, fy);
         const int slope = further ? pixelDifference(e, reference.at(fx, fy), 3) : 0;

@@ -107,8 +107,6 @@ struct ObjectBuilder {
   std::vector<std::uint32_t> corners;  // polygons (mesh vertex indices), one after another
   std::vector<std::uint32_t> sizes;  // corners of each polygon
   std::vector<std::uint8_t> fileNormal;  // 1 where the vertex's corner has `vn`
-  bool allNormals = true;
-  bool anyNormals = false;
   bool anyTexCoords = false;
   std::unordered_map<std::uint64_t, std::uint32_t> remap;  // key: (v, vt, vn) packed
   std::unordered_map<std::uint64_t, std::uint32_t> smoothRemap;  // corners without vn, key: (v, vt, group) packed
@@ -295,11 +293,9 @@ std::uint32_t addCorner(ObjectBuilder& b, const tinyobj::index_t& ix, unsigned s
     std::size_t n = std::size_t(ix.normal_index);
     b.mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
     b.fileNormal.push_back(1);
-    b.anyNormals = true;
   } else {
     b.mesh.normals.push_back({0, 0, 0});
     b.fileNormal.push_back(0);
-    b.allNormals = false;
   }
   if (ix.texcoord_index >= 0) {
     std::size_t t = std::size_t(ix.texcoord_index);
@@ -361,7 +357,8 @@ std::string buildObject(ObjectBuilder& b, const ObjFile& f, const std::string& s
   // Corners without `vn` hold (0, 0, 0), which finishNormals replaces by the computed normal as it
   // does a zero-length file normal: where some corners have `vn`, those keep theirs, and the warning
   // counts only the file's own zero-length ones.
-  std::string fixed = detail::finishNormals(b.mesh, b.anyNormals, &b.fileNormal);
+  const bool anyNormals = std::find(b.fileNormal.begin(), b.fileNormal.end(), 1) != b.fileNormal.end();
+  std::string fixed = detail::finishNormals(b.mesh, anyNormals, &b.fileNormal);
   if (!fixed.empty()) warn("shape '" + shapeName + "': " + fixed);
   if (Status valid = b.mesh.validate(); !valid) return valid.error();
   obj.mesh = std::move(b.mesh);

@@ -50,6 +50,26 @@ PatchLevels patchLevels(const std::vector<Renderer::CapturedVertex>& captured) {
 }
 float highest(const std::array<float, 4>& levels) { return *std::max_element(levels.begin(), levels.end()); }
 
+// Captures every object of `s` under `config` and `lights`: each(o, object, its patches' levels, the
+// mesh split at its creases as Mesh::create uploads it (the captured vertex ids are its), whether it
+// has creases).
+template <class Each>
+void captureEachObject(SceneOnGpu& s, const Config& config, const std::vector<Light>& lights, Each&& each) {
+  auto r = Renderer::create(context(), config);
+  ASSERT_TRUE(r) << r.error();
+  r->setCamera(s.camera);
+  ASSERT_TRUE(r->setLights(lights));
+  for (std::size_t o = 0; o < s.meshes.size(); ++o) {
+    const io::SceneObject& object = s.scene.objects[o];
+    ASSERT_TRUE(r->setMaterial(object.material));
+    auto captured = r->capture(s.meshes[o], object.transform);
+    ASSERT_TRUE(captured) << captured.error();
+    shading::CreaseSplit split;
+    const bool creased = shading::splitAtCreases(object.mesh, split);
+    each(o, object, patchLevels(*captured), split, creased);
+  }
+}
+
 TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
   auto target = OffscreenTarget::create(context(), kWidth, kHeight);
   ASSERT_TRUE(target);
@@ -73,20 +93,10 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
         if (!cull && errorTarget != 2.0f) continue;
         Config config = adaptiveConfig(errorTarget);
         config.cullBackFaces = cull;
-        auto r = Renderer::create(context(), config);
-        ASSERT_TRUE(r) << r.error();
-        r->setCamera(s->camera);
-        ASSERT_TRUE(r->setLights(lights));
-        for (std::size_t o = 0; o < s->meshes.size(); ++o) {
-          const io::SceneObject& object = s->scene.objects[o];
-          ASSERT_TRUE(r->setMaterial(object.material));
-          auto captured = r->capture(s->meshes[o], object.transform);
-          ASSERT_TRUE(captured) << captured.error();
-          const PatchLevels levels = patchLevels(*captured);
-          // The mesh as Mesh::create uploads it: the vertex ids are its, and creases' levels also
-          // come from the other side's normals (creases.hpp).
-          shading::CreaseSplit split;
-          const bool creased = shading::splitAtCreases(object.mesh, split);
+        captureEachObject(*s, config, lights, [&](std::size_t, const io::SceneObject& object,
+                                                  const PatchLevels& levels, const shading::CreaseSplit& split,
+                                                  bool creased) {
+          // Creases' levels also come from the other side's normals (creases.hpp).
           creasedMeshes += creased && cull && errorTarget == 0.5f;
           const MeshData& uploaded = creased ? split.mesh : object.mesh;
           shading::MeshGeometry geometry{uploaded.positions, uploaded.normals, {}, split.key, split.entries};
@@ -116,7 +126,7 @@ TEST(PatchCeilings, NoPatchGetsALevelAboveItsCeiling) {
                 << name << " e" << errorTarget << (cull ? "" : " unculled") << ": patch " << corners[0] << ","
                 << corners[1] << "," << corners[2] << " above its sampled ceiling";
           }
-        }
+        });
       }
     }
   }
@@ -150,18 +160,10 @@ TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
     const std::vector<Light> lights = lightsFor(*s, 8);
     for (float errorTarget : {0.5f, 2.0f, 8.0f}) {
       const Config config = adaptiveConfig(errorTarget);
-      auto r = Renderer::create(context(), config);
-      ASSERT_TRUE(r) << r.error();
-      r->setCamera(s->camera);
-      ASSERT_TRUE(r->setLights(lights));
-      for (std::size_t o = 0; o < s->meshes.size(); ++o) {
-        const io::SceneObject& object = s->scene.objects[o];
-        ASSERT_TRUE(r->setMaterial(object.material));
-        auto captured = r->capture(s->meshes[o], object.transform);
-        ASSERT_TRUE(captured) << captured.error();
+      captureEachObject(*s, config, lights, [&](std::size_t o, const io::SceneObject& object,
+                                                const PatchLevels& levels, const shading::CreaseSplit& split,
+                                                bool hasCreases) {
         // The clusters as Mesh::create builds them, and this draw's bounds.
-        shading::CreaseSplit split;
-        const bool hasCreases = shading::splitAtCreases(object.mesh, split);
         creased += hasCreases && errorTarget == 2.0f;
         std::vector<std::uint32_t> indices;
         const shading::ClusterSet set = shading::buildClusters(object.mesh, indices, hasCreases ? &split : nullptr);
@@ -175,11 +177,11 @@ TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
                                   config.maxLevel);
         // Each captured patch's triangle in the uploaded index buffer, and its cluster.
         std::map<std::array<std::uint32_t, 3>, std::size_t> clusterOf;
-        for (std::size_t c = 0; c < set.clusters.size(); ++c)
-          for (std::uint32_t i = set.clusters[c].firstIndex; i < set.clusters[c].firstIndex + set.clusters[c].indexCount;
-               i += 3)
-            clusterOf[{indices[i], indices[i + 1], indices[i + 2]}] = c;
-        for (const auto& [corners, parts] : patchLevels(*captured)) {
+        for (std::size_t c = 0; c < set.clusters.size(); ++c) {
+          const std::uint32_t first = set.clusters[c].firstIndex, end = first + set.clusters[c].indexCount;
+          for (std::uint32_t i = first; i < end; i += 3) clusterOf[{indices[i], indices[i + 1], indices[i + 2]}] = c;
+        }
+        for (const auto& [corners, parts] : levels) {
           const auto found = clusterOf.find(corners);
           ASSERT_NE(found, clusterOf.end()) << name << ": a captured patch that is no triangle of the clusters";
           if (kinds[found->second] != shading::ClusterKind::Patch) continue;
@@ -190,7 +192,7 @@ TEST(PatchCeilings, NoPatchOfAPatchClusterGetsALevelAboveItsBound) {
               << found->second << (set.clusters[found->second].partners ? " with partners" : "") << "): outer "
               << parts[0] << ", " << parts[1] << ", " << parts[2] << ", inner " << parts[3];
         }
-      }
+      });
     }
   }
   std::printf("%ld patches of patch clusters checked, %ld meshes with creases\n", checked, creased);
