@@ -47,6 +47,14 @@ constexpr int kFlipThreshold = 8;
 
 /// Compares `test` against `reference` (same size required; returns psnr 0 and maxError 255 if not).
 ImageComparison compareImages(const Image& reference, const Image& test);
+/// As above, told apart by `sameTriangles`: the test's own triangles lit per pixel
+/// (Config::lightPerPixel), which cover exactly what the test covers, with the reference's shading.
+/// A pixel over kFlipThreshold is a silhouette flip when both cover it or neither does and the test
+/// is within half its error of `sameTriangles` there (an edge or a depth tie that fell otherwise than
+/// in the reference, a strip narrower than a pixel seen or missed: coverage, not shading); its
+/// residual is that difference. Every other covered pixel counts at its full error. No colour rule
+/// is needed, and none is used. All three images must have one size.
+ImageComparison compareImages(const Image& reference, const Image& test, const Image& sameTriangles);
 
 /// Pixels that are background in `test` while the reference's coverage, eroded by one pixel
 /// (8-neighbourhood), is covered there: holes between patches, not silhouette differences.

@@ -109,14 +109,41 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
         take(std::max(0, pixelDifference(t, e, 3) - slope));
       }
     }
+  // A strip narrower than a pixel between two surfaces: at a step where both images agree on either
+  // side (within a quarter of the jump), one image has a third colour at (x, y), jumping from both
+  // sides by more than kFlipThreshold, and the other a side's. Two edges that nearly coincide (a wall
+  // standing on a ledge's edge) leave such a strip, which one image's sample sees and the other's
+  // does not. The residual: the test's side colour against the reference's, at (x, y) and beside it.
+  if (inTest)
+    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+      const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
+      const auto both = [&](int px, int py) {
+        return inside(px, py) && covered(reference, px, py) && covered(test, px, py);
+      };
+      if (!both(ax, ay) || !both(bx, by)) continue;
+      const std::uint8_t *ra = reference.at(ax, ay), *rb = reference.at(bx, by);
+      const std::uint8_t *ta = test.at(ax, ay), *tb = test.at(bx, by);
+      const int agree = std::max(pixelDifference(ra, ta, 3), pixelDifference(rb, tb, 3));
+      const int step = pixelDifference(ra, rb, 3);
+      if (step <= kFlipThreshold || step <= 4 * agree) continue;
+      // A third colour: outside the sides' range (a pixel of a gradient or of a side is inside it).
+      const auto third = [&](const std::uint8_t* p, const std::uint8_t* a, const std::uint8_t* b) {
+        int out = 0;
+        for (int c = 0; c < 3; ++c)
+          out = std::max({out, int(p[c]) - std::max(a[c], b[c]), std::min(a[c], b[c]) - int(p[c])});
+        return out > kFlipThreshold && out > 4 * agree;
+      };
+      if (third(t, ta, tb)) take(std::min(pixelDifference(ta, r, 3), pixelDifference(tb, r, 3)));
+      if (third(r, ra, rb)) take(std::min(pixelDifference(t, ra, 3), pixelDifference(t, rb, 3)));
+    }
   return best >= 0 && 2 * best < worst ? best : -1;
 }
 
-}  // namespace
-
-ImageComparison compareImages(const Image& reference, const Image& test) {
+// Both comparisons: `same` null tells flips by the colour rules of flipResidual, else by the test's
+// own triangles lit per pixel.
+ImageComparison compare(const Image& reference, const Image& test, const Image* same) {
   ImageComparison result;
-  if (!sameSize(reference, test)) {
+  if (!sameSize(reference, test) || (same && !sameSize(reference, *same))) {
     result.maxError = 255;
     return result;
   }
@@ -143,7 +170,14 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
-      const int residual = worst > kFlipThreshold ? flipResidual(reference, test, x, y, worst) : -1;
+      int residual = -1;
+      if (worst > kFlipThreshold && !same) {
+        residual = flipResidual(reference, test, x, y, worst);
+      } else if (worst > kFlipThreshold) {  // coverage where the test's triangles lit per pixel agree
+        const bool inSame = covered(*same, x, y);
+        const int d = inSame ? pixelDifference(t, same->at(x, y), 3) : 0;
+        if (inSame == inTest && 2 * d < worst) residual = d;
+      }
       if (residual >= 0) ++result.silhouetteFlips;
       result.maxShadingError = std::max(result.maxShadingError, residual >= 0 ? residual : worst);
       ++histogram[worst];
@@ -170,6 +204,14 @@ ImageComparison compareImages(const Image& reference, const Image& test) {
   }
   result.crackPixels = crackPixels(reference, test);
   return result;
+}
+
+}  // namespace
+
+ImageComparison compareImages(const Image& reference, const Image& test) { return compare(reference, test, nullptr); }
+
+ImageComparison compareImages(const Image& reference, const Image& test, const Image& sameTriangles) {
+  return compare(reference, test, &sameTriangles);
 }
 
 long crackPixels(const Image& reference, const Image& test) { return crackPixels(reference, test, 1); }

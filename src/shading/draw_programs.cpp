@@ -46,7 +46,7 @@ Result<GLuint> Renderer::Impl::perPixelPassProgram(const DrawRequest& request) {
 
 Result<GLuint> Renderer::Impl::plainProgram() {
   Config gouraud = config;
-  gouraud.mode = ShadingMode::Gouraud;
+  gouraud.mode = ShadingMode::Gouraud;  // Phong's program under Config::lightPerPixel
   return programs.get({gouraud, material, lights, false, false, false}, context->info, config.uniformBinding,
                       config.textureUnit);
 }

@@ -114,8 +114,16 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
   if (c.tintByPath) d.defines.push_back(std::string("FDPHONG_TINT ") + pathTint(c.mode));
   const DrawPath path = pathOf(c);
-  d.stages = stagesOf(path);
+  // Config::lightPerPixel: the Gouraud path becomes Phong's (the same base triangles), and a
+  // tessellating path emits eye position and normal for phong.frag instead of a lit colour.
+  const bool perPixel = c.lightPerPixel && !r.capture && (path == DrawPath::Gouraud || tessellates(path));
+  d.stages = stagesOf(perPixel && path == DrawPath::Gouraud ? DrawPath::Phong : path);
   d.name = modeName(c.mode);
+  if (perPixel && tessellates(path)) {
+    d.stages.back() = {GL_FRAGMENT_SHADER, "phong.frag"};
+    d.defines.push_back("FDPHONG_LIGHT_PER_PIXEL");
+  }
+  if (perPixel) d.name += " (lit per pixel)";
   if (path == DrawPath::Mixed || path == DrawPath::Quadratic) {
     // Their geometry stage drops back-facing and off-screen triangles as the control stage drops
     // patches (before mixed mode's highlight test and quadratic mode's three midpoint lightings).
@@ -198,6 +206,7 @@ VariantKey variantKey(const VariantRequest& r, GLuint uniformBinding, GLuint tex
     }
     k.packed[2] = lights;  // 5 + 3 x 16 bits
   }
+  k.packed[2] |= std::uint64_t(c.lightPerPixel) << 63;
   k.extraDefines = c.extraDefines;
   return k;
 }

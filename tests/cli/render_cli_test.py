@@ -737,5 +737,32 @@ def large_faces_hold_the_error_target():
                   f"{name}: shading RMSE {stats['shading_rmse']:.2f} over the error target {target}")
 
 
+@section
+def flips_told_by_the_frames_triangles():
+    # Debian's regr01.obj (a flat house) at 1080p with 8 lights, uniform L8: a red wall stands on the
+    # edge of a ledge, and where its silhouette edge, moved by rounding, leaves a pixel centre, a
+    # strip of the ledge's top narrower than a pixel shows (255), as do dots of a thin face seen
+    # through one sample. Told by colour rules those were shading errors of 166-255 where Gouraud's
+    # is 15; the frame's own triangles lit per pixel show the same strip and dots, so they are flips.
+    model = "/usr/share/assimp/models/OBJ/regr01.obj"
+    if not check(os.path.exists(model), f"{model} is missing: install Debian's assimp-testmodels"):
+        return
+    runs = {}
+    for name, args in (("gouraud", ["--mode", "gouraud"]), ("L8", ["--level", "8"]), ("e2", ["--adaptive"])):
+        path = os.path.join(out, f"regr01-{name}.json")
+        rc, _, e = run(model, "--size", "1920x1080", "--lights", "8", "--compare-to", "phong", "--stats", path,
+                       *args, clear=(path,))
+        if not check(rc == 0, f"regr01 {name}: exit {rc}: {e.strip()}"):
+            return
+        runs[name] = json.load(open(path))
+        check(runs[name]["flips_told_by"] == "triangles", f"regr01 {name}: flips told by {runs[name]['flips_told_by']}")
+    gouraud = runs["gouraud"]["max_shading_error"]
+    check(runs["gouraud"]["silhouette_flips"] == 0, "regr01 Gouraud: its triangles are Phong's, no flip")
+    for name in ("L8", "e2"):
+        check(runs[name]["max_shading_error"] <= gouraud,
+              f"regr01 {name}: max shading error {runs[name]['max_shading_error']} over Gouraud's {gouraud}")
+        check(runs[name]["max_error"] > gouraud, f"regr01 {name}: its flips still count in max_error")
+
+
 print(f"{checks - len(failures)} passed, {len(failures)} failed ({time.monotonic() - started:.1f} s)")
 sys.exit(1 if failures else 0)

@@ -36,6 +36,13 @@ std::vector<Light> defaultLights(const io::Scene& scene, int count);
 Status drawScene(const Context& context, Renderer& renderer, const GpuScene& scene, Stats* total,
                  float shininessOverride = 0);
 
+/// Whether `config`'s frame can be drawn again with Config::lightPerPixel (the same triangles lit
+/// per pixel: Gouraud, subdivision and auto; not Phong, mixed or quadratic).
+constexpr bool lightsItsTrianglesPerPixel(const Config& config) {
+  return config.mode == ShadingMode::Gouraud || config.mode == ShadingMode::Subdivision ||
+         config.mode == ShadingMode::Auto;
+}
+
 /// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish,
 /// in ms. The timed frames read no statistics (see drawScene); the warm-up frames and one untimed
 /// frame after the timed ones do, for the counts and the GPU time.

@@ -221,15 +221,36 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
 }
 
 // --compare-to phong: the same frame in per-pixel Phong, and the error metrics of `image` against it.
+// Where the mode has Config::lightPerPixel, the frame's own triangles lit per pixel tell its
+// silhouette flips from its shading error (flips_told_by "triangles"), if they are the frame's (the
+// same primitives generated); else the colour rules do ("colours").
 Status compareWithPhong(const Context& context, Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target,
-                        const Options& o, const Image& image, nlohmann::json& j) {
+                        const Options& o, const tools::FrameTiming& timing, const Image& image, nlohmann::json& j) {
   Config reference = o.config;
   reference.mode = ShadingMode::Phong;
   if (Status s = renderer.setConfig(reference); !s) return s;
   target.clear(o.backgroundColour, 0.0f);
   if (Status s = tools::drawScene(context, renderer, gpu, nullptr, o.shininess); !s) return s;
   j["compare_to"] = "phong";
-  const ImageComparison c = compareImages(target.read(), image);
+  const Image phong = target.read();
+  ImageComparison c;
+  if (tools::lightsItsTrianglesPerPixel(o.config)) {
+    Config same = o.config;
+    same.lightPerPixel = true;
+    if (timing.budgeted) same.errorTarget = timing.errorTarget;
+    if (Status s = renderer.setConfig(same); !s) return s;
+    target.clear(o.backgroundColour, 0.0f);
+    Stats drawn;
+    if (Status s = tools::drawScene(context, renderer, gpu, &drawn, o.shininess); !s) return s;
+    if (drawn.primitivesGenerated == timing.stats.primitivesGenerated) {
+      c = compareImages(phong, image, target.read());
+      j["flips_told_by"] = "triangles";
+    }
+  }
+  if (!j.contains("flips_told_by")) {
+    c = compareImages(phong, image);
+    j["flips_told_by"] = "colours";
+  }
   tools::putComparison(j, c);
   tools::putComparisonDetails(j, c);
   tools::putSilhouetteFlips(j, c);
@@ -272,7 +293,7 @@ Status renderScene(const Context& context, HeadlessBackend backend, const io::Sc
   Image image = target->read();
   nlohmann::json j = describeRun(context, o, backend, *gpu, *timing);
   if (o.compareTo == "phong")
-    if (Status s = compareWithPhong(context, *renderer, *gpu, *target, o, image, j); !s) return s;
+    if (Status s = compareWithPhong(context, *renderer, *gpu, *target, o, *timing, image, j); !s) return s;
   return writeOutputs(o, image, j);
 }
 

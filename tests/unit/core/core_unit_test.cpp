@@ -225,6 +225,40 @@ TEST(Metrics, AOnePixelLineEndingAPixelFurtherIsAFlip) {
   EXPECT_EQ(c.maxShadingError, 29);
 }
 
+// Two edges that nearly coincide (a wall standing on a ledge's edge): the strip of a third surface
+// between them is narrower than a pixel, and one image's sample at the step sees it where the other's
+// sees a side. That is a flip, either way round; the residual is the side's error there. A third
+// colour where the images disagree next to it, or away from any step, is a shading error.
+TEST(Metrics, AStripNarrowerThanAPixelBetweenTwoSurfacesIsAFlip) {
+  // Surface A (105) left of x = 8, surface B (42) from x = 8 on.
+  Image ref = solid(16, 8, 42);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 105;
+  for (int c = 0; c < 3; ++c) ref.at(7, 3)[c] = 104;  // A shaded a unit darker at the step
+  Image test = ref;
+  for (int c = 0; c < 3; ++c) test.at(7, 3)[c] = 255;  // the white strip behind the step seen
+  ImageComparison c = compareImages(ref, test);
+  EXPECT_EQ(c.silhouetteFlips, 1);
+  EXPECT_EQ(c.maxError, 151);
+  EXPECT_EQ(c.maxShadingError, 1);  // A's 105 in the test beside it against the reference's 104
+  // The mirror: the reference sees the strip, the test A's colour.
+  c = compareImages(test, ref);
+  EXPECT_EQ(c.silhouetteFlips, 1);
+  EXPECT_EQ(c.maxShadingError, 1);
+  // Where the images disagree beside it by more than a quarter of its jump, it is shading.
+  Image shaded = test;
+  for (int k = 0; k < 3; ++k) shaded.at(6, 3)[k] = 150, shaded.at(8, 3)[k] = 90, shaded.at(7, 2)[k] = 150,
+                               shaded.at(7, 4)[k] = 150, shaded.at(6, 2)[k] = 150, shaded.at(6, 4)[k] = 150;
+  c = compareImages(ref, shaded);
+  EXPECT_EQ(c.maxShadingError, 151);
+  // Away from a step (inside A), a white dot is a shading error at its full size.
+  Image dot = ref;
+  for (int k = 0; k < 3; ++k) dot.at(3, 3)[k] = 255;
+  c = compareImages(ref, dot);
+  EXPECT_EQ(c.silhouetteFlips, 0);
+  EXPECT_EQ(c.maxShadingError, 150);
+}
+
 TEST(Math, InverseAndProjection) {
   Mat4 m = translation({1, 2, 3}) * scaling({2, 4, 8});
   Mat4 i = inverse(m) * m;

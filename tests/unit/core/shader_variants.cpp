@@ -205,6 +205,22 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
     r.collectStats = true;
     emit(r);
   }
+  // Config::lightPerPixel: the Gouraud path as Phong's, the tessellating paths into phong.frag.
+  for (int bits = 0; bits < 8; ++bits) {
+    Request r;
+    r.name = "lit-per-pixel-" + std::to_string(bits);
+    r.config.lightPerPixel = true;
+    r.config.mode = bits == 0 ? ShadingMode::Gouraud : ShadingMode::Subdivision;
+    r.config.conventional = bits == 1;
+    r.config.adaptive = bits & 2;
+    r.config.pattern = bits == 4 ? TessellationPattern::Lattice : TessellationPattern::Native;
+    r.clusters = bits & 1;
+    r.collectStats = true;
+    if (bits == 2)
+      specialised(r);
+    else
+      emit(r);
+  }
   Request testBuild;
   testBuild.name = "subdivision-test-build";
   testBuild.capture = true;
