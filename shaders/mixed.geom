@@ -47,6 +47,9 @@ void main() {
   if (fdphongCullKind(gClipPosition[0], gClipPosition[1], gClipPosition[2]) != FDPHONG_PATCH_SUBDIVIDED) return;
   bool perPixel = fdphongHTest(gEyePosition[0], gEyePosition[1], gEyePosition[2], gEyeNormal[0], gEyeNormal[1],
                                gEyeNormal[2]);
+#ifdef FDPHONG_LIGHT_PER_PIXEL
+  perPixel = true;  // Config::lightPerPixel: every triangle in the per-pixel pass
+#endif
   if (perPixel != (FDPHONG_MIXED_PER_PIXEL != 0)) return;  // the other pass's triangle
 #ifdef FDPHONG_MIXED_STATS
   atomicCounterIncrement(fdphongStatKept);

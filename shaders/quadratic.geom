@@ -19,6 +19,23 @@ layout(triangle_strip, max_vertices = 3) out;
 in FDPHONG_QUADRATIC_CORNER corner[];
 
 out vec2 vTexCoord;
+#ifdef FDPHONG_LIGHT_PER_PIXEL
+// Config::lightPerPixel: the same triangles for phong.frag, with what it lights per pixel.
+out vec3 vEyePosition;
+out vec3 vEyeNormal;
+
+void main() {
+  if (fdphongCullKind(corner[0].clip, corner[1].clip, corner[2].clip) != FDPHONG_PATCH_SUBDIVIDED) return;
+  for (int i = 0; i < 3; ++i) {
+    vTexCoord = corner[i].texCoord;
+    vEyePosition = corner[i].position;
+    vEyeNormal = corner[i].normal;
+    gl_Position = corner[i].clip;
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+#else
 out vec3 vBarycentric;
 out vec3 vDiffuse;
 out float vCosine[FDPHONG_QUADRATIC_LIGHTS];
@@ -50,3 +67,4 @@ void main() {
   }
   EndPrimitive();
 }
+#endif  // FDPHONG_LIGHT_PER_PIXEL

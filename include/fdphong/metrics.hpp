@@ -49,11 +49,14 @@ constexpr int kFlipThreshold = 8;
 ImageComparison compareImages(const Image& reference, const Image& test);
 /// As above, told apart by `sameTriangles`: the test's own triangles lit per pixel
 /// (Config::lightPerPixel), which cover exactly what the test covers, with the reference's shading.
-/// A pixel over kFlipThreshold is a silhouette flip when both cover it or neither does and the test
-/// is within half its error of `sameTriangles` there (an edge or a depth tie that fell otherwise than
-/// in the reference, a strip narrower than a pixel seen or missed: coverage, not shading); its
-/// residual is that difference. Every other covered pixel counts at its full error. No colour rule
-/// is needed, and none is used. All three images must have one size.
+/// Where both cover a pixel or neither does, its shading error is the test's difference from
+/// `sameTriangles` (what lighting the vertices instead of the pixels costs, on the test's own
+/// triangles), and a pixel over kFlipThreshold whose shading error is under half its error is a
+/// silhouette flip (an edge or a depth tie that fell otherwise than in the reference, a strip
+/// narrower than a pixel seen or missed: coverage, not shading). What the reference's other
+/// triangles change below kFlipThreshold (a texture filtered on other triangles rounds otherwise)
+/// is in maxError alone. No colour rule is needed, and none is used. All three images must have one
+/// size.
 ImageComparison compareImages(const Image& reference, const Image& test, const Image& sameTriangles);
 
 /// Pixels that are background in `test` while the reference's coverage, eroded by one pixel

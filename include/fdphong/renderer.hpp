@@ -105,11 +105,11 @@ struct Config {
   /// cluster. Off, the programs are exactly the untinted ones.
   bool tintByPath = false;
   /// Light every pixel of the triangles the frame draws, as Phong mode lights the base mesh's,
-  /// instead of every vertex: subdivision (uniform, adaptive, lattice, conventional), auto, and the
-  /// Gouraud path (Gouraud mode, the cluster tier's plain clusters) draw the very triangles, coverage
-  /// and depth they draw without it, with per-pixel Phong's colours. The reference that tells a
-  /// frame's shading error from where its edges fall (fdphong-render --compare-to phong,
-  /// max_shading_error). Mixed and quadratic mode, and capture(), ignore it.
+  /// instead of every vertex: every mode (subdivision uniform, adaptive, lattice and conventional,
+  /// auto, Gouraud, mixed, quadratic) draws the very triangles, coverage and depth it draws
+  /// without it, with per-pixel Phong's colours. The reference that tells a frame's shading error
+  /// from where its edges fall (fdphong-render --compare-to phong, max_shading_error). capture()
+  /// ignores it.
   bool lightPerPixel = false;
   int batchTriangleBudget = 0;  ///< generated triangles per draw range (Stats::drawRanges); 0 = chosen from the renderer
   /// The cluster tier (subdivision, fdphong's own meshes): per draw, on the CPU, each cluster of

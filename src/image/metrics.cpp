@@ -173,13 +173,16 @@ ImageComparison compare(const Image& reference, const Image& test, const Image* 
       int residual = -1;
       if (worst > kFlipThreshold && !same) {
         residual = flipResidual(reference, test, x, y, worst);
-      } else if (worst > kFlipThreshold) {  // coverage where the test's triangles lit per pixel agree
-        const bool inSame = covered(*same, x, y);
-        const int d = inSame ? pixelDifference(t, same->at(x, y), 3) : 0;
-        if (inSame == inTest && 2 * d < worst) residual = d;
+      }
+      int shading = residual >= 0 ? residual : worst;
+      if (same && covered(*same, x, y) == inTest) {
+        // The test's own triangles lit per pixel: the shading error is the test's difference from
+        // them; a pixel over kFlipThreshold that they explain for more than half is a flip.
+        shading = inTest ? pixelDifference(t, same->at(x, y), 3) : 0;
+        if (worst > kFlipThreshold && 2 * shading < worst) residual = shading;
       }
       if (residual >= 0) ++result.silhouetteFlips;
-      result.maxShadingError = std::max(result.maxShadingError, residual >= 0 ? residual : worst);
+      result.maxShadingError = std::max(result.maxShadingError, shading);
       ++histogram[worst];
       if (worst > 2) ++result.pixelsOver2;
       if (worst > 8) ++result.pixelsOver8;

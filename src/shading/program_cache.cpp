@@ -116,11 +116,13 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   const DrawPath path = pathOf(c);
   // Config::lightPerPixel: the Gouraud path becomes Phong's (the same base triangles), and a
   // tessellating path emits eye position and normal for phong.frag instead of a lit colour.
-  const bool perPixel = c.lightPerPixel && !r.capture && (path == DrawPath::Gouraud || tessellates(path));
+  // Mixed mode's per-pixel pass takes every triangle; quadratic's geometry stage hands phong.frag
+  // the corners.
+  const bool perPixel = c.lightPerPixel && !r.capture && path != DrawPath::Phong;
   d.stages = stagesOf(perPixel && path == DrawPath::Gouraud ? DrawPath::Phong : path);
   d.name = modeName(c.mode);
-  if (perPixel && tessellates(path)) {
-    d.stages.back() = {GL_FRAGMENT_SHADER, "phong.frag"};
+  if (perPixel && path != DrawPath::Gouraud) {
+    if (path != DrawPath::Mixed) d.stages.back() = {GL_FRAGMENT_SHADER, "phong.frag"};
     d.defines.push_back("FDPHONG_LIGHT_PER_PIXEL");
   }
   if (perPixel) d.name += " (lit per pixel)";

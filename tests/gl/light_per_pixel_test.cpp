@@ -1,7 +1,7 @@
 // Config::lightPerPixel: a frame's own triangles lit per pixel, the reference that tells where a
 // frame's edges fell (coverage) from its shading error. It must draw exactly the frame's triangles
 // (the same primitives generated, the same pixels covered) with per-pixel Phong's colours (within
-// rounding of Phong's image wherever both show the same surface), in every mode it applies to.
+// rounding of Phong's image wherever both show the same surface), in every mode.
 #include "drawing.hpp"
 #include "gl_fixture.hpp"
 
@@ -45,6 +45,7 @@ TEST(LightPerPixel, DrawsTheFramesTrianglesWithPhongsShading) {
       {"L5", subdivisionConfig(5)},          {"L16", subdivisionConfig(16)},
       {"lattice L6", subdivisionConfig(6, TessellationPattern::Lattice)},
       {"conventional L8", conventionalConfig(8)}, {"adaptive e2", adaptiveConfig(2)},
+      {"mixed", mixedConfig()},              {"quadratic", quadraticConfig()},
       {"auto", [] {
          Config c;
          c.mode = ShadingMode::Auto;

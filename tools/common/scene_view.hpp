@@ -37,11 +37,8 @@ Status drawScene(const Context& context, Renderer& renderer, const GpuScene& sce
                  float shininessOverride = 0);
 
 /// Whether `config`'s frame can be drawn again with Config::lightPerPixel (the same triangles lit
-/// per pixel: Gouraud, subdivision and auto; not Phong, mixed or quadratic).
-constexpr bool lightsItsTrianglesPerPixel(const Config& config) {
-  return config.mode == ShadingMode::Gouraud || config.mode == ShadingMode::Subdivision ||
-         config.mode == ShadingMode::Auto;
-}
+/// per pixel): every mode but Phong's own.
+constexpr bool lightsItsTrianglesPerPixel(const Config& config) { return config.mode != ShadingMode::Phong; }
 
 /// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish,
 /// in ms. The timed frames read no statistics (see drawScene); the warm-up frames and one untimed

@@ -91,6 +91,9 @@ void addOptions(CLI::App& app, Options& o) {
   app.add_flag("--tint-paths", c.tintByPath,
                "tint each triangle by the path that drew it: Gouraud green, per-pixel Phong blue, subdivision red, "
                "mixed purple, quadratic yellow (auto mode's choice per cluster)");
+  app.add_flag("--light-per-pixel", c.lightPerPixel,
+               "draw the frame's own triangles lit per pixel, as Phong does (the reference "
+               "--compare-to phong tells silhouette flips by)");
   app.add_flag("--clusters,!--no-clusters", c.clusters,
                "subdiv: the cluster tier, on by default (clusters culled, drawn plain by the Gouraud path, or as "
                "patches; decided on the CPU); --no-clusters sends every triangle to the patch path");
@@ -221,7 +224,7 @@ nlohmann::json describeRun(const Context& context, const Options& o, HeadlessBac
 }
 
 // --compare-to phong: the same frame in per-pixel Phong, and the error metrics of `image` against it.
-// Where the mode has Config::lightPerPixel, the frame's own triangles lit per pixel tell its
+// The frame's own triangles lit per pixel (Config::lightPerPixel) tell its
 // silhouette flips from its shading error (flips_told_by "triangles"), if they are the frame's (the
 // same primitives generated); else the colour rules do ("colours").
 Status compareWithPhong(const Context& context, Renderer& renderer, const tools::GpuScene& gpu, OffscreenTarget& target,
