@@ -104,6 +104,32 @@ float fdphongSampledScale(float screenSegments) {
 // triangles (docs/benchmarks.md, "Adaptive levels from samples, on the corpus").
 #define FDPHONG_SAMPLE_ABOVE 2.0
 
+// A highlight narrower than the segments the deviation asks for. fdphongSampledSegments spreads the
+// triangles as the RMS error asks, and assumes an error falling with the square of the segment
+// length; a peak of shininess s over a patch whose normals turn by `spread` radians is a lobe about
+// sigma = 1 / (2 sqrt(s)) radians of the normal wide (Phong: the reflected direction turns twice as
+// fast; Blinn-Phong 1 / sqrt(s)), and where a segment is not small against it a vertex either side
+// of the peak misses nearly all of it, whatever the pixels it covers. The lobe, exp(-a^2 / (2
+// sigma^2)) of height `height` above the interpolation, is interpolated from vertices at most
+// spread / n (sqrt(reach) / 2) away (half a segment on an edge, reach 8; the centroid of a
+// triangle, reach 6), so its error stays under FDPHONG_LOBE_ERROR x the target (1/255 units: 48 at
+// the default target 2) with n >= spread / (sigma sqrt(reach ln(height / (height - that)))).
+#ifndef FDPHONG_LOBE_ERROR
+#define FDPHONG_LOBE_ERROR 24.0
+#endif
+float fdphongLobeSegments(float height, float spread, float reach) {
+  float largest = FDPHONG_LOBE_ERROR * max(fdphongTessParams.y, 1e-3) / 255.0;
+  if (!(height > largest)) return 1.0;
+  float sigma = (FDPHONG_HAS(FDPHONG_FLAG_BLINN) ? 1.0 : 0.5) * inversesqrt(max(fdphongSpecular.a, 1.0));
+  return spread / (sigma * sqrt(reach * log(height / (height - largest))));
+}
+
+// The angle between two (unnormalised) normals, in radians.
+float fdphongNormalAngle(vec3 a, vec3 b) {
+  float aa = dot(a, a), bb = dot(b, b);
+  return aa > 0.0 && bb > 0.0 ? acos(clamp(dot(a, b) * inversesqrt(aa * bb), -1.0, 1.0)) : 0.0;
+}
+
 // The deviation that asks for `segments` (fdphongSampledSegments inverted).
 float fdphongSampledDeviation(float segments) {
   float errorTarget = max(fdphongTessParams.y, 1e-3) / 255.0;
@@ -128,7 +154,8 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
   if (bound <= FDPHONG_SAMPLE_ABOVE) return bound;
   // Only the lights that may hold a highlight here are sampled; the others keep their diffuse bound
   // (sampling every light cost the dense 2CylinderEngine 1.3-1.5x its frame for the same triangles).
-  float peak = 0.0, diffuseOnly = 1.0, unsampled2 = 0.0;
+  float peak = 0.0, diffuseOnly = 1.0, unsampled2 = 0.0, lobe = 1.0;
+  float spread = fdphongNormalAngle(na, nb);
   float scale = fdphongSampledScale(cap);
   float enough = fdphongSampledDeviation(bound) / scale;
   vec3 midpoint = vec3(0.0);
@@ -142,10 +169,12 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
     vec3 ca = fdphongLightShareAt(i, pa, na), cb = fdphongLightShareAt(i, pb, nb);
     midpoint += fdphongLightShareAt(i, pm, nm) - 0.5 * (ca + cb);
     float t = fdphongEdgePeak(na, nb, fdphongHalfVector(i, pm));
-    peak = max(peak, fdphongLargest(fdphongLightShareAt(i, mix(pa, pb, t), mix(na, nb, t)) - mix(ca, cb, t)));
-    if (peak >= enough) return bound;  // the samples already ask for the bound: the other lights cannot lower it
+    float height = fdphongLargest(fdphongLightShareAt(i, mix(pa, pb, t), mix(na, nb, t)) - mix(ca, cb, t));
+    peak = max(peak, height);
+    lobe = max(lobe, fdphongLobeSegments(height, spread, 8.0));
+    if (peak >= enough || lobe >= bound) return bound;  // the other lights cannot lower it
   }
-  float unsampled = max(diffuseOnly, sqrt(unsampled2));
+  float unsampled = max(max(diffuseOnly, sqrt(unsampled2)), lobe);
   return min(bound, max(unsampled, fdphongSampledSegments(scale * max(fdphongLargest(midpoint), peak))));
 }
 
@@ -162,7 +191,8 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
   atCentroid = vec3(0.0);
   vec3 pc = (p0 + p1 + p2) / 3.0, nc = (n0 + n1 + n2) / 3.0;
   vec3 e1 = n1 - n0, e2 = n2 - n0;
-  float peak = 0.0;
+  float peak = 0.0, lobe = 1.0;
+  float spread = max(fdphongNormalAngle(n0, n1), max(fdphongNormalAngle(n1, n2), fdphongNormalAngle(n2, n0)));
   int count = FDPHONG_LIGHTS_USED;
   for (int i = first; i < count; i += step) {
     vec2 light = fdphongLightBoundNeed(r, i);
@@ -183,13 +213,15 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
       if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && along > 0.0) {
         float w = 1.0 - u - v;
         vec3 c = fdphongLightShareAt(i, w * p0 + u * p1 + v * p2, w * n0 + u * n1 + v * n2);
-        peak = max(peak, fdphongLargest(c - (w * c0 + u * c1 + v * c2)));
+        float height = fdphongLargest(c - (w * c0 + u * c1 + v * c2));
+        peak = max(peak, height);
+        lobe = max(lobe, fdphongLobeSegments(height, spread, 6.0));
       }
     }
   }
   float scale = fdphongSampledScale(fdphongTriangleScreenSegments(p0, p1, p2));
   atCentroid *= scale;
-  parts.z = max(parts.z, fdphongSampledSegments(scale * peak));
+  parts.z = max(parts.z, max(fdphongSampledSegments(scale * peak), lobe));
 }
 
 // The interior's need from three invocations' parts: the bound's, and no more than the samples and

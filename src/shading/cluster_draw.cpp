@@ -103,8 +103,10 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   Result<GLuint> plain = plainProgram();
   if (!plain) return Error{plain.error()};
   const bool mixed = config.mode == ShadingMode::Mixed;
-  // Mixed mode's two passes, for the clusters it tests per triangle.
-  Result<GLuint> perVertexPass = mixed ? program(hostDraw()) : Result<GLuint>(0u);
+  // Mixed mode's two passes, for the clusters it tests per triangle (under Config::lightPerPixel the
+  // per-pixel pass takes every triangle and the per-vertex one is not drawn).
+  const bool perVertexDrawn = mixed && !config.lightPerPixel;
+  Result<GLuint> perVertexPass = perVertexDrawn ? program(hostDraw()) : Result<GLuint>(0u);
   if (!perVertexPass) return Error{perVertexPass.error()};
   Result<GLuint> perPixelPass = mixed ? perPixelPassProgram(hostDraw()) : Result<GLuint>(0u);
   if (!perPixelPass) return Error{perPixelPass.error()};
@@ -191,7 +193,7 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     for (auto [first, count] : ranges.patches) known.patches += count;
     for (auto [first, count] : ranges.tested) known.patches += count;
     plan.steps.push_back({*patchProgram, false, cull, std::move(ranges.patches)});
-    plan.steps.push_back({*perVertexPass, false, cull, ranges.tested});
+    if (perVertexDrawn) plan.steps.push_back({*perVertexPass, false, cull, ranges.tested});
     plan.steps.push_back({*perPixelPass, false, cull, std::move(ranges.tested)});
   } else if (drawsPatches) {
     // Draws sized by each cluster's level bound (or each patch's ceiling), not by every patch at

@@ -25,7 +25,8 @@ Status Renderer::Impl::prepare() {
     // Mixed mode draws the host's VAOs (no clusters) and the clusters it tests per triangle with
     // its two passes.
   }
-  Result<GLuint> program = this->program(hostDraw());
+  Result<GLuint> program = config.mode == ShadingMode::Mixed && config.lightPerPixel ? perPixelPassProgram(hostDraw())
+                                                                                    : this->program(hostDraw());
   if (!program) return Error{program.error()};
   if (config.mode == ShadingMode::Mixed) {
     Result<GLuint> perPixel = perPixelPassProgram(hostDraw());

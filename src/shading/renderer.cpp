@@ -202,7 +202,10 @@ Result<shading::DrawPlan> Renderer::Impl::planIndexed(GLuint vao, std::uint32_t 
   if (path == shading::DrawPath::Mixed) {  // its per-vertex pass, then its per-pixel pass
     Result<GLuint> perPixel = perPixelPassProgram(request);
     if (!perPixel) return Error{perPixel.error()};
-    plan.steps.push_back({*perPixel, false, cull, {{0, triangles}}});
+    if (config.lightPerPixel)  // the per-pixel pass takes every triangle: no per-vertex pass
+      plan.steps.back().program = *perPixel;
+    else
+      plan.steps.push_back({*perPixel, false, cull, {{0, triangles}}});
   }
   plan.vertexArray = vao;
   plan.indexSize = indexSize;

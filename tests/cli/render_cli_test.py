@@ -764,5 +764,23 @@ def flips_told_by_the_frames_triangles():
         check(runs[name]["max_error"] > gouraud, f"regr01 {name}: its flips still count in max_error")
 
 
+@section
+def narrow_highlights_keep_the_largest_error():
+    # builtin:spheres' gold torus (shininess 96, normals turning 45 degrees across a triangle) holds
+    # highlights narrower than the segments the RMS-spread levels give a 34-pixel patch: adaptive e2
+    # left a largest shading error of 49 (inner level 7) where the issue allows 48 at 1080p with 8
+    # lights. The lobe guard (sampled_needs.glsl, fdphongLobeSegments) takes it to 47 (e1.5 47, e1.8 42).
+    for target in (1.5, 2):
+        path = os.path.join(out, f"spheres-e{target}.json")
+        rc, _, e = run("builtin:spheres", "--size", "1920x1080", "--lights", "8", "--adaptive", "--error-target",
+                       str(target), "--compare-to", "phong", "--stats", path, clear=(path,))
+        if not check(rc == 0, f"spheres e{target}: exit {rc}: {e.strip()}"):
+            return
+        stats = json.load(open(path))
+        check(stats["max_shading_error"] <= 48,
+              f"spheres e{target}: max shading error {stats['max_shading_error']} over 48")
+        check(stats["shading_rmse"] <= target, f"spheres e{target}: shading RMSE {stats['shading_rmse']:.2f}")
+
+
 print(f"{checks - len(failures)} passed, {len(failures)} failed ({time.monotonic() - started:.1f} s)")
 sys.exit(1 if failures else 0)

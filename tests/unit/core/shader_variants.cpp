@@ -206,15 +206,14 @@ void everyRequest(const std::function<void(const Request&)>& emit) {
     emit(r);
   }
   // Config::lightPerPixel: the Gouraud path as Phong's, the tessellating paths into phong.frag.
-  for (ShadingMode mode : {ShadingMode::Mixed, ShadingMode::Quadratic})
-    for (int pass = 0; pass < 2; ++pass) {
-      Request r;
-      r.name = std::string("lit-per-pixel-") + modeName(mode) + (pass ? "-pass" : "");
-      r.config.lightPerPixel = true;
-      r.config.mode = mode;
-      r.perPixelPass = pass && mode == ShadingMode::Mixed;
-      emit(r);
-    }
+  for (ShadingMode mode : {ShadingMode::Mixed, ShadingMode::Quadratic}) {  // mixed: its per-pixel pass alone
+    Request r;
+    r.name = std::string("lit-per-pixel-") + modeName(mode);
+    r.config.lightPerPixel = true;
+    r.config.mode = mode;
+    r.perPixelPass = mode == ShadingMode::Mixed;
+    emit(r);
+  }
   for (int bits = 0; bits < 8; ++bits) {
     Request r;
     r.name = "lit-per-pixel-" + std::to_string(bits);
