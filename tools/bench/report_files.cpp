@@ -73,6 +73,7 @@ nlohmann::ordered_json record(const RunMeta& meta, const Row& r) {
   j["clusters"] = int(r.clusters);
   tools::putSilhouetteFlips(j, r.error);  // silhouette flips, the shading error without them
   j["draw_ranges"] = s.drawRanges;  // added last: the index ranges of the draw calls (multi-draws)
+  j["flips_told_by"] = r.flipsToldBy;  // then how the flips were told apart (Row::flipsToldBy)
   return j;
 }
 

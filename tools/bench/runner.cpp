@@ -331,6 +331,7 @@ Status Sweep::compareAndSave(ViewRun& v, const Method& method, const Image& imag
   std::optional<Image> same;
   if (Status s = drawLitPerPixel(v, method, row, same); !s) return s;
   row.error = same ? compareImages(v.reference, image, *same) : compareImages(v.reference, image);
+  row.flipsToldBy = same ? "triangles" : "colours";
   row.reference = v.referencePath;
   if (method.peer == Peer::Library && (row.method == "phong" || row.method == "gouraud")) v.library[row.method] = image;
   if (auto counterpart = v.library.find(method.counterpart); counterpart != v.library.end()) {

@@ -49,6 +49,9 @@ struct Row {
   double peakRssMiB = -1;
   // error against per-pixel Phong of the same frame
   ImageComparison error;
+  /// How `error` tells silhouette flips from shading: "triangles" (the run's frame again with
+  /// Config::lightPerPixel), "colours" (the colour rules: Phong, the peers, or another frame drawn).
+  std::string flipsToldBy = "colours";
   std::string image, reference;  ///< PNG paths relative to outDir ("" without images)
   // lean peers: the image against the library's run of the same mode (Method::counterpart)
   std::string counterpart;  ///< its method label; "" for none
