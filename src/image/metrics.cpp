@@ -170,16 +170,18 @@ ImageComparison compare(const Image& reference, const Image& test, const Image* 
         worst = std::max(worst, d);
       }
       result.maxError = std::max(result.maxError, worst);
-      int residual = -1;
-      if (worst > kFlipThreshold && !same) {
-        residual = flipResidual(reference, test, x, y, worst);
-      }
-      int shading = residual >= 0 ? residual : worst;
-      if (same && covered(*same, x, y) == inTest) {
+      // A flip's residual (-1: not a flip), and the pixel's shading error.
+      int residual = -1, shading = worst;
+      if (same) {
         // The test's own triangles lit per pixel: the shading error is the test's difference from
         // them; a pixel over kFlipThreshold that they explain for more than half is a flip.
-        shading = inTest ? pixelDifference(t, same->at(x, y), 3) : 0;
-        if (worst > kFlipThreshold && 2 * shading < worst) residual = shading;
+        if (covered(*same, x, y) == inTest) {
+          shading = inTest ? pixelDifference(t, same->at(x, y), 3) : 0;
+          if (worst > kFlipThreshold && 2 * shading < worst) residual = shading;
+        }
+      } else if (worst > kFlipThreshold) {
+        residual = flipResidual(reference, test, x, y, worst);
+        if (residual >= 0) shading = residual;
       }
       if (residual >= 0) ++result.silhouetteFlips;
       result.maxShadingError = std::max(result.maxShadingError, shading);
