@@ -117,17 +117,21 @@ float fdphongSampledScale(float screenSegments) {
 #ifndef FDPHONG_LOBE_ERROR
 #define FDPHONG_LOBE_ERROR 24.0
 #endif
-float fdphongLobeSegments(float height, float spread, float reach) {
-  float largest = FDPHONG_LOBE_ERROR * max(fdphongTessParams.y, 1e-3) / 255.0;
-  if (!(height > largest)) return 1.0;
-  float sigma = (FDPHONG_HAS(FDPHONG_FLAG_BLINN) ? 1.0 : 0.5) * inversesqrt(max(fdphongSpecular.a, 1.0));
-  return spread / (sigma * sqrt(reach * log(height / (height - largest))));
-}
-
 // The angle between two (unnormalised) normals, in radians.
 float fdphongNormalAngle(vec3 a, vec3 b) {
   float aa = dot(a, a), bb = dot(b, b);
   return aa > 0.0 && bb > 0.0 ? acos(clamp(dot(a, b) * inversesqrt(aa * bb), -1.0, 1.0)) : 0.0;
+}
+
+// The lobe's largest error, FDPHONG_LOBE_ERROR x the target (0..1 colour units): a peak no taller
+// needs no guard, and its region's spread is not even asked for.
+float fdphongLobeError() { return FDPHONG_LOBE_ERROR * max(fdphongTessParams.y, 1e-3) / 255.0; }
+
+// The segments for a peak taller than fdphongLobeError().
+float fdphongLobeSegments(float height, float spread, float reach) {
+  float largest = fdphongLobeError();
+  float sigma = (FDPHONG_HAS(FDPHONG_FLAG_BLINN) ? 1.0 : 0.5) * inversesqrt(max(fdphongSpecular.a, 1.0));
+  return spread / (sigma * sqrt(reach * log(height / (height - largest))));
 }
 
 // The deviation that asks for `segments` (fdphongSampledSegments inverted).
@@ -155,7 +159,6 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
   // Only the lights that may hold a highlight here are sampled; the others keep their diffuse bound
   // (sampling every light cost the dense 2CylinderEngine 1.3-1.5x its frame for the same triangles).
   float peak = 0.0, diffuseOnly = 1.0, unsampled2 = 0.0, lobe = 1.0;
-  float spread = fdphongNormalAngle(na, nb);
   float scale = fdphongSampledScale(cap);
   float enough = fdphongSampledDeviation(bound) / scale;
   vec3 midpoint = vec3(0.0);
@@ -171,7 +174,7 @@ float fdphongSampledEdgeNeed(vec3 pa, vec3 pb, vec3 na, vec3 nb, float cap) {
     float t = fdphongEdgePeak(na, nb, fdphongHalfVector(i, pm));
     float height = fdphongLargest(fdphongLightShareAt(i, mix(pa, pb, t), mix(na, nb, t)) - mix(ca, cb, t));
     peak = max(peak, height);
-    lobe = max(lobe, fdphongLobeSegments(height, spread, 8.0));
+    if (height > fdphongLobeError()) lobe = max(lobe, fdphongLobeSegments(height, fdphongNormalAngle(na, nb), 8.0));
     if (peak >= enough || lobe >= bound) return bound;  // the other lights cannot lower it
   }
   float unsampled = max(max(diffuseOnly, sqrt(unsampled2)), lobe);
@@ -192,7 +195,6 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
   vec3 pc = (p0 + p1 + p2) / 3.0, nc = (n0 + n1 + n2) / 3.0;
   vec3 e1 = n1 - n0, e2 = n2 - n0;
   float peak = 0.0, lobe = 1.0;
-  float spread = max(fdphongNormalAngle(n0, n1), max(fdphongNormalAngle(n1, n2), fdphongNormalAngle(n2, n0)));
   int count = FDPHONG_LIGHTS_USED;
   for (int i = first; i < count; i += step) {
     vec2 light = fdphongLightBoundNeed(r, i);
@@ -215,7 +217,10 @@ void fdphongSampledTriangleNeed(vec3 p0, vec3 p1, vec3 p2, vec3 n0, vec3 n1, vec
         vec3 c = fdphongLightShareAt(i, w * p0 + u * p1 + v * p2, w * n0 + u * n1 + v * n2);
         float height = fdphongLargest(c - (w * c0 + u * c1 + v * c2));
         peak = max(peak, height);
-        lobe = max(lobe, fdphongLobeSegments(height, spread, 6.0));
+        if (height > fdphongLobeError()) {
+          float spread = max(fdphongNormalAngle(n0, n1), max(fdphongNormalAngle(n1, n2), fdphongNormalAngle(n2, n0)));
+          lobe = max(lobe, fdphongLobeSegments(height, spread, 6.0));
+        }
       }
     }
   }

@@ -20,6 +20,9 @@ int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, int channels) 
   return d;
 }
 
+// The four directions through a pixel (each line once: across, down and the two diagonals).
+constexpr std::pair<int, int> kLineDirections[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+
 // A feature one pixel wide at (x, y) of `image` across direction (dx, dy): both neighbours along it
 // are covered, agree within 2 (`apart`), and the pixel jumps from both by more than kFlipThreshold
 // and 4 times their disagreement (a line or dot narrower than a pixel). `a` and `b` are the
@@ -87,7 +90,7 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
       if (jump > 4 * other && jump > 4 * slope) take(residual);
     }
   if (inTest)
-    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+    for (auto [dx, dy] : kLineDirections) {
       const OnePixelFeature f = onePixelFeature(reference, x, y, dx, dy);
       if (f.a) take(std::max(0, std::min(pixelDifference(t, f.a, 3), pixelDifference(t, f.b, 3)) - f.apart));
     }
@@ -97,7 +100,7 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
   // residual: the test's difference from the reference's feature there, less the feature's own step
   // along it from there on.
   if (inTest)
-    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+    for (auto [dx, dy] : kLineDirections) {
       if (!onePixelFeature(test, x, y, dx, dy).a) continue;
       for (int side : {-1, 1}) {  // along the feature: perpendicular to (dx, dy)
         const int ex = x - side * dy, ey = y + side * dx;
@@ -115,7 +118,7 @@ int flipResidual(const Image& reference, const Image& test, int x, int y, int wo
   // standing on a ledge's edge) leave such a strip, which one image's sample sees and the other's
   // does not. The residual: the test's side colour against the reference's, at (x, y) and beside it.
   if (inTest)
-    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{1, -1}}) {
+    for (auto [dx, dy] : kLineDirections) {
       const int ax = x - dx, ay = y - dy, bx = x + dx, by = y + dy;
       const auto both = [&](int px, int py) {
         return inside(px, py) && covered(reference, px, py) && covered(test, px, py);

@@ -170,7 +170,6 @@ class Sweep {
   Status time(ViewRun& v, const Method& method, Timing& t);
   Status steerToBudget(ViewRun& v, const Method& method);
   Status compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row);
-  Status drawLitPerPixel(ViewRun& v, const Method& method, const Row& row, std::optional<Image>& same);
 
   const Context& context_;
   const Plan& plan_;
@@ -307,29 +306,23 @@ Status Sweep::steerToBudget(ViewRun& v, const Method& method) {
   return Status::success();
 }
 
-// The run's frame again with Config::lightPerPixel (its own triangles lit per pixel), for telling
-// its silhouette flips from its shading error; left empty where the library's method has no such
-// frame, or where the frame drawn is not the run's (other primitives generated).
-Status Sweep::drawLitPerPixel(ViewRun& v, const Method& method, const Row& row, std::optional<Image>& same) {
-  if (method.peer != Peer::Library || !tools::lightsItsTrianglesPerPixel(method.config)) return Status::success();
-  Config c = method.config;
-  c.lightPerPixel = true;
-  if (method.budgetFactor > 0) c.errorTarget = budgetReached_.second;
-  if (Status s = renderer_->setConfig(c); !s) return s;
-  v.target->clear(kBackground, 0.0f);
-  Stats drawn;
-  if (Status s = tools::drawScene(context_, *renderer_, *v.gpu, &drawn, v.view->shininess); !s) return s;
-  if (drawn.primitivesGenerated == row.stats.primitivesGenerated) same = v.target->read();
-  return Status::success();
-}
-
 Status Sweep::compareAndSave(ViewRun& v, const Method& method, const Image& image, Row& row) {
   if (v.reference.empty()) {  // the first method of a view is per-pixel Phong
     v.reference = image;
     v.referencePath = o_.images ? v.imageDir + "/" + slug(row.method) + ".png" : "";
   }
+  // The run's own triangles lit per pixel tell its silhouette flips from its shading error (the
+  // library's runs only: the peers draw other triangles).
   std::optional<Image> same;
-  if (Status s = drawLitPerPixel(v, method, row, same); !s) return s;
+  if (method.peer == Peer::Library) {
+    Config frame = method.config;
+    if (method.budgetFactor > 0) frame.errorTarget = budgetReached_.second;
+    Result<std::optional<Image>> lit = tools::litPerPixelFrame(context_, *renderer_, *v.gpu, *v.target, frame,
+                                                               kBackground, row.stats.primitivesGenerated,
+                                                               v.view->shininess);
+    if (!lit) return Error{lit.error()};
+    same = std::move(*lit);
+  }
   row.error = same ? compareImages(v.reference, image, *same) : compareImages(v.reference, image);
   row.flipsToldBy = same ? "triangles" : "colours";
   row.reference = v.referencePath;

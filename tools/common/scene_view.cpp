@@ -94,6 +94,19 @@ Status drawScene(const Context& context, Renderer& renderer, const GpuScene& sce
   return Status::success();
 }
 
+Result<std::optional<Image>> litPerPixelFrame(const Context& context, Renderer& renderer, const GpuScene& scene,
+                                              OffscreenTarget& target, Config config, Vec3 background,
+                                              std::uint64_t primitives, float shininessOverride) {
+  if (config.mode == ShadingMode::Phong) return std::optional<Image>();
+  config.lightPerPixel = true;
+  if (Status s = renderer.setConfig(config); !s) return Error{s.error()};
+  target.clear(background, 0.0f);
+  Stats drawn;
+  if (Status s = drawScene(context, renderer, scene, &drawn, shininessOverride); !s) return Error{s.error()};
+  if (drawn.primitivesGenerated != primitives) return std::optional<Image>();
+  return std::optional<Image>(target.read());
+}
+
 Result<FrameTiming> timeFrames(const Context& context, Renderer& renderer, const GpuScene& scene,
                                OffscreenTarget& target, Vec3 background, int warmup, int frames,
                                float shininessOverride, FrameBudget* budget) {

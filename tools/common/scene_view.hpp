@@ -5,7 +5,9 @@
 #include <fdphong/fdphong.hpp>
 #include <fdphong/io.hpp>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,13 @@ std::vector<Light> defaultLights(const io::Scene& scene, int count);
 Status drawScene(const Context& context, Renderer& renderer, const GpuScene& scene, Stats* total,
                  float shininessOverride = 0);
 
-/// Whether `config`'s frame can be drawn again with Config::lightPerPixel (the same triangles lit
-/// per pixel): every mode but Phong's own.
-constexpr bool lightsItsTrianglesPerPixel(const Config& config) { return config.mode != ShadingMode::Phong; }
+/// The frame of `config` drawn again with Config::lightPerPixel (its own triangles lit per pixel,
+/// the reference compareImages(reference, test, sameTriangles) tells flips by) into `target`,
+/// cleared to `background`: its image if it generated `primitives` (the frame's own count), else
+/// none, and none for Phong's own mode.
+Result<std::optional<Image>> litPerPixelFrame(const Context& context, Renderer& renderer, const GpuScene& scene,
+                                              OffscreenTarget& target, Config config, Vec3 background,
+                                              std::uint64_t primitives, float shininessOverride = 0);
 
 /// Median of `frames` timed frames (after `warmup` untimed ones), each clear + drawScene + finish,
 /// in ms. The timed frames read no statistics (see drawScene); the warm-up frames and one untimed

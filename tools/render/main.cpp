@@ -236,24 +236,13 @@ Status compareWithPhong(const Context& context, Renderer& renderer, const tools:
   if (Status s = tools::drawScene(context, renderer, gpu, nullptr, o.shininess); !s) return s;
   j["compare_to"] = "phong";
   const Image phong = target.read();
-  ImageComparison c;
-  if (tools::lightsItsTrianglesPerPixel(o.config)) {
-    Config same = o.config;
-    same.lightPerPixel = true;
-    if (timing.budgeted) same.errorTarget = timing.errorTarget;
-    if (Status s = renderer.setConfig(same); !s) return s;
-    target.clear(o.backgroundColour, 0.0f);
-    Stats drawn;
-    if (Status s = tools::drawScene(context, renderer, gpu, &drawn, o.shininess); !s) return s;
-    if (drawn.primitivesGenerated == timing.stats.primitivesGenerated) {
-      c = compareImages(phong, image, target.read());
-      j["flips_told_by"] = "triangles";
-    }
-  }
-  if (!j.contains("flips_told_by")) {
-    c = compareImages(phong, image);
-    j["flips_told_by"] = "colours";
-  }
+  Config frame = o.config;
+  if (timing.budgeted) frame.errorTarget = timing.errorTarget;
+  Result<std::optional<Image>> same = tools::litPerPixelFrame(context, renderer, gpu, target, frame, o.backgroundColour,
+                                                              timing.stats.primitivesGenerated, o.shininess);
+  if (!same) return Error{same.error()};
+  const ImageComparison c = *same ? compareImages(phong, image, **same) : compareImages(phong, image);
+  j["flips_told_by"] = *same ? "triangles" : "colours";
   tools::putComparison(j, c);
   tools::putComparisonDetails(j, c);
   tools::putSilhouetteFlips(j, c);

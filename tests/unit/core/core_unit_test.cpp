@@ -77,6 +77,11 @@ Image solid(int w, int h, std::uint8_t v, std::uint8_t a = 255) {
   return i;
 }
 
+// Pixel (x, y) of `image` grey `v` (its alpha as it was).
+void paint(Image& image, int x, int y, int v) {
+  for (int c = 0; c < 3; ++c) image.at(x, y)[c] = std::uint8_t(v);
+}
+
 TEST(Metrics, IdenticalImagesGive999) {
   Image a = solid(8, 8, 100);
   ImageComparison c = compareImages(a, a);
@@ -145,14 +150,14 @@ TEST(Metrics, SilhouetteFlipsAreToldFromShadingErrors) {
   // Left half: an object of 200 (covered), right half background; a second object of 60 below.
   Image ref = solid(16, 16, 200);
   for (int y = 0; y < 16; ++y)
-    for (int x = 8; x < 16; ++x) ref.at(x, y)[3] = 0, ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 0;
+    for (int x = 8; x < 16; ++x) ref.at(x, y)[3] = 0, paint(ref, x, y, 0);
   for (int y = 12; y < 16; ++y)
-    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 60;
+    for (int x = 0; x < 8; ++x) paint(ref, x, y, 60);
   Image test = ref;
   test.at(7, 3)[3] = 0;  // the silhouette moved left by a pixel: background where the object was
-  test.at(7, 3)[0] = test.at(7, 3)[1] = test.at(7, 3)[2] = 0;
-  for (int c = 0; c < 3; ++c) test.at(4, 11)[c] = 61;  // the object boundary moved up: 60's colour, within 2
-  for (int c = 0; c < 3; ++c) test.at(3, 5)[c] = 140;  // a shading error of 60 in the object's interior
+  paint(test, 7, 3, 0);
+  paint(test, 4, 11, 61);  // the object boundary moved up: 60's colour, within 2
+  paint(test, 3, 5, 140);  // a shading error of 60 in the object's interior
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 2);
   EXPECT_EQ(c.maxError, 200);  // every pixel counts in maxError
@@ -182,23 +187,23 @@ TEST(Metrics, FlipsCountTheirResidualAndOnePixelFeatures) {
   // Object A (100) left, object B (200) right of x = 8; a dark dot of 20 inside B at (12, 4).
   Image ref = solid(16, 8, 200);
   for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 100;
-  for (int c = 0; c < 3; ++c) ref.at(12, 4)[c] = 20;
+    for (int x = 0; x < 8; ++x) paint(ref, x, y, 100);
+  paint(ref, 12, 4, 20);
   Image test = ref;
-  for (int c = 0; c < 3; ++c) test.at(7, 2)[c] = 190;  // the edge moved left, B shaded 10 darker
-  for (int c = 0; c < 3; ++c) test.at(12, 4)[c] = 200;  // the dot missed: B's colour
-  for (int c = 0; c < 3; ++c) test.at(3, 5)[c] = 255;  // a sparkle in A that no neighbour has
+  paint(test, 7, 2, 190);  // the edge moved left, B shaded 10 darker
+  paint(test, 12, 4, 200);  // the dot missed: B's colour
+  paint(test, 3, 5, 255);  // a sparkle in A that no neighbour has
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 2);
   EXPECT_EQ(c.maxError, 180);
   EXPECT_EQ(c.maxShadingError, 155);  // the sparkle; the moved edge's residual is 10, the dot's 0
-  for (int k = 0; k < 3; ++k) test.at(3, 5)[k] = 100;
+  paint(test, 3, 5, 100);
   c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 2);
   EXPECT_EQ(c.maxShadingError, 10);
   // A residual not under half the pixel's own error is a shading error: 150 at (7, 2) is 50 from A
   // and 50 from B.
-  for (int k = 0; k < 3; ++k) test.at(7, 2)[k] = 150;
+  paint(test, 7, 2, 150);
   c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 1);
   EXPECT_EQ(c.maxShadingError, 50);
@@ -211,15 +216,15 @@ TEST(Metrics, AOnePixelLineEndingAPixelFurtherIsAFlip) {
   // White (255) with a line one pixel high at y = 4 from x = 8 on, darkening by 24 a pixel.
   Image ref = solid(20, 9, 255);
   for (int x = 8; x < 20; ++x)
-    for (int c = 0; c < 3; ++c) ref.at(x, 4)[c] = std::uint8_t(228 - 24 * (x - 8) / 2);
+    paint(ref, x, 4, 228 - 24 * (x - 8) / 2);
   Image test = ref;
-  for (int c = 0; c < 3; ++c) test.at(7, 4)[c] = 226;  // the line begins a pixel earlier
+  paint(test, 7, 4, 226);  // the line begins a pixel earlier
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 1);
   EXPECT_EQ(c.maxShadingError, 0);  // 226 is the line's 228 less its own step of 12 along it
   // The same colour on a line the reference does not have: a shading error at its full size.
   Image other = ref;
-  for (int k = 0; k < 3; ++k) other.at(3, 2)[k] = 226;
+  paint(other, 3, 2, 226);
   c = compareImages(ref, other);
   EXPECT_EQ(c.silhouetteFlips, 0);
   EXPECT_EQ(c.maxShadingError, 29);
@@ -233,10 +238,10 @@ TEST(Metrics, AStripNarrowerThanAPixelBetweenTwoSurfacesIsAFlip) {
   // Surface A (105) left of x = 8, surface B (42) from x = 8 on.
   Image ref = solid(16, 8, 42);
   for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x) ref.at(x, y)[0] = ref.at(x, y)[1] = ref.at(x, y)[2] = 105;
-  for (int c = 0; c < 3; ++c) ref.at(7, 3)[c] = 104;  // A shaded a unit darker at the step
+    for (int x = 0; x < 8; ++x) paint(ref, x, y, 105);
+  paint(ref, 7, 3, 104);  // A shaded a unit darker at the step
   Image test = ref;
-  for (int c = 0; c < 3; ++c) test.at(7, 3)[c] = 255;  // the white strip behind the step seen
+  paint(test, 7, 3, 255);  // the white strip behind the step seen
   ImageComparison c = compareImages(ref, test);
   EXPECT_EQ(c.silhouetteFlips, 1);
   EXPECT_EQ(c.maxError, 151);
@@ -247,13 +252,14 @@ TEST(Metrics, AStripNarrowerThanAPixelBetweenTwoSurfacesIsAFlip) {
   EXPECT_EQ(c.maxShadingError, 1);
   // Where the images disagree beside it by more than a quarter of its jump, it is shading.
   Image shaded = test;
-  for (int k = 0; k < 3; ++k) shaded.at(6, 3)[k] = 150, shaded.at(8, 3)[k] = 90, shaded.at(7, 2)[k] = 150,
-                               shaded.at(7, 4)[k] = 150, shaded.at(6, 2)[k] = 150, shaded.at(6, 4)[k] = 150;
+  paint(shaded, 8, 3, 90);
+  for (auto [x, y] : {std::pair{6, 3}, std::pair{7, 2}, std::pair{7, 4}, std::pair{6, 2}, std::pair{6, 4}})
+    paint(shaded, x, y, 150);
   c = compareImages(ref, shaded);
   EXPECT_EQ(c.maxShadingError, 151);
   // Away from a step (inside A), a white dot is a shading error at its full size.
   Image dot = ref;
-  for (int k = 0; k < 3; ++k) dot.at(3, 3)[k] = 255;
+  paint(dot, 3, 3, 255);
   c = compareImages(ref, dot);
   EXPECT_EQ(c.silhouetteFlips, 0);
   EXPECT_EQ(c.maxShadingError, 150);
