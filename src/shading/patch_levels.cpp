@@ -104,6 +104,26 @@ float squaredErrorAt(const Lattice& lattice, bool textured, float u, float v) {
   return dot(d, d);
 }
 
+// The mean of the error over the centroids of the patch's q^2 triangles at level q (the midpoint rule).
+float midpointError(const Lattice& lattice, bool textured, int q) {
+  float sum = 0.0f;
+  for (int a = 0; a < q; ++a)
+    for (int b = 0; a + b < q; ++b) {
+      sum +=
+          squaredErrorAt(lattice, textured, (float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
+      if (a + b + 2 <= q)
+        sum +=
+            squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
+    }
+  return sum / float(q * q);
+}
+
+// That mean for the patch at `level`, in squaredError's units, without the highlights' samples.
+float latticeError(const vec3 p[3], const vec3 n[3], int level, int sides) {
+  const Lattice lattice(p, n, std::max(level, 1));
+  return midpointError(lattice, FDPHONG_HAS(FDPHONG_FLAG_TEXTURE), std::max(sides, 1)) * (255.0f * 255.0f / 3.0f);
+}
+
 // The midpoint rule over the q^2 triangles of the patch at level q: q = 3 (9 samples), 2 on a patch
 // under 64 pixels, and more on a patch large on screen (one sample per 32 x 32 pixels, at most
 // q = 4), where a highlight can fall between 9 samples.
@@ -118,16 +138,7 @@ float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
   const Lattice lattice(p, n, std::max(level, 1));
   const bool textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
   const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 4);
-  float sum = 0.0f;
-  for (int a = 0; a < q; ++a)
-    for (int b = 0; a + b < q; ++b) {
-      sum +=
-          squaredErrorAt(lattice, textured, (float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
-      if (a + b + 2 <= q)
-        sum +=
-            squaredErrorAt(lattice, textured, (float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
-    }
-  const float midpoint = sum / float(q * q);
+  const float midpoint = midpointError(lattice, textured, q);
   const vec3 m0 = normalize(n[0]), m1 = normalize(n[1]), m2 = normalize(n[2]);
   const float normalArea = 0.5f * length(cross(m1 - m0, m2 - m0));
   const float lobe = std::acos(std::pow(0.5f, 1.0f / std::max(fdphongSpecular.a, 1.0f))) *
@@ -258,6 +269,11 @@ PatchCeilings::Subdivided PatchCeilings::subdivided(std::uint32_t t) const {
   s.level = mirror::patchLevel(k.p, k.n, k.c, k.partner, k.pa, k.pb);
   s.error = mirror::squaredError(k.p, k.n, int(std::ceil(s.level)), pixelsOf(k));
   return s;
+}
+
+float PatchCeilings::latticeError(std::uint32_t t, int level, int sides) const {
+  const Corners k = corners(t);
+  return mirror::latticeError(k.p, k.n, level, sides);
 }
 
 float PatchCeilings::sampledLevel(std::uint32_t t) const {

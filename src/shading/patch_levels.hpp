@@ -69,6 +69,10 @@ class PatchCeilings {
     float error = 0;
   };
   Subdivided subdivided(std::uint32_t triangle) const;
+  /// The same mean squared error with the patch drawn as a lattice of `level` segments a side, from
+  /// the lighting at the centroids of its `sides`^2 triangles at level `sides` alone (no highlight
+  /// samples): for analysis with samples as dense as the pixels (fdphong-bench --level-oracle).
+  float latticeError(std::uint32_t triangle, int level, int sides) const;
 
  private:
   struct Corners;

@@ -17,3 +17,14 @@ if(TARGET fdphong_bench_lean)
   set_tests_properties(bench.lean_peer PROPERTIES LABELS "bench;gl;egl"
     ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/bench.lean_peer")
 endif()
+
+# bench.level_oracle: fdphong-bench --level-oracle's curve against brute force over every choice of
+# levels, and its error model against the images (level_oracle_test.cpp).
+if(TARGET fdphong_bench_oracle)
+  add_executable(fdphong_bench_oracle_test level_oracle_test.cpp)
+  target_link_libraries(fdphong_bench_oracle_test PRIVATE fdphong_bench_oracle fdphong_test_support)
+  fdphong_warnings(fdphong_bench_oracle_test)
+  add_test(NAME bench.level_oracle COMMAND fdphong_bench_oracle_test --backend=egl)
+  set_tests_properties(bench.level_oracle PROPERTIES LABELS "bench;gl;egl"
+    ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/bench.level_oracle")
+endif()

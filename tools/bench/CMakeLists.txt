@@ -25,13 +25,19 @@ target_include_directories(fdphong_bench_lean PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(fdphong_bench_lean PUBLIC fdphong_toolkit PRIVATE PkgConfig::EPOXY)
 fdphong_warnings(fdphong_bench_lean)
 
-add_executable(fdphong-bench main.cpp sweep.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)
+# The plan and the level oracle apart, so that tests/bench can check the oracle against brute force.
+add_library(fdphong_bench_oracle STATIC sweep.cpp level_oracle.cpp)
+target_include_directories(fdphong_bench_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fdphong_bench_oracle PUBLIC fdphong_toolkit PRIVATE glm::glm)
+fdphong_warnings(fdphong_bench_oracle)
+
+add_executable(fdphong-bench main.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)
 # src: shading/glsl_as_cpp.hpp (the shim that compiles GLSL snippets as C++) and the renderer's
 # light packing (shading/frame_block.hpp), so the CPU peer lights exactly what the GPU lights.
 target_include_directories(fdphong-bench PRIVATE ${_mirror} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(fdphong-bench PRIVATE
   FDPHONG_BENCH_BUILD_COMMIT="${_commit}" FDPHONG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fdphong-bench PRIVATE fdphong_bench_lean fdphong_toolkit fdphong_headless fdphong_reference
+target_link_libraries(fdphong-bench PRIVATE fdphong_bench_oracle fdphong_bench_lean fdphong_toolkit fdphong_headless fdphong_reference
                       CLI11::CLI11 nlohmann_json::nlohmann_json glm::glm PkgConfig::EPOXY)
 fdphong_warnings(fdphong-bench)
 install(TARGETS fdphong-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

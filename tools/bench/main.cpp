@@ -3,6 +3,7 @@
 // PNG of every run to --out; bench/report turns them into FLIP scores, plots and tables.
 // Exit codes: 0 ok, 1 run error, 2 usage.
 #include "command_line.hpp"
+#include "level_oracle.hpp"
 #include "report_files.hpp"
 #include "runner.hpp"
 #include "sweep.hpp"
@@ -90,7 +91,8 @@ struct BenchOptions {
   std::string out = "out/bench", backendName, scenes, axes, axisScenes, families;
   PlanOptions plan;
   RunOptions run;
-  bool list = false, noImages = false;
+  bool list = false, noImages = false, levelOracle = false;
+  std::string oraclePatches;
 };
 
 void addOptions(CLI::App& app, BenchOptions& o) {
@@ -129,6 +131,13 @@ void addOptions(CLI::App& app, BenchOptions& o) {
   app.add_option("--corpus-models", o.plan.corpusModelDir,
                  "the corpus's folder of real models (Debian's assimp-testmodels)")
       ->capture_default_str();
+  app.add_flag("--level-oracle", o.levelOracle,
+               "instead of timing: every patch's error at every level from the CPU model, the fewest triangles one\n"
+               "level per patch needs for the error of each uniform and adaptive run (captured), in\n"
+               "OUT/level-oracle.csv and OUT/level-oracle.md (docs/benchmarks.md)");
+  app.add_option("--level-oracle-patches", o.oraclePatches,
+                 "with --level-oracle: this run's levels per patch against the oracle's at its error, in\n"
+                 "OUT/level-oracle-patches/VIEW.csv (a method label: \"adaptive e2\", \"uniform native L8\")");
   app.add_flag("--list", o.list, "print the planned runs and exit");
 }
 
@@ -237,6 +246,33 @@ int sweep(const Context& context, const BenchOptions& o, RunMeta& meta, const Pl
   return 0;
 }
 
+// --level-oracle: the oracle over the plan's views, its files rewritten after each view.
+int levelOracle(const Context& context, const BenchOptions& o, const Plan& p, const std::vector<io::Scene>& loaded) {
+  const std::string csv = (std::filesystem::path(o.out) / "level-oracle.csv").string();
+  const std::string md = (std::filesystem::path(o.out) / "level-oracle.md").string();
+  std::vector<OracleView> views;
+  Status written = Status::success();
+  OracleOptions options;
+  options.patchesOf = o.oraclePatches;
+  options.patchesDir = (std::filesystem::path(o.out) / "level-oracle-patches").string();
+  if (!options.patchesOf.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.patchesDir, ec);
+    if (ec) return fail(options.patchesDir + ": " + ec.message());
+  }
+  Status s = runLevelOracle(context, p, loaded, options, [&](const OracleView& v) {
+    views.push_back(v);
+    std::fprintf(stderr, "fdphong-bench: oracle %zu/%zu %s: %zu patches, %zu runs\n", views.size(), p.views.size(),
+                 v.view.c_str(), v.patches, v.runs.size());
+    if (Status w = writeOracleCsv(csv, views); !w) written = w;
+    if (Status w = writeOracleMarkdown(md, views); !w) written = w;
+  });
+  if (!s) return fail(s.error());
+  if (!written) return fail(written.error());
+  std::fprintf(stderr, "fdphong-bench: %s, %s\n", csv.c_str(), md.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,6 +316,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) return fail(o.out + ": " + ec.message());
+  if (o.levelOracle) return levelOracle(*context, o, p, loaded);
   RunMeta meta = describeRun(*context, o, *backend, argc, argv);
   return sweep(*context, o, meta, p, loaded);
 }

@@ -21,7 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 const Vec3 kBackground{0.1f, 0.1f, 0.12f};
-constexpr float kAzimuth = 30, kElevation = 20;  // fdphong-render's default camera
 
 double msBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -224,7 +223,7 @@ Status Sweep::setUpView(std::size_t vi, ViewRun& v) {
   Result<OffscreenTarget> target = OffscreenTarget::create(context_, view.width, view.height);
   if (!target) return Error{v.id + ": " + target.error()};
   v.target.emplace(std::move(target).value());
-  v.camera = tools::orbitCamera(*v.scene, kAzimuth, kElevation, 0, view.width, view.height);
+  v.camera = viewCamera(*v.scene, view);
   v.lights = tools::defaultLights(*v.scene, view.lights);
   renderer_->setCamera(v.camera);
   if (Status s = renderer_->setLights(v.lights); !s) return Error{v.id + ": " + s.error()};

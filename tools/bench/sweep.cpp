@@ -1,5 +1,7 @@
 #include "sweep.hpp"
 
+#include "scene_view.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <climits>
@@ -335,6 +337,11 @@ Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTr
     }
   for (auto& m : plan.methods) keepFamilies(options.families, m);
   return plan;
+}
+
+Camera viewCamera(const io::Scene& scene, const View& view) {
+  constexpr float kAzimuth = 30, kElevation = 20;  // fdphong-render's default camera
+  return tools::orbitCamera(scene, kAzimuth, kElevation, 0, view.width, view.height);
 }
 
 }  // namespace fdphong::bench

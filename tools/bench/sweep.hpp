@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace fdphong::io {
+struct Scene;
+}
+
 namespace fdphong::bench {
 
 struct SceneSpec {
@@ -89,6 +93,9 @@ struct Plan {
 Plan makePlan(const PlanOptions& options, const std::vector<std::size_t>& baseTriangles);
 /// The scenes a plan with these options uses (load them, then call makePlan with their sizes).
 std::vector<SceneSpec> planScenes(const PlanOptions& options);
+
+/// The camera every run of `view` of `scene` draws with: fdphong-render's default orbit, framing it.
+Camera viewCamera(const io::Scene& scene, const View& view);
 
 /// Triangles GL's triangle domain makes at uniform level L (docs/field-notes: 3L^2/2 even,
 /// (3L^2-1)/2 odd) and the lattice pattern's 2L^2 (half degenerate).

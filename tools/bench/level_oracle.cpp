@@ -1,0 +1,334 @@
+#include "level_oracle.hpp"
+
+#include "scene_view.hpp"
+
+#include "shading/creases.hpp"
+#include "shading/frame_block.hpp"
+#include "shading/patch_levels.hpp"
+
+#include <fdphong/metrics.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+namespace fdphong::bench {
+namespace {
+
+const Vec3 kBackground{0.1f, 0.1f, 0.12f};
+
+// A patch by its corners as the element buffer holds them, rotated to start at the smallest (the
+// cluster tier may reorder triangles, never their winding).
+using Corners = std::array<std::uint32_t, 3>;
+Corners canonical(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  if (b < a && b < c) return {b, c, a};
+  if (c < a && c < b) return {c, a, b};
+  return {a, b, c};
+}
+
+// The lower convex hull of a patch's (triangles, error) over the levels, as the steps from level 1.
+void hullSegments(const PatchErrors& e, std::vector<OracleCurve::Segment>& out) {
+  std::vector<int> hull{1};
+  for (int n = 2; n <= kOracleTop; ++n) {
+    if (!(e[std::size_t(n)] < e[std::size_t(hull.back())])) continue;  // no better than a lower level
+    while (hull.size() >= 2) {
+      const int a = hull[hull.size() - 2], b = hull.back();
+      const double ta = nativeTriangles(a), tb = nativeTriangles(b), tn = nativeTriangles(n);
+      // b above the line from a to n: not on the lower hull
+      if ((e[std::size_t(b)] - e[std::size_t(a)]) * (tn - ta) >= (e[std::size_t(n)] - e[std::size_t(a)]) * (tb - ta))
+        hull.pop_back();
+      else
+        break;
+    }
+    hull.push_back(n);
+  }
+  for (std::size_t i = 1; i < hull.size(); ++i)
+    out.push_back({nativeTriangles(hull[i]) - nativeTriangles(hull[i - 1]),
+                   e[std::size_t(hull[i - 1])] - e[std::size_t(hull[i])]});
+}
+
+// The level of a patch's hull the oracle takes at `price` (error removed per triangle).
+int oracleLevel(const PatchErrors& e, double price) {
+  std::vector<OracleCurve::Segment> segments;
+  hullSegments(e, segments);
+  double triangles = 1;
+  for (const OracleCurve::Segment& s : segments) {
+    if (s.removed < price * s.triangles) break;
+    triangles += s.triangles;
+  }
+  int level = 1;
+  while (level < kOracleTop && nativeTriangles(level) < triangles - 0.5) ++level;
+  return level;
+}
+
+double psnrOf(double squaredError, double pixels) {
+  if (!(pixels > 0)) return 0;
+  const double mse = squaredError / pixels;
+  return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+}
+
+// The objects of one view as the model sees them: each mesh as uploaded (split at its creases,
+// whose vertex ids capture() reports) and its patches' errors.
+struct PricedObject {
+  std::unique_ptr<shading::MeshGeometry> geometry;
+  std::map<Corners, std::size_t> patchOf;  // into the view's `errors`
+};
+
+Material materialFor(const tools::GpuScene& gpu, std::size_t o, float shininess) {
+  Material m = gpu.materials[o];
+  if (shininess > 0) m.shininess = shininess;
+  return m;
+}
+
+}  // namespace
+
+OracleCurve::OracleCurve(const std::vector<PatchErrors>& patches) {
+  for (const PatchErrors& e : patches) {
+    if (!(e[0] > 0)) continue;
+    baseTriangles_ += 1;
+    baseError_ += e[1];
+    hullSegments(e, segments_);
+  }
+  std::sort(segments_.begin(), segments_.end(),
+            [](const Segment& a, const Segment& b) { return a.removed * b.triangles > b.removed * a.triangles; });
+}
+
+double OracleCurve::trianglesFor(double error) const {
+  double t = baseTriangles_, e = baseError_;
+  if (e <= error) return t;
+  for (const Segment& s : segments_) {
+    if (e - s.removed <= error) return t + s.triangles * (e - error) / s.removed;
+    t += s.triangles;
+    e -= s.removed;
+  }
+  return -1;
+}
+
+double OracleCurve::priceFor(double error) const {
+  double e = baseError_;
+  for (const Segment& s : segments_) {
+    if (e - s.removed <= error) return s.removed / s.triangles;
+    e -= s.removed;
+  }
+  return 0;
+}
+
+Status runLevelOracle(const Context& context, const Plan& plan, const std::vector<io::Scene>& scenes,
+                      const OracleOptions& options, const std::function<void(const OracleView&)>& onView) {
+  for (std::size_t vi = 0; vi < plan.views.size(); ++vi) {
+    const View& view = plan.views[vi];
+    const io::Scene& scene = scenes[std::size_t(view.scene)];
+    OracleView out;
+    out.view = view.id(plan.scenes);
+    Result<tools::GpuScene> gpu = tools::upload(context, scene);
+    if (!gpu) return Error{out.view + ": " + gpu.error()};
+    Result<OffscreenTarget> target = OffscreenTarget::create(context, view.width, view.height);
+    if (!target) return Error{out.view + ": " + target.error()};
+    const Camera camera = viewCamera(scene, view);
+    const std::vector<Light> lights = tools::defaultLights(scene, view.lights);
+
+    // Gouraud's images against Phong's: the check of the model at level 1.
+    Config phong;
+    phong.mode = ShadingMode::Phong;
+    Result<Renderer> renderer = Renderer::create(context, phong);
+    if (!renderer) return Error{out.view + ": " + renderer.error()};
+    renderer->setCamera(camera);
+    if (Status s = renderer->setLights(lights); !s) return Error{out.view + ": " + s.error()};
+    Image images[2];
+    for (int i = 0; i < 2; ++i) {
+      Config c = phong;
+      c.mode = i == 0 ? ShadingMode::Phong : ShadingMode::Gouraud;
+      if (Status s = renderer->setConfig(c); !s) return Error{out.view + ": " + s.error()};
+      target->clear(kBackground, 0.0f);
+      if (Status s = tools::drawScene(context, *renderer, *gpu, nullptr, view.shininess); !s)
+        return Error{out.view + ": " + s.error()};
+      images[i] = target->read();
+    }
+    out.gouraudImagePsnr = compareImages(images[0], images[1]).psnr;
+
+    // Every patch's error at every level.
+    Config adaptive;
+    adaptive.mode = ShadingMode::Subdivision;
+    adaptive.adaptive = true;
+    std::vector<PatchErrors> errors;
+    std::vector<PricedObject> objects(scene.objects.size());
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      const io::SceneObject& object = scene.objects[o];
+      const Material material = materialFor(*gpu, o, view.shininess);
+      out.textured = out.textured || material.baseColourTexture != 0;
+      shading::CreaseSplit split;
+      const MeshData& uploaded = shading::splitAtCreases(object.mesh, split) ? split.mesh : object.mesh;
+      objects[o].geometry = std::make_unique<shading::MeshGeometry>(
+          shading::MeshGeometry{uploaded.positions, uploaded.normals, uploaded.indices, {}, {}});
+      const shading::MeshGeometry& g = *objects[o].geometry;
+      shading::FrameBlock block;
+      shading::packFrame(block, {camera, material, lights, adaptive, context.info().maxTessGenLevel},
+                         object.transform);
+      const shading::PatchCeilings model(g, block, kOracleTop, adaptive.cullBackFaces && !material.twoSided);
+      for (std::uint32_t t = 0; 3 * std::size_t(t) < g.indices.size(); ++t) {
+        objects[o].patchOf[canonical(g.indices[3 * t], g.indices[3 * t + 1], g.indices[3 * t + 2])] = errors.size();
+        PatchErrors e{};
+        e[0] = model.pixels(t);
+        if (e[0] > 0) {
+          // About two samples a pixel, at least 16 and at most 48^2 a level.
+          const int sides = std::clamp(int(std::ceil(std::sqrt(2.0 * e[0]))), 4, 48);
+          for (int n = 1; n <= kOracleTop; ++n) e[std::size_t(n)] = e[0] * double(model.latticeError(t, n, sides));
+          ++out.patches;
+          out.pixels += e[0];
+        }
+        errors.push_back(e);
+      }
+    }
+    double gouraud = 0;
+    for (const PatchErrors& e : errors) gouraud += e[0] > 0 ? e[1] : 0.0;
+    out.gouraudModelPsnr = psnrOf(gouraud, out.pixels);
+    const OracleCurve oracle(errors);
+
+    // Each uniform level and adaptive target, captured and priced.
+    for (const Method& method : plan.methods[vi]) {
+      if (method.peer != Peer::Library || (method.family != "uniform" && method.family != "adaptive")) continue;
+      if (method.estimatedTriangles > options.maxTriangles) continue;
+      if (Status s = renderer->setConfig(method.config); !s) return Error{out.view + ": " + s.error()};
+      OracleRun run;
+      run.method = method.label();
+      run.level = method.level();
+      run.errorTarget = method.config.adaptive ? method.config.errorTarget : 0.0f;
+      double error = 0;
+      std::vector<std::array<float, 4>> levels(errors.size(), {0, 0, 0, 0});  // outer 0-2, inner; 0: not drawn
+      for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        if (Status s = renderer->setMaterial(materialFor(*gpu, o, view.shininess)); !s)
+          return Error{out.view + ": " + s.error()};
+        auto captured = renderer->capture(gpu->meshes[o], scene.objects[o].transform);
+        if (!captured) return Error{out.view + " " + run.method + ": " + captured.error()};
+        run.triangles += captured->size() / 3;
+        for (const Renderer::CapturedVertex& v : *captured) {
+          const auto found = objects[o].patchOf.find(
+              canonical(std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])));
+          if (found == objects[o].patchOf.end()) {
+            ++out.unmatched;
+            continue;
+          }
+          std::array<float, 4>& l = levels[found->second];
+          const float got[4] = {v.outerLevels[0], v.outerLevels[1], v.outerLevels[2], v.innerLevel};
+          for (std::size_t k = 0; k < 4; ++k) l[k] = std::max(l[k], std::max(got[k], 1.0f));
+        }
+      }
+      // Each patch at the highest of its levels. A patch the GPU culled is one the reference culls
+      // too, unless the model gives it pixels the GPU's margin does not: it counts at level 1.
+      std::vector<int> highest(errors.size(), 1);
+      for (std::size_t i = 0; i < errors.size(); ++i) {
+        const float l = *std::max_element(levels[i].begin(), levels[i].end());
+        highest[i] = std::clamp(int(std::lround(l)), 1, kOracleTop);
+        if (!(errors[i][0] > 0)) continue;
+        error += errors[i][std::size_t(highest[i])];
+        run.pricedTriangles += nativeTriangles(highest[i]);
+      }
+      run.modelPsnr = psnrOf(error, out.pixels);
+      run.oracleTriangles = oracle.trianglesFor(error);
+      out.runs.push_back(run);
+      if (run.method != options.patchesOf) continue;
+      // Per patch: the run's levels against the oracle's at the same error.
+      const std::string file = (std::filesystem::path(options.patchesDir) / (out.view + ".csv")).string();
+      std::ofstream f(file);
+      if (!f) return Error{file + ": cannot write"};
+      f << "patch,pixels,outer0,outer1,outer2,inner,oracle_level,error_level1,error_run,error_oracle\n";
+      const double price = oracle.priceFor(error);
+      char line[256];
+      for (std::size_t i = 0; i < errors.size(); ++i) {
+        if (!(errors[i][0] > 0)) continue;
+        const int best = oracleLevel(errors[i], price);
+        std::snprintf(line, sizeof line, "%zu,%.1f,%g,%g,%g,%g,%d,%.4g,%.4g,%.4g\n", i, errors[i][0],
+                      double(levels[i][0]), double(levels[i][1]), double(levels[i][2]), double(levels[i][3]), best,
+                      errors[i][1], errors[i][std::size_t(highest[i])], errors[i][std::size_t(best)]);
+        f << line;
+      }
+    }
+    onView(out);
+  }
+  return Status::success();
+}
+
+Status writeOracleCsv(const std::string& path, const std::vector<OracleView>& views) {
+  std::ofstream f(path);
+  if (!f) return Error{path + ": cannot write"};
+  f << "view,patches,pixels,gouraud_image_psnr,gouraud_model_psnr,textured,unmatched,method,level,error_target,"
+       "triangles,priced_triangles,model_psnr,oracle_triangles\n";
+  char line[512];
+  for (const OracleView& v : views)
+    for (const OracleRun& r : v.runs) {
+      std::snprintf(line, sizeof line, "%s,%zu,%.0f,%.3f,%.3f,%d,%zu,%s,%d,%g,%llu,%.0f,%.3f,%.1f\n", v.view.c_str(),
+                    v.patches, v.pixels, v.gouraudImagePsnr, v.gouraudModelPsnr, int(v.textured), v.unmatched,
+                    r.method.c_str(), r.level, double(r.errorTarget), static_cast<unsigned long long>(r.triangles),
+                    r.pricedTriangles, r.modelPsnr, r.oracleTriangles);
+      f << line;
+    }
+  return f ? Status::success() : Status(Error{path + ": write failed"});
+}
+
+namespace {
+
+// Uniform's triangles at a model PSNR, log-linear between its levels; < 0 outside their range.
+double uniformTrianglesAt(const std::vector<const OracleRun*>& uniform, double psnr) {
+  for (std::size_t i = 1; i < uniform.size(); ++i) {
+    const OracleRun& a = *uniform[i - 1];
+    const OracleRun& b = *uniform[i];
+    if (psnr < a.modelPsnr || psnr > b.modelPsnr || !(b.modelPsnr > a.modelPsnr)) continue;
+    const double f = (psnr - a.modelPsnr) / (b.modelPsnr - a.modelPsnr);
+    return std::exp(std::log(double(a.triangles)) + f * (std::log(double(b.triangles)) - std::log(double(a.triangles))));
+  }
+  return -1;
+}
+
+std::string ratio(double a, double b) {
+  if (!(a > 0) || !(b > 0)) return "";
+  char s[32];
+  std::snprintf(s, sizeof s, "%.2f", a / b);
+  return s;
+}
+
+}  // namespace
+
+Status writeOracleMarkdown(const std::string& path, const std::vector<OracleView>& views) {
+  std::ofstream f(path);
+  if (!f) return Error{path + ": cannot write"};
+  f << "| mesh | patches | Gouraud dB: image / model | oracle / uniform at L4, L8, L16 | adaptive e1, e2, e4, e8: "
+       "triangles / uniform's at its model PSNR | adaptive / oracle |\n|---|---|---|---|---|---|\n";
+  for (const OracleView& v : views) {
+    std::vector<const OracleRun*> uniform;
+    for (const OracleRun& r : v.runs)
+      if (r.level > 0) uniform.push_back(&r);
+    std::sort(uniform.begin(), uniform.end(),
+              [](const OracleRun* a, const OracleRun* b) { return a->modelPsnr < b->modelPsnr; });
+    std::string atLevels, overUniform, overOracle;
+    for (int level : {4, 8, 16}) {
+      std::string cell;
+      for (const OracleRun* r : uniform)
+        if (r->level == level) cell = ratio(r->oracleTriangles, double(r->triangles));
+      atLevels += (atLevels.empty() ? "" : ", ") + (cell.empty() ? std::string("-") : cell);
+    }
+    for (float t : {1.0f, 2.0f, 4.0f, 8.0f}) {
+      std::string u = "-", o = "-";
+      for (const OracleRun& r : v.runs)
+        if (r.level < 0 && r.errorTarget == t) {
+          const std::string a = ratio(double(r.triangles), uniformTrianglesAt(uniform, r.modelPsnr));
+          const std::string b = ratio(double(r.triangles), r.oracleTriangles);
+          if (!a.empty()) u = a;
+          if (!b.empty()) o = b;
+        }
+      overUniform += (overUniform.empty() ? "" : ", ") + u;
+      overOracle += (overOracle.empty() ? "" : ", ") + o;
+    }
+    char head[256];
+    std::snprintf(head, sizeof head, "| %s%s | %zu | %.2f / %.2f | ", v.view.c_str(), v.textured ? " (textured)" : "",
+                  v.patches, v.gouraudImagePsnr, v.gouraudModelPsnr);
+    f << head << atLevels << " | " << overUniform << " | " << overOracle << " |\n";
+  }
+  return f ? Status::success() : Status(Error{path + ": write failed"});
+}
+
+}  // namespace fdphong::bench
