@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 namespace fdphong {
@@ -96,38 +97,50 @@ TEST(LevelOracle, IdenticalSmoothPatchesTakeOneLevelEach) {
 // images' (measured 0.03 dB at 1080p); every captured patch found; the oracle never above the
 // run's own levels counted its way; and the adaptive levels within 1.5x the oracle's triangles
 // (measured 1.1-1.4x at 1080p, docs/benchmarks.md) and below uniform's at the same error.
-TEST(LevelOracle, ModelsTheImagesErrorAndPricesEachRun) {
-  auto scene = io::loadScene("builtin:blob:1");
-  ASSERT_TRUE(scene) << scene.error();
+// The oracle over one view of `source` at 640x360 with the corpus's 8 lights and the mesh's own
+// shininess: uniform `levels`, then adaptive at `targets`.
+std::vector<bench::OracleView> oracleOf(const std::string& source, std::vector<int> levels,
+                                        std::vector<float> targets) {
+  auto scene = io::loadScene(source);
+  EXPECT_TRUE(scene) << scene.error();
+  if (!scene) return {};
   bench::Plan plan;
-  plan.scenes = {{"blob-1", "builtin:blob:1"}};
+  plan.scenes = {{source, source}};
   bench::View view;
   view.width = 640;
   view.height = 360;
   view.shininess = 0;
   plan.views = {view};
   std::vector<bench::Method> methods;
-  for (int level : {4, 6, 8}) {
+  for (int level : levels) {
     bench::Method m;
     m.family = "uniform";
     m.config.mode = ShadingMode::Subdivision;
     m.config.level = level;
     methods.push_back(m);
   }
-  bench::Method adaptive;
-  adaptive.family = "adaptive";
-  adaptive.config.mode = ShadingMode::Subdivision;
-  adaptive.config.adaptive = true;
-  adaptive.config.errorTarget = 2;
-  methods.push_back(adaptive);
+  for (float target : targets) {
+    bench::Method m;
+    m.family = "adaptive";
+    m.config.mode = ShadingMode::Subdivision;
+    m.config.adaptive = true;
+    m.config.errorTarget = target;
+    methods.push_back(m);
+  }
   plan.methods = {methods};
   std::vector<bench::OracleView> views;
   const Status s = bench::runLevelOracle(testing::context(), plan, {*scene}, {},
                                          [&](const bench::OracleView& v) { views.push_back(v); });
-  ASSERT_TRUE(s) << s.error();
+  EXPECT_TRUE(s) << s.error();
+  return views;
+}
+
+TEST(LevelOracle, ModelsTheImagesErrorAndPricesEachRun) {
+  const std::vector<bench::OracleView> views = oracleOf("builtin:blob:1", {4, 6, 8}, {2.0f});
   ASSERT_EQ(views.size(), 1u);
   const bench::OracleView& v = views[0];
   EXPECT_GT(v.patches, 40u);
+  EXPECT_TRUE(v.visibility) << v.visibilityMissing;
   EXPECT_EQ(v.unmatched, 0u);
   EXPECT_NEAR(v.gouraudModelPsnr, v.gouraudImagePsnr, 0.5);
   ASSERT_EQ(v.runs.size(), 4u);
@@ -152,6 +165,22 @@ TEST(LevelOracle, ModelsTheImagesErrorAndPricesEachRun) {
     std::printf("adaptive e2 / uniform at %.2f dB: %.2f\n", a.modelPsnr, double(a.triangles) / uniform);
   }
   EXPECT_TRUE(bracketed) << "adaptive e2's model PSNR " << a.modelPsnr << " is outside uniform L4-L8's";
+}
+
+// A model whose parts hide each other: each patch's error counts over the pixels the frame shows
+// of it. Over its whole window area, hidden parts too, Gouraud's model PSNR was 35.1 dB against
+// the images' 38.4 at 1080p; over its visible pixels 38.40 against 38.36.
+TEST(LevelOracle, CountsOnlyThePixelsTheFrameShows) {
+  const std::string wuson = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
+  ASSERT_TRUE(std::filesystem::exists(wuson)) << wuson << " is missing: scripts/deps installs assimp-testmodels";
+  const std::vector<bench::OracleView> views = oracleOf(wuson, {2}, {});
+  ASSERT_EQ(views.size(), 1u);
+  const bench::OracleView& v = views[0];
+  ASSERT_TRUE(v.visibility) << v.visibilityMissing;
+  EXPECT_EQ(v.unmatched, 0u);
+  EXPECT_NEAR(v.gouraudModelPsnr, v.gouraudImagePsnr, 0.5);
+  std::printf("WusonOBJ at 640x360: Gouraud %.2f dB from the images, %.2f from the model over %.0f pixels\n",
+              v.gouraudImagePsnr, v.gouraudModelPsnr, v.pixels);
 }
 
 }  // namespace

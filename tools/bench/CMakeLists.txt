@@ -28,7 +28,7 @@ fdphong_warnings(fdphong_bench_lean)
 # The plan and the level oracle apart, so that tests/bench can check the oracle against brute force.
 add_library(fdphong_bench_oracle STATIC sweep.cpp level_oracle.cpp)
 target_include_directories(fdphong_bench_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fdphong_bench_oracle PUBLIC fdphong_toolkit PRIVATE glm::glm)
+target_link_libraries(fdphong_bench_oracle PUBLIC fdphong_toolkit PRIVATE fdphong_bench_lean PkgConfig::EPOXY glm::glm)
 fdphong_warnings(fdphong_bench_oracle)
 
 add_executable(fdphong-bench main.cpp runner.cpp cpu_recursive.cpp cpu_lighting.cpp machine.cpp report_files.cpp)

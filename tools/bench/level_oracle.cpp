@@ -1,5 +1,6 @@
 #include "level_oracle.hpp"
 
+#include "epoxy_program.hpp"
 #include "scene_view.hpp"
 
 #include "shading/creases.hpp"
@@ -7,6 +8,8 @@
 #include "shading/patch_levels.hpp"
 
 #include <fdphong/metrics.hpp>
+
+#include <epoxy/gl.h>
 
 #include <algorithm>
 #include <array>
@@ -83,6 +86,91 @@ Material materialFor(const tools::GpuScene& gpu, std::size_t o, float shininess)
   Material m = gpu.materials[o];
   if (shininess > 0) m.shininess = shininess;
   return m;
+}
+
+// Which patch each pixel of the frame shows: the bench's own draw (through libepoxy, as the lean
+// peers), depth-tested and culled as the library's Phong draws, each fragment writing its object
+// (alpha, from 1) and its primitive (the uploaded index buffer's triangle, 24 bits of RGB): exact
+// in RGBA8. Per object and uploaded triangle, its pixels; empty where it cannot be drawn (no
+// libepoxy context, more objects than alpha holds).
+struct Visibility {
+  std::vector<std::vector<std::uint32_t>> pixels;  // [object][uploaded triangle]
+  std::vector<std::vector<std::uint32_t>> indices;  // [object]: the uploaded index buffer
+  std::string missing;  // why there is none
+};
+
+Visibility visiblePixels(const tools::GpuScene& gpu, const Camera& camera, OffscreenTarget& target) {
+  Visibility v;
+  if (gpu.meshes.size() > 254) {
+    v.missing = std::to_string(gpu.meshes.size()) + " objects (at most 254)";
+    return v;
+  }
+  if (epoxy_gl_version() < 33) {
+    v.missing = "no libepoxy GL context (EGL only)";
+    return v;
+  }
+  static const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 uModelView, uProjection;
+void main() { gl_Position = uProjection * (uModelView * vec4(position, 1.0)); }
+)";
+  static const char* kFragment = R"(#version 330 core
+uniform uint uObject;
+out vec4 colour;
+void main() {
+  uint id = uint(gl_PrimitiveID);
+  colour = vec4(float(id & 255u), float((id >> 8) & 255u), float((id >> 16) & 255u), float(uObject)) / 255.0;
+}
+)";
+  Result<std::uint32_t> program = buildEpoxyProgram("the level oracle's patch ids", kVertex, kFragment);
+  if (!program) {
+    v.missing = program.error();
+    return v;
+  }
+  target.clear({0, 0, 0}, 0.0f);
+  glUseProgram(*program);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glCullFace(GL_BACK);
+  const auto toFloat = [](const Mat4& m) {
+    std::array<float, 16> out{};
+    for (int i = 0; i < 16; ++i) out[std::size_t(i)] = float(m.m[i]);
+    return out;
+  };
+  glUniformMatrix4fv(glGetUniformLocation(*program, "uProjection"), 1, GL_FALSE, toFloat(camera.projection).data());
+  const GLint modelView = glGetUniformLocation(*program, "uModelView"), object = glGetUniformLocation(*program, "uObject");
+  v.indices.resize(gpu.meshes.size());
+  for (std::size_t o = 0; o < gpu.meshes.size(); ++o) {
+    const Mesh& mesh = gpu.meshes[o];
+    glUniformMatrix4fv(modelView, 1, GL_FALSE, toFloat(camera.view * gpu.transforms[o]).data());
+    glUniform1ui(object, GLuint(o + 1));
+    gpu.materials[o].twoSided ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
+    glBindVertexArray(mesh.vertexArray());
+    GLint elements = 0;
+    glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elements);
+    v.indices[o].resize(mesh.indexCount());
+    if (elements != 0 && mesh.indexCount() > 0)
+      glGetBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(mesh.indexCount() * sizeof(std::uint32_t)),
+                         v.indices[o].data());
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(0);
+  glDeleteProgram(*program);
+  const Image ids = target.read();
+  v.pixels.resize(gpu.meshes.size());
+  for (std::size_t o = 0; o < gpu.meshes.size(); ++o) v.pixels[o].assign(gpu.meshes[o].triangleCount(), 0);
+  for (std::size_t i = 0; i + 3 < ids.pixels.size(); i += 4) {
+    const std::uint8_t* p = &ids.pixels[i];
+    if (p[3] == 0) continue;
+    const std::size_t o = std::size_t(p[3]) - 1;
+    const std::uint32_t t = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16;
+    if (o < v.pixels.size() && t < v.pixels[o].size()) ++v.pixels[o][t];
+  }
+  return v;
 }
 
 }  // namespace
@@ -184,6 +272,32 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
         errors.push_back(e);
       }
     }
+    // Each patch's error over the pixels the frame shows of it: a patch behind another holds none.
+    // errors[i][0] stays its window area (a patch on screen, generated whether seen or not).
+    const Visibility visible = visiblePixels(*gpu, camera, *target);
+    out.visibility = visible.missing.empty();
+    out.visibilityMissing = visible.missing;
+    if (out.visibility) {
+      std::vector<double> shown(errors.size(), 0.0);
+      for (std::size_t o = 0; o < scene.objects.size(); ++o)
+        for (std::size_t t = 0; t < visible.pixels[o].size(); ++t) {
+          if (visible.pixels[o][t] == 0) continue;
+          const std::uint32_t* c = &visible.indices[o][3 * t];
+          const auto found = objects[o].patchOf.find(canonical(c[0], c[1], c[2]));
+          if (found == objects[o].patchOf.end()) {
+            ++out.unmatched;
+            continue;
+          }
+          shown[found->second] += double(visible.pixels[o][t]);
+        }
+      out.pixels = 0;
+      for (std::size_t i = 0; i < errors.size(); ++i) {
+        if (!(errors[i][0] > 0)) continue;
+        const double share = std::min(shown[i] / errors[i][0], 1.0);
+        for (int n = 1; n <= kOracleTop; ++n) errors[i][std::size_t(n)] *= share;
+        out.pixels += shown[i];
+      }
+    }
     double gouraud = 0;
     for (const PatchErrors& e : errors) gouraud += e[0] > 0 ? e[1] : 0.0;
     out.gouraudModelPsnr = psnrOf(gouraud, out.pixels);
@@ -256,13 +370,13 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
 Status writeOracleCsv(const std::string& path, const std::vector<OracleView>& views) {
   std::ofstream f(path);
   if (!f) return Error{path + ": cannot write"};
-  f << "view,patches,pixels,gouraud_image_psnr,gouraud_model_psnr,textured,unmatched,method,level,error_target,"
-       "triangles,priced_triangles,model_psnr,oracle_triangles\n";
+  f << "view,patches,pixels,visibility,gouraud_image_psnr,gouraud_model_psnr,textured,unmatched,method,level,"
+       "error_target,triangles,priced_triangles,model_psnr,oracle_triangles\n";
   char line[512];
   for (const OracleView& v : views)
     for (const OracleRun& r : v.runs) {
-      std::snprintf(line, sizeof line, "%s,%zu,%.0f,%.3f,%.3f,%d,%zu,%s,%d,%g,%llu,%.0f,%.3f,%.1f\n", v.view.c_str(),
-                    v.patches, v.pixels, v.gouraudImagePsnr, v.gouraudModelPsnr, int(v.textured), v.unmatched,
+      std::snprintf(line, sizeof line, "%s,%zu,%.0f,%d,%.3f,%.3f,%d,%zu,%s,%d,%g,%llu,%.0f,%.3f,%.1f\n", v.view.c_str(),
+                    v.patches, v.pixels, int(v.visibility), v.gouraudImagePsnr, v.gouraudModelPsnr, int(v.textured), v.unmatched,
                     r.method.c_str(), r.level, double(r.errorTarget), static_cast<unsigned long long>(r.triangles),
                     r.pricedTriangles, r.modelPsnr, r.oracleTriangles);
       f << line;
@@ -324,7 +438,8 @@ Status writeOracleMarkdown(const std::string& path, const std::vector<OracleView
       overOracle += (overOracle.empty() ? "" : ", ") + o;
     }
     char head[256];
-    std::snprintf(head, sizeof head, "| %s%s | %zu | %.2f / %.2f | ", v.view.c_str(), v.textured ? " (textured)" : "",
+    std::snprintf(head, sizeof head, "| %s%s%s | %zu | %.2f / %.2f | ", v.view.c_str(), v.textured ? " (textured)" : "",
+                  v.visibility ? "" : " (no visibility)",
                   v.patches, v.gouraudImagePsnr, v.gouraudModelPsnr);
     f << head << atLevels << " | " << overUniform << " | " << overOracle << " |\n";
   }

@@ -3,7 +3,8 @@
 //
 // Per view, every patch's mean squared error against per-pixel lighting is computed on the CPU at
 // each level 1..kOracleTop (the control stage's lighting compiled as C++, PatchCeilings::
-// latticeError, about two samples a pixel), times its pixels. The oracle then knows each patch's
+// latticeError, about two samples a pixel), times the pixels the frame shows of it (a
+// depth-tested draw of patch ids: a patch behind another holds no error). The oracle then knows each patch's
 // error at every level and spends triangles where they remove the most of it: the lower convex
 // hull of each patch's (triangles, error) points, its segments taken in the order of error removed
 // per triangle over all patches. That gives, for any error, the fewest triangles with which one
@@ -71,7 +72,11 @@ struct OracleRun {
 struct OracleView {
   std::string view;
   std::size_t patches = 0;  ///< patches with pixels on screen
-  double pixels = 0;  ///< their pixels
+  double pixels = 0;  ///< the pixels the frame shows of them (their window areas without `visibility`)
+  /// Whether each patch's error is over the pixels the frame shows of it (a depth-tested draw of
+  /// patch ids through libepoxy: EGL only), or over its whole window area, hidden parts too.
+  bool visibility = false;
+  std::string visibilityMissing;  ///< why not
   /// Gouraud's PSNR from the images and from the model (level 1 everywhere): the model's check.
   double gouraudImagePsnr = 0, gouraudModelPsnr = 0;
   bool textured = false;  ///< a textured object: its model error is a bound (no texels on the CPU)
