@@ -3,7 +3,8 @@
 #   bench.json: renderer, backend, machine, commit and a runs array as long as the CSV;
 #   the PNG of every run exists;
 #   the lean peers (phong-lean, gouraud-lean) ran in every view and their images match fdphong's
-#   Phong and Gouraud within 1/255 (below: why that bound).
+#   Phong and Gouraud within 1/255 (below: why that bound);
+#   --level-oracle-patches with an unknown label, or without --level-oracle, is an error.
 # Called by ctest as cmake -DBENCH=... -DOUT=... -P check_quick.cmake.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${BENCH} --quick --backend egl --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -99,5 +100,18 @@ endforeach()
 list(LENGTH lean_views lean_runs)
 if(NOT lean_runs EQUAL 4)
   message(FATAL_ERROR "the quick sweep's two views should each have phong-lean and gouraud-lean: ${lean_views}")
+endif()
+
+# --level-oracle-patches names a run the oracle prices, and needs --level-oracle: a wrong label is an
+# error that lists the runs, before anything runs.
+execute_process(COMMAND ${BENCH} --quick --backend egl --level-oracle --level-oracle-patches "adaptive e3"
+                        --out ${OUT}/oracle RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no run is labelled \"adaptive e3\".*\"adaptive e2\"")
+  message(FATAL_ERROR "--level-oracle-patches with an unknown label: exit ${rc}, ${err}")
+endif()
+execute_process(COMMAND ${BENCH} --quick --level-oracle-patches "adaptive e2" --out ${OUT}/oracle
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "requires --level-oracle")
+  message(FATAL_ERROR "--level-oracle-patches without --level-oracle: exit ${rc}, ${err}")
 endif()
 message(STATUS "bench.quick: ${rows} runs on ${cpu} (${cores} cores), outputs complete")

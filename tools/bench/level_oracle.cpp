@@ -175,6 +175,11 @@ void main() {
 
 }  // namespace
 
+bool pricedByTheOracle(const Method& method) {
+  return method.peer == Peer::Library && (method.family == "uniform" || method.family == "adaptive") &&
+         method.config.pattern == TessellationPattern::Native;
+}
+
 OracleCurve::OracleCurve(const std::vector<PatchErrors>& patches) {
   for (const PatchErrors& e : patches) {
     if (!(e[0] > 0)) continue;
@@ -305,7 +310,7 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
 
     // Each uniform level and adaptive target, captured and priced.
     for (const Method& method : plan.methods[vi]) {
-      if (method.peer != Peer::Library || (method.family != "uniform" && method.family != "adaptive")) continue;
+      if (!pricedByTheOracle(method)) continue;
       if (method.estimatedTriangles > options.maxTriangles) continue;
       if (Status s = renderer->setConfig(method.config); !s) return Error{out.view + ": " + s.error()};
       OracleRun run;

@@ -84,6 +84,10 @@ struct OracleView {
   std::vector<OracleRun> runs;
 };
 
+/// The runs the oracle prices: the library's uniform levels and adaptive targets in GL's own
+/// pattern (the lattice pattern's triangles are another count).
+bool pricedByTheOracle(const Method& method);
+
 struct OracleOptions {
   /// Runs estimated to generate more are left out: a capture holds every generated vertex (about
   /// 240 bytes a triangle).

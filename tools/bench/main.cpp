@@ -137,7 +137,8 @@ void addOptions(CLI::App& app, BenchOptions& o) {
                "OUT/level-oracle.csv and OUT/level-oracle.md (docs/benchmarks.md)");
   app.add_option("--level-oracle-patches", o.oraclePatches,
                  "with --level-oracle: this run's levels per patch against the oracle's at its error, in\n"
-                 "OUT/level-oracle-patches/VIEW.csv (a method label: \"adaptive e2\", \"uniform native L8\")");
+                 "OUT/level-oracle-patches/VIEW.csv (a method label: \"adaptive e2\", \"uniform native L8\")")
+      ->needs("--level-oracle");
   app.add_flag("--list", o.list, "print the planned runs and exit");
 }
 
@@ -256,6 +257,18 @@ int levelOracle(const Context& context, const BenchOptions& o, const Plan& p, co
   options.patchesOf = o.oraclePatches;
   options.patchesDir = (std::filesystem::path(o.out) / "level-oracle-patches").string();
   if (!options.patchesOf.empty()) {
+    // The label must name one of the runs the oracle prices, or nothing would be written.
+    std::vector<std::string> labels;
+    for (const std::vector<Method>& methods : p.methods)
+      for (const Method& m : methods)
+        if (pricedByTheOracle(m) && std::find(labels.begin(), labels.end(), m.label()) == labels.end())
+          labels.push_back(m.label());
+    if (std::find(labels.begin(), labels.end(), options.patchesOf) == labels.end()) {
+      std::string list;
+      for (const std::string& l : labels) list += (list.empty() ? "" : ", ") + ("\"" + l + "\"");
+      return tools::toolError(kTool, "--level-oracle-patches: no run is labelled \"" + options.patchesOf +
+                                         "\"; the oracle prices " + (list.empty() ? "none" : list), 2);
+    }
     std::error_code ec;
     std::filesystem::create_directories(options.patchesDir, ec);
     if (ec) return fail(options.patchesDir + ": " + ec.message());
