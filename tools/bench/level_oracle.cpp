@@ -282,8 +282,9 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
     const Visibility visible = visiblePixels(*gpu, camera, *target);
     out.visibility = visible.missing.empty();
     out.visibilityMissing = visible.missing;
+    std::vector<double> shown(errors.size(), -1.0);  // pixels the frame shows of each patch; -1 unknown
     if (out.visibility) {
-      std::vector<double> shown(errors.size(), 0.0);
+      std::fill(shown.begin(), shown.end(), 0.0);
       for (std::size_t o = 0; o < scene.objects.size(); ++o)
         for (std::size_t t = 0; t < visible.pixels[o].size(); ++t) {
           if (visible.pixels[o][t] == 0) continue;
@@ -355,13 +356,13 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
       const std::string file = (std::filesystem::path(options.patchesDir) / (out.view + ".csv")).string();
       std::ofstream f(file);
       if (!f) return Error{file + ": cannot write"};
-      f << "patch,pixels,outer0,outer1,outer2,inner,oracle_level,error_level1,error_run,error_oracle\n";
+      f << "patch,pixels,visible_pixels,outer0,outer1,outer2,inner,oracle_level,error_level1,error_run,error_oracle\n";
       const double price = oracle.priceFor(error);
       char line[256];
       for (std::size_t i = 0; i < errors.size(); ++i) {
         if (!(errors[i][0] > 0)) continue;
         const int best = oracleLevel(errors[i], price);
-        std::snprintf(line, sizeof line, "%zu,%.1f,%g,%g,%g,%g,%d,%.4g,%.4g,%.4g\n", i, errors[i][0],
+        std::snprintf(line, sizeof line, "%zu,%.1f,%.0f,%g,%g,%g,%g,%d,%.4g,%.4g,%.4g\n", i, errors[i][0], shown[i],
                       double(levels[i][0]), double(levels[i][1]), double(levels[i][2]), double(levels[i][3]), best,
                       errors[i][1], errors[i][std::size_t(highest[i])], errors[i][std::size_t(best)]);
         f << line;
