@@ -7,24 +7,25 @@ if(TARGET fdphong-bench)
   set_tests_properties(bench.quick PROPERTIES LABELS "bench;gl" TIMEOUT 600)
 endif()
 
+# fdphong_add_bench_gl_test(TEST EXECUTABLE SOURCE LIBRARY): a GL test of one of the bench's own
+# libraries, on EGL only (the bench draws through libepoxy, which does not know OSMesa); skipped
+# where the bench is not built.
+function(fdphong_add_bench_gl_test test executable source library)
+  if(NOT TARGET ${library})
+    return()
+  endif()
+  add_executable(${executable} ${source})
+  target_link_libraries(${executable} PRIVATE ${library} fdphong_test_support)
+  fdphong_warnings(${executable})
+  add_test(NAME ${test} COMMAND ${executable} --backend=egl)
+  set_tests_properties(${test} PROPERTIES LABELS "bench;gl;egl"
+    ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/${test}")
+endfunction()
+
 # bench.lean_peer: the lean peers against fdphong's Phong and Gouraud with every light kind, a
 # texture and a two-sided material (lean_peer_test.cpp). EGL only, as the peers themselves.
-if(TARGET fdphong_bench_lean)
-  add_executable(fdphong_bench_lean_test lean_peer_test.cpp)
-  target_link_libraries(fdphong_bench_lean_test PRIVATE fdphong_bench_lean fdphong_test_support)
-  fdphong_warnings(fdphong_bench_lean_test)
-  add_test(NAME bench.lean_peer COMMAND fdphong_bench_lean_test --backend=egl)
-  set_tests_properties(bench.lean_peer PROPERTIES LABELS "bench;gl;egl"
-    ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/bench.lean_peer")
-endif()
+fdphong_add_bench_gl_test(bench.lean_peer fdphong_bench_lean_test lean_peer_test.cpp fdphong_bench_lean)
 
 # bench.level_oracle: fdphong-bench --level-oracle's curve against brute force over every choice of
 # levels, and its error model against the images (level_oracle_test.cpp).
-if(TARGET fdphong_bench_oracle)
-  add_executable(fdphong_bench_oracle_test level_oracle_test.cpp)
-  target_link_libraries(fdphong_bench_oracle_test PRIVATE fdphong_bench_oracle fdphong_test_support)
-  fdphong_warnings(fdphong_bench_oracle_test)
-  add_test(NAME bench.level_oracle COMMAND fdphong_bench_oracle_test --backend=egl)
-  set_tests_properties(bench.level_oracle PROPERTIES LABELS "bench;gl;egl"
-    ENVIRONMENT "FDPHONG_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/bench.level_oracle")
-endif()
+fdphong_add_bench_gl_test(bench.level_oracle fdphong_bench_oracle_test level_oracle_test.cpp fdphong_bench_oracle)

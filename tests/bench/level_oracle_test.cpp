@@ -27,7 +27,10 @@ double bruteForce(const std::vector<PatchErrors>& patches, int top, double error
   std::vector<int> level(patches.size(), 1);
   while (true) {
     double e = 0, t = 0;
-    for (std::size_t i = 0; i < patches.size(); ++i) e += patches[i][std::size_t(level[i])], t += nativeTriangles(level[i]);
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+      e += patches[i][std::size_t(level[i])];
+      t += nativeTriangles(level[i]);
+    }
     if (e <= error && (best < 0 || t < best)) best = t;
     std::size_t i = 0;
     while (i < level.size() && level[i] == top) level[i++] = 1;

@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 
 namespace fdphong::bench {
 namespace {
@@ -74,13 +73,6 @@ double psnrOf(double squaredError, double pixels) {
   const double mse = squaredError / pixels;
   return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
 }
-
-// The objects of one view as the model sees them: each mesh as uploaded (split at its creases,
-// whose vertex ids capture() reports) and its patches' errors.
-struct PricedObject {
-  std::unique_ptr<shading::MeshGeometry> geometry;
-  std::map<Corners, std::size_t> patchOf;  // into the view's `errors`
-};
 
 Material materialFor(const tools::GpuScene& gpu, std::size_t o, float shininess) {
   Material m = gpu.materials[o];
@@ -140,7 +132,8 @@ void main() {
     return out;
   };
   glUniformMatrix4fv(glGetUniformLocation(*program, "uProjection"), 1, GL_FALSE, toFloat(camera.projection).data());
-  const GLint modelView = glGetUniformLocation(*program, "uModelView"), object = glGetUniformLocation(*program, "uObject");
+  const GLint modelView = glGetUniformLocation(*program, "uModelView");
+  const GLint object = glGetUniformLocation(*program, "uObject");
   v.indices.resize(gpu.meshes.size());
   for (std::size_t o = 0; o < gpu.meshes.size(); ++o) {
     const Mesh& mesh = gpu.meshes[o];
@@ -249,22 +242,22 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
     adaptive.mode = ShadingMode::Subdivision;
     adaptive.adaptive = true;
     std::vector<PatchErrors> errors;
-    std::vector<PricedObject> objects(scene.objects.size());
+    // Per object, its patches (by corners, as the mesh is uploaded: split at its creases, whose
+    // vertex ids capture() reports) into `errors`.
+    std::vector<std::map<Corners, std::size_t>> patchOf(scene.objects.size());
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
       const io::SceneObject& object = scene.objects[o];
       const Material material = materialFor(*gpu, o, view.shininess);
       out.textured = out.textured || material.baseColourTexture != 0;
       shading::CreaseSplit split;
       const MeshData& uploaded = shading::splitAtCreases(object.mesh, split) ? split.mesh : object.mesh;
-      objects[o].geometry = std::make_unique<shading::MeshGeometry>(
-          shading::MeshGeometry{uploaded.positions, uploaded.normals, uploaded.indices, {}, {}});
-      const shading::MeshGeometry& g = *objects[o].geometry;
+      const shading::MeshGeometry g{uploaded.positions, uploaded.normals, uploaded.indices, {}, {}};
       shading::FrameBlock block;
       shading::packFrame(block, {camera, material, lights, adaptive, context.info().maxTessGenLevel},
                          object.transform);
       const shading::PatchCeilings model(g, block, kOracleTop, adaptive.cullBackFaces && !material.twoSided);
       for (std::uint32_t t = 0; 3 * std::size_t(t) < g.indices.size(); ++t) {
-        objects[o].patchOf[canonical(g.indices[3 * t], g.indices[3 * t + 1], g.indices[3 * t + 2])] = errors.size();
+        patchOf[o][canonical(g.indices[3 * t], g.indices[3 * t + 1], g.indices[3 * t + 2])] = errors.size();
         PatchErrors e{};
         e[0] = model.pixels(t);
         if (e[0] > 0) {
@@ -289,8 +282,8 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
         for (std::size_t t = 0; t < visible.pixels[o].size(); ++t) {
           if (visible.pixels[o][t] == 0) continue;
           const std::uint32_t* c = &visible.indices[o][3 * t];
-          const auto found = objects[o].patchOf.find(canonical(c[0], c[1], c[2]));
-          if (found == objects[o].patchOf.end()) {
+          const auto found = patchOf[o].find(canonical(c[0], c[1], c[2]));
+          if (found == patchOf[o].end()) {
             ++out.unmatched;
             continue;
           }
@@ -327,9 +320,9 @@ Status runLevelOracle(const Context& context, const Plan& plan, const std::vecto
         if (!captured) return Error{out.view + " " + run.method + ": " + captured.error()};
         run.triangles += captured->size() / 3;
         for (const Renderer::CapturedVertex& v : *captured) {
-          const auto found = objects[o].patchOf.find(
+          const auto found = patchOf[o].find(
               canonical(std::uint32_t(v.corners[0]), std::uint32_t(v.corners[1]), std::uint32_t(v.corners[2])));
-          if (found == objects[o].patchOf.end()) {
+          if (found == patchOf[o].end()) {
             ++out.unmatched;
             continue;
           }
@@ -381,10 +374,10 @@ Status writeOracleCsv(const std::string& path, const std::vector<OracleView>& vi
   char line[512];
   for (const OracleView& v : views)
     for (const OracleRun& r : v.runs) {
-      std::snprintf(line, sizeof line, "%s,%zu,%.0f,%d,%.3f,%.3f,%d,%zu,%s,%d,%g,%llu,%.0f,%.3f,%.1f\n", v.view.c_str(),
-                    v.patches, v.pixels, int(v.visibility), v.gouraudImagePsnr, v.gouraudModelPsnr, int(v.textured), v.unmatched,
-                    r.method.c_str(), r.level, double(r.errorTarget), static_cast<unsigned long long>(r.triangles),
-                    r.pricedTriangles, r.modelPsnr, r.oracleTriangles);
+      std::snprintf(line, sizeof line, "%s,%zu,%.0f,%d,%.3f,%.3f,%d,%zu,%s,%d,%g,%llu,%.0f,%.3f,%.1f\n",
+                    v.view.c_str(), v.patches, v.pixels, int(v.visibility), v.gouraudImagePsnr, v.gouraudModelPsnr,
+                    int(v.textured), v.unmatched, r.method.c_str(), r.level, double(r.errorTarget),
+                    static_cast<unsigned long long>(r.triangles), r.pricedTriangles, r.modelPsnr, r.oracleTriangles);
       f << line;
     }
   return f ? Status::success() : Status(Error{path + ": write failed"});
@@ -399,7 +392,8 @@ double uniformTrianglesAt(const std::vector<const OracleRun*>& uniform, double p
     const OracleRun& b = *uniform[i];
     if (psnr < a.modelPsnr || psnr > b.modelPsnr || !(b.modelPsnr > a.modelPsnr)) continue;
     const double f = (psnr - a.modelPsnr) / (b.modelPsnr - a.modelPsnr);
-    return std::exp(std::log(double(a.triangles)) + f * (std::log(double(b.triangles)) - std::log(double(a.triangles))));
+    const double la = std::log(double(a.triangles)), lb = std::log(double(b.triangles));
+    return std::exp(la + f * (lb - la));
   }
   return -1;
 }
