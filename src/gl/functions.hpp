@@ -53,6 +53,7 @@ namespace fdphong::gl {
   X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)           \
   X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)             \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                 \
+  X(PFNGLUNIFORM1UIPROC, Uniform1ui)                               \
   X(PFNGLTRANSFORMFEEDBACKVARYINGSPROC, TransformFeedbackVaryings) \
   X(PFNGLBEGINTRANSFORMFEEDBACKPROC, BeginTransformFeedback)       \
   X(PFNGLENDTRANSFORMFEEDBACKPROC, EndTransformFeedback)           \
