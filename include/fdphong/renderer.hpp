@@ -152,9 +152,6 @@ struct Stats {
   /// Auto mode: of the clusters drawn, those shaded by Gouraud, per-pixel Phong and adaptive
   /// subdivision (clustersPlain = clustersGouraud + clustersPhong, clustersPatch = clustersSubdiv).
   std::uint64_t clustersGouraud = 0, clustersPhong = 0, clustersSubdiv = 0;
-  /// Auto mode: the lights lit per pixel, summed over the per-pixel clusters (clustersPhong x the
-  /// light count where each lights every light per pixel; fewer where the others are lit per vertex).
-  std::uint64_t clusterPixelLights = 0;
   /// Mixed mode: the triangles shaded per pixel and per vertex - whole clusters' with the cluster
   /// tier (clustersPatch / clustersPlain), else what its geometry stage decided per triangle (0
   /// without atomic counters); triangles culled in the geometry stage count in neither.

@@ -130,49 +130,6 @@ FdphongLit fdphongLight(vec3 p, vec3 n) {
   return lit;
 }
 
-#ifdef FDPHONG_SELECTED_LIGHTS
-// Auto mode's per-pixel clusters that light only some lights per pixel (bit i of
-// fdphongPixelLights: light i) and the others per vertex, as Gouraud does: fdphongLightPart(p, n,
-// true) is the mask's lights at p, fdphongLightPart(p, n, false) the ambient and every other light;
-// the two add up to fdphongLight(p, n). The per-pixel part is a loop over the mask's bits, so a
-// pixel costs its mask's lights only (llvmpipe runs both sides of a branch, but not a loop's
-// iterations no lane needs); a specialised program whose lights share one shape keeps it constant.
-uniform uint fdphongPixelLights;
-
-#ifdef FDPHONG_COMMON_LIGHT_TYPE
-#define FDPHONG_SELECTED_LIGHT_TYPE(i) FDPHONG_COMMON_LIGHT_TYPE
-#define FDPHONG_SELECTED_LIGHT_ATTENUATES(i) FDPHONG_COMMON_LIGHT_ATTENUATES
-#else
-#define FDPHONG_SELECTED_LIGHT_TYPE(i) int(fdphongLights[i].position.w + 0.5)
-#define FDPHONG_SELECTED_LIGHT_ATTENUATES(i) (fdphongLights[i].attenuation.xyz != vec3(1.0, 0.0, 0.0))
-#endif
-
-FdphongLit fdphongLightPart(vec3 p, vec3 n, bool perPixel) {
-  FdphongView view = fdphongViewAt(p, n);
-  n = view.n;
-  vec3 v = view.v;
-  float nv = view.nv;
-  FdphongLit sum;
-  sum.diffuse = vec3(0.0);
-  sum.specular = vec3(0.0);
-  FdphongLit lit;
-  if (perPixel) {
-    for (uint mask = fdphongPixelLights; mask != 0u; mask &= mask - 1u) {
-      int i = findLSB(mask);
-      sum = fdphongAddLight(sum, i, FDPHONG_SELECTED_LIGHT_TYPE(i), FDPHONG_SELECTED_LIGHT_ATTENUATES(i), p, n, v, nv);
-    }
-    lit.diffuse = sum.diffuse * fdphongDiffuse.rgb;
-  } else {
-#define FDPHONG_ADD_VERTEX_LIGHT(i, type, attenuates) if (((fdphongPixelLights >> uint(i)) & 1u) == 0u) sum = fdphongAddLight(sum, i, type, attenuates, p, n, v, nv);
-    FDPHONG_FOR_EACH_LIGHT(FDPHONG_ADD_VERTEX_LIGHT)
-#undef FDPHONG_ADD_VERTEX_LIGHT
-    lit.diffuse = fdphongAmbient.rgb + sum.diffuse * fdphongDiffuse.rgb;
-  }
-  lit.specular = sum.specular * fdphongSpecular.rgb;
-  return lit;
-}
-#endif
-
 // What a vertex stage hands the rasteriser (Gouraud, and subdivision's generated vertices). Without
 // a base-colour texture nothing multiplies the diffuse term alone, so the two terms are added here
 // and interpolated as one colour: in a specialised program the specular output is the constant 0,

@@ -53,7 +53,6 @@ namespace fdphong::gl {
   X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)           \
   X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)             \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                 \
-  X(PFNGLUNIFORM1UIPROC, Uniform1ui)                               \
   X(PFNGLTRANSFORMFEEDBACKVARYINGSPROC, TransformFeedbackVaryings) \
   X(PFNGLBEGINTRANSFORMFEEDBACKPROC, BeginTransformFeedback)       \
   X(PFNGLENDTRANSFORMFEEDBACKPROC, EndTransformFeedback)           \

@@ -29,20 +29,11 @@
 #include "shading/clusters.hpp"
 #include "shading/patch_levels.hpp"
 
-#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
 namespace fdphong::shading {
-
-/// Most lights a per-pixel cluster lights per pixel while the others stay per vertex; past them,
-/// every light per pixel (the per-light estimate costs lights^2 evaluations of the samples a step).
-constexpr int kAutoMostPixelLights = 4;
-/// Per-pixel clusters of some lights are drawn one step per set of lights (a uniform between
-/// draws): at most this many sets a draw, the clusters of the others (fewest pixels first) lit per
-/// pixel by every light, in the one step of the Phong program.
-constexpr std::size_t kAutoMostLightSets = 4;
 
 /// What the samples of one patch cluster estimate.
 struct ClusterEstimate {
@@ -53,13 +44,6 @@ struct ClusterEstimate {
   bool levelOne = false;  ///< every sampled patch at level 1: subdividing changes nothing
   double gouraudError = 0;  ///< Gouraud's mean squared error over its pixels, (1/255)^2
   double subdividedError = 0;  ///< the same, each patch subdivided at its sampled level
-  /// Per pixel with some lights only: lighting the lights of pixelLightMask[k - 1] per pixel and the
-  /// others per vertex leaves pixelLightError[k - 1] (the same units), k = 1..pixelLightSteps, the
-  /// masks of 1, 2, ... lights, each light the one that removes the most error of those left; every
-  /// light per pixel leaves 0. (0 steps: only every light.)
-  int pixelLightSteps = 0;
-  std::array<std::uint32_t, kAutoMostPixelLights> pixelLightMask{};
-  std::array<double, kAutoMostPixelLights> pixelLightError{};
 };
 
 /// The share of the error target auto mode aims each cluster at (RMSE), and the share its subdivided
@@ -79,11 +63,6 @@ double subdivisionError(const ClusterEstimate& estimate, double target);
 double subdivisionCost(const ClusterEstimate& estimate, const CostModel& costs);
 double perPixelCost(const ClusterEstimate& estimate, const CostModel& costs, int lights);
 
-/// The lights a per-pixel cluster lights per pixel when every light is (bit i: light i).
-std::uint32_t everyLight(int lights);
-/// How many lights a mask holds.
-int lightsIn(std::uint32_t mask);
-
 /// Patches sampled per cluster: one per kAutoPixelsPerSample of its pixels, from 2 to 8 (a sample
 /// costs about 10 us with 8 lights here: 2CylinderEngine samples 970 clusters a frame); and per
 /// draw: clusters past the draw's samples stay patches. Subdivision's levels and error come from at
@@ -101,11 +80,8 @@ constexpr std::uint32_t kAutoSamplesPerDraw = 512;
 /// proportion to their pixels, and where that is over the aim at `errorTarget` and subdivision
 /// might cost less than per-pixel lighting, what subdivision would generate and leave, from
 /// kAutoSubdivisionSamples of them (else `levelOne`: subdivision is not a choice).
-/// `highlights`: each cluster's lights whose highlight may fall on it (classifyClusters), which its
-/// per-pixel ladder lights per pixel from its first step; without, every light.
 void estimateClusters(const ClusterSet& set, const PatchCeilings& mirror, const std::vector<ClusterKind>& kinds,
-                      const CostModel& costs, int lights, double errorTarget, std::vector<ClusterEstimate>& estimates,
-                      const std::vector<std::uint32_t>* highlights = nullptr);
+                      const CostModel& costs, int lights, double errorTarget, std::vector<ClusterEstimate>& estimates);
 
 /// Auto mode's error shared by the draws of a frame: the price (squared error x pixels removed per
 /// microsecond) from which an upgrade is worth it, from what the draws of the frame before recorded.
@@ -138,16 +114,12 @@ class AutoFramePrice {
 /// The kinds for the sampled Patch clusters of `kinds` (Plain, Phong or Patch), from their
 /// estimates, at `errorTarget` (Config::errorTarget, 1/255 units). Clusters without an estimate
 /// keep their kind. With `frame`, the draw records its part and takes the frame's price when known.
-/// With `pixelLights`, each Phong cluster's lights lit per pixel (bit i: light i; everyLight(lights)
-/// for all of them), the others per vertex.
 void allocateKinds(const std::vector<ClusterEstimate>& estimates, const CostModel& costs, int lights,
-                   double errorTarget, std::vector<ClusterKind>& kinds, AutoFramePrice* frame = nullptr,
-                   std::vector<std::uint32_t>* pixelLights = nullptr);
+                   double errorTarget, std::vector<ClusterKind>& kinds, AutoFramePrice* frame = nullptr);
 
 /// estimateClusters, then allocateKinds.
 void chooseAutoKinds(const ClusterSet& set, const PatchCeilings& mirror, const CostModel& costs, int lights,
                      double errorTarget, std::vector<ClusterKind>& kinds, std::vector<ClusterEstimate>& estimates,
-                     AutoFramePrice* frame = nullptr, std::vector<std::uint32_t>* pixelLights = nullptr,
-                     const std::vector<std::uint32_t>* highlights = nullptr);
+                     AutoFramePrice* frame = nullptr);
 
 }  // namespace fdphong::shading

@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <map>
 #include <optional>
 
 namespace fdphong {
@@ -24,21 +23,19 @@ struct Ranges {
   std::vector<shading::TriangleRange> patches;
   std::vector<shading::PatchRange> bounded;  // the patch clusters one by one, with their level bounds
   std::vector<shading::TriangleRange> tested;  // mixed mode's per-triangle ones
-  std::map<std::uint32_t, std::vector<shading::TriangleRange>> phong;  // auto's per-pixel ones, by their lights
+  std::vector<shading::TriangleRange> phong;  // auto mode's per-pixel ones
 };
 
-// Adjacent clusters of one kind (and per pixel, of the same lights) become one range.
+// Adjacent clusters of one kind become one range.
 Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::ClusterKind>& kinds,
-                const std::vector<std::uint8_t>& levels, const std::vector<std::uint32_t>& pixelLights) {
+                const std::vector<std::uint8_t>& levels) {
   Ranges r;
   for (std::size_t i = 0; i < set.clusters.size(); ++i)
     if (kinds[i] == shading::ClusterKind::Patch)
       r.bounded.push_back({set.clusters[i].firstIndex / 3, set.clusters[i].indexCount / 3, int(levels[i])});
   for (std::size_t i = 0; i < set.clusters.size();) {
     std::size_t end = i + 1;
-    const bool perPixel = kinds[i] == shading::ClusterKind::Phong;
-    while (end < set.clusters.size() && kinds[end] == kinds[i] && (!perPixel || pixelLights[end] == pixelLights[i]))
-      ++end;
+    while (end < set.clusters.size() && kinds[end] == kinds[i]) ++end;
     const std::uint32_t first = set.clusters[i].firstIndex;
     const std::uint32_t count = set.clusters[end - 1].firstIndex + set.clusters[end - 1].indexCount - first;
     if (kinds[i] == shading::ClusterKind::Plain) {
@@ -48,7 +45,7 @@ Ranges rangesOf(const shading::ClusterSet& set, const std::vector<shading::Clust
     } else if (kinds[i] == shading::ClusterKind::Tested) {
       r.tested.emplace_back(first / 3, count / 3);
     } else if (kinds[i] == shading::ClusterKind::Phong) {
-      r.phong[pixelLights[i]].emplace_back(first / 3, count / 3);
+      r.phong.emplace_back(first / 3, count / 3);
     }
     i = end;
   }
@@ -115,7 +112,6 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   if (!perPixelPass) return Error{perPixelPass.error()};
   Result<GLuint> phong = autoMode() ? phongProgram() : Result<GLuint>(0u);
   if (!phong) return Error{phong.error()};
-  const int lightCount = int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights)));
 
   shading::DrawPlan plan;
   Stats& known = plan.stats;  // what the CPU counts
@@ -131,23 +127,20 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     // The same draw as last time: the same kinds, and the same part of the frame's error.
     clusterKinds = decided.kinds;
     clusterLevels = decided.levels;
-    clusterPixelLights = decided.pixelLights;
     autoPrice.record(decided.part);
   } else {
     shading::classifyClusters(set, {config, material, camera, model, plan.frame}, clusterKinds, &clusterLevels,
-                              highest, autoMode() ? &clusterHighlights : nullptr);
+                              highest);
     if (autoMode() && !mesh.geometry.indices.empty()) {
       const shading::PatchCeilings mirror(mesh.geometry, plan.frame, highest,
                                           config.cullBackFaces && !material.twoSided);
-      shading::chooseAutoKinds(set, mirror, config.costs, lightCount, userConfig.errorTarget, clusterKinds,
-                               clusterEstimates, &autoPrice, &clusterPixelLights, &clusterHighlights);
-      decided = {this,          configGeneration,   price,  plan.frame, clusterKinds, clusterLevels,
-                 clusterPixelLights, autoPrice.lastPart()};
+      shading::chooseAutoKinds(set, mirror, config.costs,
+                               int(std::min<std::size_t>(lights.size(), std::size_t(kMaxLights))),
+                               userConfig.errorTarget, clusterKinds, clusterEstimates, &autoPrice);
+      decided = {this, configGeneration, price, plan.frame, clusterKinds, clusterLevels, autoPrice.lastPart()};
     } else {
       decided.renderer = nullptr;  // the plain flags below are another decision's
     }
-    if (clusterPixelLights.size() != clusterKinds.size())
-      clusterPixelLights.assign(clusterKinds.size(), shading::everyLight(lightCount));
   }
   // Mixed mode has no shared levels to keep; a repeated decision's flags are uploaded already.
   const bool flagged = !mixed && !repeated;
@@ -167,8 +160,6 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
     if (autoMode()) {
       known.clustersGouraud += kind == shading::ClusterKind::Plain;
       known.clustersPhong += kind == shading::ClusterKind::Phong;
-      if (kind == shading::ClusterKind::Phong)
-        known.clusterPixelLights += std::uint64_t(shading::lightsIn(clusterPixelLights[i] & shading::everyLight(lightCount)));
       known.clustersSubdiv += kind == shading::ClusterKind::Patch;
     }
     if (kind != shading::ClusterKind::Plain && kind != shading::ClusterKind::Phong) continue;
@@ -182,7 +173,7 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
         plainFlags[set.twins[t]] |= shading::kPlainVertex;
     }
   }
-  Ranges ranges = rangesOf(set, clusterKinds, clusterLevels, clusterPixelLights);
+  Ranges ranges = rangesOf(set, clusterKinds, clusterLevels);
   if (flagged && plainFlags != mesh.plainUploaded) {
     mesh.plainUploaded = plainFlags;
     plan.flagBuffer = mesh.plainFlags.id();
@@ -195,22 +186,7 @@ Result<shading::DrawPlan> Renderer::Impl::planClustered(Mesh::Impl& mesh, const 
   const bool cull = config.cullBackFaces && !material.twoSided;
   const bool drawsPatches = !ranges.patches.empty(), testsTriangles = !ranges.tested.empty();
   plan.steps.push_back({*plain, false, cull, std::move(ranges.plain)});
-  // Per pixel with every light by the Phong program; with some, by the selected-lights program, one
-  // step per set of lights.
-  for (auto& [mask, phongRanges] : ranges.phong) {
-    if (mask == shading::everyLight(lightCount)) {
-      plan.steps.push_back({*phong, false, cull, std::move(phongRanges)});
-      continue;
-    }
-    Result<GLuint> selected = selectedLightsProgram();
-    if (!selected) return Error{selected.error()};
-    if (*selected != pixelLightsProgram || programs.built() != pixelLightsBuilt) {
-      pixelLightsProgram = *selected;
-      pixelLightsBuilt = programs.built();
-      pixelLightsLocation = gl().GetUniformLocation(*selected, "fdphongPixelLights");
-    }
-    plan.steps.push_back({*selected, false, cull, std::move(phongRanges), pixelLightsLocation, mask});
-  }
+  plan.steps.push_back({*phong, false, cull, std::move(ranges.phong)});
   if (mixed) {
     // The clusters that may hold a highlight: small triangles per pixel, whole; large ones by the
     // per-triangle test, in its two passes.

@@ -115,34 +115,6 @@ glsl::FdphongCone widened(glsl::FdphongCone c) {
   return c;
 }
 
-// Light i's specular peak bound on each facing group of the cluster (`peak`, one per group): the
-// cluster's one cone bounds them all, so only where it admits a highlight are the groups asked.
-void lightPeaks(const Region& r, int i, const glsl::FdphongCone& n, const glsl::FdphongCone& l,
-                const glsl::FdphongCone& v, float factor, double threshold, double peak[6]) {
-  const glsl::FdphongSpecularBound s = glsl::fdphongBoundSpecular(i, n, l, v, factor);
-  for (int g = 0; g < std::max(r.facingCount, 1); ++g)
-    peak[g] = r.facingCount > 0 && s.peak >= threshold
-                  ? glsl::fdphongBoundSpecular(i, glslCone(r.facing[g]), l, v, factor).peak
-                  : s.peak;
-}
-
-// The lights whose highlight may fall on the cluster (the H-test per light over its cones): bit i
-// where light i's peak bound reaches the threshold on some facing group.
-std::uint32_t highlightLights(const Region& r, const ClusterDraw& d) {
-  const float threshold = glsl::fdphongTessParams.z;
-  const glsl::FdphongCone n = glslCone(r.n), v = glslCone(r.v);
-  const glm::vec3 centre(float(r.centre.x), float(r.centre.y), float(r.centre.z));
-  std::uint32_t lights = 0;
-  for (int i = 0; i < d.frame.counts[0]; ++i) {
-    double peak[6];
-    lightPeaks(r, i, n, glslCone(lightCone(d.frame.lights[i], r)), v,
-               glsl::fdphongFactorBound(i, centre, float(r.radius)), threshold, peak);
-    for (int g = 0; g < std::max(r.facingCount, 1); ++g)
-      if (peak[g] >= threshold) lights |= 1u << i;
-  }
-  return lights;
-}
-
 struct Need {
   bool highlight = false;
   double segments = 1;
@@ -180,8 +152,14 @@ Need regionNeed(const Region& r, const ClusterDraw& d, bool interiors) {
     const Cone lc = lightCone(light, r);
     const glsl::FdphongCone l = glslCone(lc);
     const float factor = glsl::fdphongFactorBound(i, centre, float(r.radius));
+    const glsl::FdphongSpecularBound s = glsl::fdphongBoundSpecular(i, n, l, v, factor);
+    // The peak on each group: the cluster's one cone bounds them all, so only where it admits a
+    // highlight are the groups asked.
     double peak[6];
-    lightPeaks(r, i, n, l, v, factor, threshold, peak);
+    for (int g = 0; g < groups; ++g)
+      peak[g] = r.facingCount > 0 && s.peak >= threshold
+                    ? glsl::fdphongBoundSpecular(i, glslCone(r.facing[g]), l, v, factor).peak
+                    : s.peak;
     for (int g = 0; g < groups; ++g)
       if (peak[g] >= threshold) need.highlight = true;
     // Per edge: its normal cone is at most half the largest edge's normal angle, its light and view
@@ -293,10 +271,9 @@ int clusterLevelBound(const Region& r, double longestEdge, const ClusterDraw& d,
 }
 
 void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<ClusterKind>& kinds,
-                      std::vector<std::uint8_t>* levels, int highestLevel, std::vector<std::uint32_t>* highlights) {
+                      std::vector<std::uint8_t>* levels, int highestLevel) {
   kinds.assign(set.clusters.size(), ClusterKind::Patch);
   if (levels) levels->assign(set.clusters.size(), std::uint8_t(0));
-  if (highlights) highlights->assign(set.clusters.size(), 0u);
   const Config& c = d.config;
   const Mat4 mv = d.camera.view * d.model;
   const Similarity s = similarityOf(mv);
@@ -339,10 +316,7 @@ void classifyClusters(const ClusterSet& set, const ClusterDraw& d, std::vector<C
     r.edgeLength = double(k.longestEdge) * s.scale;
     if (plain(k, r, k.longestEdge * s.scale, d)) {
       kinds[i] = ClusterKind::Plain;
-      continue;
-    }
-    if (highlights) (*highlights)[i] = highlightLights(r, d);
-    if (levels && c.mode == ShadingMode::Subdivision) {
+    } else if (levels && c.mode == ShadingMode::Subdivision) {
       if (k.partners) normals(k.normals);
       (*levels)[i] = std::uint8_t(clusterLevelBound(r, k.longestEdge * s.scale, d, std::min(highestLevel, 255)));
     } else if (c.mode == ShadingMode::Mixed) {

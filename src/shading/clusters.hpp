@@ -113,10 +113,7 @@ struct ClusterDraw {
 /// edge or interior of each patch cluster can get this draw, at most `highestLevel` (0 for the
 /// other kinds): adaptive levels from the CPU bound of the control stage's own bound, which the
 /// sampled levels never exceed (sampled_needs.glsl); other configurations their highest level.
-/// With `highlights`, each patch cluster's lights whose highlight may fall on it (bit i: light i;
-/// the H-test per light over its cones; 0 for the other kinds).
 void classifyClusters(const ClusterSet& set, const ClusterDraw& draw, std::vector<ClusterKind>& kinds,
-                      std::vector<std::uint8_t>* levels = nullptr, int highestLevel = 64,
-                      std::vector<std::uint32_t>* highlights = nullptr);
+                      std::vector<std::uint8_t>* levels = nullptr, int highestLevel = 64);
 
 }  // namespace fdphong::shading

@@ -114,7 +114,7 @@ Stats& Stats::operator+=(const Stats& s) {
       &Stats::drawRanges,
       &Stats::programsBuilt,     &Stats::clustersCulled,        &Stats::clustersPlain,         &Stats::clustersPatch,
       &Stats::trianglesPerPixel, &Stats::trianglesPerVertex,    &Stats::clustersGouraud,       &Stats::clustersPhong,
-      &Stats::clustersSubdiv,    &Stats::clusterPixelLights};
+      &Stats::clustersSubdiv};
   for (Count c : kCounts) this->*c += s.*c;
   programBuildMilliseconds += s.programBuildMilliseconds;
   patchCountsMeasured = s.patchCountsMeasured;

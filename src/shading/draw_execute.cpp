@@ -74,7 +74,6 @@ Status Renderer::Impl::execute(Result<shading::DrawPlan> planned) {
   for (const shading::DrawStep& step : plan.steps) {
     if (step.ranges.empty()) continue;
     if (step.program != bound) g.UseProgram(bound = step.program);
-    if (step.uniformLocation >= 0) g.Uniform1ui(step.uniformLocation, step.uniformValue);
     step.rasteriserCulls ? g.Enable(GL_CULL_FACE) : g.Disable(GL_CULL_FACE);
     if (step.patches && !patchSize) g.PatchParameteri(GL_PATCH_VERTICES, 3);
     patchSize = patchSize || step.patches;

@@ -26,10 +26,6 @@ struct DrawStep {
   bool patches = false;
   bool rasteriserCulls = false;  ///< GL_CULL_FACE for this step
   std::vector<TriangleRange> ranges;
-  /// Where >= 0, the program's uniform set to `uniformValue` before the step draws (the lights a
-  /// selected-lights Phong program lights per pixel).
-  GLint uniformLocation = -1;
-  GLuint uniformValue = 0;
 };
 
 struct DrawPlan {

@@ -20,8 +20,6 @@ Status Renderer::Impl::prepare() {
     if (autoMode()) {
       Result<GLuint> phong = phongProgram();
       if (!phong) return Error{phong.error()};
-      Result<GLuint> selected = selectedLightsProgram();
-      if (!selected) return Error{selected.error()};
     }
     if (config.mode != ShadingMode::Mixed) return Status::success();
     // Mixed mode draws the host's VAOs (no clusters) and the clusters it tests per triangle with
@@ -59,14 +57,6 @@ Result<GLuint> Renderer::Impl::phongProgram() {
   phong.mode = ShadingMode::Phong;
   return programs.get({phong, material, lights, false, false, false}, context->info, config.uniformBinding,
                       config.textureUnit);
-}
-
-Result<GLuint> Renderer::Impl::selectedLightsProgram() {
-  Config phong = config;
-  phong.mode = ShadingMode::Phong;
-  shading::VariantRequest v{phong, material, lights, false, false, false};
-  v.selectedLights = true;
-  return programs.get(v, context->info, config.uniformBinding, config.textureUnit);
 }
 
 Result<GLuint> Renderer::Impl::tierPatchProgram(bool creases) {

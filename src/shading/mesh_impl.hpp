@@ -38,7 +38,6 @@ struct Mesh::Impl {
     shading::FrameBlock frame{};
     std::vector<shading::ClusterKind> kinds;
     std::vector<std::uint8_t> levels;
-    std::vector<std::uint32_t> pixelLights;
     shading::AutoFramePrice::Part part;
   } autoDecision;
 };

@@ -157,79 +157,6 @@ float squaredError(const vec3 p[3], const vec3 n[3], int level, double pixels) {
   return (midpoint + highlights) * (255.0f * 255.0f / 3.0f);
 }
 
-// Light i alone at p with normal n (no ambient), the material's colours applied: one term of
-// fdphongLight's sums, in its order of operations.
-FdphongLit lightAlone(int i, vec3 p, vec3 n) {
-  const FdphongView view = fdphongViewAt(p, n);
-  FdphongLit sum;
-  sum.diffuse = vec3(0.0f);
-  sum.specular = vec3(0.0f);
-  sum = fdphongAddLight(sum, i, int(fdphongLights[i].position.w + 0.5f),
-                        fdphongLights[i].attenuation.xyz != vec3(1.0f, 0.0f, 0.0f), p, view.n, view.v, view.nv);
-  sum.diffuse *= vec3(fdphongDiffuse.rgb);
-  sum.specular *= vec3(fdphongSpecular.rgb);
-  return sum;
-}
-
-// The lights whose highlight may fall on the patch: the control stage's H-test (fdphongHTest) per light.
-std::uint32_t highlightLights(const vec3 p[3], const vec3 n[3]) {
-  const FdphongRegion r = fdphongTriangleRegion(p[0], p[1], p[2], n[0], n[1], n[2]);
-  std::uint32_t lights = 0;
-  for (int i = 0; i < FDPHONG_LIGHTS_USED; ++i) {
-    const FdphongSpecularBound s =
-        fdphongBoundSpecular(i, r.n, fdphongLightCone(r, i), r.v, fdphongFactorBound(i, r.centre, r.radius));
-    if (s.peak >= fdphongTessParams.z) lights |= 1u << i;
-  }
-  return lights;
-}
-
-// squaredError's samples at level 1 (Gouraud), each split by light (PatchCeilings::LightSplit).
-void lightSplit(const vec3 p[3], const vec3 n[3], double pixels, PatchCeilings::LightSplit& split) {
-  const int lights = FDPHONG_LIGHTS_USED;
-  split.lights = lights;
-  split.textured = FDPHONG_HAS(FDPHONG_FLAG_TEXTURE);
-  split.lit.clear();
-  split.missed.clear();
-  FdphongLit corner[3][FDPHONG_MAX_LIGHTS];
-  for (int k = 0; k < 3; ++k)
-    for (int i = 0; i < lights; ++i) corner[k][i] = lightAlone(i, p[k], n[k]);
-  const auto add = [&](float u, float v) {
-    const float w = 1.0f - u - v;
-    const vec3 at = w * p[0] + u * p[1] + v * p[2], normal = w * n[0] + u * n[1] + v * n[2];
-    const FdphongLit lit = fdphongLight(at, normal);
-    for (const vec3& c : {lit.diffuse, lit.specular})
-      for (int axis = 0; axis < 3; ++axis) split.lit.push_back(c[axis]);
-    for (int i = 0; i < lights; ++i) {
-      const FdphongLit alone = lightAlone(i, at, normal);
-      const vec3 diffuse = w * corner[0][i].diffuse + u * corner[1][i].diffuse + v * corner[2][i].diffuse;
-      const vec3 specular = w * corner[0][i].specular + u * corner[1][i].specular + v * corner[2][i].specular;
-      for (const vec3& c : {diffuse - alone.diffuse, specular - alone.specular})
-        for (int axis = 0; axis < 3; ++axis) split.missed.push_back(c[axis]);
-    }
-  };
-  const int q = pixels < 64.0 ? 2 : std::clamp(int(std::sqrt(pixels) / 32.0), 3, 4);
-  for (int a = 0; a < q; ++a)
-    for (int b = 0; a + b < q; ++b) {
-      add((float(a) + 1.0f / 3.0f) / float(q), (float(b) + 1.0f / 3.0f) / float(q));
-      if (a + b + 2 <= q) add((float(a) + 2.0f / 3.0f) / float(q), (float(b) + 2.0f / 3.0f) / float(q));
-    }
-  split.centroids = q * q;
-  const vec3 m0 = normalize(n[0]), m1 = normalize(n[1]), m2 = normalize(n[2]);
-  const float normalArea = 0.5f * length(cross(m1 - m0, m2 - m0));
-  const float lobe = std::acos(std::pow(0.5f, 1.0f / std::max(fdphongSpecular.a, 1.0f))) *
-                     (FDPHONG_HAS(FDPHONG_FLAG_BLINN) ? 1.0f : 0.5f);
-  split.share = normalArea > 0.0f ? std::min(3.14159265f * lobe * lobe / normalArea, 1.0f) : 1.0f;
-  const vec3 e1 = n[1] - n[0], e2 = n[2] - n[0], pc = (p[0] + p[1] + p[2]) / 3.0f;
-  for (int i = 0; i < lights; ++i) {
-    const vec3 h = fdphongHalfVector(i, pc);
-    const float det = dot(e1, cross(e2, h));
-    if (!(std::abs(det) > 1e-12f)) continue;
-    const float u = -dot(n[0], cross(e2, h)) / det, v = -dot(e1, cross(n[0], h)) / det;
-    if (!(u >= 0.0f && v >= 0.0f && u + v <= 1.0f && dot(e1, cross(e2, n[0])) / det > 0.0f)) continue;
-    add(u, v);
-  }
-}
-
 }  // namespace mirror
 }  // namespace fdphong::shading
 
@@ -342,46 +269,6 @@ PatchCeilings::Subdivided PatchCeilings::subdivided(std::uint32_t t) const {
   s.level = mirror::patchLevel(k.p, k.n, k.c, k.partner, k.pa, k.pb);
   s.error = mirror::squaredError(k.p, k.n, int(std::ceil(s.level)), pixelsOf(k));
   return s;
-}
-
-std::uint32_t PatchCeilings::highlightLights(std::uint32_t t) const {
-  const Corners k = corners(t);
-  if (pixelsOf(k) <= 0) return 0;
-  return mirror::highlightLights(k.p, k.n);
-}
-
-void PatchCeilings::lightSplit(std::uint32_t t, LightSplit& split) const {
-  const Corners k = corners(t);
-  mirror::lightSplit(k.p, k.n, pixelsOf(k), split);
-}
-
-float PatchCeilings::LightSplit::error(std::uint32_t perPixel) const {
-  // squaredError's sums with each sample's lighting missing the per-vertex lights' misses.
-  const std::size_t points = lit.size() / 6;
-  const auto errorAt = [&](std::size_t point) {
-    float d[6] = {};
-    for (int i = 0; i < lights; ++i) {
-      if (perPixel >> i & 1u) continue;
-      const float* m = &missed[(point * std::size_t(lights) + std::size_t(i)) * 6];
-      for (int c = 0; c < 6; ++c) d[c] += m[c];
-    }
-    const float* l = &lit[point * 6];
-    float sum = 0;
-    for (int c = 0; c < 3; ++c) {
-      const float e = textured ? std::abs(d[c]) + std::abs(d[c + 3])
-                               : std::clamp(l[c] + l[c + 3], 0.0f, 1.0f) -
-                                     std::clamp(l[c] + l[c + 3] + d[c] + d[c + 3], 0.0f, 1.0f);
-      sum += e * e;
-    }
-    return sum;
-  };
-  float midpoint = 0;
-  for (std::size_t point = 0; point < std::size_t(centroids); ++point) midpoint += errorAt(point);
-  midpoint /= float(centroids);
-  float highlights = 0;
-  for (std::size_t point = std::size_t(centroids); point < points; ++point)
-    highlights += share * std::max(0.5f * errorAt(point) - midpoint, 0.0f);
-  return (midpoint + highlights) * (255.0f * 255.0f / 3.0f);
 }
 
 float PatchCeilings::latticeError(std::uint32_t t, int level, int sides) const {

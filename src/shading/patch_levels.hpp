@@ -69,24 +69,6 @@ class PatchCeilings {
     float error = 0;
   };
   Subdivided subdivided(std::uint32_t triangle) const;
-  /// Gouraud's error at gouraudError()'s samples, split by light: at each sample the lighting, and
-  /// what each light's interpolation from the corners misses there. With some lights lit per pixel
-  /// and the others per vertex (auto mode's per-pixel clusters), the error is what the per-vertex
-  /// ones miss: error(mask) for any set of lights (bit i: light i of the frame block), error(0)
-  /// gouraudError()'s, error(every light) 0.
-  struct LightSplit {
-    int lights = 0;
-    bool textured = false;
-    int centroids = 1;  ///< the first points are the midpoint rule's, the others highlight peaks
-    float share = 0;  ///< the share of the patch a highlight peak stands for
-    std::vector<float> lit;  ///< per point: diffuse, specular (RGB)
-    std::vector<float> missed;  ///< per point and light: interpolated - exact, diffuse, specular
-    float error(std::uint32_t perPixel) const;
-  };
-  void lightSplit(std::uint32_t triangle, LightSplit& split) const;
-  /// The lights whose highlight may fall on the patch (bit i: light i), the control stage's H-test
-  /// per light; 0 for a patch without pixels (pixels()).
-  std::uint32_t highlightLights(std::uint32_t triangle) const;
   /// The same mean squared error with the patch drawn as a lattice of `level` segments a side, from
   /// the lighting at the centroids of its `sides`^2 triangles at level `sides` alone (no highlight
   /// samples): for analysis with samples as dense as the pixels (fdphong-bench --level-oracle).

@@ -114,22 +114,6 @@ gl::ProgramDescription describeVariant(const VariantRequest& r, const ContextInf
   d.defines.insert(d.defines.end(), c.extraDefines.begin(), c.extraDefines.end());
   if (c.tintByPath) d.defines.push_back(std::string("FDPHONG_TINT ") + pathTint(c.mode));
   const DrawPath path = pathOf(c);
-  // (Config::lightPerPixel: every light per pixel, the Phong program's image.)
-  if (r.selectedLights && path == DrawPath::Phong && !c.lightPerPixel) {
-    d.defines.push_back("FDPHONG_SELECTED_LIGHTS");
-    d.name += " (selected lights per pixel)";
-    // Lights of one shape keep it constant in the per-pixel loop (a shape read per light runs
-    // every shape's code on llvmpipe).
-    if (c.specialise && !r.lights.empty()) {
-      const LightShape shape = lightShape(r.lights.front());
-      bool common = true;
-      for (const Light& light : r.lights) common = common && lightShape(light) == shape;
-      if (common) {
-        d.defines.push_back("FDPHONG_COMMON_LIGHT_TYPE " + std::to_string(int(shape.code)));
-        d.defines.push_back(std::string("FDPHONG_COMMON_LIGHT_ATTENUATES ") + (shape.attenuates ? "true" : "false"));
-      }
-    }
-  }
   // Config::lightPerPixel: the Gouraud path becomes Phong's (the same base triangles), and a
   // tessellating path emits eye position and normal for phong.frag instead of a lit colour.
   // Mixed mode's per-pixel pass takes every triangle; quadratic's geometry stage hands phong.frag
@@ -224,7 +208,7 @@ VariantKey variantKey(const VariantRequest& r, GLuint uniformBinding, GLuint tex
     }
     k.packed[2] = lights;  // 5 + 3 x 16 bits
   }
-  k.packed[2] |= std::uint64_t(c.lightPerPixel) << 63 | std::uint64_t(r.selectedLights) << 62;
+  k.packed[2] |= std::uint64_t(c.lightPerPixel) << 63;
   k.extraDefines = c.extraDefines;
   return k;
 }

@@ -32,9 +32,6 @@ struct VariantRequest {
   bool clusters = false;  ///< subdivision: the cluster tier's patch variant (plain flags)
   bool perPixelPass = false;  ///< mixed mode: the per-pixel pass (else the per-vertex one)
   bool creases = false;  ///< subdivision: the mesh's crease attributes (creases.hpp)
-  /// Phong: some lights per pixel (the uniform fdphongPixelLights), the others per vertex (auto
-  /// mode's per-pixel clusters that need only some of them, lighting.glsl).
-  bool selectedLights = false;
 };
 
 /// The specialisation #defines of a draw: FDPHONG_FLAGS, FDPHONG_LIGHT_COUNT, FDPHONG_LIGHT_SET(X).

@@ -90,9 +90,6 @@ struct Renderer::Impl {
   Result<GLuint> tierPatchProgram(bool creases = false);
   /// This configuration's per-pixel Phong program (mixed and auto mode's per-pixel clusters).
   Result<GLuint> phongProgram();
-  /// The same with some lights per pixel and the others per vertex (auto mode's per-pixel
-  /// clusters that need only some lights per pixel); its uniform fdphongPixelLights says which.
-  Result<GLuint> selectedLightsProgram();
   /// Builds what draw(mesh) will run (the cluster tier's two programs, or the one variant), so that
   /// create, setConfig, setLights, setMaterial and reloadShaders report its errors.
   Status prepare();
@@ -142,12 +139,6 @@ struct Renderer::Impl {
   std::vector<shading::ClusterKind> clusterKinds;  ///< scratch of planClustered
   std::vector<std::uint8_t> clusterLevels;  ///< scratch of planClustered: patch clusters' level bounds
   std::vector<shading::ClusterEstimate> clusterEstimates;  ///< scratch of planClustered (auto mode)
-  std::vector<std::uint32_t> clusterPixelLights;  ///< scratch of planClustered: auto's lights per pixel
-  std::vector<std::uint32_t> clusterHighlights;  ///< scratch of planClustered: lights whose highlight may fall there
-  /// selectedLightsProgram()'s fdphongPixelLights location, for the program (and build count) it was read from.
-  GLuint pixelLightsProgram = 0;
-  std::uint64_t pixelLightsBuilt = 0;
-  GLint pixelLightsLocation = -1;
   std::vector<std::uint8_t> plainFlags;  ///< scratch of planClustered
 };
 

@@ -6,8 +6,6 @@
 //     has all three meeting (so the boundaries above are really crossed: regr01.obj read as one
 //     smoothing group);
 //   - the counts add up (clusters_gouraud + clusters_phong + clusters_subdiv = the drawn clusters);
-//   - some per-pixel clusters light only the lights whose highlight may fall on them per pixel
-//     (cluster_pixel_lights under 8 x clusters_phong), and their boundaries are crossed too;
 //   - a dense mesh whose Gouraud shading already meets the target is drawn by Gouraud alone: no
 //     patch, no more triangles than the Gouraud mode, and its image.
 #include "drawing.hpp"
@@ -65,7 +63,7 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
     return scene ? uploadScene(std::move(scene).value(), kWidth, kHeight) : nullptr;
   };
   std::uint64_t gouraud = 0, phong = 0, subdiv = 0;
-  int allThree = 0, someLights = 0;
+  int allThree = 0;
   for (const std::string& name : meshes) {
     auto s = load(name);
     ASSERT_TRUE(s) << name;
@@ -77,11 +75,10 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
     const Stats& st = a.stats;
     std::printf(
         "%s: auto %.2f dB, max error %d, %ld crack pixels, %ld silhouette flips; clusters %llu Gouraud, %llu "
-        "per pixel (%llu lights per pixel in all), %llu subdivided, %llu culled\n",
+        "per pixel, %llu subdivided, %llu culled\n",
         name.c_str(), e.psnr, e.maxError, e.crackPixels, e.silhouetteFlips,
         static_cast<unsigned long long>(st.clustersGouraud), static_cast<unsigned long long>(st.clustersPhong),
-        static_cast<unsigned long long>(st.clusterPixelLights), static_cast<unsigned long long>(st.clustersSubdiv),
-        static_cast<unsigned long long>(st.clustersCulled));
+        static_cast<unsigned long long>(st.clustersSubdiv), static_cast<unsigned long long>(st.clustersCulled));
     EXPECT_EQ(e.crackPixels, 0) << name << ": a hole where per-pixel Phong covers";
     // Auto's promise: the target, as RMSE over the covered pixels (it aims each cluster at 0.7x).
     EXPECT_LE(e.rmse, double(autoConfig().errorTarget)) << name;
@@ -98,8 +95,6 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
     phong += st.clustersPhong;
     subdiv += st.clustersSubdiv;
     allThree += st.clustersGouraud > 0 && st.clustersPhong > 0 && st.clustersSubdiv > 0;
-    EXPECT_LE(st.clusterPixelLights, 8 * st.clustersPhong) << name;
-    someLights += st.clusterPixelLights < 8 * st.clustersPhong;
     if (name == "builtin:dense-blob:1") {
       // Gouraud is 54.9 dB here (docs/benchmarks.md): nothing to subdivide or light per pixel.
       const Frame g = renderScene(*s, gouraudConfig(), *target, lights);
@@ -114,7 +109,6 @@ TEST(AutoMode, KindsMeetWatertightOnTheCorpus) {
   EXPECT_GT(phong, 0u);
   EXPECT_GT(subdiv, 0u);
   EXPECT_GE(allThree, 1) << "no mesh had Gouraud, per-pixel and subdivided clusters meeting";
-  EXPECT_GE(someLights, 1) << "no per-pixel cluster lit only some lights per pixel";
 }
 
 // With frames (Renderer::beginFrame) the target is the frame's: 2CylinderEngine's 115 objects are

@@ -26,14 +26,12 @@ void putPatchCounts(Json& j, const Stats& s) {
 /// The cluster tier's counts (0 without it): clusters_culled, clusters_plain, clusters_patch; auto
 /// mode's (how the drawn clusters were shaded, 0 in other modes): clusters_gouraud, clusters_phong,
 /// clusters_subdiv; mixed mode's (triangles its geometry stage shaded per pixel / per vertex, 0 in
-/// other modes): triangles_per_pixel, triangles_per_vertex; auto mode's lights lit per pixel summed over
-/// its per-pixel clusters: cluster_pixel_lights. In that order.
+/// other modes): triangles_per_pixel, triangles_per_vertex. In that order.
 inline constexpr std::pair<const char*, std::uint64_t Stats::*> kClusterCounts[] = {
     {"clusters_culled", &Stats::clustersCulled},        {"clusters_plain", &Stats::clustersPlain},
     {"clusters_patch", &Stats::clustersPatch},          {"clusters_gouraud", &Stats::clustersGouraud},
     {"clusters_phong", &Stats::clustersPhong},          {"clusters_subdiv", &Stats::clustersSubdiv},
-    {"triangles_per_pixel", &Stats::trianglesPerPixel}, {"triangles_per_vertex", &Stats::trianglesPerVertex},
-    {"cluster_pixel_lights", &Stats::clusterPixelLights}};
+    {"triangles_per_pixel", &Stats::trianglesPerPixel}, {"triangles_per_vertex", &Stats::trianglesPerVertex}};
 
 /// Sets kClusterCounts' keys.
 template <class Json>

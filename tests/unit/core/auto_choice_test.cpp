@@ -169,10 +169,8 @@ TEST(AutoChoice, AFrameSharesItsErrorAcrossDraws) {
   EXPECT_EQ(kindsRough[0], ClusterKind::Patch) << "the frame's best upgrade";
   EXPECT_EQ(kindsC[0], ClusterKind::Plain) << "not worth the frame's price";
   EXPECT_EQ(kindsA[0], ClusterKind::Patch) << "over the target on its own, in a frame without error to spare";
-  // At a tighter target (aim 0.7) subdivision's steps cannot bring the frame to its aim, and B's
-  // next step, every pixel lit (its last 1.0404 for 198 400 - 6 200 us), sets the price.
-  const double perPixelPrice = 2480000 * (1.02 * 1.02) / (2480000 * 8 * 0.01 - 6200);
-  EXPECT_NEAR(frame.price(0.7 * 1.0), perPixelPrice, 1e-9 * perPixelPrice);
+  // At a tighter target the upgrades cannot bring the frame to its aim: every one is worth it.
+  EXPECT_DOUBLE_EQ(frame.price(0.7 * 1.0), 0.0);
 }
 
 TEST(AutoChoice, TheAimIsAShareOfTheTarget) {
@@ -239,97 +237,6 @@ TEST(AutoChoice, ATexturedMaterialsErrorIsBoundedNotTakenAsWhite) {
   const float textured = PatchCeilings(mesh, block, 64, true).gouraudError(0);
   EXPECT_EQ(untextured, 0.0f) << "saturated: Gouraud and per-pixel lighting are both white";
   EXPECT_GT(textured, 4.0f) << "a texel under 1 shows the lighting's variation: an RMSE of 2/255 or more here";
-}
-
-// Per pixel with some lights: a cluster whose error one light's highlight holds lights that one
-// per pixel (the others per vertex) where that is the cheapest way within the target; where what
-// the others miss is over the target, every light.
-TEST(AutoChoice, SomeLightsPerPixelWhereTheyAreEnough) {
-  // 24 800 pixels, every patch at level 1: per pixel only. Light 2 (mask 0b100) per pixel leaves
-  // squared error 0.5 for 24 800 x 2 x 0.01 = 496 us (its light and the loop over the mask), every
-  // light 1 984 us.
-  ClusterEstimate e{124, 62, 24800, 62, true, 9.0, 9.0};
-  e.pixelLightSteps = 2;
-  e.pixelLightMask = {0b100u, 0b110u};
-  e.pixelLightError = {0.5, 0.01};
-  std::vector<ClusterKind> kinds = {ClusterKind::Patch};
-  std::vector<std::uint32_t> pixelLights;
-  allocateKinds({e}, costs(), 8, kTarget, kinds, nullptr, &pixelLights);
-  EXPECT_EQ(kinds[0], ClusterKind::Phong);
-  ASSERT_EQ(pixelLights.size(), 1u);
-  EXPECT_EQ(pixelLights[0], 0b100u) << "one light per pixel is enough, and cheapest";
-  // What the others miss over the target: the second step (two lights, 744 us) is the cheapest within it.
-  e.pixelLightError = {4.5, 1.0};
-  allocateKinds({e}, costs(), 8, kTarget, kinds = {ClusterKind::Patch}, nullptr, &pixelLights);
-  EXPECT_EQ(pixelLights[0], 0b110u);
-  // Neither within the target: every light.
-  e.pixelLightError = {4.5, 4.2};
-  allocateKinds({e}, costs(), 8, kTarget, kinds = {ClusterKind::Patch}, nullptr, &pixelLights);
-  EXPECT_EQ(kinds[0], ClusterKind::Phong);
-  EXPECT_EQ(pixelLights[0], everyLight(8));
-  // Subdivision cheaper than every light and than the ladder: subdivided (62 + 8 x 62 x 0.5 = 310 us).
-  e = ClusterEstimate{124, 62, 24800, 9 * 62, false, 9.0, 1.0};
-  e.pixelLightSteps = 1;
-  e.pixelLightMask = {0b1u};
-  e.pixelLightError = {0.5};
-  EXPECT_EQ(kindOf(e), ClusterKind::Patch);
-  // ... and not where one light per pixel costs less (2 480 pixels: 49.6 us).
-  e.pixels = 2480;
-  allocateKinds({e}, costs(), 8, kTarget, kinds = {ClusterKind::Patch}, nullptr, &pixelLights);
-  EXPECT_EQ(kinds[0], ClusterKind::Phong);
-  EXPECT_EQ(pixelLights[0], 0b1u);
-}
-
-// A draw lights at most kAutoMostLightSets sets of lights per pixel (one step each); the clusters of
-// the others, fewest pixels first, get every light.
-TEST(AutoChoice, AFewSetsOfLightsPerDraw) {
-  std::vector<ClusterEstimate> estimates;
-  for (std::uint32_t light = 0; light < 6; ++light) {
-    ClusterEstimate e{124, 62, 10000.0 + 1000.0 * light, 62, true, 9.0, 9.0};
-    e.pixelLightSteps = 1;
-    e.pixelLightMask = {1u << light};
-    e.pixelLightError = {0.5};
-    estimates.push_back(e);
-  }
-  std::vector<ClusterKind> kinds(6, ClusterKind::Patch);
-  std::vector<std::uint32_t> pixelLights;
-  allocateKinds(estimates, costs(), 8, kTarget, kinds, nullptr, &pixelLights);
-  for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_EQ(kinds[i], ClusterKind::Phong) << i;
-    EXPECT_EQ(pixelLights[i], i < 6 - kAutoMostLightSets ? everyLight(8) : 1u << i) << i;
-  }
-}
-
-// The estimate's split by light (PatchCeilings::LightSplit): nothing per pixel is Gouraud's error,
-// every light per pixel none, and each light per pixel removes what it holds.
-TEST(AutoChoice, TheSplitByLightAddsUpToGouraudsError) {
-  MeshGeometry mesh;
-  mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
-  mesh.normals = {normalize(Vec3{-0.6f, -0.6f, 1}), normalize(Vec3{0.6f, -0.6f, 1}), normalize(Vec3{0, 0.6f, 1})};
-  mesh.indices = {0, 1, 2};
-  Camera camera;
-  camera.view = lookAt({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
-  camera.projection = perspective(0.8f, 1.0f, 0.1f, 100.0f);
-  camera.viewportWidth = camera.viewportHeight = 512;
-  Material material;
-  material.shininess = 64;
-  std::vector<Light> lights(3);
-  lights[0].position = {0.3f, 0.2f, 3.0f};  // its highlight inside the triangle
-  lights[1].position = {-4.0f, 0.0f, 0.5f};  // grazing: no highlight, a diffuse gradient
-  lights[2].position = {0.0f, 0.0f, -3.0f};  // behind: nothing
-  const Config config;
-  FrameBlock block{};
-  packFrame(block, {camera, material, lights, config, 64}, Mat4{});
-  const PatchCeilings mirror(mesh, block, 64, true);
-  PatchCeilings::LightSplit split;
-  mirror.lightSplit(0, split);
-  const float gouraud = mirror.gouraudError(0);
-  ASSERT_GT(gouraud, 1.0f);
-  EXPECT_NEAR(split.error(0), gouraud, 1e-3f * gouraud) << "Gouraud's own samples";
-  EXPECT_NEAR(split.error(0b111), 0.0f, 1e-6f);
-  EXPECT_LT(split.error(0b001), 0.1f * gouraud) << "the highlight's light holds most of the error";
-  EXPECT_NEAR(split.error(0b100), gouraud, 1e-3f * gouraud) << "a light behind the surface holds none";
-  EXPECT_EQ(mirror.highlightLights(0) & 0b101u, 0b001u) << "the H-test per light";
 }
 
 }  // namespace
