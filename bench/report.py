@@ -546,6 +546,54 @@ def lean_table(rows):
                         "fdphong Gouraud ms", "gouraud-lean ms", "fdphong / lean Gouraud", "max diff"], lines))
 
 
+# The modes and configurations auto is measured against (fdphong's own, no peers).
+MODES = ("phong", "gouraud", "mixed", "quadratic", "uniform", "adaptive")
+
+
+def auto_table(rows):
+    """Auto at its default target against every mode over the corpus, with the auto-mode issue's four marks:
+    >= 45 dB (Gouraud's PSNR where that is >= 45); <= 1.1x the fastest other mode at auto's PSNR or more;
+    <= 0.5x Phong where Gouraud is under 45 dB; <= 1.15x Gouraud where it is at 45 dB or more."""
+    lines, marks = [], {"quality": [0, 0], "fastest": [0, 0], "phong": [0, 0], "gouraud": [0, 0]}
+    for v in views(rows):
+        vr = in_view(rows, v)
+        a, phong, gouraud = find(vr, "auto e2"), find(vr, "phong"), find(vr, "gouraud")
+        if not (a and phong and gouraud):
+            continue
+        other = fastest_at(vr, a["psnr"], MODES)
+        good = gouraud["psnr"] >= 45
+        checks = {"quality": a["psnr"] >= (gouraud["psnr"] - 0.01 if good else 45),
+                  "fastest": other is None or a["frame_ms"] <= 1.1 * other["frame_ms"]}
+        checks["gouraud" if good else "phong"] = (a["frame_ms"] <= 1.15 * gouraud["frame_ms"] if good
+                                                  else a["frame_ms"] <= 0.5 * phong["frame_ms"])
+        for k, ok in checks.items():
+            marks[k][0] += ok
+            marks[k][1] += 1
+        quad, l8 = find(vr, "quadratic"), find(vr, "uniform native L8")
+        e2 = find(vr, "adaptive e2")
+        kinds = f"{int(a['clusters_gouraud'])}/{int(a['clusters_phong'])}/{int(a['clusters_subdiv'])}"
+        lines.append([v.split("-1920x1080")[0], f"{ms(a['frame_ms'])}, {db(a['psnr'])}, {kinds}", ms(phong["frame_ms"]),
+                      f"{ms(gouraud['frame_ms'])}, {db(gouraud['psnr'])}",
+                      f"{ms(quad['frame_ms'])}, {db(quad['psnr'])}" if quad else "-",
+                      f"{ms(e2['frame_ms'])}, {db(e2['psnr'])}" if e2 else "-",
+                      f"{ms(l8['frame_ms'])}, {db(l8['psnr'])}" if l8 else "-",
+                      f"{other['method']} {ms(other['frame_ms'])}" if other else "none",
+                      f"{a['frame_ms'] / phong['frame_ms']:.2f}", f"{a['frame_ms'] / gouraud['frame_ms']:.2f}",
+                      f"{a['frame_ms'] / other['frame_ms']:.2f}" if other else "-",
+                      ", ".join(k if ok else f"**not {k}**" for k, ok in checks.items())])
+    if not lines:
+        return ""
+    summary = "; ".join(f"{k}: {n} of {m}" for k, (n, m) in marks.items())
+    return ("\n## Auto against every mode\n\nAuto at its default target (e2); clusters Gouraud / per pixel / subdivided. "
+            "\"Fastest other\": fdphong's fastest mode or configuration (" + ", ".join(MODES) + ") at auto's PSNR or "
+            "more. Marks: quality (>= 45 dB, or Gouraud's PSNR where that is >= 45), fastest (<= 1.1x that), phong "
+            "(<= 0.5x Phong where Gouraud is under 45 dB), gouraud (<= 1.15x Gouraud where it is at 45 dB or more). "
+            "Met: " + summary + ".\n\n" +
+            md_table(["mesh", "auto: ms, dB, G/P/S", "Phong ms", "Gouraud ms, dB", "quadratic ms, dB",
+                      "adaptive e2 ms, dB", "L8 ms, dB", "fastest other at >= auto's dB", "auto / Phong",
+                      "auto / Gouraud", "auto / that", "marks"], lines))
+
+
 def corpus_report(rows, images, prefix):
     """fdphong-bench --corpus: adaptive targets against the cheapest uniform level of equal or higher PSNR."""
     meshes = views(rows)
@@ -598,7 +646,7 @@ def corpus_report(rows, images, prefix):
           md_table(["mesh", "triangles", "Gouraud", "Phong"] + targets, ratios),
           "\n## Draw calls: uniform L8 and each adaptive target\n", md_table(["mesh", "L8"] + targets, draws),
           "\n## The error target: shading RMSE (1/255) at each target\n", md_table(["mesh"] + targets, promise),
-          "\n## Every run\n"]
+          auto_table(rows), "\n## Every run\n"]
     for v in meshes:
         md.append(f"\n### {v}\n")
         md.append(view_table(in_view(rows, v)))

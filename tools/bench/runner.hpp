@@ -35,7 +35,7 @@ struct Row {
   float shininess = 0;
   std::string method, family, peer, mode, pattern, ablation;
   int level = 0;
-  float errorTarget = 0;  ///< adaptive only
+  float errorTarget = 0;  ///< adaptive and auto only
   bool dualSpace = false, cull = false, clip = false, hTest = false, recovery = false, batching = false;
   bool clusters = false;  ///< the cluster tier (library subdivision)
   double budgetMs = 0;  ///< budget family: the frame-time budget it steered to (errorTarget: where it ended)

@@ -120,13 +120,15 @@ std::string Method::label() const {
   }
   char target[32];
   std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
-  std::string where = config.adaptive ? std::string("e") + target : "L" + std::to_string(config.level);
+  // Auto mode's one knob is its error target, as adaptive subdivision's.
+  const bool targeted = config.adaptive || config.mode == ShadingMode::Auto;
+  std::string where = targeted ? std::string("e") + target : "L" + std::to_string(config.level);
   if (family == "uniform") return "uniform " + pattern() + " " + where;
   if (family == "ablation" && config.mode != ShadingMode::Subdivision)
     return "ablation " + ablation + " " + modeName(config.mode);
   if (family == "ablation" && config.adaptive) return "ablation " + ablation + " adaptive " + where;
   if (family == "ablation") return "ablation " + ablation + " " + where;
-  return family + " " + where;  // adaptive eT, conventional LN, cpu-recursive LN
+  return family + " " + where;  // adaptive eT, auto eT, conventional LN, cpu-recursive LN
 }
 
 std::string View::id(const std::vector<SceneSpec>& scenes) const {
