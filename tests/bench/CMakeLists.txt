@@ -29,3 +29,13 @@ fdphong_add_bench_gl_test(bench.lean_peer fdphong_bench_lean_test lean_peer_test
 # bench.level_oracle: fdphong-bench --level-oracle's curve against brute force over every choice of
 # levels, and its error model against the images (level_oracle_test.cpp).
 fdphong_add_bench_gl_test(bench.level_oracle fdphong_bench_oracle_test level_oracle_test.cpp fdphong_bench_oracle)
+
+# bench.compare_modes: bench/compare-modes on one builtin mesh with --baseline the same build (its
+# JSON and lines; the baseline renders exactly auto's image). No timing asserted.
+if(TARGET fdphong-render)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME bench.compare_modes
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_modes_test.py
+            ${PROJECT_SOURCE_DIR}/bench/compare-modes $<TARGET_FILE:fdphong-render>)
+  set_tests_properties(bench.compare_modes PROPERTIES LABELS "bench;gl" TIMEOUT 300)
+endif()
