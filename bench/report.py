@@ -551,13 +551,14 @@ MODES = ("phong", "gouraud", "mixed", "quadratic", "uniform", "adaptive")
 
 
 def auto_table(rows):
-    """Auto at its default target against every mode over the corpus, with the auto-mode issue's four marks:
+    """Auto (the corpus runs it at its default target) against every mode, with the auto-mode issue's four marks:
     >= 45 dB (Gouraud's PSNR where that is >= 45); <= 1.1x the fastest other mode at auto's PSNR or more;
     <= 0.5x Phong where Gouraud is under 45 dB; <= 1.15x Gouraud where it is at 45 dB or more."""
     lines, marks = [], {"quality": [0, 0], "fastest": [0, 0], "phong": [0, 0], "gouraud": [0, 0]}
     for v in views(rows):
         vr = in_view(rows, v)
-        a, phong, gouraud = find(vr, "auto e2"), find(vr, "phong"), find(vr, "gouraud")
+        a = next((r for r in vr if r["family"] == "auto"), None)
+        phong, gouraud = find(vr, "phong"), find(vr, "gouraud")
         if not (a and phong and gouraud):
             continue
         other = fastest_at(vr, a["psnr"], MODES)
@@ -584,7 +585,7 @@ def auto_table(rows):
     if not lines:
         return ""
     summary = "; ".join(f"{k}: {n} of {m}" for k, (n, m) in marks.items())
-    return ("\n## Auto against every mode\n\nAuto at its default target (e2); clusters Gouraud / per pixel / subdivided. "
+    return ("\n## Auto against every mode\n\nAuto at its default target; clusters Gouraud / per pixel / subdivided. "
             "\"Fastest other\": fdphong's fastest mode or configuration (" + ", ".join(MODES) + ") at auto's PSNR or "
             "more. Marks: quality (>= 45 dB, or Gouraud's PSNR where that is >= 45), fastest (<= 1.1x that), phong "
             "(<= 0.5x Phong where Gouraud is under 45 dB), gouraud (<= 1.15x Gouraud where it is at 45 dB or more). "

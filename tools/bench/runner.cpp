@@ -110,8 +110,7 @@ Row describeRun(const Plan& plan, const View& view, const std::string& viewId, c
   row.pattern = method.pattern();
   row.ablation = method.ablation;
   row.level = method.level();
-  row.errorTarget =
-      method.config.adaptive || method.config.mode == ShadingMode::Auto ? method.config.errorTarget : 0;
+  row.errorTarget = method.targeted() ? method.config.errorTarget : 0;
   const Config& c = method.config;
   bool library = method.peer == Peer::Library;
   bool subdivision = c.mode == ShadingMode::Subdivision && library && !c.conventional;

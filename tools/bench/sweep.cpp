@@ -120,9 +120,7 @@ std::string Method::label() const {
   }
   char target[32];
   std::snprintf(target, sizeof target, "%g", double(config.errorTarget));
-  // Auto mode's one knob is its error target, as adaptive subdivision's.
-  const bool targeted = config.adaptive || config.mode == ShadingMode::Auto;
-  std::string where = targeted ? std::string("e") + target : "L" + std::to_string(config.level);
+  std::string where = targeted() ? std::string("e") + target : "L" + std::to_string(config.level);
   if (family == "uniform") return "uniform " + pattern() + " " + where;
   if (family == "ablation" && config.mode != ShadingMode::Subdivision)
     return "ablation " + ablation + " " + modeName(config.mode);

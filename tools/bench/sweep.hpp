@@ -55,6 +55,8 @@ struct Method {
 
   int level() const;  ///< 0 phong/gouraud, -1 adaptive, else the uniform level
   std::string pattern() const;  ///< native, lattice or none
+  /// Whether its knob is an error target (adaptive subdivision, auto mode) rather than a level.
+  bool targeted() const { return config.adaptive || config.mode == ShadingMode::Auto; }
   std::string label() const;  ///< unique within a view, e.g. "uniform native L8", "ablation htest L8"
 };
 
